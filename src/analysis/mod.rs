@@ -1,0 +1,34 @@
+//! The analysis: input-output forms, Taylor coefficients, identifiability
+//! and distinguishability verdicts, and the per-state cache.
+//! Depends on `model` and `algebra`; knows nothing of LSP or terminals.
+
+pub mod report;
+
+pub use report::*;
+
+use crate::algebra::Budget;
+use crate::model::Model;
+
+/// Options of one analysis run.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Seed of the generator of generic points (fixed by default).
+    pub seed: u64,
+    /// Budget for each state and each pair.
+    pub budget: Budget,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            seed: 0x00C0_FFEE,
+            budget: Budget::with_time(std::time::Duration::from_secs(10)),
+        }
+    }
+}
+
+/// Analyses every state and every pair of states of a model.
+pub fn analyze(_model: &Model, _options: &Options) -> FileReport {
+    // TODO(issue 4): the analysis.
+    FileReport::default()
+}

@@ -1,0 +1,132 @@
+//! What the analysis reports: plain data, no spans beyond those of the
+//! model, no LSP or terminal types.
+
+/// A verdict class (SPEC §3, §5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Identifiability {
+    Global,
+    Local,
+    Unidentifiable,
+    Inconsistent,
+    Inconclusive,
+}
+
+impl Identifiability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Identifiability::Global => "global",
+            Identifiability::Local => "local",
+            Identifiability::Unidentifiable => "unidentifiable",
+            Identifiability::Inconsistent => "inconsistent",
+            Identifiability::Inconclusive => "inconclusive",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParamReport {
+    pub name: String,
+    pub identifiability: Identifiability,
+    /// Number of values over S(q); `None` when infinite or unknown.
+    pub values: Option<u64>,
+    /// How this parameter maps in each non-trivial solution, e.g. `-p1`.
+    pub images: Vec<String>,
+}
+
+/// One Taylor coefficient `∂^|α| y / ∂u^α` at `u0`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TaylorCoefficient {
+    pub output: String,
+    /// The multi-index α, one entry per input.
+    pub index: Vec<u32>,
+    /// The coefficient in the language's own expression syntax.
+    pub value: String,
+    /// Whether this coefficient was among those that decided the verdict.
+    pub decisive: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct TaylorTable {
+    pub inputs: Vec<String>,
+    pub outputs: Vec<String>,
+    /// The minimum order from the paper's eq. (11) and (14).
+    pub min_order: u32,
+    /// The order at which the coefficient equations give the verdict.
+    pub order_used: u32,
+    pub coefficients: Vec<TaylorCoefficient>,
+}
+
+/// The input-output form of one output, `y = G(p, u)` (explicit) or the
+/// implicit equation when the output enters non-linearly.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct OutputForm {
+    pub output: String,
+    /// E.g. `ry = (p5 - p1*rx - ...)/p2`.
+    pub text: String,
+    pub explicit: bool,
+}
+
+/// A sign assumption that was checked to make the state global.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SuggestedAssumption {
+    /// The text to add, e.g. `assume p1 > 0`.
+    pub text: String,
+    /// The parameters it makes global.
+    pub fixes: Vec<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StateReport {
+    pub name: String,
+    pub identifiability: Identifiability,
+    /// |S(q)|; `None` when infinite or unknown.
+    pub solutions: Option<u64>,
+    pub params: Vec<ParamReport>,
+    /// True when the verdict does not depend on a truncation order.
+    pub exact: bool,
+    pub taylor: TaylorTable,
+    pub forms: Vec<OutputForm>,
+    /// For each non-trivial solution, the map from q, e.g.
+    /// `p1 -> -p1, p2 -> -p2, p5 -> -p5` (when recognised).
+    pub solution_maps: Vec<String>,
+    /// Identifiable combinations of unidentifiable parameters (`f0 - k*x0`).
+    pub combinations: Vec<String>,
+    pub suggestion: Option<SuggestedAssumption>,
+    /// Why the verdict is `inconclusive` (which limit was hit), or other
+    /// caveats (probability bound of the generic point).
+    pub notes: Vec<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PairVerdict {
+    Distinguishable,
+    Indistinguishable,
+    Nested { special: String, general: String },
+    Inconclusive,
+}
+
+impl PairVerdict {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            PairVerdict::Distinguishable => "distinguishable",
+            PairVerdict::Indistinguishable => "indistinguishable",
+            PairVerdict::Nested { .. } => "nested",
+            PairVerdict::Inconclusive => "inconclusive",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PairReport {
+    pub states: [String; 2],
+    pub verdict: PairVerdict,
+    /// The first coefficient that cannot match, or the parameter map.
+    pub witness: Option<String>,
+    pub notes: Vec<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct FileReport {
+    pub states: Vec<StateReport>,
+    pub pairs: Vec<PairReport>,
+}

@@ -1,0 +1,2 @@
+//! The language server (tower-lsp-server on tokio).
+// TODO(issue 5)

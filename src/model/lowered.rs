@@ -1,0 +1,142 @@
+//! The lowered model: each state as exact polynomials over Q.
+
+use crate::algebra::QPoly;
+use crate::syntax::Span;
+
+/// A whole file after checking and lowering.
+#[derive(Clone, Debug, Default)]
+pub struct Model {
+    /// Every declared sensor, in declaration order.
+    pub sensors: Vec<String>,
+    /// The inputs u1..un in the order of the `input` statement(s).
+    pub inputs: Vec<String>,
+    /// The outputs y1..ym in the order of the `output` statement(s).
+    pub outputs: Vec<String>,
+    /// The states that lowered cleanly, in source order.
+    pub states: Vec<StateModel>,
+    /// Names of states left out because of errors in them.
+    pub skipped: Vec<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Param {
+    pub name: String,
+    /// Where it is declared (in its `param` statement).
+    pub span: Span,
+}
+
+/// What a polynomial variable stands for.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum VarKind {
+    /// The i-th parameter of the state (`StateModel::params[i]`).
+    Param(usize),
+    /// The i-th input u_i (`Model::inputs[i]`).
+    Input(usize),
+    /// The i-th output y_i (`Model::outputs[i]`).
+    Output(usize),
+    /// `cos(x)` of the variable with index `.0` in `StateModel::vars`
+    /// (a param or an input/output).
+    Cos(usize),
+    /// `sin(x)` of the variable with index `.0`.
+    Sin(usize),
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Var {
+    /// A printable name: `p1`, `theta`, `cos(theta)`, `sin(theta)`.
+    pub name: String,
+    pub kind: VarKind,
+}
+
+/// Which part of the paper's eq. (7) an equation belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum EquationKind {
+    /// Mentions a sensor: part of F(p, s) = 0.
+    Sensor,
+    /// Parameters only: part of H(p) = 0.
+    Param,
+}
+
+/// `poly = 0`, from `constraint lhs = rhs` with denominators cleared.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Equation {
+    pub poly: QPoly,
+    pub kind: EquationKind,
+    /// The `constraint` statement it came from.
+    pub span: Span,
+}
+
+/// A sign condition on a polynomial in the parameters (denominators cleared
+/// with their sign taken into account, or recorded as `nonzero`).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Assumption {
+    pub poly: QPoly,
+    pub relation: crate::syntax::ast::Relation,
+    /// The `assume` statement, or the division it came from.
+    pub span: Span,
+    /// True for the implicit `den != 0` of a division.
+    pub implicit: bool,
+}
+
+/// One contact state, lowered. Every polynomial of the state lives in the
+/// ring whose variables are `vars` (same indices).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct StateModel {
+    pub name: String,
+    pub doc: Option<String>,
+    pub name_span: Span,
+    /// From `state` to `}`.
+    pub span: Span,
+    pub params: Vec<Param>,
+    /// The ring's variables: every param, every input and output, and
+    /// `cos(x)`, `sin(x)` for each `x` that appears under a trig function.
+    pub vars: Vec<Var>,
+    /// Sensor equations (F) and parameter-only equations (H).
+    pub equations: Vec<Equation>,
+    /// `assume` conditions and the implicit non-zero denominators.
+    pub assumptions: Vec<Assumption>,
+    /// `cos(x)^2 + sin(x)^2 - 1` for each trig pair.
+    pub trig_identities: Vec<QPoly>,
+}
+
+impl StateModel {
+    pub fn nvars(&self) -> usize {
+        self.vars.len()
+    }
+    /// The variable index of a kind, if present.
+    pub fn var_index(&self, kind: &VarKind) -> Option<usize> {
+        self.vars.iter().position(|v| &v.kind == kind)
+    }
+    pub fn var_names(&self) -> Vec<String> {
+        self.vars.iter().map(|v| v.name.clone()).collect()
+    }
+    /// A canonical text of the lowered state (for caching): equal for states
+    /// that differ only in comments, whitespace or spans.
+    pub fn canonical_key(&self) -> String {
+        use crate::algebra::MonomialOrder;
+        use std::fmt::Write;
+        let names = self.var_names();
+        let mut s = String::new();
+        let _ = write!(s, "state {} vars [{}]", self.name, names.join(","));
+        for p in &self.params {
+            let _ = write!(s, " param {}", p.name);
+        }
+        for e in &self.equations {
+            let _ = write!(
+                s,
+                " eq{:?} {}",
+                e.kind,
+                e.poly.display_with(&names, &MonomialOrder::Lex)
+            );
+        }
+        for a in &self.assumptions {
+            let _ = write!(
+                s,
+                " assume {} {:?}",
+                a.poly.display_with(&names, &MonomialOrder::Lex),
+                a.relation
+            );
+        }
+        s
+    }
+}

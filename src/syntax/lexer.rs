@@ -1,0 +1,2 @@
+//! Tokens of the `.contact` language (logos).
+// TODO(issue 2): the lexer.
