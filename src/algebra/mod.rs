@@ -3,9 +3,26 @@
 
 pub mod budget;
 pub mod field;
-pub mod groebner;
 pub mod monomial;
 pub mod poly;
+
+// Gröbner bases: the entry point, the engines, multi-modular lifting and a
+// plain-text reader of polynomial systems.
+pub mod buchberger;
+pub mod f4;
+pub mod groebner;
+pub mod modular;
+pub mod reader;
+
+// On top of the bases: univariate polynomials and real roots, rational
+// functions and gcds, ideal operations (dimension, counting, saturation,
+// elimination) and solving (real solutions, sign conditions).
+pub mod gcd;
+pub mod ideal;
+pub mod ratfunc;
+pub mod real_roots;
+pub mod solve;
+pub mod univariate;
 
 pub use budget::{Budget, Exceeded, Limit};
 pub use field::{Field, Zp, Q};

@@ -4,6 +4,19 @@
 
 pub mod report;
 
+// The input-output form y = G(p, u) and its Taylor coefficients.
+pub mod io_form;
+pub mod taylor;
+
+// Deciding: generic points, the identity system, the verdicts, the cache
+// and the export to other computer algebra systems.
+pub mod cache;
+pub mod distinguish;
+pub mod export;
+pub mod generic;
+pub mod identifiability;
+pub mod identity;
+
 pub use report::*;
 
 use crate::algebra::Budget;

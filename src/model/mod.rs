@@ -3,8 +3,12 @@
 //!
 //! Depends on `syntax` (the tree) and `algebra` (the polynomial type).
 
+pub mod checks;
 pub mod issue;
+pub mod lower;
 pub mod lowered;
+pub mod names;
+pub mod trig;
 
 pub use issue::{Issue, Label};
 pub use lowered::{Assumption, Equation, EquationKind, Model, Param, StateModel, Var, VarKind};

@@ -1,0 +1,1 @@
+//! (issue 3: solving) — real_roots

@@ -1,0 +1,1 @@
+//! (issue 4: input-output form and Taylor coefficients) — io_form
