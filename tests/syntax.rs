@@ -641,3 +641,63 @@ proptest! {
         }
     }
 }
+
+// ---------------------------------------------------------------- formatter
+
+use contact_lint::syntax::format::format;
+
+fn peg_text() -> String {
+    std::fs::read_to_string("/work/shared/examples/peg_in_hole.contact")
+        .or_else(|_| std::fs::read_to_string("examples/peg_in_hole.contact"))
+        .expect("peg_in_hole.contact")
+}
+
+/// The code tokens and (trimmed) comments of a text, without positions.
+fn token_texts(text: &str) -> Vec<(Token, String)> {
+    lex(text)
+        .into_iter()
+        .map(|(t, s)| (t, text[s.range()].trim_end().to_string()))
+        .collect()
+}
+
+#[test]
+fn formatting_the_papers_file() {
+    let text = peg_text();
+    let formatted = format(&text).expect("the file is valid");
+    insta::assert_snapshot!("format_peg_in_hole", formatted);
+    assert_eq!(format(&formatted).as_deref(), Some(formatted.as_str()));
+    assert_eq!(token_texts(&text), token_texts(&formatted));
+}
+
+const EVERY_STATEMENT: &str = "sensor a, b, θ\ninput a, θ\noutput b\nconst g = 9.81e-1\n\
+let k = -2*g^2/(1 + g)\nstate s \"doc\" {\n param p, r\n let m = p*r - -1\n\
+constraint b = m*sin(2*θ + a) + p\n constraint p^2 = 1\n assume p > 0\n assume r < 0\n\
+assume p - r != 0\n}\nstate t { }\n";
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// Re-spacing a valid file arbitrarily (spaces, newlines, CRLF, blank
+    /// lines, comments between any two tokens) formats to a fixed point that
+    /// keeps every token and comment in order.
+    #[test]
+    fn format_is_idempotent_and_keeps_tokens(
+        seps in proptest::collection::vec(0usize..7, 400),
+        which in 0usize..2,
+    ) {
+        let source = if which == 0 { peg_text() } else { EVERY_STATEMENT.to_string() };
+        const SEPS: [&str; 7] = [" ", "  ", "\n", "\r\n", "\n\n\n", " // note \n", "\t"];
+        let mut text = String::new();
+        for (i, (_, s)) in lex(&source).into_iter().enumerate() {
+            text.push_str(&source[s.range()]);
+            // A comment must end its line whatever separator was drawn.
+            let sep = SEPS[seps[i % seps.len()]];
+            text.push_str(if source[s.range()].starts_with("//") { "\n" } else { sep });
+        }
+        let once = format(&text).expect("valid input formats");
+        let twice = format(&once).expect("formatted output is valid");
+        prop_assert_eq!(&once, &twice);
+        prop_assert_eq!(token_texts(&text), token_texts(&once));
+        prop_assert!(once.ends_with('\n') && !once.ends_with("\n\n"));
+    }
+}

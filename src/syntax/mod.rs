@@ -3,6 +3,7 @@
 
 pub mod ast;
 pub mod error;
+pub mod format;
 pub mod lexer;
 pub mod number;
 pub mod parser;
