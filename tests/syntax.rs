@@ -701,3 +701,66 @@ proptest! {
         prop_assert!(once.ends_with('\n') && !once.ends_with("\n\n"));
     }
 }
+
+#[test]
+fn each_bad_number_is_reported_once() {
+    let text = "const c = (1e99999) + f(2e-99999) * 3";
+    let p = parse(text);
+    let at: Vec<&str> = p.errors.iter().map(|e| &text[e.span.range()]).collect();
+    assert_eq!(at, vec!["1e99999", "2e-99999"]);
+    // The constant is kept, with the broken parts as error placeholders.
+    let Item::Const(c) = &p.file.items[0] else {
+        panic!()
+    };
+    assert_eq!(sexpr(&c.value), "(+ [<error>] (* (f <error>) 3))");
+}
+
+#[test]
+fn a_missing_brace_does_not_swallow_the_next_statements() {
+    let text = "state a {\n  param p\nstate b {\n  param q\n}\noutput y";
+    let p = parse(text);
+    assert_eq!(p.errors.len(), 1);
+    assert_eq!(&text[p.errors[0].span.range()], "state");
+    assert_eq!(p.errors[0].span.start, text.find("state b").unwrap());
+    let names: Vec<String> = p
+        .file
+        .items
+        .iter()
+        .map(|i| match i {
+            Item::State(s) => format!(
+                "{}:{}:{}",
+                s.name.name,
+                s.members.len(),
+                s.close_brace.is_some()
+            ),
+            Item::Names(l) => l.kind.keyword().to_string(),
+            _ => "?".into(),
+        })
+        .collect();
+    assert_eq!(names, vec!["a:1:false", "b:1:true", "output"]);
+}
+
+/// What the lexer skips between tokens.
+fn skipped(c: char) -> bool {
+    matches!(c, ' ' | '\t' | '\r' | '\n' | '\x0C' | '\u{FEFF}')
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// Tokens are in order, disjoint, on character boundaries, and only
+    /// whitespace lies between them.
+    #[test]
+    fn lex_covers_the_text(s in "\\PC{0,80}|[a-z0-9 +*/^(){}=<>!,\"\\n\\r#-]{0,80}") {
+        let tokens = lex(&s);
+        let mut end = 0;
+        for (_, span) in &tokens {
+            prop_assert!(span.start >= end && span.start < span.end && span.end <= s.len());
+            prop_assert!(s.is_char_boundary(span.start) && s.is_char_boundary(span.end));
+            let gap = &s[end..span.start];
+            prop_assert!(gap.chars().all(skipped), "{:?}", gap);
+            end = span.end;
+        }
+        prop_assert!(s[end..].chars().all(skipped));
+    }
+}

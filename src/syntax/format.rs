@@ -21,6 +21,9 @@ pub fn format(text: &str) -> Option<String> {
     let mut f = Formatter {
         out: String::with_capacity(text.len()),
         at_line_start: true,
+        line: 0,
+        line_start: 0,
+        trailing: Vec::new(),
     };
     let mut depth = 0usize;
     let mut continuation = 0usize;
@@ -35,6 +38,12 @@ pub fn format(text: &str) -> Option<String> {
         if token == Token::Comment {
             let comment = word.trim_end();
             if newlines == 0 && !f.at_line_start {
+                let code = &f.out[f.line_start..];
+                f.trailing.push(Trailing {
+                    line: f.line,
+                    code_bytes: code.len(),
+                    code_chars: code.chars().count(),
+                });
                 f.out.push_str("  ");
                 f.out.push_str(comment);
                 f.newline();
@@ -85,18 +94,31 @@ pub fn format(text: &str) -> Option<String> {
     if !f.at_line_start {
         f.newline();
     }
-    Some(f.out)
+    Some(align_trailing_comments(&f.out, &f.trailing))
 }
 
 struct Formatter {
     out: String,
     at_line_start: bool,
+    /// The current output line and the byte where it starts.
+    line: usize,
+    line_start: usize,
+    trailing: Vec<Trailing>,
+}
+
+/// A line that ends in a comment after code.
+struct Trailing {
+    line: usize,
+    code_bytes: usize,
+    code_chars: usize,
 }
 
 impl Formatter {
     fn newline(&mut self) {
         self.out.push('\n');
         self.at_line_start = true;
+        self.line += 1;
+        self.line_start = self.out.len();
     }
 
     /// Ends the current line (if any) and, when asked and not at the top of
@@ -106,7 +128,7 @@ impl Formatter {
             self.newline();
         }
         if blank && !self.out.is_empty() && !self.out.ends_with("\n\n") {
-            self.out.push('\n');
+            self.newline();
         }
     }
 
@@ -114,6 +136,30 @@ impl Formatter {
         self.out.extend(std::iter::repeat_n(' ', width));
         self.at_line_start = false;
     }
+}
+
+/// Lines out of a run of consecutive lines with trailing comments get their
+/// comments lined up two columns after the longest code of the run.
+fn align_trailing_comments(out: &str, trailing: &[Trailing]) -> String {
+    let mut column = vec![None; trailing.last().map_or(0, |t| t.line + 1)];
+    for run in trailing.chunk_by(|a, b| a.line + 1 == b.line) {
+        let width = run.iter().map(|t| t.code_chars).max().unwrap_or(0) + 2;
+        for t in run {
+            column[t.line] = Some((t.code_bytes, width - t.code_chars));
+        }
+    }
+    let mut result = String::with_capacity(out.len());
+    for (i, line) in out.split_inclusive('\n').enumerate() {
+        match column.get(i).copied().flatten() {
+            Some((code, pad)) => {
+                result.push_str(&line[..code]);
+                result.extend(std::iter::repeat_n(' ', pad));
+                result.push_str(line[code..].trim_start_matches(' '));
+            }
+            None => result.push_str(line),
+        }
+    }
+    result
 }
 
 /// Whether a `-` after `prev` is unary.

@@ -623,9 +623,10 @@ impl<'a> Statements<'a> {
         for e in errors {
             self.report_rich(&e, follow);
         }
+        // With only bad numbers the tree is complete, with placeholders.
         match output {
-            Some(expr) if ok => (expr, true),
-            _ => (broken, false),
+            Some(expr) => (expr, ok),
+            None => (broken, false),
         }
     }
 
