@@ -19,6 +19,7 @@ pub mod reader;
 // elimination) and solving (real solutions, sign conditions).
 pub mod gcd;
 pub mod ideal;
+pub mod quotient;
 pub mod ratfunc;
 pub mod real_roots;
 pub mod solve;
