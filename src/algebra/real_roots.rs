@@ -111,6 +111,30 @@ impl RealRoot {
         Ok(())
     }
 
+    /// Decides whether the root is rational, and if so makes the interval
+    /// that point. A rational root `p/q` of a primitive integer polynomial
+    /// has `q` dividing the leading coefficient `a`, so it is a multiple of
+    /// `1/a`: once the interval is narrower than `1/|a|` one candidate is left.
+    pub fn settle_rational(&mut self, budget: &Budget) -> Result<bool, Exceeded> {
+        if self.as_rational().is_some() {
+            return Ok(true);
+        }
+        let ints = self.poly.integer_coeffs();
+        let a = ints.last().expect("non-constant").abs();
+        self.refine_to(&Q::new(BigInt::one(), a.clone()), budget)?;
+        if self.as_rational().is_some() {
+            return Ok(true);
+        }
+        let aq = Q::from_integer(a.clone());
+        let k = (&self.interval.lo * &aq).floor() + Q::one();
+        let candidate = k / aq;
+        if candidate < self.interval.hi && self.poly.sign_at(&candidate) == 0 {
+            self.interval = Interval::point(candidate);
+            return Ok(true);
+        }
+        Ok(false)
+    }
+
     /// Compares the root with a rational number, exactly.
     pub fn cmp_rational(&mut self, c: &Q) -> Ordering {
         if self.interval.is_point() {
