@@ -10,6 +10,7 @@ pub mod poly;
 // plain-text reader of polynomial systems.
 pub mod buchberger;
 pub mod f4;
+pub mod gb_pairs;
 pub mod groebner;
 pub mod modular;
 pub mod reader;

@@ -1,1 +1,256 @@
-//! (issue 3: Gröbner engine) — modular
+//! Reduced Gröbner bases over Q by multi-modular computation.
+//!
+//! The inputs are scaled to primitive integer polynomials, and their
+//! reduced bases are computed by F4 modulo primes just below 2^31. Primes
+//! that divide a leading coefficient of an input are skipped; the images
+//! are grouped by their leading monomials and the largest group (a majority
+//! vote, which sets aside unlucky primes) is combined by the Chinese
+//! remainder theorem and lifted by rational reconstruction. A lift is
+//! accepted only when
+//!   1. it is stable: its image modulo one further prime equals that
+//!      prime's basis, and
+//!   2. it is checked exactly over Q: every input reduces to zero by it
+//!      and every S-pair left by the Gebauer–Möller criteria reduces to
+//!      zero, i.e. it is a Gröbner basis of an ideal J containing the
+//!      input ideal I.
+//!
+//! Check 2 is a proof of I ⊆ J = ⟨G⟩ with G a Gröbner basis. The reverse
+//! inclusion J ⊆ I is proved by the leading monomials agreeing with
+//! the reduced basis of I mod p for a prime p (checked in 1) when the input
+//! is homogeneous (Hilbert functions: dim(Q[x]/I)_d ≤ dim(F_p[x]/I_p)_d =
+//! dim(Q[x]/J)_d ≤ dim(Q[x]/I)_d); for inhomogeneous input it rests on the
+//! prime being lucky, which the majority vote and the further prime make
+//! all but certain (this is the guarantee of Singular's `modStd`, too).
+
+use super::buchberger::is_groebner_basis_of;
+use super::budget::{Budget, Exceeded};
+use super::f4::f4;
+use super::field::{Field, Zp, Q};
+use super::gb_pairs::cmp_exps;
+use super::monomial::{Monomial, MonomialOrder};
+use super::poly::Poly;
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::collections::BTreeMap;
+
+/// Primes below 2^31, largest first.
+struct Primes {
+    next: u32,
+}
+
+impl Iterator for Primes {
+    type Item = u32;
+    fn next(&mut self) -> Option<u32> {
+        while self.next > 3 {
+            let n = self.next;
+            self.next -= 2;
+            if is_prime(n) {
+                return Some(n);
+            }
+        }
+        None
+    }
+}
+
+fn is_prime(n: u32) -> bool {
+    if n < 2 {
+        return false;
+    }
+    let mut d = 2u32;
+    while d.saturating_mul(d) <= n {
+        if n % d == 0 {
+            return false;
+        }
+        d += 1;
+    }
+    true
+}
+
+/// The image modulo `p` of a primitive integer polynomial.
+fn image(f: &Poly<Q>, p: u32) -> Option<Poly<Zp>> {
+    f.map_coeffs(|c| Zp::from_rational(c, p))
+}
+
+/// One basis element as a map from exponent vector to a residue.
+type Residues = BTreeMap<Vec<u32>, BigInt>;
+
+/// The CRT accumulation of the images with one set of leading monomials.
+struct Lift {
+    leads: Vec<Vec<u32>>,
+    modulus: BigInt,
+    elements: Vec<Residues>,
+    primes: usize,
+}
+
+impl Lift {
+    fn new(basis: &[Poly<Zp>], p: u32, order: &MonomialOrder) -> Self {
+        Lift {
+            leads: leads_of(basis, order),
+            modulus: BigInt::from(p),
+            elements: basis
+                .iter()
+                .map(|g| {
+                    g.terms()
+                        .iter()
+                        .map(|(m, c)| (m.0.clone(), BigInt::from(c.value)))
+                        .collect()
+                })
+                .collect(),
+            primes: 1,
+        }
+    }
+
+    /// Adds the image modulo `p` (same leading monomials).
+    fn add(&mut self, basis: &[Poly<Zp>], p: u32) {
+        let pb = BigInt::from(p);
+        // x' = x + M * ((v - x) * M^{-1} mod p)
+        let m_mod_p = (&self.modulus % &pb).to_u64().expect("small");
+        let m_inv = Zp::new(m_mod_p as i64, p)
+            .inv()
+            .expect("distinct primes")
+            .value as u64;
+        for (acc, g) in self.elements.iter_mut().zip(basis) {
+            let mut values: BTreeMap<&[u32], u32> = g
+                .terms()
+                .iter()
+                .map(|(m, c)| (m.0.as_slice(), c.value))
+                .collect();
+            for (m, x) in acc.iter_mut() {
+                let v = values.remove(m.as_slice()).unwrap_or(0) as u64;
+                let xm = (&*x % &pb).to_u64().expect("small");
+                let t = (v + p as u64 - xm) % p as u64 * m_inv % p as u64;
+                if t != 0 {
+                    *x += &self.modulus * BigInt::from(t);
+                }
+            }
+            // Monomials new in this image had residue 0 so far.
+            for (m, v) in values {
+                let t = v as u64 * m_inv % p as u64;
+                acc.insert(m.to_vec(), &self.modulus * BigInt::from(t));
+            }
+        }
+        self.modulus *= pb;
+        self.primes += 1;
+    }
+
+    /// Rational reconstruction of every coefficient; `None` if one fails.
+    fn reconstruct(&self, nvars: usize) -> Option<Vec<Poly<Q>>> {
+        let bound = (&self.modulus / BigInt::from(2)).sqrt();
+        self.elements
+            .iter()
+            .map(|acc| {
+                let mut terms = Vec::with_capacity(acc.len());
+                for (m, x) in acc {
+                    if x.is_zero() {
+                        continue;
+                    }
+                    terms.push((
+                        Monomial(m.clone()),
+                        rational_reconstruction(x, &self.modulus, &bound)?,
+                    ));
+                }
+                Some(Poly::from_terms(nvars, terms))
+            })
+            .collect()
+    }
+}
+
+fn leads_of(basis: &[Poly<Zp>], order: &MonomialOrder) -> Vec<Vec<u32>> {
+    basis
+        .iter()
+        .map(|g| g.leading_term(order).expect("non-zero").0 .0.clone())
+        .collect()
+}
+
+/// The fraction a/b with |a|, b ≤ bound and a ≡ b·u (mod m), if any (Wang).
+pub fn rational_reconstruction(u: &BigInt, m: &BigInt, bound: &BigInt) -> Option<BigRational> {
+    let (mut r0, mut r1) = (m.clone(), u.mod_floor(m));
+    let (mut t0, mut t1) = (BigInt::zero(), BigInt::one());
+    while &r1 > bound {
+        let (q, r) = r0.div_rem(&r1);
+        r0 = std::mem::replace(&mut r1, r);
+        let t = &t0 - &q * &t1;
+        t0 = std::mem::replace(&mut t1, t);
+    }
+    if t1.is_zero() || &t1.abs() > bound || !r1.gcd(&t1).is_one() {
+        return None;
+    }
+    Some(BigRational::new(r1, t1))
+}
+
+/// Whether `candidate` reduces modulo `p` to exactly `basis`.
+fn agrees_mod(candidate: &[Poly<Q>], basis: &[Poly<Zp>], p: u32) -> bool {
+    candidate.len() == basis.len()
+        && candidate
+            .iter()
+            .zip(basis)
+            .all(|(c, b)| image(c, p).as_ref() == Some(b))
+}
+
+/// The reduced Gröbner basis over Q (see the module comment for how the
+/// result is checked).
+pub fn groebner_q(
+    polys: &[Poly<Q>],
+    order: &MonomialOrder,
+    budget: &Budget,
+) -> Result<Vec<Poly<Q>>, Exceeded> {
+    let inputs: Vec<Poly<Q>> = polys
+        .iter()
+        .filter(|p| !p.is_zero())
+        .map(|p| p.primitive())
+        .collect();
+    let Some(nvars) = inputs.first().map(|p| p.nvars()) else {
+        return Ok(Vec::new());
+    };
+    let lead_coeffs: Vec<BigInt> = inputs
+        .iter()
+        .map(|f| f.leading_term(order).expect("non-zero").1.numer().clone())
+        .collect();
+    let mut groups: Vec<Lift> = Vec::new();
+    let mut pending: Option<Vec<Poly<Q>>> = None;
+    for p in (Primes {
+        next: (1u32 << 31) - 1,
+    }) {
+        budget.check()?;
+        let pb = BigInt::from(p);
+        if lead_coeffs.iter().any(|c| (c % &pb).is_zero()) {
+            continue;
+        }
+        let Some(images) = inputs
+            .iter()
+            .map(|f| image(f, p))
+            .collect::<Option<Vec<_>>>()
+        else {
+            continue;
+        };
+        let basis = f4(&images, order, budget)?;
+        // A lift waiting for its confirming prime.
+        if let Some(candidate) = pending.take() {
+            if agrees_mod(&candidate, &basis, p)
+                && is_groebner_basis_of(&candidate, &inputs, order, budget)?
+            {
+                let mut out = candidate;
+                out.sort_by(|a, b| {
+                    cmp_exps(
+                        order,
+                        &a.leading_term(order).unwrap().0 .0,
+                        &b.leading_term(order).unwrap().0 .0,
+                    )
+                });
+                return Ok(out);
+            }
+        }
+        let leads = leads_of(&basis, order);
+        match groups.iter_mut().position(|g| g.leads == leads) {
+            Some(k) => groups[k].add(&basis, p),
+            None => groups.push(Lift::new(&basis, p, order)),
+        }
+        let best = groups.iter().max_by_key(|g| g.primes).expect("non-empty");
+        if best.leads == leads {
+            pending = best.reconstruct(nvars);
+        }
+    }
+    unreachable!("ran out of primes below 2^31")
+}
