@@ -1,1 +1,721 @@
-//! (issue 2: model) — lower
+//! Lowering of a checked state to exact polynomials: lets and consts
+//! expanded, trig functions expanded, rational functions cleared.
+//!
+//! Every expression lowers to a fraction whose denominator is kept as a list
+//! of distinct primitive factors, so that `a/p + b/p` stays `(a + b)/p`
+//! without a polynomial gcd. Sizes are capped: a chain of lets such as
+//! `let a = (x + 1)^64` `let b = a^64` is refused with a diagnostic instead
+//! of exhausting memory.
+
+use super::checks::{output_not_determined, StatePlan};
+use super::issue::Issue;
+use super::lowered::{Assumption, Equation, EquationKind, Param, StateModel, Var, VarKind};
+use super::names::{Def, Globals, Resolved, StateScope, Sym};
+use super::trig::{self, AngleTerm, MAX_ANGLE_MULTIPLE};
+use crate::algebra::QPoly;
+use crate::syntax::ast::{self, BinOp, ExprKind, Member, Relation};
+use crate::syntax::Span;
+use num_rational::BigRational;
+use num_traits::{Signed, ToPrimitive, Zero};
+use std::collections::HashMap;
+
+/// The most terms an expanded expression may have.
+pub const MAX_TERMS: usize = 100_000;
+/// The highest total degree of an expanded expression.
+pub const MAX_DEGREE: u64 = 4096;
+/// The largest exponent of `^`.
+pub const MAX_EXPONENT: u32 = 64;
+/// Coefficient multiplications allowed for one product, and for one state.
+const MAX_PRODUCT_WORK: usize = 4_000_000;
+const MAX_TOTAL_WORK: usize = 40_000_000;
+
+/// `num / (f1^m1 * f2^m2 * ...)` with distinct primitive non-constant `f_i`.
+#[derive(Clone, Debug)]
+pub(crate) struct Frac {
+    num: QPoly,
+    den: Vec<(QPoly, u32)>,
+}
+
+impl Frac {
+    fn poly(num: QPoly) -> Self {
+        Frac {
+            num,
+            den: Vec::new(),
+        }
+    }
+    /// The value if the fraction is a constant.
+    fn constant(&self) -> Option<BigRational> {
+        if !self.den.is_empty() || !self.num.is_constant() {
+            return None;
+        }
+        Some(self.num.constant_term().cloned().unwrap_or_else(BigRational::zero))
+    }
+}
+
+/// The variables of a state's ring and how symbols map to them.
+#[derive(Debug, Default)]
+pub(crate) struct Ring {
+    pub vars: Vec<Var>,
+    pub sym_var: HashMap<Sym, usize>,
+    /// For a symbol's variable: the variables of its cosine and sine.
+    pub trig: HashMap<usize, (usize, usize)>,
+}
+
+impl Ring {
+    fn nvars(&self) -> usize {
+        self.vars.len()
+    }
+    /// Whether a variable is a sensor signal (or its cosine or sine).
+    fn is_sensor_var(&self, v: usize) -> bool {
+        match self.vars[v].kind {
+            VarKind::Input(_) | VarKind::Output(_) => true,
+            VarKind::Param(_) => false,
+            VarKind::Cos(x) | VarKind::Sin(x) => self.is_sensor_var(x),
+        }
+    }
+}
+
+pub(crate) struct Lowerer<'g, 'a> {
+    g: &'g Globals<'a>,
+    scope: Option<&'g StateScope<'a>>,
+    ring: &'g Ring,
+    /// The state's name and span (issues inside it carry its name).
+    state: Option<(&'a str, Span)>,
+    memo: HashMap<Def, Option<Frac>>,
+    pub issues: Vec<Issue>,
+    /// Non-constant divisors (primitive), in order of occurrence.
+    pub implicit: Vec<(QPoly, Span)>,
+    work: usize,
+}
+
+const TRIG_HELP: &str = "write e.g. `sin(2*theta + phi)`; `sin(theta/2)`, `sin(theta^2)` and `sin(1)` cannot be expanded into polynomials";
+
+impl<'g, 'a> Lowerer<'g, 'a> {
+    pub(crate) fn new(
+        g: &'g Globals<'a>,
+        scope: Option<&'g StateScope<'a>>,
+        ring: &'g Ring,
+        state: Option<(&'a str, Span)>,
+    ) -> Self {
+        Lowerer {
+            g,
+            scope,
+            ring,
+            state,
+            memo: HashMap::new(),
+            issues: Vec::new(),
+            implicit: Vec::new(),
+            work: 0,
+        }
+    }
+
+    fn report(&mut self, issue: Issue) {
+        let issue = match self.state {
+            Some((name, span)) if span.start <= issue.span.start && issue.span.end <= span.end => {
+                issue.in_state(name)
+            }
+            _ => issue,
+        };
+        self.issues.push(issue);
+    }
+
+    fn unsupported(&mut self, span: Span, message: impl Into<String>) {
+        self.report(Issue::new("unsupported-expression", span, message));
+    }
+
+    fn too_large(&mut self, span: Span) {
+        self.report(
+            Issue::new(
+                "unsupported-expression",
+                span,
+                format!(
+                    "expression too large after expansion (more than {MAX_TERMS} terms or degree above {MAX_DEGREE})"
+                ),
+            )
+            .with_help("expand less: use fewer nested powers of lets"),
+        );
+    }
+
+    fn nvars(&self) -> usize {
+        self.ring.nvars()
+    }
+
+    /// A product, refused when it would grow past the caps.
+    fn mul(&mut self, a: &QPoly, b: &QPoly, span: Span) -> Option<QPoly> {
+        if a.is_zero() || b.is_zero() {
+            return Some(QPoly::zero(self.nvars()));
+        }
+        let work = a.len().saturating_mul(b.len());
+        self.work = self.work.saturating_add(work);
+        if work > MAX_PRODUCT_WORK
+            || self.work > MAX_TOTAL_WORK
+            || a.total_degree() + b.total_degree() > MAX_DEGREE
+        {
+            self.too_large(span);
+            return None;
+        }
+        let p = a.mul(b);
+        if p.len() > MAX_TERMS {
+            self.too_large(span);
+            return None;
+        }
+        Some(p)
+    }
+
+    fn pow(&mut self, p: &QPoly, mut e: u32, span: Span) -> Option<QPoly> {
+        let mut acc = QPoly::from_i64(self.nvars(), 1);
+        let mut base = p.clone();
+        while e > 0 {
+            if e & 1 == 1 {
+                acc = self.mul(&acc, &base, span)?;
+            }
+            e >>= 1;
+            if e > 0 {
+                base = self.mul(&base, &base, span)?;
+            }
+        }
+        Some(acc)
+    }
+
+    fn den_product(&mut self, factors: &[(QPoly, u32)], span: Span) -> Option<QPoly> {
+        let mut acc = QPoly::from_i64(self.nvars(), 1);
+        for (f, m) in factors {
+            let p = self.pow(f, *m, span)?;
+            acc = self.mul(&acc, &p, span)?;
+        }
+        Some(acc)
+    }
+
+    fn add(&mut self, a: &Frac, b: &Frac, negate: bool, span: Span) -> Option<Frac> {
+        // The common denominator: each factor to its higher multiplicity.
+        let mut den = a.den.clone();
+        for (f, m) in &b.den {
+            match den.iter_mut().find(|(g, _)| g == f) {
+                Some((_, k)) => *k = (*k).max(*m),
+                None => den.push((f.clone(), *m)),
+            }
+        }
+        let missing = |own: &[(QPoly, u32)]| -> Vec<(QPoly, u32)> {
+            den.iter()
+                .filter_map(|(f, m)| {
+                    let have = own.iter().find(|(g, _)| g == f).map_or(0, |(_, k)| *k);
+                    (*m > have).then(|| (f.clone(), m - have))
+                })
+                .collect()
+        };
+        let (ma, mb) = (missing(&a.den), missing(&b.den));
+        let fa = self.den_product(&ma, span)?;
+        let fb = self.den_product(&mb, span)?;
+        let na = self.mul(&a.num, &fa, span)?;
+        let nb = self.mul(&b.num, &fb, span)?;
+        let num = if negate { na.sub(&nb) } else { na.add(&nb) };
+        if num.len() > MAX_TERMS {
+            self.too_large(span);
+            return None;
+        }
+        if num.is_zero() {
+            den.clear();
+        }
+        Some(Frac { num, den })
+    }
+
+    fn times(&mut self, a: &Frac, b: &Frac, span: Span) -> Option<Frac> {
+        let num = self.mul(&a.num, &b.num, span)?;
+        let mut den = a.den.clone();
+        if num.is_zero() {
+            return Some(Frac::poly(num));
+        }
+        for (f, m) in &b.den {
+            match den.iter_mut().find(|(g, _)| g == f) {
+                Some((_, k)) => *k += m,
+                None => den.push((f.clone(), *m)),
+            }
+        }
+        Some(Frac { num, den })
+    }
+
+    fn divide(&mut self, a: &Frac, b: &Frac, divisor: &ast::Expr, span: Span) -> Option<Frac> {
+        if b.num.is_zero() {
+            let literal = matches!(strip_parens(divisor).kind, ExprKind::Number(_));
+            self.report(Issue::new(
+                "unsupported-expression",
+                divisor.span,
+                if literal {
+                    "division by zero"
+                } else {
+                    "division by an expression that is identically zero"
+                },
+            ));
+            return None;
+        }
+        // a / (n / D) = a * D / n: shared factors of D cancel with a's.
+        let mut den = a.den.clone();
+        let mut up = Vec::new();
+        for (f, m) in &b.den {
+            match den.iter_mut().find(|(g, _)| g == f) {
+                Some((_, k)) => {
+                    let c = (*k).min(*m);
+                    *k -= c;
+                    if *m > c {
+                        up.push((f.clone(), m - c));
+                    }
+                }
+                None => up.push((f.clone(), *m)),
+            }
+        }
+        den.retain(|(_, k)| *k > 0);
+        let content = b.num.content();
+        let prim = b.num.scale(&content.recip());
+        let mut num = a.num.scale(&content.recip());
+        let d = self.den_product(&up, span)?;
+        num = self.mul(&num, &d, span)?;
+        if !prim.is_constant() {
+            self.implicit.push((prim.clone(), divisor.span));
+            match den.iter_mut().find(|(g, _)| *g == prim) {
+                Some((_, k)) => *k += 1,
+                None => den.push((prim, 1)),
+            }
+        }
+        if num.is_zero() {
+            den.clear();
+        }
+        Some(Frac { num, den })
+    }
+
+    pub(crate) fn expr(&mut self, e: &'a ast::Expr) -> Option<Frac> {
+        let n = self.nvars();
+        match &e.kind {
+            ExprKind::Number(q) => Some(Frac::poly(QPoly::constant(n, q.clone()))),
+            ExprKind::Error => None,
+            ExprKind::Name(id) => match self.g.resolve(&id.name, self.scope) {
+                Resolved::Sym(s) => {
+                    let v = *self.ring.sym_var.get(&s)?;
+                    Some(Frac::poly(QPoly::q_var(n, v)))
+                }
+                Resolved::Def(def) => self.def(def),
+                // Reported by the checks.
+                _ => None,
+            },
+            ExprKind::Paren(inner) => self.expr(inner),
+            ExprKind::Neg(inner) => {
+                let f = self.expr(inner)?;
+                Some(Frac {
+                    num: f.num.neg(),
+                    den: f.den,
+                })
+            }
+            ExprKind::Call { func, arg } => self.call(func, arg),
+            ExprKind::Binary { op, lhs, rhs } => {
+                let a = self.expr(lhs);
+                if *op == BinOp::Pow {
+                    let k = self.exponent(rhs);
+                    let (a, k) = (a?, k?);
+                    let num = self.pow(&a.num, k, e.span)?;
+                    let den = if num.is_zero() {
+                        Vec::new()
+                    } else {
+                        a.den.into_iter().map(|(f, m)| (f, m * k)).filter(|(_, m)| *m > 0).collect()
+                    };
+                    return Some(Frac { num, den });
+                }
+                let b = self.expr(rhs);
+                let (a, b) = (a?, b?);
+                match op {
+                    BinOp::Add => self.add(&a, &b, false, e.span),
+                    BinOp::Sub => self.add(&a, &b, true, e.span),
+                    BinOp::Mul => self.times(&a, &b, e.span),
+                    BinOp::Div => self.divide(&a, &b, rhs, e.span),
+                    BinOp::Pow => unreachable!("handled above"),
+                }
+            }
+        }
+    }
+
+    fn def(&mut self, def: Def) -> Option<Frac> {
+        if let Some(f) = self.memo.get(&def) {
+            return f.clone();
+        }
+        // A placeholder guards against cycles (the checks reject them, so
+        // this only matters for robustness).
+        self.memo.insert(def, None);
+        let value = self.g.def_value(def, self.scope);
+        let f = self.expr(value);
+        self.memo.insert(def, f.clone());
+        f
+    }
+
+    /// The exponent of `^`: a constant integer from 0 to `MAX_EXPONENT`.
+    fn exponent(&mut self, rhs: &'a ast::Expr) -> Option<u32> {
+        let f = self.expr(rhs)?;
+        let Some(q) = f.constant() else {
+            self.unsupported(
+                rhs.span,
+                "the exponent must be a number, not an expression in parameters or sensors",
+            );
+            return None;
+        };
+        if !q.is_integer() {
+            self.unsupported(rhs.span, format!("the exponent `{q}` is not an integer"));
+            return None;
+        }
+        if q.is_negative() {
+            self.report(
+                Issue::new(
+                    "unsupported-expression",
+                    rhs.span,
+                    format!("the exponent `{q}` is negative"),
+                )
+                .with_help("divide instead, e.g. `1/x^2`"),
+            );
+            return None;
+        }
+        match q.to_integer().to_u32().filter(|&k| k <= MAX_EXPONENT) {
+            Some(k) => Some(k),
+            None => {
+                self.unsupported(
+                    rhs.span,
+                    format!("the exponent `{q}` is too large (at most {MAX_EXPONENT})"),
+                );
+                None
+            }
+        }
+    }
+
+    fn call(&mut self, func: &'a ast::Ident, arg: &'a ast::Expr) -> Option<Frac> {
+        let f = self.expr(arg)?;
+        let angle = self.angle(func, arg, &f)?;
+        let n = self.nvars();
+        let span = arg.span;
+        let (c, s) = trig::cos_sin(n, &angle, &mut |a, b| self.mul(a, b, span))?;
+        match func.name.as_str() {
+            "cos" => Some(Frac::poly(c)),
+            "sin" => Some(Frac::poly(s)),
+            "tan" => {
+                let call_span = func.span.cover(arg.span);
+                self.divide_by_poly(Frac::poly(s), c, call_span)
+            }
+            // Reported by the checks.
+            _ => None,
+        }
+    }
+
+    /// `a / p` for a polynomial `p` that is not zero (a cosine).
+    fn divide_by_poly(&mut self, a: Frac, p: QPoly, span: Span) -> Option<Frac> {
+        if p.is_zero() {
+            self.unsupported(span, "division by an expression that is identically zero");
+            return None;
+        }
+        let content = p.content();
+        let prim = p.scale(&content.recip());
+        let num = a.num.scale(&content.recip());
+        let mut den = a.den;
+        if !prim.is_constant() {
+            self.implicit.push((prim.clone(), span));
+            den.push((prim, 1));
+        }
+        Some(Frac { num, den })
+    }
+
+    /// The angle of a trig call as an integer linear combination of symbols.
+    fn angle(&mut self, func: &ast::Ident, arg: &ast::Expr, f: &Frac) -> Option<Vec<AngleTerm>> {
+        let not_linear = |me: &mut Self| {
+            me.report(
+                Issue::new(
+                    "unsupported-expression",
+                    arg.span,
+                    format!(
+                        "unsupported argument of `{}`: it must be an integer linear combination of parameters and sensors",
+                        func.name
+                    ),
+                )
+                .with_help(TRIG_HELP),
+            );
+        };
+        if !f.den.is_empty() {
+            not_linear(self);
+            return None;
+        }
+        let mut angle = Vec::new();
+        let mut total: u64 = 0;
+        // Terms come in descending lex order; report in ring order.
+        for (m, c) in f.num.terms().iter().rev() {
+            let vars: Vec<usize> = (0..m.nvars()).filter(|&v| m.0[v] > 0).collect();
+            let linear = m.degree() == 1 && c.is_integer();
+            let Some(&v) = vars.first().filter(|_| linear) else {
+                not_linear(self);
+                return None;
+            };
+            if matches!(self.ring.vars[v].kind, VarKind::Cos(_) | VarKind::Sin(_)) {
+                not_linear(self);
+                return None;
+            }
+            if let VarKind::Output(_) = self.ring.vars[v].kind {
+                let name = self.ring.vars[v].name.clone();
+                self.report(
+                    Issue::new(
+                        "unsupported-expression",
+                        arg.span,
+                        format!("output `{name}` cannot appear under `{}`", func.name),
+                    )
+                    .with_help("the constraints must be polynomial in the outputs; make the angle an input"),
+                );
+                return None;
+            }
+            let k = c.to_integer();
+            let multiple = k.to_i64().filter(|k| k.unsigned_abs() <= MAX_ANGLE_MULTIPLE);
+            total = total.saturating_add(k.abs().to_u64().unwrap_or(u64::MAX));
+            let (Some(multiple), true) = (multiple, total <= MAX_ANGLE_MULTIPLE) else {
+                self.unsupported(
+                    arg.span,
+                    format!(
+                        "the angle of `{}` is too large a multiple (at most {MAX_ANGLE_MULTIPLE} in total)",
+                        func.name
+                    ),
+                );
+                return None;
+            };
+            let Some(&(cos_var, sin_var)) = self.ring.trig.get(&v) else {
+                // Every symbol under a trig function has its pair in the
+                // ring (the checks collect them); anything else is a bug.
+                self.unsupported(arg.span, format!("internal error: no trig variables for `{}`", self.ring.vars[v].name));
+                return None;
+            };
+            angle.push(AngleTerm {
+                cos_var,
+                sin_var,
+                multiple,
+            });
+        }
+        Some(angle)
+    }
+}
+
+fn strip_parens(e: &ast::Expr) -> &ast::Expr {
+    match &e.kind {
+        ExprKind::Paren(inner) => strip_parens(inner),
+        _ => e,
+    }
+}
+
+/// The ring of a state: params, inputs, outputs, then `cos`/`sin` pairs.
+pub(crate) fn build_ring(g: &Globals<'_>, plan: &StatePlan<'_>) -> Ring {
+    let mut ring = Ring::default();
+    for (i, p) in plan.scope.params.iter().enumerate() {
+        ring.sym_var.insert(Sym::Param(i), ring.vars.len());
+        ring.vars.push(Var {
+            name: p.name.clone(),
+            kind: VarKind::Param(i),
+        });
+    }
+    for (k, &s) in g.inputs.iter().enumerate() {
+        ring.sym_var.insert(Sym::Sensor(s), ring.vars.len());
+        ring.vars.push(Var {
+            name: g.sensors[s].name.clone(),
+            kind: VarKind::Input(k),
+        });
+    }
+    for (k, &s) in g.outputs.iter().enumerate() {
+        ring.sym_var.insert(Sym::Sensor(s), ring.vars.len());
+        ring.vars.push(Var {
+            name: g.sensors[s].name.clone(),
+            kind: VarKind::Output(k),
+        });
+    }
+    for sym in &plan.trig {
+        let Some(&x) = ring.sym_var.get(sym) else {
+            continue;
+        };
+        let name = ring.vars[x].name.clone();
+        let c = ring.vars.len();
+        ring.vars.push(Var {
+            name: format!("cos({name})"),
+            kind: VarKind::Cos(x),
+        });
+        ring.vars.push(Var {
+            name: format!("sin({name})"),
+            kind: VarKind::Sin(x),
+        });
+        ring.trig.insert(x, (c, c + 1));
+    }
+    ring
+}
+
+/// Lowers the consts once at file level (a ring without variables), so
+/// that problems in them are reported once.
+pub(crate) fn check_consts(g: &Globals<'_>, tainted: &[bool]) -> Vec<Issue> {
+    let ring = Ring::default();
+    let mut l = Lowerer::new(g, None, &ring, None);
+    for (i, &bad) in tainted.iter().enumerate() {
+        if !bad {
+            l.def(Def::Const(i));
+        }
+    }
+    l.issues
+}
+
+/// Lowers one state that passed the checks. `None` if lowering found
+/// problems (they are in the returned issues).
+pub(crate) fn lower_state<'a>(
+    g: &Globals<'a>,
+    plan: &StatePlan<'a>,
+    state: &'a ast::StateDecl,
+) -> (Option<StateModel>, Vec<Issue>) {
+    let ring = build_ring(g, plan);
+    let n = ring.nvars();
+    let mut l = Lowerer::new(g, Some(&plan.scope), &ring, Some((&state.name.name, state.span)));
+    let mut ok = true;
+    let mut equations = Vec::new();
+    let mut assumptions: Vec<Assumption> = Vec::new();
+    let push_implicit = |l: &mut Lowerer<'_, '_>, assumptions: &mut Vec<Assumption>| {
+        for (poly, span) in std::mem::take(&mut l.implicit) {
+            push_assumption(
+                assumptions,
+                Assumption {
+                    poly,
+                    relation: Relation::NonZero,
+                    span,
+                    implicit: true,
+                },
+            );
+        }
+    };
+    for member in &state.members {
+        match member {
+            Member::Constraint(c) => {
+                let lhs = l.expr(&c.lhs);
+                let rhs = l.expr(&c.rhs);
+                push_implicit(&mut l, &mut assumptions);
+                let (Some(lhs), Some(rhs)) = (lhs, rhs) else {
+                    ok = false;
+                    continue;
+                };
+                let Some(diff) = l.add(&lhs, &rhs, true, c.span) else {
+                    ok = false;
+                    continue;
+                };
+                // `x = x` says nothing.
+                if diff.num.is_zero() {
+                    continue;
+                }
+                let poly = diff.num.primitive();
+                let kind = if poly.vars().iter().any(|&v| ring.is_sensor_var(v)) {
+                    EquationKind::Sensor
+                } else {
+                    EquationKind::Param
+                };
+                equations.push(Equation {
+                    poly,
+                    kind,
+                    span: c.span,
+                });
+            }
+            Member::Assume(a) => {
+                let f = l.expr(&a.expr);
+                push_implicit(&mut l, &mut assumptions);
+                let Some(f) = f else {
+                    ok = false;
+                    continue;
+                };
+                if let Some(assumption) = lower_assume(&mut l, f, a) {
+                    push_assumption(&mut assumptions, assumption);
+                } else {
+                    ok = false;
+                }
+            }
+            Member::Param(_) | Member::Let(_) => {}
+        }
+    }
+    if ok {
+        for (k, _) in g.outputs.iter().enumerate() {
+            let v = ring
+                .vars
+                .iter()
+                .position(|var| var.kind == VarKind::Output(k));
+            let determined = v.is_some_and(|v| equations.iter().any(|e| e.poly.uses_var(v)));
+            if !determined {
+                l.issues.push(output_not_determined(g, k, state));
+                ok = false;
+            }
+        }
+    }
+    let issues = l.issues;
+    if !ok {
+        return (None, issues);
+    }
+    let trig_identities = ring
+        .vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| matches!(v.kind, VarKind::Cos(_)))
+        .map(|(c, _)| trig::identity(n, c, c + 1))
+        .collect();
+    let params = plan
+        .scope
+        .params
+        .iter()
+        .map(|p| Param {
+            name: p.name.clone(),
+            span: p.span,
+        })
+        .collect();
+    let model = StateModel {
+        name: state.name.name.clone(),
+        doc: state.doc.as_ref().map(|(d, _)| d.clone()),
+        name_span: state.name.span,
+        span: state.span,
+        params,
+        vars: ring.vars,
+        equations,
+        assumptions,
+        trig_identities,
+    };
+    (Some(model), issues)
+}
+
+fn push_assumption(list: &mut Vec<Assumption>, a: Assumption) {
+    if !list
+        .iter()
+        .any(|b| b.poly == a.poly && b.relation == a.relation)
+    {
+        list.push(a);
+    }
+}
+
+/// `assume n/d > 0` holds iff `n*d > 0`; only the factors of `d` with an odd
+/// multiplicity change the sign. The result is made primitive, flipping the
+/// relation when that negates it.
+fn lower_assume(l: &mut Lowerer<'_, '_>, f: Frac, a: &ast::AssumeDecl) -> Option<Assumption> {
+    let (poly, relation) = match a.relation {
+        Relation::NonZero => (f.num, Relation::NonZero),
+        rel => {
+            let odd: Vec<(QPoly, u32)> = f
+                .den
+                .iter()
+                .filter(|(_, m)| m % 2 == 1)
+                .map(|(p, _)| (p.clone(), 1))
+                .collect();
+            let d = l.den_product(&odd, a.span)?;
+            (l.mul(&f.num, &d, a.span)?, rel)
+        }
+    };
+    // A constant assumption is kept as it is (the analysis finds `0 != 0`
+    // or `-1 > 0` inconsistent).
+    let (poly, relation) = if poly.is_constant() {
+        (poly, relation)
+    } else if poly.content().is_negative() {
+        let flipped = match relation {
+            Relation::Positive => Relation::Negative,
+            Relation::Negative => Relation::Positive,
+            Relation::NonZero => Relation::NonZero,
+        };
+        (poly.primitive(), flipped)
+    } else {
+        (poly.primitive(), relation)
+    };
+    Some(Assumption {
+        poly,
+        relation,
+        span: a.span,
+        implicit: false,
+    })
+}

@@ -25,7 +25,56 @@ pub struct Checked {
 }
 
 /// Resolves names, runs the checks and lowers every state that is sound.
-pub fn check(_file: &ast::File) -> Checked {
-    // TODO(issue 2): name resolution, checks, lowering.
-    Checked::default()
+///
+/// Issues come sorted by position (then rule), each reported once.
+pub fn check(file: &ast::File) -> Checked {
+    let mut issues = Vec::new();
+    let g = names::collect_globals(file, &mut issues);
+    let mut top = checks::check_top(&g, &mut issues);
+    let const_tainted: Vec<bool> = (0..g.consts.len())
+        .map(|i| top.map.get(&names::Def::Const(i)).is_none_or(|s| s.tainted))
+        .collect();
+    issues.extend(lower::check_consts(&g, &const_tainted));
+
+    let plans: Vec<checks::StatePlan> = g
+        .states
+        .iter()
+        .map(|s| checks::check_state(&g, &mut top, s, &mut issues))
+        .collect();
+    let mut used_sensors = std::collections::HashSet::new();
+    for plan in &plans {
+        for s in &plan.constraint_used {
+            if let names::Sym::Sensor(k) = s {
+                used_sensors.insert(*k);
+            }
+        }
+    }
+    checks::check_io(&g, &used_sensors, &mut issues);
+    // Without inputs or outputs there is nothing to analyse.
+    let io_missing = g.inputs.is_empty() || g.outputs.is_empty();
+
+    let mut model = Model {
+        sensors: g.sensors.iter().map(|s| s.name.clone()).collect(),
+        inputs: g.inputs.iter().map(|&s| g.sensors[s].name.clone()).collect(),
+        outputs: g.outputs.iter().map(|&s| g.sensors[s].name.clone()).collect(),
+        ..Model::default()
+    };
+    for (state, plan) in g.states.iter().zip(&plans) {
+        let duplicate_state = g.duplicated.contains(state.name.name.as_str());
+        if plan.tainted || io_missing || duplicate_state {
+            model.skipped.push(state.name.name.clone());
+            continue;
+        }
+        let (lowered, found) = lower::lower_state(&g, plan, state);
+        issues.extend(found);
+        match lowered {
+            Some(m) => model.states.push(m),
+            None => model.skipped.push(state.name.name.clone()),
+        }
+    }
+
+    let mut seen = std::collections::HashSet::new();
+    issues.retain(|i| seen.insert((i.rule, i.span, i.message.clone())));
+    issues.sort_by_key(|i| (i.span.start, i.span.end, i.rule));
+    Checked { model, issues }
 }
