@@ -83,6 +83,55 @@ impl RatFunc {
         }
         Some(RatFunc::new(self.num.mul(&o.den), self.den.mul(&o.num)))
     }
+    pub fn zero(nvars: usize) -> Self {
+        Self::from_poly(QPoly::zero(nvars))
+    }
+    pub fn one(nvars: usize) -> Self {
+        Self::from_poly(QPoly::from_i64(nvars, 1))
+    }
+    /// The variable `x_i`.
+    pub fn var(nvars: usize, i: usize) -> Self {
+        Self::from_poly(QPoly::q_var(nvars, i))
+    }
+    /// Whether the denominator is 1 (the value is a polynomial).
+    pub fn is_polynomial(&self) -> bool {
+        self.den.is_constant()
+    }
+    /// Evaluates at a rational point; `None` where the denominator vanishes.
+    pub fn eval(&self, point: &[super::field::Q]) -> Option<super::field::Q> {
+        let d = self.den.eval(point);
+        if num_traits::Zero::is_zero(&d) {
+            return None;
+        }
+        Some(self.num.eval(point) / d)
+    }
+    /// `num/den` in the `.contact` expression syntax (parenthesised where
+    /// needed so that it parses back to the same value).
+    pub fn display_with(&self, names: &[String]) -> String {
+        use super::monomial::MonomialOrder;
+        let order = MonomialOrder::Grevlex;
+        let num = self.num.display_with(names, &order);
+        if self.den.is_constant() {
+            return num;
+        }
+        let den = self.den.display_with(names, &order);
+        let num = if self.num.len() > 1 {
+            format!("({num})")
+        } else {
+            num
+        };
+        let single_factor = self.den.len() == 1 && {
+            let (m, c) = &self.den.terms()[0];
+            num_traits::One::is_one(c)
+                && m.0.iter().filter(|&&e| e > 0).count() == 1
+                && m.degree() == 1
+        };
+        if single_factor {
+            format!("{num}/{den}")
+        } else {
+            format!("{num}/({den})")
+        }
+    }
     /// ∂/∂x_var by the quotient rule.
     pub fn derivative(&self, var: usize) -> Self {
         let n = self
@@ -96,27 +145,30 @@ impl RatFunc {
 
 /// `a / b` for polynomials where `b` divides `a` exactly.
 pub fn exact_div(a: &QPoly, b: &QPoly) -> QPoly {
-    use super::groebner::reduce;
+    try_div(a, b).expect("inexact division")
+}
+
+/// `Some(a / b)` when `b` divides `a` in Q[x], `None` otherwise (or when `b`
+/// is zero). A single polynomial is a Gröbner basis of its ideal, so the
+/// division stops as soon as a leading term is not divisible.
+pub fn try_div(a: &QPoly, b: &QPoly) -> Option<QPoly> {
     use super::monomial::MonomialOrder;
-    // Division by a single polynomial with lex order: quotient accumulates.
     let order = MonomialOrder::Lex;
-    let (bm, bc) = b.leading_term(&order).expect("non-zero divisor");
+    let (bm, bc) = b.leading_term(&order)?;
     let (bm, bc) = (bm.clone(), bc.clone());
+    if b.is_constant() {
+        return Some(a.scale(&bc.inv()?));
+    }
     let mut rem = a.clone();
     let mut quot = QPoly::zero(a.nvars());
-    while let Some((m, c)) = rem
-        .leading_term(&order)
-        .map(|(m, c)| (m.clone(), c.clone()))
-    {
-        let Some(qm) = m.div(&bm) else { break };
-        let qc = c.div(&bc).expect("non-zero");
+    // Terms are stored in descending lex order, so the leading lex term is
+    // the first one.
+    while let Some((m, c)) = rem.terms().first().map(|(m, c)| (m.clone(), c.clone())) {
+        let qm = m.div(&bm)?;
+        let qc = c.div(&bc)?;
         let t = QPoly::monomial(qm, qc);
         rem = rem.sub(&b.mul(&t));
         quot = quot.add(&t);
     }
-    debug_assert!(
-        reduce(&rem, std::slice::from_ref(b), &order).is_zero(),
-        "inexact division"
-    );
-    quot
+    Some(quot)
 }

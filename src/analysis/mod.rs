@@ -4,9 +4,14 @@
 
 pub mod report;
 
-// The input-output form y = G(p, u) and its Taylor coefficients.
+// The input-output form y = G(p, u) and its Taylor coefficients, with
+// their helpers: the trig normal form, small polynomial matrices, and the
+// printing of values as `.contact` expressions.
+pub mod expr_text;
 pub mod io_form;
+pub mod poly_matrix;
 pub mod taylor;
+pub mod trig_form;
 
 // Deciding: generic points, the identity system, the verdicts, the cache
 // and the export to other computer algebra systems.

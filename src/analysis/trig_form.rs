@@ -1,0 +1,168 @@
+//! The trig normal form: polynomials modulo `cos(x)^2 + sin(x)^2 - 1`.
+//!
+//! Every `sin(x)^2` is replaced by `1 - cos(x)^2`, so that each monomial has
+//! degree at most 1 in each `sin(x)`. The pairs use disjoint variables, so
+//! the identities form a Gröbner basis (for any order with `sin(x)` above
+//! `cos(x)`) and the form is canonical: `a ≡ b` modulo the identities iff
+//! their normal forms are equal. The quotient ring is a domain (the circle
+//! is geometrically irreducible), so rational functions over it make sense,
+//! and `a/b ≡ c/d` iff `a*d - c*b` has normal form 0.
+
+use crate::algebra::monomial::Monomial;
+use crate::algebra::poly::QPoly;
+use crate::algebra::ratfunc::RatFunc;
+use crate::model::{StateModel, VarKind};
+use std::collections::HashMap;
+
+/// The `(cos(x), sin(x))` variable pairs of a ring.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct TrigPairs {
+    /// `(cos var, sin var, var of x)` indices.
+    pairs: Vec<(usize, usize, usize)>,
+}
+
+/// A `cos(x)` without its `sin(x)` (or the reverse) in the ring: the state
+/// breaks the lowering's contract and cannot be differentiated in its ring.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnpairedTrig {
+    /// The index in `StateModel::vars` of the lone trig variable.
+    pub var: usize,
+}
+
+impl TrigPairs {
+    /// Pairs given directly as `(cos var, sin var, var of x)`.
+    pub fn new(pairs: Vec<(usize, usize, usize)>) -> Self {
+        TrigPairs { pairs }
+    }
+
+    /// The pairs of a state's ring, from the kinds of its variables.
+    pub fn of(state: &StateModel) -> Result<Self, UnpairedTrig> {
+        let mut pairs = Vec::new();
+        for (v, var) in state.vars.iter().enumerate() {
+            match var.kind {
+                VarKind::Cos(x) => match state.var_index(&VarKind::Sin(x)) {
+                    Some(s) => pairs.push((v, s, x)),
+                    None => return Err(UnpairedTrig { var: v }),
+                },
+                VarKind::Sin(x) if state.var_index(&VarKind::Cos(x)).is_none() => {
+                    return Err(UnpairedTrig { var: v });
+                }
+                _ => {}
+            }
+        }
+        Ok(TrigPairs { pairs })
+    }
+
+    /// `(cos var, sin var, var of x)` for each pair.
+    pub fn pairs(&self) -> &[(usize, usize, usize)] {
+        &self.pairs
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+
+    /// The normal form of `p`: no `sin(x)^2` left.
+    pub fn normal_form(&self, p: &QPoly) -> QPoly {
+        let needs = p
+            .terms()
+            .iter()
+            .any(|(m, _)| self.pairs.iter().any(|&(_, s, _)| m.0[s] >= 2));
+        if !needs {
+            return p.clone();
+        }
+        let n = p.nvars();
+        // (1 - cos^2)^k, cached per pair and k.
+        let mut powers: HashMap<(usize, u32), QPoly> = HashMap::new();
+        let mut out = QPoly::zero(n);
+        for (m, c) in p.terms() {
+            let mut e = m.0.clone();
+            let mut t = QPoly::monomial(Monomial::one(n), c.clone());
+            for (i, &(cv, sv, _)) in self.pairs.iter().enumerate() {
+                let k = e[sv] / 2;
+                if k == 0 {
+                    continue;
+                }
+                e[sv] %= 2;
+                let f = powers
+                    .entry((i, k))
+                    .or_insert_with(|| {
+                        QPoly::from_i64(n, 1)
+                            .sub(&QPoly::q_var(n, cv).pow(2))
+                            .pow(k)
+                    })
+                    .clone();
+                t = t.mul(&f);
+            }
+            out = out.add(&t.mul_term(&Monomial(e), &num_traits::One::one()));
+        }
+        out
+    }
+
+    /// Whether `p ≡ 0` modulo the identities.
+    pub fn is_zero(&self, p: &QPoly) -> bool {
+        self.normal_form(p).is_zero()
+    }
+
+    /// Numerator and denominator in normal form, then reduced by their gcd.
+    /// `None` if the denominator is ≡ 0.
+    pub fn reduce(&self, r: &RatFunc) -> Option<RatFunc> {
+        let den = self.normal_form(r.den());
+        if den.is_zero() {
+            return None;
+        }
+        Some(RatFunc::new(self.normal_form(r.num()), den))
+    }
+
+    /// Whether `r ≡ 0` (its numerator is).
+    pub fn is_zero_rat(&self, r: &RatFunc) -> bool {
+        self.is_zero(r.num())
+    }
+
+    /// `a ≡ b`: `num(a)*den(b) - num(b)*den(a)` has normal form 0.
+    pub fn equiv(&self, a: &RatFunc, b: &RatFunc) -> bool {
+        self.is_zero(&a.num().mul(b.den()).sub(&b.num().mul(a.den())))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Ring (x, c, s) with c = cos(x), s = sin(x).
+    fn v(i: usize) -> QPoly {
+        QPoly::q_var(3, i)
+    }
+    fn trig() -> TrigPairs {
+        TrigPairs::new(vec![(1, 2, 0)])
+    }
+
+    #[test]
+    fn sin_squared_becomes_one_minus_cos_squared() {
+        let t = trig();
+        let one = QPoly::from_i64(3, 1);
+        assert_eq!(t.normal_form(&v(2).pow(2)), one.sub(&v(1).pow(2)));
+        // s^3 = s - c^2 s
+        assert_eq!(
+            t.normal_form(&v(2).pow(3)),
+            v(2).sub(&v(1).pow(2).mul(&v(2)))
+        );
+        // c^2 + s^2 - 1 ≡ 0, but c^2 - s^2 is not.
+        assert!(t.is_zero(&v(1).pow(2).add(&v(2).pow(2)).sub(&one)));
+        assert!(!t.is_zero(&v(1).pow(2).sub(&v(2).pow(2))));
+        // Idempotent.
+        let p = v(0).mul(&v(2).pow(4)).add(&v(1));
+        assert_eq!(t.normal_form(&t.normal_form(&p)), t.normal_form(&p));
+    }
+
+    #[test]
+    fn rational_functions_compare_modulo_the_identity() {
+        let t = trig();
+        let one = QPoly::from_i64(3, 1);
+        // s/(1 - c) ≡ (1 + c)/s
+        let a = RatFunc::new(v(2), one.sub(&v(1)));
+        let b = RatFunc::new(one.add(&v(1)), v(2));
+        assert!(t.equiv(&a, &b));
+        assert!(!t.equiv(&a, &RatFunc::new(v(1), v(2))));
+    }
+}

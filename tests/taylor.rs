@@ -1,0 +1,438 @@
+//! The input-output form and the Taylor coefficients against the paper
+//! (eq. 15, 16, 19, 20), plus implicit outputs, several outputs and inputs,
+//! and properties of the derivatives.
+
+use contact_lint::algebra::ratfunc::RatFunc;
+use contact_lint::algebra::QPoly;
+use contact_lint::analysis::io_form::{input_output_form, render, IoFormError};
+use contact_lint::analysis::trig_form::TrigPairs;
+use contact_lint::model::{Equation, EquationKind, Model, Param, StateModel, Var, VarKind};
+use contact_lint::syntax::Span;
+
+// ---------------------------------------------------------------------------
+// Building lowered states by hand (until the lowering lands), with a small
+// reader of `.contact` expressions over a state's ring.
+
+/// A ring described by its variables: `("p1", Param(0))`, `("theta",
+/// Input(0))`, `("cos(theta)", Cos(5))`, ...
+struct Ring {
+    vars: Vec<Var>,
+}
+
+impl Ring {
+    fn new(vars: &[(&str, VarKind)]) -> Self {
+        Ring {
+            vars: vars
+                .iter()
+                .map(|(n, k)| Var {
+                    name: n.to_string(),
+                    kind: k.clone(),
+                })
+                .collect(),
+        }
+    }
+    fn n(&self) -> usize {
+        self.vars.len()
+    }
+    /// A variable by its name, or by its name at the expansion point
+    /// (`theta0`, `cos(theta0)`, `ry0`).
+    fn lookup(&self, name: &str) -> usize {
+        let plain = name.replace("0)", ")");
+        let plain = plain.strip_suffix('0').unwrap_or(&plain);
+        self.vars
+            .iter()
+            .position(|v| v.name == name)
+            .or_else(|| self.vars.iter().position(|v| v.name == plain))
+            .unwrap_or_else(|| panic!("unknown name {name}"))
+    }
+    /// Reads an expression (`+ - * / ^`, parentheses, numbers, names,
+    /// `cos(x)`, `sin(x)`) into a rational function.
+    fn rat(&self, text: &str) -> RatFunc {
+        let toks = tokenize(text);
+        let mut pos = 0;
+        let r = self.sum(&toks, &mut pos);
+        assert_eq!(pos, toks.len(), "trailing input in {text}");
+        r
+    }
+    fn poly(&self, text: &str) -> QPoly {
+        let r = self.rat(text);
+        assert!(r.is_polynomial(), "{text} is not a polynomial");
+        r.num().scale(&r.den().terms()[0].1.clone().recip())
+    }
+    fn sum(&self, t: &[String], pos: &mut usize) -> RatFunc {
+        let mut acc = self.product(t, pos);
+        while *pos < t.len() && (t[*pos] == "+" || t[*pos] == "-") {
+            let op = t[*pos].clone();
+            *pos += 1;
+            let r = self.product(t, pos);
+            acc = if op == "+" { acc.add(&r) } else { acc.sub(&r) };
+        }
+        acc
+    }
+    fn product(&self, t: &[String], pos: &mut usize) -> RatFunc {
+        let mut acc = self.unary(t, pos);
+        while *pos < t.len() && (t[*pos] == "*" || t[*pos] == "/") {
+            let op = t[*pos].clone();
+            *pos += 1;
+            let r = self.unary(t, pos);
+            acc = if op == "*" {
+                acc.mul(&r)
+            } else {
+                acc.div(&r).expect("division by zero")
+            };
+        }
+        acc
+    }
+    fn unary(&self, t: &[String], pos: &mut usize) -> RatFunc {
+        if t[*pos] == "-" {
+            *pos += 1;
+            return self.unary(t, pos).neg();
+        }
+        let base = self.atom(t, pos);
+        if *pos < t.len() && t[*pos] == "^" {
+            *pos += 1;
+            let e: u32 = t[*pos].parse().expect("integer exponent");
+            *pos += 1;
+            let mut r = RatFunc::one(self.n());
+            for _ in 0..e {
+                r = r.mul(&base);
+            }
+            return r;
+        }
+        base
+    }
+    fn atom(&self, t: &[String], pos: &mut usize) -> RatFunc {
+        let tok = t[*pos].clone();
+        *pos += 1;
+        if tok == "(" {
+            let r = self.sum(t, pos);
+            assert_eq!(t[*pos], ")");
+            *pos += 1;
+            return r;
+        }
+        if tok.chars().next().unwrap().is_ascii_digit() {
+            let q: num_rational::BigRational = tok.parse().unwrap();
+            return RatFunc::from_poly(QPoly::constant(self.n(), q));
+        }
+        if (tok == "cos" || tok == "sin") && *pos < t.len() && t[*pos] == "(" {
+            let arg = &t[*pos + 1];
+            assert_eq!(t[*pos + 2], ")");
+            *pos += 3;
+            return RatFunc::var(self.n(), self.lookup(&format!("{tok}({arg})")));
+        }
+        RatFunc::var(self.n(), self.lookup(&tok))
+    }
+}
+
+fn tokenize(s: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let cs: Vec<char> = s.chars().collect();
+    let mut i = 0;
+    while i < cs.len() {
+        let c = cs[i];
+        if c.is_whitespace() {
+            i += 1;
+        } else if c.is_alphanumeric() || c == '_' || c == '.' {
+            let start = i;
+            while i < cs.len() && (cs[i].is_alphanumeric() || cs[i] == '_' || cs[i] == '.') {
+                i += 1;
+            }
+            out.push(cs[start..i].iter().collect());
+        } else {
+            out.push(c.to_string());
+            i += 1;
+        }
+    }
+    out
+}
+
+fn state_from(
+    ring: &Ring,
+    name: &str,
+    params: &[&str],
+    sensor: &[&str],
+    param_eqs: &[&str],
+) -> StateModel {
+    let eq = |t: &&str, kind| Equation {
+        poly: ring.poly(t),
+        kind,
+        span: Span::default(),
+    };
+    let mut equations: Vec<Equation> = sensor.iter().map(|t| eq(t, EquationKind::Sensor)).collect();
+    equations.extend(param_eqs.iter().map(|t| eq(t, EquationKind::Param)));
+    let trig_identities = ring
+        .vars
+        .iter()
+        .filter_map(|v| match v.kind {
+            VarKind::Cos(x) => {
+                let base = &ring.vars[x].name;
+                Some(ring.poly(&format!("cos({base})^2 + sin({base})^2 - 1")))
+            }
+            _ => None,
+        })
+        .collect();
+    StateModel {
+        name: name.into(),
+        doc: None,
+        name_span: Span::default(),
+        span: Span::default(),
+        params: params
+            .iter()
+            .map(|p| Param {
+                name: p.to_string(),
+                span: Span::default(),
+            })
+            .collect(),
+        vars: ring.vars.clone(),
+        equations,
+        assumptions: Vec::new(),
+        trig_identities,
+    }
+}
+
+fn model(inputs: &[&str], outputs: &[&str], states: Vec<StateModel>) -> Model {
+    let mut sensors: Vec<String> = inputs.iter().map(|s| s.to_string()).collect();
+    sensors.extend(outputs.iter().map(|s| s.to_string()));
+    Model {
+        sensors,
+        inputs: inputs.iter().map(|s| s.to_string()).collect(),
+        outputs: outputs.iter().map(|s| s.to_string()).collect(),
+        states,
+        skipped: Vec::new(),
+    }
+}
+
+/// The ring of the paper's states: five parameters, inputs theta and rx,
+/// output ry, cos(theta) and sin(theta).
+fn paper_ring(p: &str) -> Ring {
+    use VarKind::*;
+    let names: Vec<String> = (1..=5).map(|i| format!("{p}{i}")).collect();
+    let mut vars: Vec<(&str, VarKind)> = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (n.as_str(), Param(i)))
+        .collect();
+    vars.extend([
+        ("theta", Input(0)),
+        ("rx", Input(1)),
+        ("ry", Output(0)),
+        ("cos(theta)", Cos(5)),
+        ("sin(theta)", Sin(5)),
+    ]);
+    Ring::new(&vars)
+}
+
+/// Contact state 1, the paper's eq. (1).
+fn state1() -> (Ring, StateModel) {
+    let r = paper_ring("p");
+    let s = state_from(
+        &r,
+        "vertex_on_edge",
+        &["p1", "p2", "p3", "p4", "p5"],
+        &["p5 - (p1*p3 + p2*p4)*cos(theta) - (p2*p3 - p1*p4)*sin(theta) - p1*rx - p2*ry"],
+        &["p1^2 + p2^2 - 1"],
+    );
+    (r, s)
+}
+
+/// Contact state 2, the paper's eq. (2).
+fn state2() -> (Ring, StateModel) {
+    let r = paper_ring("q");
+    let s = state_from(
+        &r,
+        "edge_on_vertex",
+        &["q1", "q2", "q3", "q4", "q5"],
+        &[
+            "-q5 + (q1*q3 + q2*q4)*cos(theta) - (q2*q3 - q1*q4)*sin(theta) \
+           - (q1*cos(theta) - q2*sin(theta))*rx - (q1*sin(theta) + q2*cos(theta))*ry",
+        ],
+        &["q1^2 + q2^2 - 1"],
+    );
+    (r, s)
+}
+
+fn paper_model() -> Model {
+    model(&["theta", "rx"], &["ry"], vec![state1().1, state2().1])
+}
+
+/// `a ≡ b` as rational functions modulo cos^2 + sin^2 = 1.
+fn assert_equiv(state: &StateModel, got: &RatFunc, want: &RatFunc, what: &str) {
+    let trig = TrigPairs::of(state).unwrap();
+    assert!(
+        trig.equiv(got, want),
+        "{what}: got {:?}, want {:?}",
+        got.display_with(&state.var_names()),
+        want.display_with(&state.var_names())
+    );
+}
+
+// ---------------------------------------------------------------------------
+// The input-output form.
+
+#[test]
+fn io_form_of_state1_is_eq15() {
+    let (r, s) = state1();
+    let m = paper_model();
+    let form = input_output_form(&m, &s).unwrap();
+    let g = &form.explicit.as_ref().expect("explicit")[0];
+    let want = r.rat("(p5 - (p1*p3 + p2*p4)*cos(theta) - (p2*p3 - p1*p4)*sin(theta) - p1*rx)/p2");
+    assert_equiv(&s, g, &want, "G");
+    // Exactly, not only modulo the identity.
+    assert_eq!(g, &want);
+    assert_eq!(form.chosen, vec![0]);
+    assert_eq!(form.jacobian_det, r.poly("-p2"));
+    assert_eq!(
+        render(&m, &s, &form),
+        vec!["ry = (p5 - p1*rx - (p1*p3 + p2*p4)*cos(theta) - (p2*p3 - p1*p4)*sin(theta))/p2"]
+    );
+}
+
+#[test]
+fn io_form_of_state2_is_eq19() {
+    let (r, s) = state2();
+    let m = paper_model();
+    let form = input_output_form(&m, &s).unwrap();
+    let g = &form.explicit.as_ref().expect("explicit")[0];
+    let want = r.rat(
+        "(-q5 + (q1*q3 + q2*q4)*cos(theta) - (q2*q3 - q1*q4)*sin(theta) \
+          - (q1*cos(theta) - q2*sin(theta))*rx) / (q1*sin(theta) + q2*cos(theta))",
+    );
+    assert_equiv(&s, g, &want, "G");
+    assert_eq!(form.jacobian_det, r.poly("-q1*sin(theta) - q2*cos(theta)"));
+    let text = render(&m, &s, &form);
+    assert_eq!(
+        text,
+        vec![
+            "ry = (-q5 + (q1*q3 + q2*q4)*cos(theta) - (q2*q3 - q1*q4)*sin(theta) \
+             - q1*rx*cos(theta) + q2*rx*sin(theta))/(q2*cos(theta) + q1*sin(theta))"
+        ]
+    );
+    // The text reads back as the same rational function.
+    let back = r.rat(text[0].strip_prefix("ry = ").unwrap());
+    assert_equiv(&s, &back, g, "read back");
+}
+
+#[test]
+fn output_missing_from_the_equations_is_not_determined() {
+    let r = paper_ring("p");
+    let s = state_from(
+        &r,
+        "no_ry",
+        &["p1", "p2", "p3", "p4", "p5"],
+        &["p1*rx - p2*cos(theta)"],
+        &[],
+    );
+    let m = paper_model();
+    assert_eq!(
+        input_output_form(&m, &s),
+        Err(IoFormError::OutputNotDetermined { output: 0 })
+    );
+    // Too few sensor equations.
+    let s = state_from(
+        &r,
+        "none",
+        &["p1", "p2", "p3", "p4", "p5"],
+        &[],
+        &["p1 - 1"],
+    );
+    assert_eq!(
+        input_output_form(&m, &s),
+        Err(IoFormError::EquationCount {
+            equations: 0,
+            outputs: 1
+        })
+    );
+}
+
+#[test]
+fn jacobian_vanishing_only_modulo_the_identity_is_not_determined() {
+    // (cos^2 + sin^2 - 1)*ry + rx = 0: ∂F/∂ry ≡ 0 though it is not 0 in Q[x].
+    let r = paper_ring("p");
+    let s = state_from(
+        &r,
+        "degenerate",
+        &["p1", "p2", "p3", "p4", "p5"],
+        &["(cos(theta)^2 + sin(theta)^2 - 1)*ry + rx - p1"],
+        &[],
+    );
+    assert_eq!(
+        input_output_form(&paper_model(), &s),
+        Err(IoFormError::OutputNotDetermined { output: 0 })
+    );
+}
+
+/// Two outputs `y1, y2` of two inputs `u1, u2`, with params `a, b`.
+fn two_output_state() -> (Ring, StateModel, Model) {
+    use VarKind::*;
+    let r = Ring::new(&[
+        ("a", Param(0)),
+        ("b", Param(1)),
+        ("u1", Input(0)),
+        ("u2", Input(1)),
+        ("y1", Output(0)),
+        ("y2", Output(1)),
+    ]);
+    let s = state_from(
+        &r,
+        "two",
+        &["a", "b"],
+        // y1 + y2 = a*u1, y1 - b*y2 = u2 (and a redundant equation first
+        // that does not determine y2 alone).
+        &["2*y1 + 2*y2 - 2*a*u1", "y1 + y2 - a*u1", "y1 - b*y2 - u2"],
+        &[],
+    );
+    let m = model(&["u1", "u2"], &["y1", "y2"], vec![s.clone()]);
+    (r, s, m)
+}
+
+#[test]
+fn two_outputs_solve_a_linear_system() {
+    let (r, s, m) = two_output_state();
+    let form = input_output_form(&m, &s).unwrap();
+    // Equations 0 and 1 are dependent: the first independent pair is 0, 2.
+    assert_eq!(form.chosen, vec![0, 2]);
+    let g = form.explicit.as_ref().unwrap();
+    assert_equiv(&s, &g[0], &r.rat("(a*b*u1 + u2)/(b + 1)"), "y1");
+    assert_equiv(&s, &g[1], &r.rat("(a*u1 - u2)/(b + 1)"), "y2");
+    let text = render(&m, &s, &form);
+    assert_eq!(text.len(), 2);
+    assert!(text[0].starts_with("y1 = "), "{text:?}");
+    let back = r.rat(text[1].strip_prefix("y2 = ").unwrap());
+    assert_equiv(&s, &back, &g[1], "read back");
+}
+
+#[test]
+fn two_outputs_with_a_singular_system_name_the_free_output() {
+    use VarKind::*;
+    let r = Ring::new(&[
+        ("a", Param(0)),
+        ("u1", Input(0)),
+        ("y1", Output(0)),
+        ("y2", Output(1)),
+    ]);
+    // y1 is fixed (twice), y2 appears nowhere.
+    let s = state_from(&r, "free", &["a"], &["y1 - a*u1", "2*y1 - 2*a*u1"], &[]);
+    let m = model(&["u1"], &["y1", "y2"], vec![s.clone()]);
+    assert_eq!(
+        input_output_form(&m, &s),
+        Err(IoFormError::OutputNotDetermined { output: 1 })
+    );
+}
+
+/// `y^2 + p1*y = u`: an implicit output.
+fn implicit_state() -> (Ring, StateModel, Model) {
+    use VarKind::*;
+    let r = Ring::new(&[("p1", Param(0)), ("u", Input(0)), ("y", Output(0))]);
+    let s = state_from(&r, "quadratic", &["p1"], &["y^2 + p1*y - u"], &[]);
+    let m = model(&["u"], &["y"], vec![s.clone()]);
+    (r, s, m)
+}
+
+#[test]
+fn nonlinear_output_gives_an_implicit_form() {
+    let (r, s, m) = implicit_state();
+    let form = input_output_form(&m, &s).unwrap();
+    assert_eq!(form.explicit, None);
+    assert_eq!(form.jacobian_det, r.poly("2*y + p1"));
+    assert_eq!(render(&m, &s, &form), vec!["-u + p1*y + y^2 = 0"]);
+}
