@@ -436,3 +436,373 @@ fn nonlinear_output_gives_an_implicit_form() {
     assert_eq!(form.jacobian_det, r.poly("2*y + p1"));
     assert_eq!(render(&m, &s, &form), vec!["-u + p1*y + y^2 = 0"]);
 }
+
+// ---------------------------------------------------------------------------
+// Taylor coefficients.
+
+use contact_lint::analysis::taylor::{min_order, taylor_coefficients, Coefficient};
+
+fn coefficient<'a>(cs: &'a [Coefficient], output: usize, index: &[u32]) -> &'a Coefficient {
+    cs.iter()
+        .find(|c| c.output == output && c.index == index)
+        .unwrap_or_else(|| panic!("no coefficient {output} {index:?}"))
+}
+
+/// Every coefficient's text reads back as its value.
+fn assert_texts_read_back(ring: &Ring, state: &StateModel, cs: &[Coefficient]) {
+    for c in cs {
+        let back = ring.rat(&c.text);
+        assert_equiv(
+            state,
+            &back,
+            &c.value,
+            &format!("text of {:?}: {}", c.index, c.text),
+        );
+    }
+}
+
+#[test]
+fn state1_coefficients_are_eq16() {
+    let (r, s) = state1();
+    let m = paper_model();
+    let form = input_output_form(&m, &s).unwrap();
+    let cs = taylor_coefficients(&m, &s, &form, 2);
+    let indices: Vec<Vec<u32>> = cs.iter().map(|c| c.index.clone()).collect();
+    assert_eq!(
+        indices,
+        vec![
+            vec![0, 0],
+            vec![1, 0],
+            vec![0, 1],
+            vec![2, 0],
+            vec![1, 1],
+            vec![0, 2]
+        ]
+    );
+    // u1 = theta, u2 = rx: a_nk has α = (n - k, k).
+    let want = [
+        (
+            [0, 0],
+            "(p5 - (p1*p3 + p2*p4)*cos(theta0) - (p2*p3 - p1*p4)*sin(theta0) - p1*rx0)/p2",
+        ),
+        (
+            [1, 0],
+            "(-(p2*p3 - p1*p4)*cos(theta0) + (p1*p3 + p2*p4)*sin(theta0))/p2",
+        ),
+        ([0, 1], "-p1/p2"),
+        (
+            [2, 0],
+            "((p1*p3 + p2*p4)*cos(theta0) + (p2*p3 - p1*p4)*sin(theta0))/p2",
+        ),
+        ([1, 1], "0"),
+        ([0, 2], "0"),
+    ];
+    for (index, text) in want {
+        let c = coefficient(&cs, 0, &index);
+        assert_equiv(&s, &c.value, &r.rat(text), &format!("a{index:?}"));
+    }
+    assert_eq!(coefficient(&cs, 0, &[0, 1]).text, "-p1/p2");
+    assert_eq!(coefficient(&cs, 0, &[1, 1]).text, "0");
+    assert_texts_read_back(&r, &s, &cs);
+    // Cyclic: the third θ-derivative is minus the first.
+    let cs3 = taylor_coefficients(&m, &s, &form, 3);
+    let a30 = &coefficient(&cs3, 0, &[3, 0]).value;
+    assert_equiv(&s, a30, &coefficient(&cs, 0, &[1, 0]).value.neg(), "a30");
+}
+
+#[test]
+fn state2_coefficients_are_eq20() {
+    let (r, s) = state2();
+    let m = paper_model();
+    let form = input_output_form(&m, &s).unwrap();
+    let cs = taylor_coefficients(&m, &s, &form, 2);
+    let d = "(q2*cos(theta0) + q1*sin(theta0))";
+    // cos(2u) = c^2 - s^2, sin(2u) = 2sc. The paper's printed b20 (as it
+    // reached our text copy) lacks the terms 3*q1^2*q5 and 4*q2^3*q3*sin;
+    // with them restored it is the second θ-derivative (checked
+    // independently with a computer algebra system).
+    let c2 = "(cos(theta0)^2 - sin(theta0)^2)";
+    let s2 = "(2*sin(theta0)*cos(theta0))";
+    let want = [
+        (
+            [0, 0],
+            ("(-q5 + (q1*q3 + q2*q4)*cos(theta0) - (q2*q3 - q1*q4)*sin(theta0) \
+                 - (q1*cos(theta0) - q2*sin(theta0))*rx0)/(q1*sin(theta0) + q2*cos(theta0))"
+                .to_string()),
+        ),
+        (
+            [1, 0],
+            format!("(q1*q5*cos(theta0) - q2*q5*sin(theta0) - (q1^2 + q2^2)*(q3 - rx0))/{d}^2"),
+        ),
+        ([0, 1], format!("(-q1*cos(theta0) + q2*sin(theta0))/{d}")),
+        (
+            [2, 0],
+            format!(
+                "(3*q2^2*q5 + 3*q1^2*q5 + (q1^2 - q2^2)*q5*{c2} + 4*q1^2*q2*q3*sin(theta0) \
+                 + 4*q2^3*q3*sin(theta0) - 2*q1*q2*q5*{s2} - 4*q1^2*q2*sin(theta0)*rx0 \
+                 - 4*q1*(q1^2 + q2^2)*cos(theta0)*(q3 - rx0) - 4*q2^3*sin(theta0)*rx0) \
+                 / (-2*{d}^3)"
+            ),
+        ),
+        ([1, 1], format!("(q1^2 + q2^2)/{d}^2")),
+        ([0, 2], "0".to_string()),
+    ];
+    for (index, text) in &want {
+        let c = coefficient(&cs, 0, index);
+        assert_equiv(&s, &c.value, &r.rat(text), &format!("b{index:?}"));
+    }
+    assert_eq!(
+        coefficient(&cs, 0, &[1, 1]).text,
+        "(q1^2 + q2^2)/(q2*cos(theta0) + q1*sin(theta0))^2"
+    );
+    assert_texts_read_back(&r, &s, &cs);
+}
+
+#[test]
+fn paper_states_need_order_two() {
+    let m = paper_model();
+    for st in &m.states {
+        let n = st.params.len();
+        let beta = st
+            .equations
+            .iter()
+            .filter(|e| e.kind == EquationKind::Param)
+            .count();
+        assert_eq!(min_order(m.outputs.len(), m.inputs.len(), n, beta), 2);
+    }
+}
+
+#[test]
+fn implicit_output_by_implicit_differentiation() {
+    let (r, s, m) = implicit_state();
+    let form = input_output_form(&m, &s).unwrap();
+    let cs = taylor_coefficients(&m, &s, &form, 3);
+    assert_eq!(cs.len(), 4);
+    // y^2 + p1 y = u: y' = 1/(2y + p1), y'' = -2/(2y + p1)^3,
+    // y''' = 12/(2y + p1)^5.
+    let want = [
+        "y0",
+        "1/(2*y0 + p1)",
+        "-2/(2*y0 + p1)^3",
+        "12/(2*y0 + p1)^5",
+    ];
+    for (k, text) in want.iter().enumerate() {
+        assert_equiv(&s, &cs[k].value, &r.rat(text), &format!("y^({k})"));
+    }
+    assert_eq!(cs[0].text, "y0");
+    assert_eq!(cs[2].text, "-2/(p1 + 2*y0)^3");
+    assert_texts_read_back(&r, &s, &cs);
+}
+
+#[test]
+fn implicit_output_under_a_trig_function() {
+    use VarKind::*;
+    // sin(y) = p1*u: y' = p1/cos(y), y'' = p1^2 sin(y)/cos(y)^3.
+    let r = Ring::new(&[
+        ("p1", Param(0)),
+        ("u", Input(0)),
+        ("y", Output(0)),
+        ("cos(y)", Cos(2)),
+        ("sin(y)", Sin(2)),
+    ]);
+    let s = state_from(&r, "arc", &["p1"], &["sin(y) - p1*u"], &[]);
+    let m = model(&["u"], &["y"], vec![s.clone()]);
+    let form = input_output_form(&m, &s).unwrap();
+    assert_eq!(form.explicit, None);
+    assert_eq!(form.jacobian_det, r.poly("cos(y)"));
+    let cs = taylor_coefficients(&m, &s, &form, 2);
+    assert_equiv(&s, &cs[1].value, &r.rat("p1/cos(y0)"), "y'");
+    assert_equiv(&s, &cs[2].value, &r.rat("p1^2*sin(y0)/cos(y0)^3"), "y''");
+    assert_texts_read_back(&r, &s, &cs);
+}
+
+#[test]
+fn three_inputs() {
+    use VarKind::*;
+    let r = Ring::new(&[
+        ("p1", Param(0)),
+        ("a", Input(0)),
+        ("b", Input(1)),
+        ("theta", Input(2)),
+        ("y", Output(0)),
+        ("cos(theta)", Cos(3)),
+        ("sin(theta)", Sin(3)),
+    ]);
+    // y = a*sin(theta)/(p1 + b)
+    let s = state_from(&r, "three", &["p1"], &["y*(p1 + b) - a*sin(theta)"], &[]);
+    let m = model(&["a", "b", "theta"], &["y"], vec![s.clone()]);
+    let form = input_output_form(&m, &s).unwrap();
+    let cs = taylor_coefficients(&m, &s, &form, 2);
+    let indices: Vec<Vec<u32>> = cs.iter().map(|c| c.index.clone()).collect();
+    assert_eq!(
+        indices,
+        vec![
+            vec![0, 0, 0],
+            vec![1, 0, 0],
+            vec![0, 1, 0],
+            vec![0, 0, 1],
+            vec![2, 0, 0],
+            vec![1, 1, 0],
+            vec![1, 0, 1],
+            vec![0, 2, 0],
+            vec![0, 1, 1],
+            vec![0, 0, 2],
+        ]
+    );
+    let want = [
+        ([1, 0, 0], "sin(theta0)/(p1 + b0)"),
+        ([0, 1, 0], "-a0*sin(theta0)/(p1 + b0)^2"),
+        ([0, 0, 1], "a0*cos(theta0)/(p1 + b0)"),
+        ([2, 0, 0], "0"),
+        ([1, 1, 0], "-sin(theta0)/(p1 + b0)^2"),
+        ([1, 0, 1], "cos(theta0)/(p1 + b0)"),
+        ([0, 2, 0], "2*a0*sin(theta0)/(p1 + b0)^3"),
+        ([0, 1, 1], "-a0*cos(theta0)/(p1 + b0)^2"),
+        ([0, 0, 2], "-a0*sin(theta0)/(p1 + b0)"),
+    ];
+    for (index, text) in want {
+        let c = coefficient(&cs, 0, &index);
+        assert_equiv(&s, &c.value, &r.rat(text), &format!("{index:?}"));
+    }
+    assert_texts_read_back(&r, &s, &cs);
+    assert_eq!(min_order(1, 3, 1, 0), 0);
+    assert_eq!(min_order(1, 3, 4, 0), 1);
+    assert_eq!(min_order(1, 3, 5, 0), 2);
+}
+
+#[test]
+fn two_outputs_coefficients() {
+    let (r, s, m) = two_output_state();
+    let form = input_output_form(&m, &s).unwrap();
+    let cs = taylor_coefficients(&m, &s, &form, 1);
+    // Output-major: y1's three coefficients, then y2's.
+    let keys: Vec<(usize, Vec<u32>)> = cs.iter().map(|c| (c.output, c.index.clone())).collect();
+    assert_eq!(
+        keys,
+        vec![
+            (0, vec![0, 0]),
+            (0, vec![1, 0]),
+            (0, vec![0, 1]),
+            (1, vec![0, 0]),
+            (1, vec![1, 0]),
+            (1, vec![0, 1]),
+        ]
+    );
+    assert_equiv(&s, &cs[1].value, &r.rat("a*b/(b + 1)"), "dy1/du1");
+    assert_equiv(&s, &cs[2].value, &r.rat("1/(b + 1)"), "dy1/du2");
+    assert_equiv(&s, &cs[4].value, &r.rat("a/(b + 1)"), "dy2/du1");
+    assert_equiv(&s, &cs[5].value, &r.rat("-1/(b + 1)"), "dy2/du2");
+    assert_texts_read_back(&r, &s, &cs);
+    assert_eq!(min_order(2, 2, 2, 0), 0);
+    assert_eq!(min_order(2, 2, 5, 0), 1);
+}
+
+#[test]
+fn implicit_system_of_two_outputs() {
+    use VarKind::*;
+    // y1*y2 = u, y1 + y2 = p1: y1' y2 + y1 y2' = 1 and y1' + y2' = 0, so
+    // y1' = 1/(y2 - y1) and y2' = -1/(y2 - y1).
+    let r = Ring::new(&[
+        ("p1", Param(0)),
+        ("u", Input(0)),
+        ("y1", Output(0)),
+        ("y2", Output(1)),
+    ]);
+    let s = state_from(&r, "pair", &["p1"], &["y1*y2 - u", "y1 + y2 - p1"], &[]);
+    let m = model(&["u"], &["y1", "y2"], vec![s.clone()]);
+    let form = input_output_form(&m, &s).unwrap();
+    assert_eq!(form.explicit, None);
+    let cs = taylor_coefficients(&m, &s, &form, 1);
+    assert_equiv(&s, &cs[1].value, &r.rat("1/(y2 - y1)"), "y1'");
+    assert_equiv(&s, &cs[3].value, &r.rat("-1/(y2 - y1)"), "y2'");
+}
+
+// ---------------------------------------------------------------------------
+// Properties.
+
+use contact_lint::analysis::derivation::{Derivation, Frac};
+use proptest::prelude::*;
+
+/// Ring (x, a, c, s) with c = cos(x), s = sin(x) and a constant a.
+fn prop_ring() -> Ring {
+    use VarKind::*;
+    Ring::new(&[
+        ("x", Input(0)),
+        ("a", Param(0)),
+        ("cos(x)", Cos(0)),
+        ("sin(x)", Sin(0)),
+    ])
+}
+
+fn small_poly() -> impl Strategy<Value = QPoly> {
+    prop::collection::vec((-3i64..=3, 0u32..=2, 0u32..=1, 0u32..=2, 0u32..=2), 1..4).prop_map(
+        |terms| {
+            QPoly::from_terms(
+                4,
+                terms.into_iter().map(|(c, e0, e1, e2, e3)| {
+                    (
+                        contact_lint::algebra::Monomial(vec![e0, e1, e2, e3]),
+                        num_rational::BigRational::from_integer(c.into()),
+                    )
+                }),
+            )
+        },
+    )
+}
+
+fn small_ratfunc() -> impl Strategy<Value = RatFunc> {
+    (small_poly(), small_poly())
+        .prop_filter("non-zero denominator", |(_, d)| !d.is_zero())
+        .prop_map(|(n, d)| RatFunc::new(n, d))
+}
+
+fn frac(r: &RatFunc) -> Frac {
+    Frac::over(r.num().clone(), r.den())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn derivative_obeys_the_product_rule(a in small_ratfunc(), b in small_ratfunc()) {
+        let trig = TrigPairs::new(vec![(2, 3, 0)]);
+        let d = Derivation::partial(4, 0, &trig);
+        let (fa, fb) = (frac(&a), frac(&b));
+        let lhs = d.apply(&fa.mul(&fb)).to_ratfunc(&trig);
+        let rhs = d.apply(&fa).mul(&fb).add(&fa.mul(&d.apply(&fb))).to_ratfunc(&trig);
+        prop_assert!(trig.equiv(&lhs, &rhs));
+        // The derivation agrees with RatFunc's quotient rule plus the chain
+        // rule written out by hand.
+        let chain = a.derivative(0)
+            .sub(&a.derivative(2).mul(&RatFunc::var(4, 3)))
+            .add(&a.derivative(3).mul(&RatFunc::var(4, 2)));
+        prop_assert!(trig.equiv(&d.apply(&fa).to_ratfunc(&trig), &chain));
+    }
+
+    #[test]
+    fn ratfunc_arithmetic_round_trips(a in small_ratfunc(), b in small_ratfunc()) {
+        let exact = TrigPairs::default();
+        prop_assert!(exact.equiv(&a.add(&b).sub(&b), &a));
+        prop_assert!(exact.equiv(&a.mul(&b).add(&a.neg().mul(&b)), &RatFunc::zero(4)));
+        if !b.is_zero() {
+            prop_assert!(exact.equiv(&a.mul(&b).div(&b).unwrap(), &a));
+            prop_assert!(exact.equiv(&a.div(&b).unwrap().mul(&b), &a));
+        }
+        prop_assert!(a.div(&RatFunc::zero(4)).is_none());
+        // Printing and reading back.
+        let ring = prop_ring();
+        let names = ring.vars.iter().map(|v| v.name.clone()).collect::<Vec<_>>();
+        prop_assert!(exact.equiv(&ring.rat(&a.display_with(&names)), &a));
+    }
+
+    #[test]
+    fn trig_normal_form_is_canonical(p in small_poly(), q in small_poly()) {
+        let trig = TrigPairs::new(vec![(2, 3, 0)]);
+        let ring = prop_ring();
+        let id = ring.poly("cos(x)^2 + sin(x)^2 - 1");
+        // Adding a multiple of the identity does not change the form.
+        let moved = p.add(&q.mul(&id));
+        prop_assert_eq!(trig.normal_form(&moved), trig.normal_form(&p));
+        prop_assert!(trig.normal_form(&p).degree_in(3) <= 1);
+    }
+}

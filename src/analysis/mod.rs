@@ -7,6 +7,7 @@ pub mod report;
 // The input-output form y = G(p, u) and its Taylor coefficients, with
 // their helpers: the trig normal form, small polynomial matrices, and the
 // printing of values as `.contact` expressions.
+pub mod derivation;
 pub mod expr_text;
 pub mod io_form;
 pub mod poly_matrix;

@@ -1,1 +1,241 @@
-//! (issue 4: input-output form and Taylor coefficients) — taylor
+//! Taylor coefficients of the outputs with respect to the inputs (the
+//! paper's eq. 9–11): `∂^|α| y / ∂u^α` at the expansion point `u0`, as
+//! exact rational functions of the parameters and of `u0`.
+//!
+//! A coefficient lives in the state's own ring: there an input variable
+//! stands for its value at the expansion point (`theta` for `theta0`,
+//! `cos(theta)` for `cos(theta0)`), and, for implicit forms, an output
+//! variable for the output's value `y0 = y(u0)` (tied to `u0` by the
+//! equations F(p, u0, y0) = 0). Printed, they are named `theta0`,
+//! `cos(theta0)`, `ry0`.
+
+use super::derivation::{Derivation, Frac};
+use super::expr_text::{ratfunc_text, Names};
+use super::io_form::{denominator_hints, partial_through_trig, IoForm};
+use super::poly_matrix::det;
+use super::trig_form::TrigPairs;
+use crate::algebra::ratfunc::RatFunc;
+use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::model::{Model, StateModel};
+use std::collections::HashMap;
+
+/// One Taylor coefficient.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Coefficient {
+    /// Index into `Model::outputs`.
+    pub output: usize,
+    /// The multi-index α, one entry per input (`Model::inputs` order).
+    pub index: Vec<u32>,
+    /// `∂^|α| y / ∂u^α` at `u0` (no factorial): numerator in trig normal
+    /// form, gcd-reduced, denominator a product of powers of normal-form
+    /// factors. Compare values with `TrigPairs::equiv`.
+    pub value: RatFunc,
+    /// `value` in the `.contact` expression syntax, the expansion point
+    /// named `theta0`, `cos(theta0)`, ... (parses back to `value`).
+    pub text: String,
+}
+
+/// All multi-indices of `n_inputs` entries with `|α| ≤ order`: by total
+/// degree, then lexicographically descending, so that for two inputs the
+/// degree-n block is the paper's `a_n0, a_n1, ..., a_nn` (α = (n-k, k)).
+pub fn multi_indices(n_inputs: usize, order: u32) -> Vec<Vec<u32>> {
+    fn fill(rest: usize, d: u32, prefix: &mut Vec<u32>, out: &mut Vec<Vec<u32>>) {
+        if rest == 1 {
+            prefix.push(d);
+            out.push(prefix.clone());
+            prefix.pop();
+            return;
+        }
+        for first in (0..=d).rev() {
+            prefix.push(first);
+            fill(rest - 1, d - first, prefix, out);
+            prefix.pop();
+        }
+    }
+    let mut out = Vec::new();
+    if n_inputs == 0 {
+        out.push(Vec::new());
+        return out;
+    }
+    for d in 0..=order {
+        fill(n_inputs, d, &mut Vec::new(), &mut out);
+    }
+    out
+}
+
+/// The number of coefficients through order `m` (the paper's eq. 11):
+/// `n_o · C(m + n_i, n_i)`.
+pub fn coefficient_count(n_outputs: usize, n_inputs: usize, m: u32) -> u128 {
+    // C(m + n_i, n_i) = ∏_{k=1..n_i} (m + k) / k, exact at every step.
+    let mut c: u128 = 1;
+    for k in 1..=n_inputs as u128 {
+        c = c.saturating_mul(m as u128 + k) / k;
+    }
+    c.saturating_mul(n_outputs as u128)
+}
+
+/// The smallest order `m` with `n_c(n_o, n_i, m) ≥ n − β` (eq. 11 and 14):
+/// `n_params` unknowns, `beta` parameter-only equations. 0 when no
+/// coefficient is needed, and also when more orders cannot add any (no
+/// inputs or no outputs).
+pub fn min_order(n_outputs: usize, n_inputs: usize, n_params: usize, beta: usize) -> u32 {
+    let needed = n_params.saturating_sub(beta) as u128;
+    if needed == 0 || n_outputs == 0 || n_inputs == 0 {
+        return 0;
+    }
+    let mut m = 0;
+    while coefficient_count(n_outputs, n_inputs, m) < needed {
+        m += 1;
+    }
+    m
+}
+
+/// The derivations D_j = d/du_j of the state's ring: through trig, and for
+/// implicit forms through the outputs (dy/du_j = -J^-1 ∂F/∂u_j).
+fn input_derivations(state: &StateModel, form: &IoForm, trig: &TrigPairs) -> Vec<Derivation> {
+    let n = state.nvars();
+    form.input_vars
+        .iter()
+        .map(|iv| {
+            let Some(u) = *iv else {
+                return Derivation::partial_none(n);
+            };
+            let mut d = Derivation::partial(n, u, trig);
+            if form.explicit.is_none() {
+                let jac: Vec<Vec<QPoly>> = form
+                    .equations
+                    .iter()
+                    .map(|f| {
+                        form.output_vars
+                            .iter()
+                            .map(|&y| partial_through_trig(f, y, trig))
+                            .collect()
+                    })
+                    .collect();
+                // ∂F/∂u_j with the outputs held fixed: polynomials.
+                let fu: Vec<QPoly> = form
+                    .equations
+                    .iter()
+                    .map(|f| partial_through_trig(f, u, trig))
+                    .collect();
+                for (k, &y) in form.output_vars.iter().enumerate() {
+                    let mk: Vec<Vec<QPoly>> = jac
+                        .iter()
+                        .zip(&fu)
+                        .map(|(row, b)| {
+                            let mut row = row.clone();
+                            row[k] = b.clone();
+                            row
+                        })
+                        .collect();
+                    let num = det(&mk, n).neg();
+                    d.set(y, Frac::over(num, &form.jacobian_det), trig);
+                }
+            }
+            d
+        })
+        .collect()
+}
+
+/// The Taylor coefficients of every output through `order`, in the order
+/// of the outputs, then of [`multi_indices`].
+pub fn taylor_coefficients(
+    model: &Model,
+    state: &StateModel,
+    form: &IoForm,
+    order: u32,
+) -> Vec<Coefficient> {
+    // An unlimited budget is never exceeded.
+    taylor_coefficients_within(model, state, form, order, &Budget::unlimited()).unwrap_or_default()
+}
+
+/// [`taylor_coefficients`] under a budget (time, cancellation, and the
+/// number of terms of a numerator).
+pub fn taylor_coefficients_within(
+    model: &Model,
+    state: &StateModel,
+    form: &IoForm,
+    order: u32,
+    budget: &Budget,
+) -> Result<Vec<Coefficient>, Exceeded> {
+    // A form from `input_output_form` has paired trig variables.
+    let trig = TrigPairs::of(state).unwrap_or_default();
+    let n = state.nvars();
+    let derivs = input_derivations(state, form, &trig);
+    let indices = multi_indices(form.input_vars.len(), order);
+    let names = Names::at_point(model, state);
+    let mut out = Vec::with_capacity(indices.len() * form.output_vars.len());
+    for (k, &y) in form.output_vars.iter().enumerate() {
+        let zeroth = match &form.explicit {
+            Some(gs) => Frac::over(gs[k].num().clone(), gs[k].den()),
+            None => Frac::from_poly(QPoly::q_var(n, y)),
+        };
+        let mut table: HashMap<Vec<u32>, Frac> = HashMap::new();
+        for alpha in &indices {
+            budget.check()?;
+            let value = match alpha.iter().position(|&a| a > 0) {
+                None => zeroth.normalize(&trig),
+                Some(j) => {
+                    let mut parent = alpha.clone();
+                    parent[j] -= 1;
+                    // Parents come first in the order (lower degree).
+                    derivs[j].apply(&table[&parent]).normalize(&trig)
+                }
+            };
+            budget.check_terms(value.num().len() as u64)?;
+            let rat = value.to_ratfunc(&trig);
+            let mut hints: Vec<QPoly> =
+                value.den_factors().iter().map(|(f, _)| f.clone()).collect();
+            hints.extend(denominator_hints(form));
+            let text = ratfunc_text(&rat, &names, &hints);
+            out.push(Coefficient {
+                output: k,
+                index: alpha.clone(),
+                value: rat,
+                text,
+            });
+            table.insert(alpha.clone(), value);
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn multi_index_order_is_the_papers() {
+        let got = multi_indices(2, 2);
+        let want: Vec<Vec<u32>> = vec![
+            vec![0, 0],
+            vec![1, 0],
+            vec![0, 1],
+            vec![2, 0],
+            vec![1, 1],
+            vec![0, 2],
+        ];
+        assert_eq!(got, want);
+        assert_eq!(multi_indices(3, 1).len(), 4);
+        assert_eq!(
+            multi_indices(3, 3).len() as u128,
+            coefficient_count(1, 3, 3)
+        );
+        assert_eq!(multi_indices(0, 4), vec![Vec::<u32>::new()]);
+    }
+
+    #[test]
+    fn minimum_orders() {
+        // The paper's states: 5 params, 1 constraint, 2 inputs, 1 output.
+        assert_eq!(min_order(1, 2, 5, 1), 2);
+        assert_eq!(coefficient_count(1, 2, 1), 3);
+        assert_eq!(coefficient_count(1, 2, 2), 6);
+        // Spring: 2 params, 1 input: order 1 (y, y').
+        assert_eq!(min_order(1, 1, 2, 0), 1);
+        assert_eq!(min_order(1, 1, 3, 0), 2);
+        assert_eq!(min_order(2, 1, 3, 0), 1);
+        assert_eq!(min_order(1, 2, 1, 0), 0);
+        assert_eq!(min_order(1, 2, 2, 3), 0);
+        assert_eq!(min_order(0, 2, 4, 0), 0);
+    }
+}
