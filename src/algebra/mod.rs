@@ -10,6 +10,7 @@ pub mod poly;
 // plain-text reader of polynomial systems.
 pub mod buchberger;
 pub mod f4;
+pub mod gb_pairs;
 pub mod groebner;
 pub mod modular;
 pub mod reader;
@@ -19,6 +20,7 @@ pub mod reader;
 // elimination) and solving (real solutions, sign conditions).
 pub mod gcd;
 pub mod ideal;
+pub mod quotient;
 pub mod ratfunc;
 pub mod real_roots;
 pub mod solve;
