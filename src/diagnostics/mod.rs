@@ -1,12 +1,21 @@
 //! Diagnostics: the one `Diagnostic` type, the rule catalogue, severity
-//! configuration and suppressions, and the renderers (miette, JSON, SARIF,
-//! GitHub). The LSP conversion lives in `lsp/`.
+//! configuration and suppressions, the pipeline that produces them, and the
+//! renderers (miette, JSON, SARIF, GitHub). The LSP conversion lives in
+//! `lsp/`.
 
+pub mod collect;
 pub mod config;
+pub mod convert;
 pub mod diagnostic;
+pub mod position;
 pub mod render_github;
 pub mod render_human;
 pub mod render_json;
 pub mod render_sarif;
 pub mod rules;
 pub mod suppress;
+
+pub use collect::{collect, collect_bytes, Collected};
+pub use config::Config;
+pub use diagnostic::{Counts, Diagnostic, Edit, Fix, Label, Severity};
+pub use position::{FileDiagnostics, Located, Position};

@@ -1,0 +1,168 @@
+//! The one pipeline shared by the CLI and the language server:
+//! text -> parse -> check -> analyze -> diagnostics, keeping every
+//! intermediate result.
+
+use super::config::Config;
+use super::convert;
+use super::diagnostic::{Diagnostic, Severity};
+use super::rules;
+use super::suppress::Suppressions;
+use crate::analysis::{self, FileReport, Options};
+use crate::model::{self, Checked, Model};
+use crate::syntax::{self, Parse, Span};
+use std::time::Instant;
+
+/// Everything learnt about one file.
+#[derive(Clone, Debug)]
+pub struct Collected {
+    /// The text that was checked (bad UTF-8 replaced, see `collect_bytes`).
+    pub text: String,
+    pub parse: Parse,
+    pub checked: Checked,
+    /// The analysis of the states fit for it; `None` when a file-level
+    /// error made the analysis meaningless.
+    pub report: Option<FileReport>,
+    pub suppressions: Suppressions,
+    /// Every diagnostic, configured and suppressed, sorted by position.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+impl Collected {
+    pub fn has_errors(&self) -> bool {
+        self.diagnostics
+            .iter()
+            .any(|d| d.severity == Severity::Error)
+    }
+}
+
+/// Parses and checks `text`: the front end's diagnostics (at default
+/// severities, before configuration and suppression).
+pub fn front_end(text: &str) -> (Parse, Checked, Vec<Diagnostic>) {
+    let parse = syntax::parse(text);
+    let checked = model::check(&parse.file);
+    let mut diagnostics: Vec<Diagnostic> = parse
+        .errors
+        .iter()
+        .map(convert::from_syntax_error)
+        .collect();
+    diagnostics.extend(checked.issues.iter().map(convert::from_issue));
+    (parse, checked, diagnostics)
+}
+
+/// The part of the model fit for analysis: `None` if an error outside every
+/// state (a syntax error between states, missing inputs/outputs) makes the
+/// whole file unfit, otherwise the model without the states that contain an
+/// error.
+pub fn analyzable(parse: &Parse, checked: &Checked, front: &[Diagnostic]) -> Option<Model> {
+    let state_spans: Vec<(String, Span)> = parse
+        .file
+        .items
+        .iter()
+        .filter_map(|i| match i {
+            syntax::ast::Item::State(s) => Some((s.name.name.clone(), s.span)),
+            _ => None,
+        })
+        .collect();
+    let mut bad_states = std::collections::BTreeSet::new();
+    for d in front
+        .iter()
+        .filter(|d| rules::default_severity(d.rule) == Severity::Error)
+    {
+        let owner = d.state.clone().or_else(|| {
+            state_spans
+                .iter()
+                .find(|(_, span)| {
+                    span.start <= d.span.start && d.span.start < span.end.max(span.start + 1)
+                })
+                .map(|(name, _)| name.clone())
+        });
+        match owner {
+            Some(name) => {
+                bad_states.insert(name);
+            }
+            None => return None,
+        }
+    }
+    let mut model = checked.model.clone();
+    let (keep, drop): (Vec<_>, Vec<_>) = model
+        .states
+        .into_iter()
+        .partition(|s| !bad_states.contains(&s.name));
+    model.states = keep;
+    model.skipped.extend(drop.into_iter().map(|s| s.name));
+    Some(model)
+}
+
+/// Applies suppressions and configuration, and sorts by position.
+pub fn finish(
+    mut diagnostics: Vec<Diagnostic>,
+    suppressions: &Suppressions,
+    config: &Config,
+) -> Vec<Diagnostic> {
+    diagnostics.extend(suppressions.problems.iter().cloned());
+    let mut diagnostics = config.apply(suppressions.apply(diagnostics));
+    diagnostics.sort_by(|a, b| {
+        (a.span.start, a.span.end, a.rule).cmp(&(b.span.start, b.span.end, b.rule))
+    });
+    diagnostics
+}
+
+/// The whole pipeline for one file's text.
+pub fn collect(text: &str, config: &Config, options: &Options) -> Collected {
+    collect_with(text.to_string(), Vec::new(), config, options)
+}
+
+/// The pipeline for raw bytes: invalid UTF-8 becomes a `syntax-error` at the
+/// first bad byte, and the rest is checked with bad bytes replaced by U+FFFD.
+pub fn collect_bytes(bytes: &[u8], config: &Config, options: &Options) -> Collected {
+    match std::str::from_utf8(bytes) {
+        Ok(text) => collect(text, config, options),
+        Err(e) => {
+            let at = e.valid_up_to();
+            let text = String::from_utf8_lossy(bytes).into_owned();
+            let end = text[at..].chars().next().map_or(at, |c| at + c.len_utf8());
+            let d = Diagnostic::new(
+                "syntax-error",
+                Span::new(at, end),
+                format!("invalid UTF-8 at byte {at}"),
+            )
+            .with_help("files must be UTF-8; the rest was checked with each bad byte sequence replaced by U+FFFD");
+            collect_with(text, vec![d], config, options)
+        }
+    }
+}
+
+fn collect_with(
+    text: String,
+    mut diagnostics: Vec<Diagnostic>,
+    config: &Config,
+    options: &Options,
+) -> Collected {
+    let (parse, checked, front) = front_end(&text);
+    diagnostics.extend(front);
+    let report = analyzable(&parse, &checked, &diagnostics).map(|model| {
+        let report = analysis::analyze(&model, &fresh(options));
+        diagnostics.extend(convert::from_report(&report, &model, &parse.file, &text));
+        report
+    });
+    let suppressions = Suppressions::of(&parse.file, &text);
+    let diagnostics = finish(diagnostics, &suppressions, config);
+    Collected {
+        text,
+        parse,
+        checked,
+        report,
+        suppressions,
+        diagnostics,
+    }
+}
+
+/// The options with the time budget restarted now (a `Budget`'s deadline is
+/// absolute, and each file gets the whole limit).
+pub fn fresh(options: &Options) -> Options {
+    let mut options = options.clone();
+    if let Some(limit) = options.budget.time_limit {
+        options.budget.deadline = Some(Instant::now() + limit);
+    }
+    options
+}

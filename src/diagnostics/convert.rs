@@ -1,0 +1,278 @@
+//! Turns what the layers report (syntax errors, model issues, analysis
+//! verdicts) into `Diagnostic`s at their rules' default severities.
+
+use super::diagnostic::{Diagnostic, Edit, Fix};
+use crate::analysis::{FileReport, Identifiability, PairVerdict, StateReport};
+use crate::model::{Issue, Model, StateModel};
+use crate::syntax::{ast, LineIndex, Span, SyntaxError};
+
+pub fn from_syntax_error(error: &SyntaxError) -> Diagnostic {
+    let mut d = Diagnostic::new("syntax-error", error.span, error.message.clone());
+    if !error.expected.is_empty() && !error.message.contains("expected") {
+        d.help = Some(format!("expected {}", error.expected.join(", ")));
+    }
+    d
+}
+
+pub fn from_issue(issue: &Issue) -> Diagnostic {
+    let mut d = Diagnostic::new(issue.rule, issue.span, issue.message.clone());
+    for l in &issue.labels {
+        d = d.with_label(l.span, l.message.clone());
+    }
+    d.help = issue.help.clone();
+    d.state = issue.state.clone();
+    d
+}
+
+/// The diagnostics of an analysis report. `text` and `file` are those the
+/// model was checked from (for the spans of fixes).
+pub fn from_report(
+    report: &FileReport,
+    model: &Model,
+    file: &ast::File,
+    text: &str,
+) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    for sr in &report.states {
+        let Some(sm) = model.states.iter().find(|s| s.name == sr.name) else {
+            continue;
+        };
+        state_diagnostics(sr, sm, file, text, &mut out);
+    }
+    for pr in &report.pairs {
+        let [a, b] = &pr.states;
+        let (Some(sa), Some(sb)) = (find_state(model, a), find_state(model, b)) else {
+            continue;
+        };
+        let witness = pr.witness.as_ref().map(|w| format!("witness: {w}"));
+        match &pr.verdict {
+            PairVerdict::Distinguishable => {}
+            PairVerdict::Indistinguishable => {
+                for (this, other) in [(sa, sb), (sb, sa)] {
+                    let mut d = Diagnostic::new(
+                        "indistinguishable-states",
+                        this.name_span,
+                        format!(
+                            "states {} and {} are indistinguishable: each reproduces every output of the other",
+                            this.name, other.name
+                        ),
+                    )
+                    .with_label(other.name_span, format!("{} declared here", other.name))
+                    .in_state(this.name.clone());
+                    d.help = witness.clone();
+                    out.push(d);
+                }
+            }
+            PairVerdict::Nested { special, general } => {
+                let (Some(ss), Some(sg)) = (find_state(model, special), find_state(model, general))
+                else {
+                    continue;
+                };
+                let message = format!(
+                    "state {special} is nested in {general}: every output of {special} can be produced by {general}, not conversely"
+                );
+                for (this, other, role) in
+                    [(ss, sg, "the general state"), (sg, ss, "the special state")]
+                {
+                    let mut d = Diagnostic::new("nested-states", this.name_span, message.clone())
+                        .with_label(other.name_span, format!("{} ({role})", other.name))
+                        .in_state(this.name.clone());
+                    d.help = witness.clone();
+                    out.push(d);
+                }
+            }
+            PairVerdict::Inconclusive => {
+                let why = if pr.notes.is_empty() {
+                    String::new()
+                } else {
+                    format!(": {}", pr.notes.join("; "))
+                };
+                out.push(
+                    Diagnostic::new(
+                        "analysis-inconclusive",
+                        sa.name_span,
+                        format!("could not decide whether {a} and {b} are distinguishable{why}"),
+                    )
+                    .with_label(sb.name_span, format!("{b} declared here"))
+                    .in_state(a.clone()),
+                );
+            }
+        }
+    }
+    out
+}
+
+fn find_state<'m>(model: &'m Model, name: &str) -> Option<&'m StateModel> {
+    model.states.iter().find(|s| s.name == name)
+}
+
+fn state_diagnostics(
+    sr: &StateReport,
+    sm: &StateModel,
+    file: &ast::File,
+    text: &str,
+    out: &mut Vec<Diagnostic>,
+) {
+    let name = &sr.name;
+    match sr.identifiability {
+        Identifiability::Inconsistent => {
+            let mut d = Diagnostic::new(
+                "inconsistent-constraints",
+                sm.name_span,
+                format!("state {name} is inconsistent: no real parameter values satisfy its constraints and assumptions"),
+            )
+            .in_state(name.clone());
+            for a in sm.assumptions.iter().filter(|a| !a.implicit) {
+                d = d.with_label(a.span, "assumption");
+            }
+            for e in &sm.equations {
+                if e.kind == crate::model::EquationKind::Param {
+                    d = d.with_label(e.span, "parameter constraint");
+                }
+            }
+            out.push(d);
+            return;
+        }
+        Identifiability::Inconclusive => {
+            let why = if sr.notes.is_empty() {
+                "a limit was hit".to_string()
+            } else {
+                sr.notes.join("; ")
+            };
+            out.push(
+                Diagnostic::new(
+                    "analysis-inconclusive",
+                    sm.name_span,
+                    format!("identifiability of state {name} is inconclusive: {why}"),
+                )
+                .with_help("raise the limit (e.g. `--timeout`) or simplify the state")
+                .in_state(name.clone()),
+            );
+        }
+        _ => {}
+    }
+    let fix = sr
+        .suggestion
+        .as_ref()
+        .and_then(|s| assume_fix(&s.text, sm, file, text));
+    for pr in &sr.params {
+        let Some(param) = sm.params.iter().find(|p| p.name == pr.name) else {
+            continue;
+        };
+        match pr.identifiability {
+            Identifiability::Local => {
+                let mut message = format!("parameter {} only locally identifiable", pr.name);
+                if let Some(n) = pr.values {
+                    message.push_str(&format!(": {n} values"));
+                }
+                let maps: Vec<String> = pr
+                    .images
+                    .iter()
+                    .filter(|im| **im != pr.name)
+                    .map(|im| format!("{} -> {im}", pr.name))
+                    .collect();
+                if !maps.is_empty() {
+                    message.push_str(", ");
+                    message.push_str(&maps.join(", "));
+                }
+                let mut d = Diagnostic::new("local-identifiability", param.span, message)
+                    .in_state(name.clone());
+                if let Some(map) = sr.solution_maps.first() {
+                    d.help = Some(format!("the other solution: {map}"));
+                }
+                let fixes_this = sr
+                    .suggestion
+                    .as_ref()
+                    .is_some_and(|s| s.fixes.is_empty() || s.fixes.contains(&pr.name));
+                if fixes_this {
+                    d.fix = fix.clone();
+                }
+                out.push(d);
+            }
+            Identifiability::Unidentifiable => {
+                let mut d = Diagnostic::new(
+                    "unidentifiable-param",
+                    param.span,
+                    format!("parameter {} is not identifiable from the sensors", pr.name),
+                )
+                .in_state(name.clone());
+                let combos: Vec<&String> = sr
+                    .combinations
+                    .iter()
+                    .filter(|c| mentions(c, &pr.name))
+                    .collect();
+                d.help = match combos.len() {
+                    0 => None,
+                    1 => Some(format!("identifiable combination: {}", combos[0])),
+                    _ => Some(format!(
+                        "identifiable combinations: {}",
+                        combos
+                            .iter()
+                            .map(|c| c.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )),
+                };
+                out.push(d);
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Whether the expression text `expr` mentions the identifier `name`.
+fn mentions(expr: &str, name: &str) -> bool {
+    let is_ident = |c: char| c.is_alphanumeric() || c == '_';
+    expr.split(|c: char| !is_ident(c)).any(|w| w == name)
+}
+
+/// The edit that inserts `line` (e.g. `assume p1 > 0`) as the last member of
+/// the state, indented like the members above it.
+pub fn assume_fix(line: &str, sm: &StateModel, file: &ast::File, text: &str) -> Option<Fix> {
+    let decl = file.items.iter().find_map(|item| match item {
+        ast::Item::State(s) if s.name.span == sm.name_span => Some(s),
+        _ => None,
+    })?;
+    let close = decl.close_brace?;
+    let index = LineIndex::new(text);
+    let close_lc = index.line_col(text, close.start, crate::syntax::ColumnUnit::Byte);
+    let line_range = index.line_range(text, close_lc.line as usize)?;
+    let before_close = &text[line_range.start..close.start];
+    let newline = if text.contains("\r\n") { "\r\n" } else { "\n" };
+    let edit = if before_close.trim().is_empty() {
+        // `}` starts its line: insert a whole line before it.
+        let indent = member_indent(decl, text, &index).unwrap_or_else(|| "    ".to_string());
+        Edit {
+            span: Span::new(line_range.start, line_range.start),
+            new_text: format!("{indent}{line}{newline}"),
+        }
+    } else {
+        Edit {
+            span: Span::new(close.start, close.start),
+            new_text: format!("{line} "),
+        }
+    };
+    Some(Fix {
+        title: format!("add `{line}`"),
+        edits: vec![edit],
+    })
+}
+
+/// The indentation of the line of the state's last member.
+fn member_indent(decl: &ast::StateDecl, text: &str, index: &LineIndex) -> Option<String> {
+    let last = decl.members.last()?;
+    let start = match last {
+        ast::Member::Param(n) => n.span.start,
+        ast::Member::Let(l) => l.span.start,
+        ast::Member::Constraint(c) => c.span.start,
+        ast::Member::Assume(a) => a.span.start,
+    };
+    let lc = index.line_col(text, start, crate::syntax::ColumnUnit::Byte);
+    let range = index.line_range(text, lc.line as usize)?;
+    let line = &text[range];
+    let indent: String = line
+        .chars()
+        .take_while(|c| *c == ' ' || *c == '\t')
+        .collect();
+    Some(indent)
+}
