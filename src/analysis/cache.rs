@@ -1,1 +1,105 @@
-//! (issue 4: decision) — cache
+//! A cache of state and pair reports keyed by the lowered states' canonical
+//! keys (and the seed), so re-analysing a file where one state changed
+//! recomputes only that state and its pairs. Thread-safe: the language
+//! server shares one.
+
+use super::report::{FileReport, PairReport, StateReport};
+use super::Options;
+use crate::model::{Model, StateModel};
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
+
+#[derive(Default)]
+pub struct Cache {
+    states: Mutex<HashMap<(String, u64), StateReport>>,
+    pairs: Mutex<HashMap<(String, String, u64), PairReport>>,
+    hits: AtomicU64,
+    misses: AtomicU64,
+}
+
+/// Hit and miss counts (states and pairs together).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct CacheStats {
+    pub hits: u64,
+    pub misses: u64,
+}
+
+/// Everything a state's verdict depends on: its lowered form and the
+/// file's inputs and outputs.
+fn state_key(model: &Model, s: &StateModel) -> String {
+    format!(
+        "in [{}] out [{}] {}",
+        model.inputs.join(","),
+        model.outputs.join(","),
+        s.canonical_key()
+    )
+}
+
+impl Cache {
+    pub fn new() -> Self {
+        Cache::default()
+    }
+
+    pub fn stats(&self) -> CacheStats {
+        CacheStats {
+            hits: self.hits.load(Ordering::Relaxed),
+            misses: self.misses.load(Ordering::Relaxed),
+        }
+    }
+
+    pub fn clear(&self) {
+        self.states.lock().unwrap().clear();
+        self.pairs.lock().unwrap().clear();
+    }
+
+    fn state(&self, model: &Model, s: &StateModel, options: &Options) -> StateReport {
+        let key = (state_key(model, s), options.seed);
+        if let Some(r) = self.states.lock().unwrap().get(&key) {
+            self.hits.fetch_add(1, Ordering::Relaxed);
+            return r.clone();
+        }
+        self.misses.fetch_add(1, Ordering::Relaxed);
+        // Computed outside the lock so other states proceed in parallel.
+        let r = super::identifiability::state_report(model, s, options);
+        if !was_interrupted(&r.notes) {
+            self.states.lock().unwrap().insert(key, r.clone());
+        }
+        r
+    }
+
+    fn pair(&self, model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
+        let key = (state_key(model, a), state_key(model, b), options.seed);
+        if let Some(r) = self.pairs.lock().unwrap().get(&key) {
+            self.hits.fetch_add(1, Ordering::Relaxed);
+            return r.clone();
+        }
+        self.misses.fetch_add(1, Ordering::Relaxed);
+        let r = super::distinguish::pair_report(model, a, b, options);
+        if !was_interrupted(&r.notes) {
+            self.pairs.lock().unwrap().insert(key, r.clone());
+        }
+        r
+    }
+
+    /// The report of `model`, from the cache where possible.
+    pub fn analyze(&self, model: &Model, options: &Options) -> FileReport {
+        let states = model
+            .states
+            .iter()
+            .map(|s| self.state(model, s, options))
+            .collect();
+        let mut pairs = Vec::new();
+        for i in 0..model.states.len() {
+            for j in i + 1..model.states.len() {
+                pairs.push(self.pair(model, &model.states[i], &model.states[j], options));
+            }
+        }
+        FileReport { states, pairs }
+    }
+}
+
+/// A cancelled run must not be cached: the next run should finish it.
+fn was_interrupted(notes: &[String]) -> bool {
+    notes.iter().any(|n| n.contains("cancelled"))
+}

@@ -1,1 +1,165 @@
-//! (issue 4: decision) — distinguish
+//! Distinguishability of two states (Definition 1 of the paper): can a
+//! generic output of one be reproduced by the other, and conversely?
+//! Existence is proven by an exact real solution; non-existence by the
+//! unit ideal or a real-root count of zero; anything else is inconclusive.
+
+use super::generic::{find_point, input_point, param_point, Conditions, Rng};
+use super::identifiability::Solved;
+use super::identity::{explicit_outputs, identity_system, IdentitySystem, Side};
+use super::report::{PairReport, PairVerdict};
+use super::zero_dim::{max_independent, Quotient};
+use super::{fresh_budget, Options};
+use crate::algebra::groebner::groebner_basis;
+use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::model::{Model, StateModel};
+use num_rational::BigRational;
+
+type Q = BigRational;
+
+/// Whether some real parameter point of the unknown state satisfies the
+/// identity system: `Some(true)` proven, `Some(false)` proven impossible,
+/// `None` undecided. On success, the point found (solve-ring values).
+pub fn exists_real(
+    system: &IdentitySystem,
+    rng: &mut Rng,
+    budget: &Budget,
+) -> Result<(Option<bool>, Option<Vec<Q>>), Exceeded> {
+    let solved = Solved::solve(system.clone(), budget)?;
+    match solved.dim {
+        None => Ok((Some(false), None)),
+        Some(0) => {
+            let k = solved.count_real(budget)?.unwrap_or(0);
+            Ok((Some(k > 0), None))
+        }
+        Some(_) => {
+            let k = system.nunknowns();
+            let n = system.nvars();
+            let conds = Conditions {
+                nonzero: system.nonzero.clone(),
+                positive: system.positive.clone(),
+            };
+            let unknown: Vec<bool> = (0..n).map(|v| v < k).collect();
+            let mut fixed: Vec<Option<Q>> = vec![None; n];
+            for f in fixed.iter_mut().skip(k) {
+                *f = Some(Q::from_integer(0.into()));
+            }
+            if let Some(p) = find_point(&system.equations, &conds, &unknown, &fixed, rng, 20) {
+                return Ok((Some(true), Some(p[..k].to_vec())));
+            }
+            // Slice by fixing a maximal independent set of variables.
+            let leads: Vec<Vec<usize>> = solved
+                .gb
+                .iter()
+                .filter_map(|p| p.leading_term(&MonomialOrder::Grevlex))
+                .map(|(m, _)| (0..n).filter(|&v| m.0[v] > 0).collect())
+                .collect();
+            let free = max_independent(&leads, n);
+            for _ in 0..3 {
+                let mut gens = solved.gb.clone();
+                for &v in &free {
+                    gens.push(&QPoly::q_var(n, v) - &QPoly::constant(n, rng.rational()));
+                }
+                let gb = groebner_basis(&gens, &MonomialOrder::Grevlex, budget)?;
+                if let Some(q) = Quotient::new(&gb, &MonomialOrder::Grevlex, n, budget)? {
+                    if q.count_real(&system.positive, budget)? > 0 {
+                        return Ok((Some(true), None));
+                    }
+                }
+            }
+            Ok((None, None))
+        }
+    }
+}
+
+/// Can state `general` reproduce the output of `special` at a generic
+/// point of `special`?
+fn reproduces(
+    model: &Model,
+    special: &StateModel,
+    general: &StateModel,
+    options: &Options,
+    budget: &Budget,
+    notes: &mut Vec<String>,
+) -> Result<Option<bool>, Exceeded> {
+    let (Some(gs), Some(gg)) = (
+        explicit_outputs(model, special),
+        explicit_outputs(model, general),
+    ) else {
+        notes.push(
+            "an output enters non-linearly; only explicit outputs are compared exactly".into(),
+        );
+        return Ok(None);
+    };
+    let mut rng = Rng::for_task(options.seed, &format!("{}|{}", special.name, general.name));
+    let u_s = input_point(special, &mut rng);
+    let Some(p) = param_point(special, &u_s, &mut rng) else {
+        notes.push(format!("no generic point found for {}", special.name));
+        return Ok(None);
+    };
+    let u_g = input_point(general, &mut rng);
+    let sys = identity_system(
+        &Side {
+            state: general,
+            outputs: &gg,
+            point: None,
+        },
+        &Side {
+            state: special,
+            outputs: &gs,
+            point: Some(&p),
+        },
+        &u_g,
+    );
+    let (found, _) = exists_real(&sys, &mut rng, budget)?;
+    if found.is_none() {
+        notes.push(format!(
+            "could not decide whether {} reproduces {}: the system is positive-dimensional and no real point was found",
+            general.name, special.name
+        ));
+    }
+    Ok(found)
+}
+
+/// The verdict for a pair of states.
+pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
+    let budget = fresh_budget(&options.budget);
+    let mut notes = Vec::new();
+    let result = (|| -> Result<(Option<bool>, Option<bool>), Exceeded> {
+        let ab = reproduces(model, a, b, options, &budget, &mut notes)?;
+        let ba = reproduces(model, b, a, options, &budget, &mut notes)?;
+        Ok((ab, ba))
+    })();
+    let (verdict, witness) = match result {
+        Err(e) => {
+            notes.push(format!("analysis stopped: {e}"));
+            (PairVerdict::Inconclusive, None)
+        }
+        Ok((Some(true), Some(true))) => (PairVerdict::Indistinguishable, None),
+        Ok((Some(false), Some(false))) => (
+            PairVerdict::Distinguishable,
+            super::witness::distinguishing_coefficient(model, a, b, options, &budget),
+        ),
+        // `b` reproduces `a`'s outputs: `a` is the special case.
+        Ok((Some(true), Some(false))) => (
+            PairVerdict::Nested {
+                special: a.name.clone(),
+                general: b.name.clone(),
+            },
+            None,
+        ),
+        Ok((Some(false), Some(true))) => (
+            PairVerdict::Nested {
+                special: b.name.clone(),
+                general: a.name.clone(),
+            },
+            None,
+        ),
+        Ok(_) => (PairVerdict::Inconclusive, None),
+    };
+    PairReport {
+        states: [a.name.clone(), b.name.clone()],
+        verdict,
+        witness,
+        notes,
+    }
+}

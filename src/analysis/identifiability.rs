@@ -1,1 +1,587 @@
-//! (issue 4: decision) — identifiability
+//! Identifiability of one state (SPEC §3): S(q), the parameter points that
+//! give the same output function as a generic point q, counted exactly.
+
+use super::generic::{input_point, param_point, Rng};
+use super::identity::{explicit_outputs, identity_system, unknown_vars, IdentitySystem, Side};
+use super::render::{render_fraction, render_poly_ascending};
+use super::report::{Identifiability, ParamReport, StateReport, SuggestedAssumption, TaylorTable};
+use super::zero_dim::{dimension, Quotient};
+use super::{fresh_budget, Options};
+use crate::algebra::groebner::groebner_basis;
+use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::model::{Assumption, Model, StateModel, VarKind};
+use crate::syntax::ast::Relation;
+use num_rational::BigRational;
+use num_traits::{Signed, Zero};
+
+type Q = BigRational;
+
+/// The solved identity system.
+pub struct Solved {
+    pub system: IdentitySystem,
+    /// Reduced grevlex basis of the generators.
+    pub gb: Vec<QPoly>,
+    /// `None` for the unit ideal.
+    pub dim: Option<usize>,
+    pub quotient: Option<Quotient>,
+}
+
+impl Solved {
+    pub fn solve(system: IdentitySystem, budget: &Budget) -> Result<Solved, Exceeded> {
+        let n = system.nvars();
+        let gb = groebner_basis(&system.generators(), &MonomialOrder::Grevlex, budget)?;
+        let dim = dimension(&gb, &MonomialOrder::Grevlex, n);
+        let quotient = if dim == Some(0) {
+            Quotient::new(&gb, &MonomialOrder::Grevlex, n, budget)?
+        } else {
+            None
+        };
+        Ok(Solved {
+            system,
+            gb,
+            dim,
+            quotient,
+        })
+    }
+
+    /// Real solutions satisfying the sign conditions (zero-dimensional only).
+    pub fn count_real(&self, budget: &Budget) -> Result<Option<u64>, Exceeded> {
+        match &self.quotient {
+            Some(q) => Ok(Some(q.count_real(&self.system.positive, budget)?)),
+            None => Ok(None),
+        }
+    }
+}
+
+/// What the decision found, before rendering.
+pub struct Decision {
+    pub verdict: Identifiability,
+    pub solutions: Option<u64>,
+    pub params: Vec<(Identifiability, Option<u64>)>,
+    pub notes: Vec<String>,
+    pub exact: bool,
+    pub solved: Option<Solved>,
+    /// The generic point (values of the state's parameter-side variables).
+    pub q: Option<Vec<Q>>,
+    pub u_star: Vec<Option<Q>>,
+    pub outputs: Option<Vec<(QPoly, QPoly)>>,
+}
+
+impl Decision {
+    fn bare(verdict: Identifiability, nparams: usize, note: String) -> Self {
+        Decision {
+            verdict,
+            solutions: None,
+            params: vec![(verdict, None); nparams],
+            notes: vec![note],
+            exact: verdict != Identifiability::Inconclusive,
+            solved: None,
+            q: None,
+            u_star: Vec::new(),
+            outputs: None,
+        }
+    }
+}
+
+/// The polynomial (in the solve ring) whose values identify parameter `i`:
+/// its variable, or cos + λ sin for an angle that only occurs under trig.
+fn param_function(state: &StateModel, sys: &IdentitySystem, i: usize) -> Option<QPoly> {
+    let n = sys.nvars();
+    let v = state.var_index(&VarKind::Param(i))?;
+    if let Some(r) = sys.ring_index(v) {
+        return Some(QPoly::q_var(n, r));
+    }
+    let c = state
+        .var_index(&VarKind::Cos(v))
+        .and_then(|c| sys.ring_index(c));
+    let s = state
+        .var_index(&VarKind::Sin(v))
+        .and_then(|s| sys.ring_index(s));
+    match (c, s) {
+        (Some(c), Some(s)) => {
+            // A fixed irrational-free slope: two distinct points of the
+            // circle give equal c + λ s only if their chord has slope -1/λ.
+            let lambda = Q::new(37.into(), 101.into());
+            Some(QPoly::q_var(n, c).add(&QPoly::q_var(n, s).scale(&lambda)))
+        }
+        (Some(c), None) => Some(QPoly::q_var(n, c)),
+        (None, Some(s)) => Some(QPoly::q_var(n, s)),
+        (None, None) => None,
+    }
+}
+
+/// The ring variables of parameter `i` (plain or its cos/sin).
+pub fn param_ring_vars(state: &StateModel, sys: &IdentitySystem, i: usize) -> Vec<usize> {
+    let Some(v) = state.var_index(&VarKind::Param(i)) else {
+        return vec![];
+    };
+    let mut out = Vec::new();
+    for kind in [VarKind::Param(i), VarKind::Cos(v), VarKind::Sin(v)] {
+        if let Some(r) = state.var_index(&kind).and_then(|w| sys.ring_index(w)) {
+            out.push(r);
+        }
+    }
+    out
+}
+
+/// Decides the identifiability of `state`.
+pub fn decide(model: &Model, state: &StateModel, options: &Options) -> Decision {
+    let budget = fresh_budget(&options.budget);
+    match decide_within(model, state, options, &budget) {
+        Ok(d) => d,
+        Err(e) => Decision::bare(
+            Identifiability::Inconclusive,
+            state.params.len(),
+            format!("analysis stopped: {e}"),
+        ),
+    }
+}
+
+fn decide_within(
+    model: &Model,
+    state: &StateModel,
+    options: &Options,
+    budget: &Budget,
+) -> Result<Decision, Exceeded> {
+    let np = state.params.len();
+    let mut rng = Rng::for_task(options.seed, &state.name);
+    let u_star = input_point(state, &mut rng);
+    let Some(q) = param_point(state, &u_star, &mut rng) else {
+        return consistency_without_point(state, budget);
+    };
+    let Some(outputs) = explicit_outputs(model, state) else {
+        let mut d = Decision::bare(
+            Identifiability::Inconclusive,
+            np,
+            "an output enters the constraints non-linearly; the order-limited Taylor analysis is not available for it yet".into(),
+        );
+        d.exact = false;
+        d.q = Some(q);
+        return Ok(d);
+    };
+    let side_u = Side {
+        state,
+        outputs: &outputs,
+        point: None,
+    };
+    let side_q = Side {
+        state,
+        outputs: &outputs,
+        point: Some(&q),
+    };
+    let system = identity_system(&side_u, &side_q, &u_star);
+    let mut notes = system.notes.clone();
+    notes.push(format!(
+        "generic point q = ({}) drawn with seed {}; a random point misleads only on a proper algebraic subset of parameter space",
+        describe_point(state, &q),
+        options.seed
+    ));
+    let solved = Solved::solve(system, budget)?;
+    let mut params = vec![(Identifiability::Inconclusive, None); np];
+    let (verdict, solutions) = match solved.dim {
+        None => {
+            notes.push("internal error: the identity system has no solution, but q is one".into());
+            (Identifiability::Inconclusive, None)
+        }
+        Some(0) => {
+            let quotient = solved.quotient.as_ref().expect("zero-dimensional");
+            let k = quotient.count_real(&solved.system.positive, budget)?;
+            for (i, slot) in params.iter_mut().enumerate() {
+                let Some(f) = param_function(state, &solved.system, i) else {
+                    *slot = (Identifiability::Unidentifiable, None);
+                    continue;
+                };
+                let vals = quotient
+                    .real_values(&f, &solved.system.positive, budget)?
+                    .len() as u64;
+                *slot = match vals {
+                    0 => (Identifiability::Inconclusive, None),
+                    1 => (Identifiability::Global, Some(1)),
+                    v => (Identifiability::Local, Some(v)),
+                };
+            }
+            match k {
+                0 => {
+                    notes.push("internal error: no real solution, but q is one".into());
+                    (Identifiability::Inconclusive, None)
+                }
+                1 => (Identifiability::Global, Some(1)),
+                k => (Identifiability::Local, Some(k)),
+            }
+        }
+        Some(d) => {
+            notes.push(format!(
+                "S(q) has dimension {d}; it is infinite over the reals assuming q is a smooth point of it"
+            ));
+            for (i, slot) in params.iter_mut().enumerate() {
+                *slot = param_by_elimination(state, &solved, i, budget, &mut notes)?;
+            }
+            (Identifiability::Unidentifiable, None)
+        }
+    };
+    Ok(Decision {
+        verdict,
+        solutions,
+        params,
+        notes,
+        exact: true,
+        solved: Some(solved),
+        q: Some(q),
+        u_star,
+        outputs: Some(outputs),
+    })
+}
+
+/// When no rational point was found: decide whether H and the assumptions
+/// have a real point at all (inconsistent) or give up (inconclusive).
+fn consistency_without_point(state: &StateModel, budget: &Budget) -> Result<Decision, Exceeded> {
+    let np = state.params.len();
+    let unknowns = unknown_vars(state);
+    let k = unknowns.len();
+    let mut values: Vec<Option<QPoly>> = vec![None; state.nvars()];
+    let mut keep: Vec<Option<usize>> = vec![None; state.nvars()];
+    for v in 0..state.nvars() {
+        match unknowns.iter().position(|&w| w == v) {
+            Some(i) => keep[v] = Some(i),
+            None => values[v] = Some(QPoly::zero(k)),
+        }
+    }
+    let param_only = |p: &QPoly| p.vars().iter().all(|v| unknowns.contains(v));
+    let small = |p: &QPoly| p.substitute(&values, &keep, k);
+    let h: Vec<QPoly> = super::generic::param_equations(state)
+        .iter()
+        .map(small)
+        .collect();
+    let nonzero: Vec<QPoly> = state
+        .assumptions
+        .iter()
+        .filter(|a| a.relation == Relation::NonZero && param_only(&a.poly))
+        .map(|a| small(&a.poly))
+        .collect();
+    let positive: Vec<QPoly> = state
+        .assumptions
+        .iter()
+        .filter(|a| a.relation != Relation::NonZero && param_only(&a.poly))
+        .map(|a| {
+            let p = small(&a.poly);
+            if a.relation == Relation::Negative {
+                p.neg()
+            } else {
+                p
+            }
+        })
+        .collect();
+    let n = k + nonzero.len();
+    let lift = |p: &QPoly| p.rename_vars(&(0..k).collect::<Vec<_>>(), n);
+    let mut gens: Vec<QPoly> = h.iter().map(lift).collect();
+    for (i, a) in nonzero.iter().enumerate() {
+        gens.push(&QPoly::q_var(n, k + i).mul(&lift(a)) - &QPoly::from_i64(n, 1));
+    }
+    let pos: Vec<QPoly> = positive.iter().map(lift).collect();
+    let gb = groebner_basis(&gens, &MonomialOrder::Grevlex, budget)?;
+    let inconsistent = |why: &str| {
+        Decision::bare(
+            Identifiability::Inconsistent,
+            np,
+            format!("the constraints and assumptions admit no real parameter point: {why}"),
+        )
+    };
+    match dimension(&gb, &MonomialOrder::Grevlex, n) {
+        None => Ok(inconsistent("they have no complex solution")),
+        Some(0) => {
+            let quotient = Quotient::new(&gb, &MonomialOrder::Grevlex, n, budget)?.expect("dim 0");
+            if quotient.count_real(&pos, budget)? == 0 {
+                Ok(inconsistent(
+                    "none of their finitely many solutions is real and satisfies the signs",
+                ))
+            } else {
+                Ok(Decision::bare(
+                    Identifiability::Inconclusive,
+                    np,
+                    "the parameter constraints have only finitely many (irrational) solutions; no generic rational point exists".into(),
+                ))
+            }
+        }
+        Some(_) => Ok(Decision::bare(
+            Identifiability::Inconclusive,
+            np,
+            "no rational parameter point satisfying the constraints and assumptions was found"
+                .into(),
+        )),
+    }
+}
+
+/// The class of parameter `i` over a positive-dimensional S(q): eliminate
+/// every other variable; a zero eliminant means infinitely many values.
+fn param_by_elimination(
+    state: &StateModel,
+    solved: &Solved,
+    i: usize,
+    budget: &Budget,
+    notes: &mut Vec<String>,
+) -> Result<(Identifiability, Option<u64>), Exceeded> {
+    let sys = &solved.system;
+    let targets = param_ring_vars(state, sys, i);
+    if targets.is_empty() {
+        return Ok((Identifiability::Unidentifiable, None));
+    }
+    let n = sys.nvars();
+    let t = targets.len();
+    // Rename: others first (eliminated), targets last.
+    let mut map = vec![0usize; n];
+    let mut next = 0;
+    for (v, slot) in map.iter_mut().enumerate() {
+        if !targets.contains(&v) {
+            *slot = next;
+            next += 1;
+        }
+    }
+    for (j, &v) in targets.iter().enumerate() {
+        map[v] = n - t + j;
+    }
+    let gens: Vec<QPoly> = solved.gb.iter().map(|p| p.rename_vars(&map, n)).collect();
+    let order = MonomialOrder::elimination(n - t, n);
+    let gb = groebner_basis(&gens, &order, budget)?;
+    let back: Vec<usize> = (0..n).map(|v| v.saturating_sub(n - t)).collect();
+    let elim: Vec<QPoly> = gb
+        .iter()
+        .filter(|p| p.vars().iter().all(|&v| v >= n - t))
+        .map(|p| p.rename_vars(&back, t))
+        .collect();
+    if elim.is_empty() {
+        return Ok((Identifiability::Unidentifiable, None));
+    }
+    let Some(quotient) = Quotient::new(&elim, &MonomialOrder::Grevlex, t, budget)? else {
+        return Ok((Identifiability::Unidentifiable, None));
+    };
+    let count = quotient.count_real(&[], budget)?;
+    Ok(match count {
+        0 => (Identifiability::Inconclusive, None),
+        1 => (Identifiability::Global, Some(1)),
+        c => {
+            notes.push(format!(
+                "{}: {c} real values satisfy its eliminant; not every one was checked to be attained",
+                state.params[i].name
+            ));
+            (Identifiability::Local, Some(c))
+        }
+    })
+}
+
+fn describe_point(state: &StateModel, q: &[Q]) -> String {
+    unknown_vars(state)
+        .iter()
+        .map(|&v| format!("{} = {}", state.vars[v].name, q[v]))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The full report of one state: the decision, the parameter classes,
+/// the solution maps, a checked sign assumption, identifiable combinations
+/// and the input-output forms.
+pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> StateReport {
+    let d = decide(model, state, options);
+    let mut report = StateReport {
+        name: state.name.clone(),
+        identifiability: d.verdict,
+        solutions: d.solutions,
+        params: state
+            .params
+            .iter()
+            .zip(&d.params)
+            .map(|(p, &(c, v))| ParamReport {
+                name: p.name.clone(),
+                identifiability: c,
+                values: v,
+                images: Vec::new(),
+            })
+            .collect(),
+        exact: d.exact,
+        taylor: TaylorTable {
+            inputs: model.inputs.clone(),
+            outputs: model.outputs.clone(),
+            ..TaylorTable::default()
+        },
+        forms: Vec::new(),
+        solution_maps: Vec::new(),
+        combinations: Vec::new(),
+        suggestion: None,
+        notes: d.notes.clone(),
+    };
+    if let Some(outputs) = &d.outputs {
+        let names = state.var_names();
+        for (j, (num, den)) in outputs.iter().enumerate() {
+            let y = model.outputs.get(j).cloned().unwrap_or_default();
+            report.forms.push(super::report::OutputForm {
+                output: y.clone(),
+                text: format!("{y} = {}", render_fraction(num, den, &names)),
+                explicit: true,
+            });
+        }
+    }
+    let budget = fresh_budget(&options.budget);
+    if let (Some(solved), Some(q)) = (&d.solved, &d.q) {
+        if d.verdict == Identifiability::Local {
+            if let Err(e) = super::maps::solution_maps(state, solved, q, &mut report, &budget) {
+                report
+                    .notes
+                    .push(format!("solution maps not computed: {e}"));
+            }
+        }
+        if d.verdict == Identifiability::Unidentifiable {
+            if let Some(outputs) = &d.outputs {
+                report.combinations = combinations(state, outputs, &report.params);
+            }
+        }
+    }
+    if d.verdict == Identifiability::Local {
+        report.suggestion = suggest_sign(model, state, options, &report.params);
+    }
+    report
+}
+
+/// For a local state, a sign assumption on one parameter that makes it
+/// global, checked by re-deciding the state with the assumption added.
+fn suggest_sign(
+    model: &Model,
+    state: &StateModel,
+    options: &Options,
+    params: &[ParamReport],
+) -> Option<SuggestedAssumption> {
+    for (i, p) in params.iter().enumerate() {
+        if p.identifiability != Identifiability::Local {
+            continue;
+        }
+        let v = state.var_index(&VarKind::Param(i))?;
+        if !state.equations.iter().any(|e| e.poly.uses_var(v)) {
+            continue;
+        }
+        for rel in [Relation::Positive, Relation::Negative] {
+            let mut s = state.clone();
+            s.assumptions.push(Assumption {
+                poly: QPoly::q_var(state.nvars(), v),
+                relation: rel,
+                span: state.params[i].span,
+                implicit: false,
+            });
+            let d = decide(model, &s, options);
+            if d.verdict == Identifiability::Global {
+                let fixes = params
+                    .iter()
+                    .filter(|p| p.identifiability == Identifiability::Local)
+                    .map(|p| p.name.clone())
+                    .collect();
+                return Some(SuggestedAssumption {
+                    text: format!("assume {} {} 0", p.name, rel.symbol()),
+                    fixes,
+                });
+            }
+        }
+    }
+    None
+}
+
+/// Identifiable combinations of the unidentifiable parameters: the
+/// coefficients of G in the inputs, normalised by a denominator
+/// coefficient, that involve an unidentifiable parameter.
+fn combinations(
+    state: &StateModel,
+    outputs: &[(QPoly, QPoly)],
+    params: &[ParamReport],
+) -> Vec<String> {
+    let names = state.var_names();
+    let unid: Vec<usize> = params
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.identifiability == Identifiability::Unidentifiable)
+        .flat_map(|(i, _)| {
+            let v = state.var_index(&VarKind::Param(i));
+            let mut vs = Vec::new();
+            if let Some(v) = v {
+                vs.push(v);
+                for kind in [VarKind::Cos(v), VarKind::Sin(v)] {
+                    if let Some(w) = state.var_index(&kind) {
+                        vs.push(w);
+                    }
+                }
+            }
+            vs
+        })
+        .collect();
+    let mut out: Vec<String> = Vec::new();
+    for (num, den) in outputs {
+        let nc = input_coefficients(state, num);
+        let dc = input_coefficients(state, den);
+        let norm = dc
+            .iter()
+            .find(|c| c.is_constant())
+            .or_else(|| dc.first())
+            .cloned();
+        let Some(norm) = norm else { continue };
+        for c in nc.iter().chain(dc.iter()) {
+            if c.is_constant() || !c.vars().iter().any(|v| unid.contains(v)) {
+                continue;
+            }
+            let text = if norm.is_constant() {
+                let k = norm.constant_term().cloned().unwrap_or_else(Q::zero);
+                let mut p = c.scale(&(Q::from_integer(1.into()) / k));
+                if p.terms()
+                    .iter()
+                    .min_by_key(|(m, _)| m.degree())
+                    .is_some_and(|(_, c)| c.is_negative())
+                {
+                    p = p.neg();
+                }
+                render_poly_ascending(&p, &names)
+            } else {
+                render_fraction(c, &norm, &names)
+            };
+            if !out.contains(&text) {
+                out.push(text);
+            }
+        }
+    }
+    out
+}
+
+/// The coefficients of `p` with respect to the input-side monomials, in the
+/// state's ring (input variables absent), after reducing sin^2.
+pub fn input_coefficients(state: &StateModel, p: &QPoly) -> Vec<QPoly> {
+    let n = state.nvars();
+    let pairs: Vec<(usize, usize)> = (0..n)
+        .filter_map(|c| match state.vars[c].kind {
+            VarKind::Cos(j) if super::generic::is_input_side(state, c) => {
+                state.var_index(&VarKind::Sin(j)).map(|s| (c, s))
+            }
+            _ => None,
+        })
+        .collect();
+    let p = super::identity::reduce_trig(p, &pairs);
+    let mut groups: std::collections::BTreeMap<Vec<u32>, Vec<(crate::algebra::Monomial, Q)>> =
+        Default::default();
+    for (m, c) in p.terms() {
+        let key: Vec<u32> = (0..n)
+            .map(|v| {
+                if super::generic::is_input_side(state, v) {
+                    m.0[v]
+                } else {
+                    0
+                }
+            })
+            .collect();
+        let mut rest = m.0.clone();
+        for (v, e) in rest.iter_mut().enumerate() {
+            if super::generic::is_input_side(state, v) {
+                *e = 0;
+            }
+        }
+        groups
+            .entry(key)
+            .or_default()
+            .push((crate::algebra::Monomial(rest), c.clone()));
+    }
+    groups
+        .into_values()
+        .map(|t| QPoly::from_terms(n, t))
+        .collect()
+}

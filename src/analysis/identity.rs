@@ -1,1 +1,441 @@
-//! (issue 4: decision) — identity
+//! The identity system: the complete set of polynomial equations saying
+//! that one state's output function, with unknown parameters, equals a
+//! fixed output function G(q, u) for every input u.
+//!
+//! For explicit outputs y = N/D: N(p,u) D(q,u) - N(q,u) D(p,u) must vanish
+//! identically in u modulo sin^2 = 1 - cos^2; after reducing every sin^2
+//! the monomials in the inputs and their (cos, sin) are linearly
+//! independent functions, so the coefficient of each is an equation in p.
+//! Added: H(p) = 0, the `!=` assumptions and D(p, u*) != 0 as Rabinowitsch
+//! equations z*a - 1, and the sign assumptions as conditions for counting.
+
+use super::generic::{is_input_side, is_param_side, param_equations};
+use crate::algebra::{Monomial, QPoly};
+use crate::model::{EquationKind, Model, StateModel, VarKind};
+use crate::syntax::ast::Relation;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use std::collections::BTreeMap;
+
+type Q = BigRational;
+
+/// An input-side variable, the same in every state of a file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum InputKey {
+    Plain(usize),
+    Cos(usize),
+    Sin(usize),
+}
+
+pub fn input_key(state: &StateModel, v: usize) -> Option<InputKey> {
+    match &state.vars[v].kind {
+        VarKind::Input(i) => Some(InputKey::Plain(*i)),
+        VarKind::Cos(j) => match state.vars[*j].kind {
+            VarKind::Input(i) => Some(InputKey::Cos(i)),
+            _ => None,
+        },
+        VarKind::Sin(j) => match state.vars[*j].kind {
+            VarKind::Input(i) => Some(InputKey::Sin(i)),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// The outputs as fractions `num / den` in the state's ring, when every
+/// output enters the sensor equations linearly. Uses the input-output
+/// form when it is available, else solves the linear system itself
+/// (Cramer's rule).
+pub fn explicit_outputs(model: &Model, state: &StateModel) -> Option<Vec<(QPoly, QPoly)>> {
+    if let Ok(form) = super::io_form::input_output_form(model, state) {
+        return form.explicit.map(|g| {
+            g.iter()
+                .map(|r| (r.num().clone(), r.den().clone()))
+                .collect()
+        });
+    }
+    linear_outputs(model, state)
+}
+
+/// Solves the sensor equations for the outputs when they enter linearly.
+pub fn linear_outputs(model: &Model, state: &StateModel) -> Option<Vec<(QPoly, QPoly)>> {
+    let n = state.nvars();
+    let m = model.outputs.len();
+    let outs: Vec<usize> = (0..m)
+        .map(|j| state.var_index(&VarKind::Output(j)))
+        .collect::<Option<_>>()?;
+    // Trig of an output makes it non-linear.
+    if state.vars.iter().any(|v| match v.kind {
+        VarKind::Cos(j) | VarKind::Sin(j) => outs.contains(&j),
+        _ => false,
+    }) {
+        return None;
+    }
+    let eqs: Vec<&QPoly> = state
+        .equations
+        .iter()
+        .filter(|e| e.kind == EquationKind::Sensor)
+        .map(|e| &e.poly)
+        .collect();
+    if eqs.len() != m {
+        return None;
+    }
+    // F_k = Σ_j A_kj y_j + B_k.
+    let mut a = vec![vec![QPoly::zero(n); m]; m];
+    let mut b = vec![QPoly::zero(n); m];
+    for (k, f) in eqs.iter().enumerate() {
+        for (mono, c) in f.terms() {
+            let ys: Vec<usize> = (0..m).filter(|&j| mono.0[outs[j]] > 0).collect();
+            match ys.as_slice() {
+                [] => b[k] = b[k].add(&QPoly::monomial(mono.clone(), c.clone())),
+                [j] if mono.0[outs[*j]] == 1 => {
+                    let mut e = mono.0.clone();
+                    e[outs[*j]] = 0;
+                    a[k][*j] = a[k][*j].add(&QPoly::monomial(Monomial(e), c.clone()));
+                }
+                _ => return None,
+            }
+        }
+    }
+    let det = determinant(&a);
+    if det.is_zero() {
+        return None;
+    }
+    let mut out = Vec::with_capacity(m);
+    for j in 0..m {
+        let mut aj = a.clone();
+        for k in 0..m {
+            aj[k][j] = b[k].neg();
+        }
+        out.push((determinant(&aj), det.clone()));
+    }
+    Some(out)
+}
+
+fn determinant(a: &[Vec<QPoly>]) -> QPoly {
+    let m = a.len();
+    if m == 1 {
+        return a[0][0].clone();
+    }
+    let n = a[0][0].nvars();
+    let mut acc = QPoly::zero(n);
+    for j in 0..m {
+        if a[0][j].is_zero() {
+            continue;
+        }
+        let minor: Vec<Vec<QPoly>> = a[1..]
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .enumerate()
+                    .filter(|(c, _)| *c != j)
+                    .map(|(_, p)| p.clone())
+                    .collect()
+            })
+            .collect();
+        let t = a[0][j].mul(&determinant(&minor));
+        acc = if j % 2 == 0 { acc.add(&t) } else { acc.sub(&t) };
+    }
+    acc
+}
+
+/// The unknowns of a state: its parameter-side variables, leaving out the
+/// plain variable of a parameter that only occurs under sin/cos.
+pub fn unknown_vars(state: &StateModel) -> Vec<usize> {
+    let used = |v: usize| {
+        state.equations.iter().any(|e| e.poly.uses_var(v))
+            || state.assumptions.iter().any(|a| a.poly.uses_var(v))
+    };
+    (0..state.nvars())
+        .filter(|&v| is_param_side(state, v))
+        .filter(|&v| {
+            let has_trig = state
+                .vars
+                .iter()
+                .any(|w| matches!(w.kind, VarKind::Cos(j) | VarKind::Sin(j) if j == v));
+            used(v) || !has_trig
+        })
+        .collect()
+}
+
+/// The polynomial system of one identity G_T(p, u) = G_S(q, u).
+#[derive(Clone, Debug)]
+pub struct IdentitySystem {
+    /// The unknown state's variables (indices into its `vars`), in the
+    /// order of the solve ring's first variables.
+    pub unknowns: Vec<usize>,
+    /// Names of the solve ring's variables: the unknowns, then z1, z2, ...
+    pub names: Vec<String>,
+    /// Coefficient equations and H(p), in the solve ring.
+    pub equations: Vec<QPoly>,
+    /// The polynomials assumed non-zero (in the solve ring, no z).
+    pub nonzero: Vec<QPoly>,
+    /// Conditions `> 0` for counting real solutions.
+    pub positive: Vec<QPoly>,
+    /// Caveats (a random input point used for a condition).
+    pub notes: Vec<String>,
+    /// The coefficient equations keyed by input monomial (for display).
+    pub coefficient_count: usize,
+}
+
+impl IdentitySystem {
+    pub fn nvars(&self) -> usize {
+        self.names.len()
+    }
+    pub fn nunknowns(&self) -> usize {
+        self.unknowns.len()
+    }
+    /// Every generator: the equations and z_k * a_k - 1.
+    pub fn generators(&self) -> Vec<QPoly> {
+        let n = self.nvars();
+        let k = self.nunknowns();
+        let mut g = self.equations.clone();
+        for (i, a) in self.nonzero.iter().enumerate() {
+            let z = QPoly::q_var(n, k + i);
+            g.push(&z.mul(a) - &QPoly::from_i64(n, 1));
+        }
+        g
+    }
+    /// The index in the solve ring of a state variable, if an unknown.
+    pub fn ring_index(&self, state_var: usize) -> Option<usize> {
+        self.unknowns.iter().position(|&v| v == state_var)
+    }
+}
+
+/// The output function of a state at a parameter point, or with its
+/// parameters left unknown, mapped into a common ring.
+pub struct Side<'a> {
+    pub state: &'a StateModel,
+    /// The fractions num/den of each output, in `state`'s ring.
+    pub outputs: &'a [(QPoly, QPoly)],
+    /// Values of the parameter-side variables (the fixed side), or `None`
+    /// for the unknown side.
+    pub point: Option<&'a [Q]>,
+}
+
+/// Builds the identity system `unknown(p) ≡ fixed(q)` in the inputs.
+/// `u_star` is the random input point (in the unknown state's ring) for
+/// conditions that involve inputs.
+pub fn identity_system(
+    unknown: &Side<'_>,
+    fixed: &Side<'_>,
+    u_star: &[Option<Q>],
+) -> IdentitySystem {
+    let t = unknown.state;
+    let unknowns = unknown_vars(t);
+    let k = unknowns.len();
+    // Common ring for the identity: unknowns, then every input key.
+    let mut keys: Vec<InputKey> = Vec::new();
+    for st in [t, fixed.state] {
+        for v in 0..st.nvars() {
+            if let Some(key) = input_key(st, v) {
+                if !keys.contains(&key) {
+                    keys.push(key);
+                }
+            }
+        }
+    }
+    keys.sort();
+    let big = k + keys.len();
+    let map_state = |st: &StateModel, point: Option<&[Q]>, p: &QPoly| -> QPoly {
+        let mut values: Vec<Option<QPoly>> = vec![None; st.nvars()];
+        let mut keep: Vec<Option<usize>> = vec![None; st.nvars()];
+        for v in 0..st.nvars() {
+            if let Some(key) = input_key(st, v) {
+                keep[v] = Some(k + keys.iter().position(|x| *x == key).unwrap());
+            } else if is_param_side(st, v) {
+                match point {
+                    Some(q) => values[v] = Some(QPoly::constant(big, q[v].clone())),
+                    None => match unknowns.iter().position(|&w| w == v) {
+                        Some(i) => keep[v] = Some(i),
+                        // A plain angle variable that occurs nowhere.
+                        None => values[v] = Some(QPoly::zero(big)),
+                    },
+                }
+            } else {
+                values[v] = Some(QPoly::zero(big));
+            }
+        }
+        p.substitute(&values, &keep, big)
+    };
+    let pairs: Vec<(usize, usize)> = keys
+        .iter()
+        .enumerate()
+        .filter_map(|(ci, key)| match key {
+            InputKey::Cos(i) => keys
+                .iter()
+                .position(|x| *x == InputKey::Sin(*i))
+                .map(|si| (k + ci, k + si)),
+            _ => None,
+        })
+        .collect();
+    let mut coeffs: BTreeMap<Vec<u32>, Vec<QPoly>> = BTreeMap::new();
+    for (o, (nt, dt)) in unknown.outputs.iter().enumerate() {
+        let (nf, df) = &fixed.outputs[o];
+        let nt = map_state(t, None, nt);
+        let dt = map_state(t, None, dt);
+        let nf = map_state(fixed.state, fixed.point, nf);
+        let df = map_state(fixed.state, fixed.point, df);
+        let e = nt.mul(&df).sub(&nf.mul(&dt));
+        let e = reduce_trig(&e, &pairs);
+        let mut by_input: BTreeMap<Vec<u32>, Vec<(Monomial, Q)>> = BTreeMap::new();
+        for (m, c) in e.terms() {
+            let mut key = vec![o as u32];
+            key.extend_from_slice(&m.0[k..]);
+            let mut pm = m.0[..k].to_vec();
+            pm.resize(k, 0);
+            by_input
+                .entry(key)
+                .or_default()
+                .push((Monomial(pm), c.clone()));
+        }
+        for (key, terms) in by_input {
+            coeffs
+                .entry(key)
+                .or_default()
+                .push(QPoly::from_terms(k, terms));
+        }
+    }
+    // Nonzero conditions, in the unknowns only.
+    let mut notes = Vec::new();
+    let mut nonzero: Vec<QPoly> = Vec::new();
+    let mut positive: Vec<QPoly> = Vec::new();
+    let to_small = |p: &QPoly, notes: &mut Vec<String>, what: &str| -> QPoly {
+        let involves_inputs = p.vars().iter().any(|&v| !is_param_side(t, v));
+        let mut values: Vec<Option<QPoly>> = vec![None; t.nvars()];
+        let mut keep: Vec<Option<usize>> = vec![None; t.nvars()];
+        for v in 0..t.nvars() {
+            if let Some(i) = unknowns.iter().position(|&w| w == v) {
+                keep[v] = Some(i);
+            } else {
+                let val = u_star[v].clone().unwrap_or_else(Q::zero);
+                values[v] = Some(QPoly::constant(k, val));
+            }
+        }
+        if involves_inputs {
+            notes.push(format!(
+                "{what} is required non-zero at a random input point; it could vanish there only on a proper algebraic subset of parameters"
+            ));
+        }
+        p.substitute(&values, &keep, k)
+    };
+    let push_nonzero = |p: QPoly, nonzero: &mut Vec<QPoly>| {
+        if p.is_constant() {
+            return;
+        }
+        let p = p.primitive();
+        if !nonzero.contains(&p) {
+            nonzero.push(p);
+        }
+    };
+    let names_t = t.var_names();
+    for a in &t.assumptions {
+        let text = a
+            .poly
+            .display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
+        let small = to_small(&a.poly, &mut notes, &text);
+        match a.relation {
+            Relation::NonZero => push_nonzero(small, &mut nonzero),
+            Relation::Positive | Relation::Negative => {
+                let small = if a.relation == Relation::Negative {
+                    small.neg()
+                } else {
+                    small
+                };
+                if a.poly.vars().iter().all(|&v| is_param_side(t, v)) {
+                    if !small.is_constant() {
+                        positive.push(small.clone());
+                    }
+                } else {
+                    // A sign condition that depends on the inputs: kept
+                    // only as non-vanishing.
+                    push_nonzero(small, &mut nonzero);
+                }
+            }
+        }
+    }
+    for (_, dt) in unknown.outputs.iter() {
+        let text = dt.display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
+        let small = to_small(dt, &mut notes, &format!("the denominator {text}"));
+        push_nonzero(small, &mut nonzero);
+    }
+    notes.dedup();
+    let nz = nonzero.len();
+    let n = k + nz;
+    let lift = |p: &QPoly| -> QPoly {
+        let map: Vec<usize> = (0..k).collect();
+        p.rename_vars(&map, n)
+    };
+    let mut equations: Vec<QPoly> = Vec::new();
+    let mut coefficient_count = 0;
+    for (_, polys) in coeffs {
+        for p in polys {
+            if !p.is_zero() {
+                let p = lift(&p).primitive();
+                if !equations.contains(&p) {
+                    equations.push(p);
+                    coefficient_count += 1;
+                }
+            }
+        }
+    }
+    for h in param_equations(t) {
+        let small = to_small(&h, &mut notes, "H");
+        let p = lift(&small);
+        if !p.is_zero() && !equations.contains(&p) {
+            equations.push(p);
+        }
+    }
+    let mut names: Vec<String> = unknowns.iter().map(|&v| t.vars[v].name.clone()).collect();
+    for i in 0..nz {
+        names.push(format!("z{}", i + 1));
+    }
+    IdentitySystem {
+        unknowns,
+        names,
+        equations,
+        nonzero: nonzero.iter().map(&lift).collect(),
+        positive: positive.iter().map(&lift).collect(),
+        notes,
+        coefficient_count,
+    }
+}
+
+/// Replaces every sin^2 by 1 - cos^2 for the given (cos, sin) variable
+/// pairs, so the result is a unique representative modulo the identities.
+pub fn reduce_trig(p: &QPoly, pairs: &[(usize, usize)]) -> QPoly {
+    let n = p.nvars();
+    let mut acc = p.clone();
+    for &(c, s) in pairs {
+        if acc.degree_in(s) < 2 {
+            continue;
+        }
+        let one = QPoly::from_i64(n, 1);
+        let one_minus_c2 = one.sub(&QPoly::q_var(n, c).pow(2));
+        let mut out = QPoly::zero(n);
+        for (m, coef) in acc.terms() {
+            let e = m.0[s];
+            if e < 2 {
+                out = out.add(&QPoly::monomial(m.clone(), coef.clone()));
+                continue;
+            }
+            let mut rest = m.0.clone();
+            rest[s] = e % 2;
+            let t = QPoly::monomial(Monomial(rest), coef.clone()).mul(&one_minus_c2.pow(e / 2));
+            out = out.add(&t);
+        }
+        acc = out;
+    }
+    acc
+}
+
+/// Whether variable `v` of the unknown state is an input-side variable
+/// (re-exported for the Taylor table).
+pub fn is_input(state: &StateModel, v: usize) -> bool {
+    is_input_side(state, v)
+}
+
+/// `1` as a rational.
+pub fn one() -> Q {
+    Q::one()
+}

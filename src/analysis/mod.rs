@@ -16,6 +16,10 @@ pub mod export;
 pub mod generic;
 pub mod identifiability;
 pub mod identity;
+pub mod maps;
+pub mod render;
+pub mod witness;
+pub mod zero_dim;
 
 pub use report::*;
 
@@ -40,8 +44,39 @@ impl Default for Options {
     }
 }
 
+/// A budget whose clock starts now: the time limit applies to each state
+/// and each pair separately; limits and the cancel flag are shared.
+pub fn fresh_budget(b: &Budget) -> Budget {
+    let mut b = b.clone();
+    if let Some(limit) = b.time_limit {
+        b.deadline = Some(std::time::Instant::now() + limit);
+    }
+    b
+}
+
 /// Analyses every state and every pair of states of a model.
-pub fn analyze(_model: &Model, _options: &Options) -> FileReport {
-    // TODO(issue 4): the analysis.
-    FileReport::default()
+pub fn analyze(model: &Model, options: &Options) -> FileReport {
+    let states = model
+        .states
+        .iter()
+        .map(|s| identifiability::state_report(model, s, options))
+        .collect();
+    let mut pairs = Vec::new();
+    for i in 0..model.states.len() {
+        for j in i + 1..model.states.len() {
+            pairs.push(distinguish::pair_report(
+                model,
+                &model.states[i],
+                &model.states[j],
+                options,
+            ));
+        }
+    }
+    FileReport { states, pairs }
+}
+
+/// As `analyze`, reusing and filling `cache`: only states whose lowered
+/// form changed (and their pairs) are recomputed.
+pub fn analyze_cached(model: &Model, options: &Options, cache: &cache::Cache) -> FileReport {
+    cache.analyze(model, options)
 }

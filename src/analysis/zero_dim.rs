@@ -1,0 +1,687 @@
+//! Exact counting of the real points of a zero-dimensional ideal with sign
+//! conditions, by Hermite's quadratic forms (Tarski queries) on the
+//! quotient algebra, and the distinct real values of a polynomial over them.
+//!
+//! This is the smallest piece of real solving the verdicts need; it works
+//! from any reduced Gröbner basis (grevlex) and uses only linear algebra
+//! over Q, so every count is exact.
+
+use crate::algebra::groebner::reduce;
+use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly};
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+use std::collections::HashMap;
+
+type Q = BigRational;
+
+/// Krull dimension of the ideal whose Gröbner basis is `gb` (any order):
+/// the largest set of variables containing the support of no leading
+/// monomial. `None` for the unit ideal.
+pub fn dimension(gb: &[QPoly], order: &MonomialOrder, nvars: usize) -> Option<usize> {
+    let leads: Vec<Vec<usize>> = gb
+        .iter()
+        .filter_map(|p| p.leading_term(order))
+        .map(|(m, _)| (0..nvars).filter(|&v| m.0[v] > 0).collect())
+        .collect();
+    if leads.iter().any(|s: &Vec<usize>| s.is_empty()) {
+        return None;
+    }
+    Some(max_independent(&leads, nvars).len())
+}
+
+/// A largest independent set of variables modulo the leading monomials.
+pub fn max_independent(leads: &[Vec<usize>], nvars: usize) -> Vec<usize> {
+    fn rec(
+        v: usize,
+        nvars: usize,
+        chosen: &mut Vec<bool>,
+        count: usize,
+        best: &mut Vec<usize>,
+        leads: &[Vec<usize>],
+    ) {
+        if count + (nvars - v) <= best.len() {
+            return;
+        }
+        if v == nvars {
+            *best = (0..nvars).filter(|&i| chosen[i]).collect();
+            return;
+        }
+        chosen[v] = true;
+        let ok = leads.iter().all(|s| !s.iter().all(|&i| chosen[i]));
+        if ok {
+            rec(v + 1, nvars, chosen, count + 1, best, leads);
+        }
+        chosen[v] = false;
+        rec(v + 1, nvars, chosen, count, best, leads);
+    }
+    let mut best = Vec::new();
+    let mut chosen = vec![false; nvars];
+    rec(0, nvars, &mut chosen, 0, &mut best, leads);
+    best
+}
+
+/// The quotient algebra Q[x]/I of a zero-dimensional ideal.
+pub struct Quotient {
+    gb: Vec<QPoly>,
+    order: MonomialOrder,
+    nvars: usize,
+    /// The standard monomials, a basis of the quotient.
+    basis: Vec<Monomial>,
+    index: HashMap<Monomial, usize>,
+    /// Coordinates of NF(b_i * b_j), row-major (i, j).
+    products: Vec<Vec<Q>>,
+    /// Tr(multiplication by b_m) for each basis element.
+    traces: Vec<Q>,
+}
+
+impl Quotient {
+    /// `None` unless the ideal (reduced basis `gb` for `order`) is
+    /// zero-dimensional and not the unit ideal.
+    pub fn new(
+        gb: &[QPoly],
+        order: &MonomialOrder,
+        nvars: usize,
+        budget: &Budget,
+    ) -> Result<Option<Quotient>, Exceeded> {
+        if dimension(gb, order, nvars) != Some(0) {
+            return Ok(None);
+        }
+        let leads: Vec<Monomial> = gb
+            .iter()
+            .filter_map(|p| p.leading_term(order).map(|(m, _)| m.clone()))
+            .collect();
+        // Enumerate standard monomials by a breadth-first walk.
+        let mut basis = vec![Monomial::one(nvars)];
+        let mut index = HashMap::new();
+        index.insert(Monomial::one(nvars), 0usize);
+        let mut k = 0;
+        while k < basis.len() {
+            budget.check()?;
+            let m = basis[k].clone();
+            for v in 0..nvars {
+                let mut e = m.0.clone();
+                e[v] += 1;
+                let t = Monomial(e);
+                if index.contains_key(&t) || leads.iter().any(|l| l.divides(&t)) {
+                    continue;
+                }
+                index.insert(t.clone(), basis.len());
+                basis.push(t);
+            }
+            k += 1;
+        }
+        let mut q = Quotient {
+            gb: gb.to_vec(),
+            order: order.clone(),
+            nvars,
+            basis,
+            index,
+            products: Vec::new(),
+            traces: Vec::new(),
+        };
+        let d = q.basis.len();
+        let mut products: Vec<Vec<Q>> = Vec::with_capacity(d * d);
+        for i in 0..d {
+            for j in 0..d {
+                budget.check()?;
+                if j < i {
+                    let c = products[j * d + i].clone();
+                    products.push(c);
+                    continue;
+                }
+                let m = q.basis[i].mul(&q.basis[j]);
+                let p = QPoly::monomial(m, Q::one());
+                products.push(q.coords(&p));
+            }
+        }
+        let traces = (0..d)
+            .map(|m| (0..d).map(|k| products[m * d + k][k].clone()).sum())
+            .collect();
+        q.products = products;
+        q.traces = traces;
+        Ok(Some(q))
+    }
+
+    /// The number of complex solutions counted with multiplicity (Singular's
+    /// `vdim`).
+    pub fn vdim(&self) -> usize {
+        self.basis.len()
+    }
+
+    /// Coordinates of the normal form of `f` in the standard basis.
+    pub fn coords(&self, f: &QPoly) -> Vec<Q> {
+        let r = reduce(f, &self.gb, &self.order);
+        let mut v = vec![Q::zero(); self.basis.len()];
+        for (m, c) in r.terms() {
+            let i = self.index[m];
+            v[i] = c.clone();
+        }
+        v
+    }
+
+    /// The matrix of multiplication by `f`: column k is NF(f * b_k).
+    pub fn mult_matrix(&self, f: &QPoly, budget: &Budget) -> Result<Matrix, Exceeded> {
+        let d = self.basis.len();
+        let mut cols = Vec::with_capacity(d);
+        for b in &self.basis {
+            budget.check()?;
+            cols.push(self.coords(&f.mul_term(b, &Q::one())));
+        }
+        let mut m = Matrix::zero(d);
+        for (k, col) in cols.into_iter().enumerate() {
+            for (i, c) in col.into_iter().enumerate() {
+                m.a[i][k] = c;
+            }
+        }
+        Ok(m)
+    }
+
+    /// The Tarski query TaQ(g) = Σ over real roots of sign g, as the
+    /// signature of the Hermite form Tr(g b_i b_j). `mg` is the
+    /// multiplication matrix of g.
+    pub fn tarski(&self, mg: &Matrix, budget: &Budget) -> Result<i64, Exceeded> {
+        let d = self.basis.len();
+        // w = M_g^T * traces: the trace functional composed with g.
+        let w: Vec<Q> = (0..d)
+            .map(|k| (0..d).map(|i| &mg.a[i][k] * &self.traces[i]).sum())
+            .collect();
+        let mut h = Matrix::zero(d);
+        for i in 0..d {
+            for j in i..d {
+                budget.check()?;
+                let p = &self.products[i * d + j];
+                let v: Q = p.iter().zip(&w).map(|(a, b)| a * b).sum();
+                h.a[i][j] = v.clone();
+                h.a[j][i] = v;
+            }
+        }
+        signature(h, budget)
+    }
+
+    /// Real points of the ideal where every polynomial of `positive` is
+    /// strictly positive, counted without multiplicity.
+    pub fn count_real(&self, positive: &[QPoly], budget: &Budget) -> Result<u64, Exceeded> {
+        let mats: Vec<Matrix> = positive
+            .iter()
+            .map(|g| self.mult_matrix(g, budget))
+            .collect::<Result<_, _>>()?;
+        self.count_real_mats(&mats, budget)
+    }
+
+    /// As `count_real`, with the multiplication matrices given.
+    pub fn count_real_mats(&self, mats: &[Matrix], budget: &Budget) -> Result<u64, Exceeded> {
+        // #{all g_i > 0} = 2^-k Σ_{e ∈ {1,2}^k} TaQ(Π g_i^e_i): the factor
+        // (sign g + sign g^2)/2 is 1 where g > 0 and 0 elsewhere.
+        let k = mats.len();
+        let squares: Vec<Matrix> = mats.iter().map(|m| m.mul(m)).collect();
+        let d = self.basis.len();
+        let mut total: i64 = 0;
+        for mask in 0..(1u64 << k) {
+            budget.check()?;
+            let mut m = Matrix::identity(d);
+            for i in 0..k {
+                m = if mask & (1 << i) != 0 {
+                    m.mul(&squares[i])
+                } else {
+                    m.mul(&mats[i])
+                };
+            }
+            total += self.tarski(&m, budget)?;
+        }
+        debug_assert!(total >= 0 && total % (1i64 << k) == 0);
+        Ok((total >> k) as u64)
+    }
+
+    /// The characteristic polynomial of multiplication by `f`, made
+    /// square-free: its roots are the values of `f` at the complex points.
+    pub fn value_polynomial(&self, f: &QPoly, budget: &Budget) -> Result<Vec<Q>, Exceeded> {
+        let m = self.mult_matrix(f, budget)?;
+        let chi = char_poly(&m, budget)?;
+        Ok(squarefree(&chi))
+    }
+
+    /// The distinct real values `f` takes at the real points satisfying
+    /// `positive`, each as an isolating interval (or an exact rational).
+    pub fn real_values(
+        &self,
+        f: &QPoly,
+        positive: &[QPoly],
+        budget: &Budget,
+    ) -> Result<Vec<RealValue>, Exceeded> {
+        let mu = self.value_polynomial(f, budget)?;
+        let roots = isolate_real_roots(&mu, budget)?;
+        let mut mats: Vec<Matrix> = positive
+            .iter()
+            .map(|g| self.mult_matrix(g, budget))
+            .collect::<Result<_, _>>()?;
+        let one = QPoly::from_i64(self.nvars, 1);
+        let mut out = Vec::new();
+        for r in roots {
+            budget.check()?;
+            let attained = match &r {
+                RealValue::Exact(v) => {
+                    // Points where f = v: f - v vanishes, so count points
+                    // where (f - v)^2 is not positive... use the interval
+                    // trick with a tiny interval instead.
+                    let eps = tiny_gap(&mu, v);
+                    let lo = v - &eps;
+                    let hi = v + &eps;
+                    self.attained_in(f, &lo, &hi, &one, &mut mats, budget)?
+                }
+                RealValue::Interval(lo, hi) => {
+                    self.attained_in(f, lo, hi, &one, &mut mats, budget)?
+                }
+            };
+            if attained {
+                out.push(r);
+            }
+        }
+        Ok(out)
+    }
+
+    fn attained_in(
+        &self,
+        f: &QPoly,
+        lo: &Q,
+        hi: &Q,
+        one: &QPoly,
+        mats: &mut Vec<Matrix>,
+        budget: &Budget,
+    ) -> Result<bool, Exceeded> {
+        let above = f.sub(&one.scale(lo));
+        let below = one.scale(hi).sub(f);
+        mats.push(self.mult_matrix(&above, budget)?);
+        mats.push(self.mult_matrix(&below, budget)?);
+        let n = self.count_real_mats(mats, budget);
+        mats.pop();
+        mats.pop();
+        Ok(n? > 0)
+    }
+}
+
+/// A real algebraic value: exact when rational, else an open interval
+/// containing exactly one root of its value polynomial.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RealValue {
+    Exact(Q),
+    Interval(Q, Q),
+}
+
+impl RealValue {
+    pub fn contains(&self, x: &Q) -> bool {
+        match self {
+            RealValue::Exact(v) => v == x,
+            RealValue::Interval(a, b) => a < x && x < b,
+        }
+    }
+}
+
+/// A dense square matrix over Q.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Matrix {
+    pub a: Vec<Vec<Q>>,
+}
+
+impl Matrix {
+    pub fn zero(d: usize) -> Self {
+        Matrix {
+            a: vec![vec![Q::zero(); d]; d],
+        }
+    }
+    pub fn identity(d: usize) -> Self {
+        let mut m = Matrix::zero(d);
+        for i in 0..d {
+            m.a[i][i] = Q::one();
+        }
+        m
+    }
+    pub fn mul(&self, o: &Matrix) -> Matrix {
+        let d = self.a.len();
+        let mut m = Matrix::zero(d);
+        for i in 0..d {
+            for k in 0..d {
+                if self.a[i][k].is_zero() {
+                    continue;
+                }
+                for j in 0..d {
+                    if !o.a[k][j].is_zero() {
+                        m.a[i][j] += &self.a[i][k] * &o.a[k][j];
+                    }
+                }
+            }
+        }
+        m
+    }
+}
+
+/// Signature (positive minus negative eigenvalues) of a symmetric matrix,
+/// by symmetric Gaussian elimination (Sylvester's law of inertia).
+fn signature(mut h: Matrix, budget: &Budget) -> Result<i64, Exceeded> {
+    let mut d = h.a.len();
+    let mut sig = 0i64;
+    // Work on the trailing block; remove one or two rows per step.
+    let mut active: Vec<usize> = (0..d).collect();
+    while !active.is_empty() {
+        budget.check()?;
+        // Drop zero rows.
+        let snapshot = active.clone();
+        active.retain(|&i| snapshot.iter().any(|&j| !h.a[i][j].is_zero()));
+        if active.is_empty() {
+            break;
+        }
+        if let Some(&p) = active.iter().find(|&&i| !h.a[i][i].is_zero()) {
+            let piv = h.a[p][p].clone();
+            sig += if piv.is_positive() { 1 } else { -1 };
+            let rest: Vec<usize> = active.iter().copied().filter(|&i| i != p).collect();
+            for &i in &rest {
+                let f = &h.a[i][p] / &piv;
+                if f.is_zero() {
+                    continue;
+                }
+                for &j in &rest {
+                    let t = &f * &h.a[p][j];
+                    h.a[i][j] -= t;
+                }
+            }
+            active = rest;
+        } else {
+            // All diagonal entries zero: replace e_i by e_i + e_j for some
+            // a_ij != 0, which makes the (i, i) entry 2 a_ij.
+            let (i, j) = active
+                .iter()
+                .flat_map(|&i| active.iter().map(move |&j| (i, j)))
+                .find(|&(i, j)| i != j && !h.a[i][j].is_zero())
+                .expect("a non-zero row");
+            for k in 0..d {
+                let t = h.a[j][k].clone();
+                h.a[i][k] += t;
+            }
+            for k in 0..d {
+                let t = h.a[k][j].clone();
+                h.a[k][i] += t;
+            }
+        }
+        d = h.a.len();
+    }
+    Ok(sig)
+}
+
+/// Characteristic polynomial det(T I - M), coefficients from degree 0 up
+/// (Faddeev–LeVerrier).
+pub fn char_poly(m: &Matrix, budget: &Budget) -> Result<Vec<Q>, Exceeded> {
+    let n = m.a.len();
+    let mut c = vec![Q::zero(); n + 1];
+    c[n] = Q::one();
+    let mut mk = Matrix::zero(n);
+    for k in 1..=n {
+        budget.check()?;
+        // M_k = M * M_{k-1} + c_{n-k+1} I
+        let mut next = m.mul(&mk);
+        for i in 0..n {
+            next.a[i][i] += &c[n - k + 1];
+        }
+        let am = m.mul(&next);
+        let tr: Q = (0..n).map(|i| am.a[i][i].clone()).sum();
+        c[n - k] = -tr / Q::from_integer((k as i64).into());
+        mk = next;
+    }
+    Ok(c)
+}
+
+// ---- univariate polynomials, coefficients from degree 0 up ----
+
+fn trim(mut p: Vec<Q>) -> Vec<Q> {
+    while p.last().is_some_and(|c| c.is_zero()) {
+        p.pop();
+    }
+    p
+}
+
+pub fn eval_uni(p: &[Q], x: &Q) -> Q {
+    let mut acc = Q::zero();
+    for c in p.iter().rev() {
+        acc = acc * x + c;
+    }
+    acc
+}
+
+fn derivative_uni(p: &[Q]) -> Vec<Q> {
+    trim(
+        p.iter()
+            .enumerate()
+            .skip(1)
+            .map(|(i, c)| c * Q::from_integer((i as i64).into()))
+            .collect(),
+    )
+}
+
+fn rem_uni(a: &[Q], b: &[Q]) -> Vec<Q> {
+    let mut r = trim(a.to_vec());
+    let b = trim(b.to_vec());
+    let db = b.len() - 1;
+    let lb = b[db].clone();
+    while r.len() > db && !r.is_empty() {
+        let dr = r.len() - 1;
+        let f = &r[dr] / &lb;
+        for i in 0..=db {
+            let t = &f * &b[i];
+            r[dr - db + i] -= t;
+        }
+        r = trim(r);
+    }
+    r
+}
+
+fn div_uni(a: &[Q], b: &[Q]) -> Vec<Q> {
+    let mut r = trim(a.to_vec());
+    let b = trim(b.to_vec());
+    let db = b.len() - 1;
+    if r.len() <= db {
+        return vec![];
+    }
+    let mut q = vec![Q::zero(); r.len() - db];
+    while r.len() > db {
+        let dr = r.len() - 1;
+        let f = &r[dr] / &b[db];
+        for i in 0..=db {
+            let t = &f * &b[i];
+            r[dr - db + i] -= t;
+        }
+        q[dr - db] = f;
+        r.pop();
+        r = trim(r);
+    }
+    q
+}
+
+fn gcd_uni(a: &[Q], b: &[Q]) -> Vec<Q> {
+    let mut a = trim(a.to_vec());
+    let mut b = trim(b.to_vec());
+    while !b.is_empty() {
+        let r = rem_uni(&a, &b);
+        a = b;
+        b = r;
+    }
+    if let Some(l) = a.last().cloned() {
+        a.iter_mut().for_each(|c| *c = &*c / &l);
+    }
+    a
+}
+
+/// The square-free part (monic).
+pub fn squarefree(p: &[Q]) -> Vec<Q> {
+    let p = trim(p.to_vec());
+    if p.len() <= 2 {
+        return p;
+    }
+    let g = gcd_uni(&p, &derivative_uni(&p));
+    let s = div_uni(&p, &g);
+    let l = s.last().cloned().unwrap_or_else(Q::one);
+    s.iter().map(|c| c / &l).collect()
+}
+
+fn sturm_chain(p: &[Q]) -> Vec<Vec<Q>> {
+    let mut chain = vec![trim(p.to_vec()), derivative_uni(p)];
+    loop {
+        let n = chain.len();
+        if chain[n - 1].is_empty() {
+            chain.pop();
+            break;
+        }
+        let r = rem_uni(&chain[n - 2], &chain[n - 1]);
+        if r.is_empty() {
+            break;
+        }
+        chain.push(r.into_iter().map(|c| -c).collect());
+    }
+    chain
+}
+
+fn sign_changes(chain: &[Vec<Q>], x: &Q) -> usize {
+    let signs: Vec<bool> = chain
+        .iter()
+        .map(|p| eval_uni(p, x))
+        .filter(|v| !v.is_zero())
+        .map(|v| v.is_positive())
+        .collect();
+    signs.windows(2).filter(|w| w[0] != w[1]).count()
+}
+
+/// Isolates the real roots of a square-free polynomial: exact rationals
+/// where a bisection point hits a root, otherwise open intervals with
+/// non-root endpoints, each holding exactly one root; ascending.
+pub fn isolate_real_roots(p: &[Q], budget: &Budget) -> Result<Vec<RealValue>, Exceeded> {
+    let p = trim(p.to_vec());
+    if p.len() <= 1 {
+        return Ok(vec![]);
+    }
+    let lead = p.last().unwrap().abs();
+    let bound = Q::one()
+        + p.iter()
+            .map(|c| c.abs() / &lead)
+            .fold(Q::zero(), |a, b| a.max(b));
+    let chain = sturm_chain(&p);
+    let mut out = Vec::new();
+    let mut stack = vec![(-bound.clone(), bound)];
+    while let Some((a, b)) = stack.pop() {
+        budget.check()?;
+        // Roots in (a, b]; endpoints are never roots here.
+        let n = sign_changes(&chain, &a) - sign_changes(&chain, &b);
+        match n {
+            0 => {}
+            1 => out.push(RealValue::Interval(a, b)),
+            _ => {
+                let mid = (&a + &b) / Q::from_integer(2.into());
+                if eval_uni(&p, &mid).is_zero() {
+                    out.push(RealValue::Exact(mid.clone()));
+                    let g = tiny_gap(&p, &mid);
+                    stack.push((&mid + &g, b));
+                    stack.push((a, &mid - &g));
+                } else {
+                    stack.push((mid.clone(), b));
+                    stack.push((a, mid));
+                }
+            }
+        }
+    }
+    // Exact roots for linear factors give nicer output.
+    let mut out: Vec<RealValue> = out
+        .into_iter()
+        .map(|r| match r {
+            RealValue::Interval(a, b) if p.len() == 2 => {
+                let _ = (a, b);
+                RealValue::Exact(-&p[0] / &p[1])
+            }
+            r => r,
+        })
+        .collect();
+    out.sort_by(|x, y| lower(x).cmp(lower(y)));
+    Ok(out)
+}
+
+fn lower(r: &RealValue) -> &Q {
+    match r {
+        RealValue::Exact(v) => v,
+        RealValue::Interval(a, _) => a,
+    }
+}
+
+/// A positive gap g such that (v - g, v + g) holds no root of p other than
+/// v and neither endpoint is a root.
+fn tiny_gap(p: &[Q], v: &Q) -> Q {
+    let mut g = Q::one();
+    let chain = sturm_chain(p);
+    loop {
+        let lo = v - &g;
+        let hi = v + &g;
+        if !eval_uni(p, &lo).is_zero() && !eval_uni(p, &hi).is_zero() {
+            let n = sign_changes(&chain, &lo) - sign_changes(&chain, &hi);
+            let vroot = usize::from(eval_uni(p, v).is_zero());
+            if n <= vroot {
+                return g;
+            }
+        }
+        g /= Q::from_integer(2.into());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::field::{q, qq};
+    use crate::algebra::groebner::groebner_basis;
+
+    fn x(n: usize, i: usize) -> QPoly {
+        QPoly::q_var(n, i)
+    }
+
+    #[test]
+    fn counts_real_points_with_signs() {
+        // x^2 - 2 = 0, y^2 + 1 = 0 has no real point; x^2 - 2, y - x has 2.
+        let b = Budget::unlimited();
+        let o = MonomialOrder::Grevlex;
+        let two = QPoly::from_i64(2, 2);
+        let one = QPoly::from_i64(2, 1);
+        let f = &x(2, 0).pow(2) - &two;
+        let g = groebner_basis(&[f.clone(), &x(2, 1).pow(2) + &one], &o, &b).unwrap();
+        let qt = Quotient::new(&g, &o, 2, &b).unwrap().unwrap();
+        assert_eq!(qt.vdim(), 4);
+        assert_eq!(qt.count_real(&[], &b).unwrap(), 0);
+        let g = groebner_basis(&[f, &x(2, 1) - &x(2, 0)], &o, &b).unwrap();
+        let qt = Quotient::new(&g, &o, 2, &b).unwrap().unwrap();
+        assert_eq!(qt.count_real(&[], &b).unwrap(), 2);
+        assert_eq!(qt.count_real(&[x(2, 1)], &b).unwrap(), 1);
+        assert_eq!(qt.count_real(&[x(2, 1), x(2, 0).neg()], &b).unwrap(), 0);
+        let vals = qt.real_values(&x(2, 0).pow(2), &[], &b).unwrap();
+        assert_eq!(vals, vec![RealValue::Exact(q(2))]);
+        let vals = qt.real_values(&x(2, 0), &[], &b).unwrap();
+        assert_eq!(vals.len(), 2);
+        assert!(vals.iter().all(|v| !v.contains(&q(0))));
+    }
+
+    #[test]
+    fn multiplicities_are_not_counted() {
+        // (x - 1)^3 (x + 2) = 0: two distinct real points, vdim 4.
+        let b = Budget::unlimited();
+        let o = MonomialOrder::Grevlex;
+        let one = QPoly::from_i64(1, 1);
+        let f = &(&x(1, 0) - &one).pow(3) * &(&x(1, 0) + &one.scale(&q(2)));
+        let g = groebner_basis(&[f], &o, &b).unwrap();
+        let qt = Quotient::new(&g, &o, 1, &b).unwrap().unwrap();
+        assert_eq!(qt.vdim(), 4);
+        assert_eq!(qt.count_real(&[], &b).unwrap(), 2);
+        assert_eq!(qt.count_real(&[x(1, 0)], &b).unwrap(), 1);
+        let r = isolate_real_roots(&squarefree(&[q(-2), q(3), q(0), q(-1)]), &b).unwrap();
+        assert_eq!(r.len(), 2);
+        let _ = qq(1, 2);
+    }
+
+    #[test]
+    fn dimension_of_monomial_supports() {
+        let o = MonomialOrder::Grevlex;
+        let g = vec![x(3, 0).mul(&x(3, 1))];
+        assert_eq!(dimension(&g, &o, 3), Some(2));
+        assert_eq!(dimension(&[QPoly::from_i64(3, 1)], &o, 3), None);
+        assert_eq!(dimension(&[], &o, 3), Some(3));
+    }
+}

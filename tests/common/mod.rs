@@ -1,0 +1,281 @@
+//! Hand-built lowered states for tests that must not depend on the parser:
+//! a tiny reader of polynomials written with + - * ^, integers and the
+//! ring's variable names (`cos(theta)` is one name).
+#![allow(dead_code)]
+
+use contact_lint::algebra::{QPoly, Q};
+use contact_lint::model::{
+    Assumption, Equation, EquationKind, Model, Param, StateModel, Var, VarKind,
+};
+use contact_lint::syntax::ast::Relation;
+use contact_lint::syntax::Span;
+
+pub fn poly(text: &str, names: &[String]) -> QPoly {
+    let toks = tokenize(text, names);
+    let mut pos = 0;
+    let p = sum(&toks, &mut pos, names.len());
+    assert_eq!(pos, toks.len(), "trailing input in {text}");
+    p
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Tok {
+    Num(i64),
+    Var(usize),
+    Op(char),
+}
+
+fn tokenize(text: &str, names: &[String]) -> Vec<Tok> {
+    let mut out = Vec::new();
+    let s: Vec<char> = text.chars().collect();
+    let mut i = 0;
+    while i < s.len() {
+        let c = s[i];
+        if c.is_whitespace() {
+            i += 1;
+        } else if c.is_ascii_digit() {
+            let mut j = i;
+            while j < s.len() && s[j].is_ascii_digit() {
+                j += 1;
+            }
+            out.push(Tok::Num(
+                s[i..j].iter().collect::<String>().parse().unwrap(),
+            ));
+            i = j;
+        } else if "+-*^()".contains(c) {
+            // `cos(` / `sin(` begin a name
+            out.push(Tok::Op(c));
+            i += 1;
+        } else {
+            // Longest matching name.
+            let rest: String = s[i..].iter().collect();
+            let (k, name) = names
+                .iter()
+                .enumerate()
+                .filter(|(_, n)| rest.starts_with(n.as_str()))
+                .max_by_key(|(_, n)| n.len())
+                .unwrap_or_else(|| panic!("unknown name at {rest}"));
+            out.push(Tok::Var(k));
+            i += name.chars().count();
+        }
+    }
+    out
+}
+
+fn sum(t: &[Tok], pos: &mut usize, n: usize) -> QPoly {
+    let mut acc = product(t, pos, n);
+    while *pos < t.len() {
+        match t[*pos] {
+            Tok::Op('+') => {
+                *pos += 1;
+                acc = &acc + &product(t, pos, n);
+            }
+            Tok::Op('-') => {
+                *pos += 1;
+                acc = &acc - &product(t, pos, n);
+            }
+            _ => break,
+        }
+    }
+    acc
+}
+
+fn product(t: &[Tok], pos: &mut usize, n: usize) -> QPoly {
+    let mut acc = power(t, pos, n);
+    while *pos < t.len() && t[*pos] == Tok::Op('*') {
+        *pos += 1;
+        acc = &acc * &power(t, pos, n);
+    }
+    acc
+}
+
+fn power(t: &[Tok], pos: &mut usize, n: usize) -> QPoly {
+    let base = atom(t, pos, n);
+    if *pos < t.len() && t[*pos] == Tok::Op('^') {
+        *pos += 1;
+        let Tok::Num(e) = t[*pos] else {
+            panic!("exponent")
+        };
+        *pos += 1;
+        return base.pow(e as u32);
+    }
+    base
+}
+
+fn atom(t: &[Tok], pos: &mut usize, n: usize) -> QPoly {
+    let tok = t[*pos].clone();
+    *pos += 1;
+    match tok {
+        Tok::Num(k) => QPoly::from_i64(n, k),
+        Tok::Var(v) => QPoly::q_var(n, v),
+        Tok::Op('-') => atom(t, pos, n).neg(),
+        Tok::Op('(') => {
+            let p = sum(t, pos, n);
+            assert_eq!(t[*pos], Tok::Op(')'));
+            *pos += 1;
+            p
+        }
+        other => panic!("unexpected {other:?}"),
+    }
+}
+
+/// A state: parameters, the model's inputs and outputs, and the names of
+/// trig'd variables (each gets `cos(x)`, `sin(x)` and its identity).
+pub struct Builder {
+    pub model: Model,
+    pub state: StateModel,
+}
+
+pub fn model(inputs: &[&str], outputs: &[&str]) -> Model {
+    Model {
+        sensors: inputs
+            .iter()
+            .chain(outputs)
+            .map(|s| s.to_string())
+            .collect(),
+        inputs: inputs.iter().map(|s| s.to_string()).collect(),
+        outputs: outputs.iter().map(|s| s.to_string()).collect(),
+        states: vec![],
+        skipped: vec![],
+    }
+}
+
+/// `sensor_eqs` and `param_eqs` are `lhs - rhs` texts; `assume` pairs of
+/// (text, relation).
+pub fn state(
+    model: &Model,
+    name: &str,
+    params: &[&str],
+    trig: &[&str],
+    sensor_eqs: &[&str],
+    param_eqs: &[&str],
+    assume: &[(&str, Relation)],
+) -> StateModel {
+    let mut vars: Vec<Var> = Vec::new();
+    for (i, p) in params.iter().enumerate() {
+        vars.push(Var {
+            name: p.to_string(),
+            kind: VarKind::Param(i),
+        });
+    }
+    for (i, u) in model.inputs.iter().enumerate() {
+        vars.push(Var {
+            name: u.clone(),
+            kind: VarKind::Input(i),
+        });
+    }
+    for (i, y) in model.outputs.iter().enumerate() {
+        vars.push(Var {
+            name: y.clone(),
+            kind: VarKind::Output(i),
+        });
+    }
+    for x in trig {
+        let j = vars.iter().position(|v| v.name == *x).expect("trig var");
+        vars.push(Var {
+            name: format!("cos({x})"),
+            kind: VarKind::Cos(j),
+        });
+        vars.push(Var {
+            name: format!("sin({x})"),
+            kind: VarKind::Sin(j),
+        });
+    }
+    let names: Vec<String> = vars.iter().map(|v| v.name.clone()).collect();
+    let n = names.len();
+    let trig_identities = trig
+        .iter()
+        .map(|x| poly(&format!("cos({x})^2 + sin({x})^2 - 1"), &names))
+        .collect();
+    let mut equations = Vec::new();
+    for e in sensor_eqs {
+        equations.push(Equation {
+            poly: poly(e, &names),
+            kind: EquationKind::Sensor,
+            span: Span::default(),
+        });
+    }
+    for e in param_eqs {
+        equations.push(Equation {
+            poly: poly(e, &names),
+            kind: EquationKind::Param,
+            span: Span::default(),
+        });
+    }
+    let assumptions = assume
+        .iter()
+        .map(|(t, r)| Assumption {
+            poly: poly(t, &names),
+            relation: *r,
+            span: Span::default(),
+            implicit: false,
+        })
+        .collect();
+    let _ = (n, Q::default());
+    StateModel {
+        name: name.to_string(),
+        doc: None,
+        name_span: Span::default(),
+        span: Span::default(),
+        params: params
+            .iter()
+            .map(|p| Param {
+                name: p.to_string(),
+                span: Span::default(),
+            })
+            .collect(),
+        vars,
+        equations,
+        assumptions,
+        trig_identities,
+    }
+}
+
+/// The paper's two states (peg_in_hole.contact), built by hand.
+pub fn peg_in_hole() -> Model {
+    let mut m = model(&["theta", "rx"], &["ry"]);
+    let s1 = state(
+        &m,
+        "vertex_on_edge",
+        &["p1", "p2", "p3", "p4", "p5"],
+        &["theta"],
+        &["p5 - (p1*p3 + p2*p4)*cos(theta) - (p2*p3 - p1*p4)*sin(theta) - p1*rx - p2*ry"],
+        &["p1^2 + p2^2 - 1"],
+        &[("p2", Relation::NonZero)],
+    );
+    let s2 = state(
+        &m,
+        "edge_on_vertex",
+        &["q1", "q2", "q3", "q4", "q5"],
+        &["theta"],
+        &["-q5 + (q1*q3 + q2*q4)*cos(theta) - (q2*q3 - q1*q4)*sin(theta) - (q1*cos(theta) - q2*sin(theta))*rx - (q1*sin(theta) + q2*cos(theta))*ry"],
+        &["q1^2 + q2^2 - 1"],
+        &[],
+    );
+    m.states = vec![s1, s2];
+    m
+}
+
+pub fn spring_contact() -> Model {
+    let mut m = model(&["x"], &["f"]);
+    let s1 = state(
+        &m,
+        "spring",
+        &["k", "x0"],
+        &[],
+        &["f - k*(x - x0)"],
+        &[],
+        &[],
+    );
+    let s2 = state(
+        &m,
+        "preloaded_spring",
+        &["k", "x0", "f0"],
+        &[],
+        &["f - k*(x - x0) - f0"],
+        &[],
+        &[],
+    );
+    m.states = vec![s1, s2];
+    m
+}
