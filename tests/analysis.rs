@@ -60,3 +60,46 @@ fn spring_verdicts() {
     assert_eq!(f.states[1].combinations, vec!["f0 - k*x0"]);
     assert_eq!(f.pairs[0].verdict, PairVerdict::Indistinguishable);
 }
+
+#[test]
+#[ignore]
+fn debug_pair_system() {
+    use contact_lint::analysis::generic::*;
+    use contact_lint::analysis::identity::*;
+    let m = common::peg_in_hole();
+    let (a, b) = (&m.states[0], &m.states[1]);
+    for (sp, ge) in [(a, b), (b, a)] {
+        let gs = explicit_outputs(&m, sp).unwrap();
+        let gg = explicit_outputs(&m, ge).unwrap();
+        let mut rng = Rng::new(5);
+        let u = input_point(sp, &mut rng);
+        let p = param_point(sp, &u, &mut rng).unwrap();
+        let ug = input_point(ge, &mut rng);
+        let sys = identity_system(
+            &Side {
+                state: ge,
+                outputs: &gg,
+                point: None,
+            },
+            &Side {
+                state: sp,
+                outputs: &gs,
+                point: Some(&p),
+            },
+            &ug,
+        );
+        for g in sys.generators() {
+            println!(
+                "{}",
+                g.display_with(&sys.names, &contact_lint::algebra::MonomialOrder::Grevlex)
+            );
+        }
+        let t = std::time::Instant::now();
+        let gb = contact_lint::algebra::groebner::groebner_basis(
+            &sys.generators(),
+            &contact_lint::algebra::MonomialOrder::Grevlex,
+            &contact_lint::algebra::Budget::with_time(std::time::Duration::from_secs(20)),
+        );
+        println!("{:?} {:?}", t.elapsed(), gb.map(|g| g.len()));
+    }
+}
