@@ -103,3 +103,16 @@ fn debug_pair_system() {
         println!("{:?} {:?}", t.elapsed(), gb.map(|g| g.len()));
     }
 }
+
+#[test]
+fn hand_built_examples_match_expected() {
+    let mut bad = Vec::new();
+    for f in common::EXAMPLES {
+        let m = common::hand_built(f);
+        let r = analyze(&m, &options());
+        for x in common::mismatches(&r, &common::expected(f)) {
+            bad.push(format!("{f}: {x}"));
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}

@@ -279,3 +279,207 @@ pub fn spring_contact() -> Model {
     m.states = vec![s1, s2];
     m
 }
+
+use contact_lint::analysis::{FileReport, PairVerdict};
+
+/// Differences between a report and an entry of `examples/expected.json`.
+pub fn mismatches(report: &FileReport, expected: &serde_json::Value) -> Vec<String> {
+    let mut out = Vec::new();
+    let num = |v: Option<u64>| v.map_or(serde_json::Value::Null, |n| n.into());
+    for (name, want) in expected["states"].as_object().unwrap() {
+        let Some(s) = report.states.iter().find(|s| &s.name == name) else {
+            out.push(format!("state {name} missing"));
+            continue;
+        };
+        let got_state = serde_json::json!([s.identifiability.as_str(), num(s.solutions)]);
+        let want_state = serde_json::json!([want[0], want[1]]);
+        if got_state != want_state {
+            out.push(format!(
+                "state {name}: got {got_state}, want {want_state}; notes {:?}",
+                s.notes
+            ));
+        }
+        for (p, wp) in want[2].as_object().unwrap() {
+            let Some(gp) = s.params.iter().find(|x| &x.name == p) else {
+                out.push(format!("param {name}.{p} missing"));
+                continue;
+            };
+            let g = serde_json::json!([gp.identifiability.as_str(), num(gp.values)]);
+            if &g != wp {
+                out.push(format!("param {name}.{p}: got {g}, want {wp}"));
+            }
+        }
+    }
+    for want in expected["pairs"].as_array().unwrap() {
+        let a = want[0].as_str().unwrap();
+        let b = want[1].as_str().unwrap();
+        let Some(pr) = report.pairs.iter().find(|p| {
+            (p.states[0] == a && p.states[1] == b) || (p.states[0] == b && p.states[1] == a)
+        }) else {
+            out.push(format!("pair {a}/{b} missing"));
+            continue;
+        };
+        let mut got = vec![
+            serde_json::json!(a),
+            serde_json::json!(b),
+            serde_json::json!(pr.verdict.as_str()),
+        ];
+        if let PairVerdict::Nested { special, general } = &pr.verdict {
+            got.push(serde_json::json!(special));
+            got.push(serde_json::json!(general));
+        }
+        if &serde_json::Value::Array(got.clone()) != want {
+            out.push(format!(
+                "pair {a}/{b}: got {got:?}, want {want}; notes {:?}",
+                pr.notes
+            ));
+        }
+    }
+    out
+}
+
+pub fn expected(file: &str) -> serde_json::Value {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/expected.json"
+    ))
+    .unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v[file].clone()
+}
+
+/// The examples of `examples/`, built by hand (independent of the parser).
+pub fn hand_built(file: &str) -> Model {
+    use Relation::*;
+    match file {
+        "peg_in_hole.contact" => peg_in_hole(),
+        "spring_contact.contact" => spring_contact(),
+        "vertex_on_plane_yaw.contact" => {
+            let mut m = model(&["tx", "ty", "yaw"], &["tz"]);
+            m.states = vec![state(
+                &m,
+                "vertex_on_plane",
+                &["n1", "n2", "n3", "v1", "v2", "v3", "d"],
+                &["yaw"],
+                &["n1*(tx + cos(yaw)*v1 - sin(yaw)*v2) + n2*(ty + sin(yaw)*v1 + cos(yaw)*v2) + n3*(tz + v3) - d"],
+                &["n1^2 + n2^2 + n3^2 - 1"],
+                &[("n3", NonZero)],
+            )];
+            m
+        }
+        "floor_and_slope.contact" => {
+            let mut m = model(&["rx"], &["ry"]);
+            m.states = vec![
+                state(&m, "on_floor", &["h"], &[], &["ry - h"], &[], &[]),
+                state(
+                    &m,
+                    "on_slope",
+                    &["a", "b"],
+                    &[],
+                    &["ry - a*rx - b"],
+                    &[],
+                    &[],
+                ),
+            ];
+            m
+        }
+        "normal_or_angle.contact" => {
+            let mut m = model(&["rx"], &["ry"]);
+            m.states = vec![
+                state(
+                    &m,
+                    "unit_normal",
+                    &["n1", "n2", "d"],
+                    &[],
+                    &["n1*rx + n2*ry - d"],
+                    &["n1^2 + n2^2 - 1"],
+                    &[("n2", NonZero)],
+                ),
+                state(
+                    &m,
+                    "angle",
+                    &["phi", "d"],
+                    &["phi"],
+                    &["cos(phi)*rx + sin(phi)*ry - d"],
+                    &[],
+                    &[],
+                ),
+            ];
+            m
+        }
+        "round_hole.contact" => {
+            let mut m = model(&["rx"], &["ry"]);
+            m.states = vec![state(
+                &m,
+                "vertex_on_arc",
+                &["a", "b", "r"],
+                &[],
+                &["(rx - a)^2 + (ry - b)^2 - r^2"],
+                &[],
+                &[("r", Positive)],
+            )];
+            m
+        }
+        "snap_fit.contact" => {
+            let mut m = model(&["x"], &["f"]);
+            m.states = vec![
+                state(
+                    &m,
+                    "snap_ordered",
+                    &["k", "a", "b"],
+                    &[],
+                    &["f - k*(x - a)*(x - b)"],
+                    &[],
+                    &[("b - a", Positive)],
+                ),
+                state(
+                    &m,
+                    "snap_unordered",
+                    &["k", "a", "b"],
+                    &[],
+                    &["f - k*(x - a)*(x - b)"],
+                    &[],
+                    &[],
+                ),
+            ];
+            m
+        }
+        "oblique_spring.contact" => {
+            let mut m = model(&["x"], &["fx", "fy"]);
+            let eqs = ["fx - k*n1*(x - x0)", "fy - k*n2*(x - x0)"];
+            m.states = vec![
+                state(
+                    &m,
+                    "signed",
+                    &["k", "x0", "n1", "n2"],
+                    &[],
+                    &eqs,
+                    &["n1^2 + n2^2 - 1"],
+                    &[("k", Positive)],
+                ),
+                state(
+                    &m,
+                    "unsigned",
+                    &["k", "x0", "n1", "n2"],
+                    &[],
+                    &eqs,
+                    &["n1^2 + n2^2 - 1"],
+                    &[],
+                ),
+            ];
+            m
+        }
+        other => panic!("no hand-built model for {other}"),
+    }
+}
+
+pub const EXAMPLES: &[&str] = &[
+    "peg_in_hole.contact",
+    "spring_contact.contact",
+    "vertex_on_plane_yaw.contact",
+    "floor_and_slope.contact",
+    "normal_or_angle.contact",
+    "round_hole.contact",
+    "snap_fit.contact",
+    "oblique_spring.contact",
+];
