@@ -12,7 +12,7 @@ use super::issue::Issue;
 use super::lowered::{Assumption, Equation, EquationKind, Param, StateModel, Var, VarKind};
 use super::names::{Def, Globals, Resolved, StateScope, Sym};
 use super::trig::{self, AngleTerm, MAX_ANGLE_MULTIPLE};
-use crate::algebra::QPoly;
+use crate::algebra::{Monomial, QPoly};
 use crate::syntax::ast::{self, BinOp, ExprKind, Member, Relation};
 use crate::syntax::Span;
 use num_rational::BigRational;
@@ -26,8 +26,8 @@ pub const MAX_DEGREE: u64 = 4096;
 /// The largest exponent of `^`.
 pub const MAX_EXPONENT: u32 = 64;
 /// Coefficient multiplications allowed for one product, and for one state.
-const MAX_PRODUCT_WORK: usize = 4_000_000;
-const MAX_TOTAL_WORK: usize = 40_000_000;
+const MAX_PRODUCT_WORK: usize = 1_000_000;
+const MAX_TOTAL_WORK: usize = 4_000_000;
 
 /// `num / (f1^m1 * f2^m2 * ...)` with distinct primitive non-constant `f_i`.
 #[derive(Clone, Debug)]
@@ -48,7 +48,12 @@ impl Frac {
         if !self.den.is_empty() || !self.num.is_constant() {
             return None;
         }
-        Some(self.num.constant_term().cloned().unwrap_or_else(BigRational::zero))
+        Some(
+            self.num
+                .constant_term()
+                .cloned()
+                .unwrap_or_else(BigRational::zero),
+        )
     }
 }
 
@@ -140,12 +145,17 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         self.ring.nvars()
     }
 
-    /// A product, refused when it would grow past the caps.
+    /// A product, refused when it would grow past the caps. The work
+    /// estimate weighs each coefficient product by the size of the
+    /// coefficients (big binomial coefficients are what make powers slow).
     fn mul(&mut self, a: &QPoly, b: &QPoly, span: Span) -> Option<QPoly> {
         if a.is_zero() || b.is_zero() {
             return Some(QPoly::zero(self.nvars()));
         }
-        let work = a.len().saturating_mul(b.len());
+        let work = a
+            .len()
+            .saturating_mul(b.len())
+            .saturating_mul(coefficient_words(a) * coefficient_words(b));
         self.work = self.work.saturating_add(work);
         if work > MAX_PRODUCT_WORK
             || self.work > MAX_TOTAL_WORK
@@ -269,17 +279,56 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         let mut num = a.num.scale(&content.recip());
         let d = self.den_product(&up, span)?;
         num = self.mul(&num, &d, span)?;
-        if !prim.is_constant() {
-            self.implicit.push((prim.clone(), divisor.span));
-            match den.iter_mut().find(|(g, _)| *g == prim) {
-                Some((_, k)) => *k += 1,
-                None => den.push((prim, 1)),
+        for (f, m) in self.divisor_factors(&prim, divisor.span) {
+            match den.iter_mut().find(|(g, _)| *g == f) {
+                Some((_, k)) => *k += m,
+                None => den.push((f, m)),
             }
         }
         if num.is_zero() {
             den.clear();
         }
         Some(Frac { num, den })
+    }
+
+    /// Splits a primitive divisor into its variables (the monomial common
+    /// to all its terms) and the rest, so that `1/p^2` and `1/p` share the
+    /// factor `p`; each factor is recorded as an implicit `!= 0`.
+    fn divisor_factors(&mut self, prim: &QPoly, span: Span) -> Vec<(QPoly, u32)> {
+        let n = self.nvars();
+        let mut common: Vec<u32> = match prim.terms().first() {
+            Some((m, _)) => m.0.clone(),
+            None => return Vec::new(),
+        };
+        for (m, _) in prim.terms() {
+            for (c, e) in common.iter_mut().zip(&m.0) {
+                *c = (*c).min(*e);
+            }
+        }
+        let mut factors = Vec::new();
+        for (v, &e) in common.iter().enumerate() {
+            if e > 0 {
+                factors.push((QPoly::q_var(n, v), e));
+            }
+        }
+        let rest = if factors.is_empty() {
+            prim.clone()
+        } else {
+            QPoly::from_terms(
+                n,
+                prim.terms().iter().map(|(m, c)| {
+                    let e = m.0.iter().zip(&common).map(|(a, b)| a - b).collect();
+                    (Monomial(e), c.clone())
+                }),
+            )
+        };
+        if !rest.is_constant() {
+            factors.push((rest, 1));
+        }
+        for (f, _) in &factors {
+            self.implicit.push((f.clone(), span));
+        }
+        factors
     }
 
     pub(crate) fn expr(&mut self, e: &'a ast::Expr) -> Option<Frac> {
@@ -314,7 +363,11 @@ impl<'g, 'a> Lowerer<'g, 'a> {
                     let den = if num.is_zero() {
                         Vec::new()
                     } else {
-                        a.den.into_iter().map(|(f, m)| (f, m * k)).filter(|(_, m)| *m > 0).collect()
+                        a.den
+                            .into_iter()
+                            .map(|(f, m)| (f, m * k))
+                            .filter(|(_, m)| *m > 0)
+                            .collect()
                     };
                     return Some(Frac { num, den });
                 }
@@ -409,9 +462,11 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         let prim = p.scale(&content.recip());
         let num = a.num.scale(&content.recip());
         let mut den = a.den;
-        if !prim.is_constant() {
-            self.implicit.push((prim.clone(), span));
-            den.push((prim, 1));
+        for (f, m) in self.divisor_factors(&prim, span) {
+            match den.iter_mut().find(|(g, _)| *g == f) {
+                Some((_, k)) => *k += m,
+                None => den.push((f, m)),
+            }
         }
         Some(Frac { num, den })
     }
@@ -462,7 +517,9 @@ impl<'g, 'a> Lowerer<'g, 'a> {
                 return None;
             }
             let k = c.to_integer();
-            let multiple = k.to_i64().filter(|k| k.unsigned_abs() <= MAX_ANGLE_MULTIPLE);
+            let multiple = k
+                .to_i64()
+                .filter(|k| k.unsigned_abs() <= MAX_ANGLE_MULTIPLE);
             total = total.saturating_add(k.abs().to_u64().unwrap_or(u64::MAX));
             let (Some(multiple), true) = (multiple, total <= MAX_ANGLE_MULTIPLE) else {
                 self.unsupported(
@@ -477,7 +534,13 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             let Some(&(cos_var, sin_var)) = self.ring.trig.get(&v) else {
                 // Every symbol under a trig function has its pair in the
                 // ring (the checks collect them); anything else is a bug.
-                self.unsupported(arg.span, format!("internal error: no trig variables for `{}`", self.ring.vars[v].name));
+                self.unsupported(
+                    arg.span,
+                    format!(
+                        "internal error: no trig variables for `{}`",
+                        self.ring.vars[v].name
+                    ),
+                );
                 return None;
             };
             angle.push(AngleTerm {
@@ -488,6 +551,17 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         }
         Some(angle)
     }
+}
+
+/// One more than the 64-bit words of the largest coefficient.
+fn coefficient_words(p: &QPoly) -> usize {
+    let bits = p
+        .terms()
+        .iter()
+        .map(|(_, c)| c.numer().bits() + c.denom().bits())
+        .max()
+        .unwrap_or(0);
+    1 + (bits / 64) as usize
 }
 
 fn strip_parens(e: &ast::Expr) -> &ast::Expr {
@@ -562,7 +636,12 @@ pub(crate) fn lower_state<'a>(
 ) -> (Option<StateModel>, Vec<Issue>) {
     let ring = build_ring(g, plan);
     let n = ring.nvars();
-    let mut l = Lowerer::new(g, Some(&plan.scope), &ring, Some((&state.name.name, state.span)));
+    let mut l = Lowerer::new(
+        g,
+        Some(&plan.scope),
+        &ring,
+        Some((&state.name.name, state.span)),
+    );
     let mut ok = true;
     let mut equations = Vec::new();
     let mut assumptions: Vec<Assumption> = Vec::new();

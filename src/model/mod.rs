@@ -55,21 +55,27 @@ pub fn check(file: &ast::File) -> Checked {
 
     let mut model = Model {
         sensors: g.sensors.iter().map(|s| s.name.clone()).collect(),
-        inputs: g.inputs.iter().map(|&s| g.sensors[s].name.clone()).collect(),
-        outputs: g.outputs.iter().map(|&s| g.sensors[s].name.clone()).collect(),
+        inputs: g
+            .inputs
+            .iter()
+            .map(|&s| g.sensors[s].name.clone())
+            .collect(),
+        outputs: g
+            .outputs
+            .iter()
+            .map(|&s| g.sensors[s].name.clone())
+            .collect(),
         ..Model::default()
     };
     for (state, plan) in g.states.iter().zip(&plans) {
         let duplicate_state = g.duplicated.contains(state.name.name.as_str());
-        if plan.tainted || io_missing || duplicate_state {
-            model.skipped.push(state.name.name.clone());
-            continue;
-        }
+        // A state with errors is still lowered, for the problems only the
+        // lowering finds (exponents, trig arguments, sizes).
         let (lowered, found) = lower::lower_state(&g, plan, state);
         issues.extend(found);
         match lowered {
-            Some(m) => model.states.push(m),
-            None => model.skipped.push(state.name.name.clone()),
+            Some(m) if !(plan.tainted || io_missing || duplicate_state) => model.states.push(m),
+            _ => model.skipped.push(state.name.name.clone()),
         }
     }
 

@@ -326,7 +326,8 @@ pub(crate) fn collect_scope<'a>(
                 continue;
             }
             if let Some(top) = g.names.get(id.name.as_str()) {
-                issues.push(duplicate(id, top.span, top.kind.described()).in_state(&state.name.name));
+                issues
+                    .push(duplicate(id, top.span, top.kind.described()).in_state(&state.name.name));
                 continue;
             }
             let index = match kind {
@@ -335,7 +336,9 @@ pub(crate) fn collect_scope<'a>(
                     scope.params.len() - 1
                 }
                 LocalKind::Let => {
-                    let Member::Let(l) = member else { unreachable!() };
+                    let Member::Let(l) = member else {
+                        unreachable!()
+                    };
                     debug_assert_eq!(k, 0);
                     scope.lets.push(l);
                     scope.lets.len() - 1
@@ -363,9 +366,14 @@ pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
 }
 
 /// The closest candidate within a third of the name's length (at least 1
-/// edit); ties go to the earliest candidate.
+/// edit); ties go to the earliest candidate. One-letter names get no
+/// suggestion (every other one-letter name would be "close").
 pub(crate) fn suggest<'c>(name: &str, candidates: &[&'c str]) -> Option<&'c str> {
-    let limit = (name.chars().count() / 3).max(1);
+    let len = name.chars().count();
+    if len < 2 {
+        return None;
+    }
+    let limit = (len / 3).max(1);
     let mut best: Option<(usize, &'c str)> = None;
     for &c in candidates {
         if c == name {
@@ -390,7 +398,8 @@ mod tests {
         assert_eq!(edit_distance("θ", "θ1"), 1);
         assert_eq!(edit_distance("", "abc"), 3);
         assert_eq!(suggest("thta", &["rx", "theta"]), Some("theta"));
-        assert_eq!(suggest("p", &["q", "pp"]), Some("q"));
+        assert_eq!(suggest("p", &["q", "pp"]), None);
+        assert_eq!(suggest("p2", &["p1", "q"]), Some("p1"));
         assert_eq!(suggest("zzz", &["rx", "theta"]), None);
     }
 }
