@@ -2,11 +2,16 @@
 
 use contact_lint::algebra::buchberger::{buchberger, is_groebner_basis_of};
 use contact_lint::algebra::f4::f4;
-use contact_lint::algebra::field::{qq, Field, Zp, Q};
+use contact_lint::algebra::field::{Field, Zp, Q};
 use contact_lint::algebra::gb_pairs::{cmp_exps, divides};
 use contact_lint::algebra::groebner::{groebner_basis, reduce};
 use contact_lint::algebra::reader::{cyclic, katsura, parse_system, System};
-use contact_lint::algebra::{Budget, MonomialOrder, Poly, QPoly};
+use contact_lint::algebra::{Budget, Limit, Monomial, MonomialOrder, Poly, QPoly};
+use proptest::prelude::*;
+use std::collections::HashSet;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::Duration;
 
 fn read(text: &str) -> System {
     parse_system(text).expect("a valid system")
@@ -26,18 +31,341 @@ fn gb_p(s: &System, p: u32) -> Vec<Poly<Zp>> {
     groebner_basis(&s.polys_mod_p(p).unwrap(), &s.order, &Budget::unlimited()).unwrap()
 }
 
+fn lead<F: Field>(p: &Poly<F>, order: &MonomialOrder) -> Vec<u32> {
+    p.leading_term(order).unwrap().0 .0.clone()
+}
+
+/// The number of monomials outside the leading-term ideal (the number of
+/// solutions with multiplicity of a zero-dimensional ideal); `None` past
+/// `cap` (not zero-dimensional, or too many).
+fn standard_monomials<F: Field>(g: &[Poly<F>], order: &MonomialOrder, cap: usize) -> Option<usize> {
+    let leads: Vec<Vec<u32>> = g.iter().map(|p| lead(p, order)).collect();
+    let n = g.first()?.nvars();
+    let mut seen: HashSet<Vec<u32>> = HashSet::new();
+    let mut stack = vec![vec![0u32; n]];
+    if leads.iter().any(|l| divides(l, &stack[0])) {
+        return Some(0);
+    }
+    seen.insert(stack[0].clone());
+    while let Some(m) = stack.pop() {
+        for v in 0..n {
+            let mut e = m.clone();
+            e[v] += 1;
+            if !leads.iter().any(|l| divides(l, &e)) && seen.insert(e.clone()) {
+                if seen.len() > cap {
+                    return None;
+                }
+                stack.push(e);
+            }
+        }
+    }
+    Some(seen.len())
+}
+
+/// Checks every property of a reduced Gröbner basis of `inputs`.
+fn assert_reduced_basis_of<F: Field>(g: &[Poly<F>], inputs: &[Poly<F>], order: &MonomialOrder) {
+    assert!(is_groebner_basis_of(g, inputs, order, &Budget::unlimited()).unwrap());
+    let leads: Vec<Vec<u32>> = g.iter().map(|p| lead(p, order)).collect();
+    for (k, p) in g.iter().enumerate() {
+        assert!(p.leading_term(order).unwrap().1.is_one(), "monic");
+        for (j, l) in leads.iter().enumerate() {
+            if j != k {
+                assert!(!divides(l, &leads[k]), "leading terms minimal");
+            }
+            for (m, _) in p.terms() {
+                if m.0 != leads[k] {
+                    assert!(!divides(l, &m.0), "tails reduced");
+                }
+            }
+        }
+    }
+    for w in leads.windows(2) {
+        assert_eq!(
+            cmp_exps(order, &w[0], &w[1]),
+            std::cmp::Ordering::Less,
+            "ascending leads"
+        );
+    }
+    // And every generator of the basis is in the ideal only if the ideal is
+    // the same: the basis reduces every input to zero (checked above), and
+    // every basis element reduces to zero by the basis computed afresh.
+    let again = buchberger(inputs, order, &Budget::unlimited()).unwrap();
+    for p in g {
+        assert!(reduce(p, &again, order).is_zero());
+    }
+}
+
 #[test]
-fn smoke() {
-    let s = read("vars x, y\nx^3 - 2*x*y, x^2*y - 2*y^2 + x");
+fn textbook_grlex_example() {
+    // Cox–Little–O'Shea, Ch. 2 §7: x^3 - 2xy, x^2y - 2y^2 + x in grlex.
+    let s = read("vars x, y\norder grevlex\nx^3 - 2*x*y, x^2*y - 2*y^2 + x");
     assert_eq!(show(&gb_q(&s), &s), vec!["y^2 - 1/2*x", "x*y", "x^2"]);
     assert_eq!(show(&gb_p(&s, 101), &s), vec!["y^2 + 50*x", "x*y", "x^2"]);
-    let k = read(&katsura(4));
-    let a = gb_p(&k, 32003);
-    let b = buchberger(
-        &k.polys_mod_p(32003).unwrap(),
-        &k.order,
-        &Budget::unlimited(),
+}
+
+#[test]
+fn textbook_lex_example() {
+    // Cox–Little–O'Shea, Ch. 2 §8, Example 2.
+    let s = read("vars x, y, z\norder lex\nx^2 + y + z - 1, x + y^2 + z - 1, x + y + z^2 - 1");
+    assert_eq!(
+        show(&gb_q(&s), &s),
+        vec![
+            "z^6 - 4*z^4 + 4*z^3 - z^2",
+            "y*z^2 + 1/2*z^4 - 1/2*z^2",
+            "y^2 - y - z^2 + z",
+            "x + y + z^2 - 1",
+        ]
+    );
+    let b = buchberger(&s.polys, &s.order, &Budget::unlimited()).unwrap();
+    assert_eq!(gb_q(&s), b);
+}
+
+#[test]
+fn inconsistent_systems_give_the_unit_ideal() {
+    let s = read("vars x, y\nx^2 + y^2 - 1, x - 2, y");
+    let one = vec![QPoly::from_i64(2, 1)];
+    assert_eq!(gb_q(&s), one);
+    assert_eq!(
+        buchberger(&s.polys, &s.order, &Budget::unlimited()).unwrap(),
+        one
+    );
+    assert_eq!(show(&gb_p(&s, 32003), &s), vec!["1"]);
+    let t = read("vars x, y, z\norder lex\nx*y - 1, x*z, z - 1");
+    assert_eq!(show(&gb_q(&t), &t), vec!["1"]);
+}
+
+#[test]
+fn positive_dimensional_ideals() {
+    // The twisted cubic.
+    let s = read("vars x, y, z\ny - x^2, z - x^3");
+    assert_eq!(show(&gb_q(&s), &s), vec!["y^2 - x*z", "x*y - z", "x^2 - y"]);
+    assert_eq!(standard_monomials(&gb_q(&s), &s.order, 1000), None);
+    let lex = read("vars x, y, z\norder lex\ny - x^2, z - x^3");
+    assert_eq!(
+        show(&gb_q(&lex), &lex),
+        vec!["y^3 - z^2", "x*z - y^2", "x*y - z", "x^2 - y"]
+    );
+    // Eliminating x with a block order leaves y^3 - z^2.
+    let blocks = read("vars x, y, z\norder blocks 1 2\ny - x^2, z - x^3");
+    let g = gb_q(&blocks);
+    assert_eq!(show(&g[..1], &blocks), vec!["y^3 - z^2"]);
+    assert_reduced_basis_of(&g, &blocks.polys, &blocks.order);
+    assert_eq!(gb_q(&read("vars x, y\n0")), Vec::<QPoly>::new());
+}
+
+#[test]
+fn katsura_and_cyclic_count_their_solutions_mod_32003() {
+    for (file, count) in [
+        ("katsura6.sys", 64),
+        ("katsura7.sys", 128),
+        ("cyclic6.sys", 156),
+    ] {
+        let s = read(&std::fs::read_to_string(format!("tests/data/{file}")).unwrap());
+        assert_eq!(
+            s.field,
+            contact_lint::algebra::reader::SystemField::Prime(32003)
+        );
+        let g = gb_p(&s, 32003);
+        assert_eq!(
+            standard_monomials(&g, &s.order, 10_000),
+            Some(count),
+            "{file}"
+        );
+        assert!(is_groebner_basis_of(
+            &g,
+            &s.polys_mod_p(32003).unwrap(),
+            &s.order,
+            &Budget::unlimited()
+        )
+        .unwrap());
+    }
+}
+
+#[test]
+fn katsura_over_q_and_its_images() {
+    let s = read(&katsura(4));
+    let g = gb_q(&s);
+    assert_eq!(standard_monomials(&g, &s.order, 10_000), Some(16));
+    assert_eq!(
+        g,
+        buchberger(&s.polys, &s.order, &Budget::unlimited()).unwrap()
+    );
+    let p = 32003;
+    let image: Vec<Poly<Zp>> = g
+        .iter()
+        .map(|f| f.map_coeffs(|c| Zp::from_rational(c, p)).unwrap())
+        .collect();
+    assert_eq!(image, gb_p(&s, p));
+}
+
+#[test]
+fn data_files_are_the_generated_systems() {
+    for (file, text) in [
+        ("katsura6.sys", katsura(6)),
+        ("katsura7.sys", katsura(7)),
+        ("cyclic6.sys", cyclic(6)),
+        ("cyclic7.sys", cyclic(7)),
+    ] {
+        let on_disk = read(&std::fs::read_to_string(format!("tests/data/{file}")).unwrap());
+        assert_eq!(on_disk.polys, read(&text).polys, "{file}");
+    }
+}
+
+/// Regenerates `tests/data/*.sys` (run with `--ignored`).
+#[test]
+#[ignore]
+fn write_data_files() {
+    for (file, text) in [
+        ("katsura6.sys", katsura(6)),
+        ("katsura7.sys", katsura(7)),
+        ("cyclic6.sys", cyclic(6)),
+        ("cyclic7.sys", cyclic(7)),
+    ] {
+        let (head, body) = text.split_once('\n').unwrap();
+        let out = format!("{head}\nfield 32003\norder grevlex\n{body}");
+        std::fs::write(format!("tests/data/{file}"), out).unwrap();
+    }
+}
+
+/// The paper's contact state 1 (eq. 15/16) at q = (3/5, 4/5, 2, -1, 7/3),
+/// cos u10 = 5/13, sin u10 = 12/13, u20 = 1/2: the Taylor coefficients
+/// a00, a10, a11, a20 in p equated to their values at q, with
+/// p1^2 + p2^2 = 1 and z*p2 = 1 for p2 ≠ 0.
+#[test]
+fn contact_state_one() {
+    let vars = "vars p1, p2, p3, p4, p5, z\n";
+    // Numerators of (16); each coefficient is numerator / p2.
+    let numerators = [
+        "p5 - (p1*p3 + p2*p4)*5/13 - (p2*p3 - p1*p4)*12/13 - p1/2",
+        "-(p2*p3 - p1*p4)*5/13 + (p1*p3 + p2*p4)*12/13",
+        "-p1",
+        "(p1*p3 + p2*p4)*5/13 + (p2*p3 - p1*p4)*12/13",
+    ];
+    let q: Vec<Q> = ["3/5", "4/5", "2", "-1", "7/3", "0"]
+        .iter()
+        .map(|v| {
+            read(&format!("vars t\n{v}")).polys[0]
+                .constant_term()
+                .cloned()
+                .unwrap_or_default()
+        })
+        .collect();
+    let p2 = read(&format!("{vars}p2")).polys[0].clone();
+    let mut polys: Vec<QPoly> = numerators
+        .iter()
+        .map(|n| {
+            let num = read(&format!("{vars}{n}")).polys[0].clone();
+            let value = num.eval(&q) / &q[1];
+            num.sub(&p2.scale(&value))
+        })
+        .collect();
+    polys.extend(read(&format!("{vars}p1^2 + p2^2 - 1, z*p2 - 1")).polys);
+    let s = read(&format!("{vars}0"));
+    let g = groebner_basis(&polys, &MonomialOrder::Grevlex, &Budget::unlimited()).unwrap();
+    assert_eq!(
+        show(&g, &s),
+        vec![
+            "p5 - 28/15*z",
+            "p4 + 1",
+            "p3 - 2",
+            "p2 - 16/25*z",
+            "p1 - 12/25*z",
+            "z^2 - 25/16"
+        ]
+    );
+    assert_eq!(
+        standard_monomials(&g, &MonomialOrder::Grevlex, 100),
+        Some(2)
+    );
+    assert_eq!(
+        g,
+        buchberger(&polys, &MonomialOrder::Grevlex, &Budget::unlimited()).unwrap()
+    );
+}
+
+#[test]
+fn budgets_stop_the_engines() {
+    let s = read(&katsura(7));
+    let zp = s.polys_mod_p(32003).unwrap();
+    let tiny = Budget::with_time(Duration::from_millis(1));
+    std::thread::sleep(Duration::from_millis(2));
+    assert!(matches!(f4(&zp, &s.order, &tiny), Err(e) if matches!(e.limit, Limit::Time(_))));
+    assert!(
+        matches!(groebner_basis(&s.polys, &s.order, &tiny), Err(e) if matches!(e.limit, Limit::Time(_)))
+    );
+    let flag = Arc::new(AtomicBool::new(true));
+    let cancelled = Budget::unlimited().cancelled_by(flag);
+    assert!(matches!(buchberger(&zp, &s.order, &cancelled), Err(e) if e.limit == Limit::Cancelled));
+    let pairs = Budget {
+        max_pairs: 3,
+        ..Budget::unlimited()
+    };
+    assert!(matches!(f4(&zp, &s.order, &pairs), Err(e) if e.limit == Limit::Pairs(3)));
+    assert!(matches!(buchberger(&zp, &s.order, &pairs), Err(e) if e.limit == Limit::Pairs(3)));
+    let degree = Budget {
+        max_degree: 3,
+        ..Budget::unlimited()
+    };
+    assert!(matches!(f4(&zp, &s.order, &degree), Err(e) if e.limit == Limit::Degree(3)));
+    let terms = Budget {
+        max_terms: 50,
+        ..Budget::unlimited()
+    };
+    assert!(matches!(f4(&zp, &s.order, &terms), Err(e) if e.limit == Limit::Terms(50)));
+}
+
+fn orders() -> impl Strategy<Value = MonomialOrder> {
+    prop_oneof![
+        Just(MonomialOrder::Grevlex),
+        Just(MonomialOrder::Lex),
+        Just(MonomialOrder::Blocks(vec![1, 2])),
+    ]
+}
+
+/// Up to 3 polynomials in 3 variables with up to 4 terms of degree ≤ 3.
+fn small_system() -> impl Strategy<Value = Vec<Vec<([u32; 3], i64)>>> {
+    let term = (prop::array::uniform3(0u32..=2), -5i64..=5);
+    prop::collection::vec(prop::collection::vec(term, 1..=4), 1..=3)
+}
+
+fn to_poly<F: Field>(terms: &[([u32; 3], i64)], one: &F) -> Poly<F> {
+    Poly::from_terms(
+        3,
+        terms
+            .iter()
+            .map(|(e, c)| (Monomial(e.to_vec()), one.from_i64_like(*c))),
     )
-    .unwrap();
-    assert_eq!(a, b);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn f4_equals_buchberger_mod_101(sys in small_system(), order in orders()) {
+        let one = Zp::new(1, 101);
+        let polys: Vec<Poly<Zp>> = sys.iter().map(|t| to_poly(t, &one)).collect();
+        let a = f4(&polys, &order, &Budget::unlimited()).unwrap();
+        let b = buchberger(&polys, &order, &Budget::unlimited()).unwrap();
+        prop_assert_eq!(&a, &b);
+        assert_reduced_basis_of(&a, &polys, &order);
+    }
+
+    #[test]
+    fn modular_equals_buchberger_over_q(sys in small_system(), order in orders()) {
+        let one = Q::from_integer(1.into());
+        let polys: Vec<QPoly> = sys.iter().map(|t| to_poly(t, &one)).collect();
+        let budget = Budget::with_time(Duration::from_secs(5));
+        let Ok(b) = buchberger(&polys, &order, &budget) else {
+            return Err(TestCaseError::reject("coefficient growth"));
+        };
+        let a = groebner_basis(&polys, &order, &Budget::unlimited()).unwrap();
+        prop_assert_eq!(&a, &b);
+        assert_reduced_basis_of(&a, &polys, &order);
+        // Its image modulo a large prime is the basis computed there.
+        let p = 1_000_000_007;
+        if let Some(image) = a.iter().map(|f| f.map_coeffs(|c| Zp::from_rational(c, p))).collect::<Option<Vec<_>>>() {
+            let zp: Vec<Poly<Zp>> = polys.iter().map(|f| f.map_coeffs(|c| Zp::from_rational(c, p)).unwrap()).collect();
+            prop_assert_eq!(image, f4(&zp, &order, &Budget::unlimited()).unwrap());
+        }
+    }
 }

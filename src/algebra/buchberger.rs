@@ -332,6 +332,31 @@ pub fn remainder<F: Field>(f: &Poly<F>, g: &[Poly<F>], order: &MonomialOrder) ->
     SortedPoly { terms: r }.to_poly(f.nvars())
 }
 
+/// `remainder` within a budget.
+pub fn remainder_within<F: Field>(
+    f: &Poly<F>,
+    g: &[Poly<F>],
+    order: &MonomialOrder,
+    budget: &Budget,
+) -> Result<Poly<F>, Exceeded> {
+    let mut monic: Vec<SortedPoly<F>> = g
+        .iter()
+        .filter(|p| !p.is_zero())
+        .map(|p| SortedPoly::from_poly(p, order))
+        .collect();
+    for p in &mut monic {
+        p.make_monic();
+    }
+    let reducers = Reducers::new(monic.iter().collect());
+    let r = normal_form(
+        SortedPoly::from_poly(f, order).terms,
+        &reducers,
+        order,
+        budget,
+    )?;
+    Ok(SortedPoly { terms: r }.to_poly(f.nvars()))
+}
+
 /// Whether `g` is a Gröbner basis (every S-pair left by the Gebauer–Möller
 /// criteria reduces to zero) and every polynomial of `inputs` reduces to
 /// zero by it, i.e. `g` is a Gröbner basis of an ideal containing `inputs`.

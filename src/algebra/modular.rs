@@ -73,8 +73,17 @@ fn image(f: &Poly<Q>, p: u32) -> Option<Poly<Zp>> {
     f.map_coeffs(|c| Zp::from_rational(c, p))
 }
 
-/// One basis element as a map from exponent vector to a residue.
-type Residues = BTreeMap<Vec<u32>, BigInt>;
+/// A coefficient being lifted: its residue modulo the product of the
+/// primes so far, and its rational reconstruction once one was found and
+/// every later prime agreed with it.
+#[derive(Clone)]
+struct Coefficient {
+    residue: BigInt,
+    rational: Option<BigRational>,
+}
+
+/// One basis element as a map from exponent vector to a coefficient.
+type Residues = BTreeMap<Vec<u32>, Coefficient>;
 
 /// The CRT accumulation of the images with one set of leading monomials.
 struct Lift {
@@ -94,7 +103,15 @@ impl Lift {
                 .map(|g| {
                     g.terms()
                         .iter()
-                        .map(|(m, c)| (m.0.clone(), BigInt::from(c.value)))
+                        .map(|(m, c)| {
+                            (
+                                m.0.clone(),
+                                Coefficient {
+                                    residue: BigInt::from(c.value),
+                                    rational: None,
+                                },
+                            )
+                        })
                         .collect()
                 })
                 .collect(),
@@ -119,16 +136,27 @@ impl Lift {
                 .collect();
             for (m, x) in acc.iter_mut() {
                 let v = values.remove(m.as_slice()).unwrap_or(0) as u64;
-                let xm = (&*x % &pb).to_u64().expect("small");
+                if let Some(r) = &x.rational {
+                    if Zp::from_rational(r, p).map(|z| z.value as u64) != Some(v) {
+                        x.rational = None;
+                    }
+                }
+                let xm = (&x.residue % &pb).to_u64().expect("small");
                 let t = (v + p as u64 - xm) % p as u64 * m_inv % p as u64;
                 if t != 0 {
-                    *x += &self.modulus * BigInt::from(t);
+                    x.residue += &self.modulus * BigInt::from(t);
                 }
             }
             // Monomials new in this image had residue 0 so far.
             for (m, v) in values {
                 let t = v as u64 * m_inv % p as u64;
-                acc.insert(m.to_vec(), &self.modulus * BigInt::from(t));
+                acc.insert(
+                    m.to_vec(),
+                    Coefficient {
+                        residue: &self.modulus * BigInt::from(t),
+                        rational: None,
+                    },
+                );
             }
         }
         self.modulus *= pb;
@@ -136,24 +164,35 @@ impl Lift {
     }
 
     /// Rational reconstruction of every coefficient; `None` if one fails.
-    fn reconstruct(&self, nvars: usize) -> Option<Vec<Poly<Q>>> {
+    /// Coefficients already reconstructed (and confirmed by every later
+    /// prime) are kept, so each is reconstructed about once.
+    fn reconstruct(&mut self, nvars: usize) -> Option<Vec<Poly<Q>>> {
         let bound = (&self.modulus / BigInt::from(2)).sqrt();
-        self.elements
-            .iter()
-            .map(|acc| {
-                let mut terms = Vec::with_capacity(acc.len());
-                for (m, x) in acc {
-                    if x.is_zero() {
-                        continue;
-                    }
-                    terms.push((
-                        Monomial(m.clone()),
-                        rational_reconstruction(x, &self.modulus, &bound)?,
-                    ));
+        for acc in self.elements.iter_mut() {
+            for x in acc.values_mut() {
+                if x.rational.is_none() {
+                    x.rational = Some(if x.residue.is_zero() {
+                        BigRational::zero()
+                    } else {
+                        rational_reconstruction(&x.residue, &self.modulus, &bound)?
+                    });
                 }
-                Some(Poly::from_terms(nvars, terms))
-            })
-            .collect()
+            }
+        }
+        Some(
+            self.elements
+                .iter()
+                .map(|acc| {
+                    Poly::from_terms(
+                        nvars,
+                        acc.iter().filter_map(|(m, x)| {
+                            let r = x.rational.clone().expect("reconstructed");
+                            (!Zero::is_zero(&r)).then(|| (Monomial(m.clone()), r))
+                        }),
+                    )
+                })
+                .collect(),
+        )
     }
 }
 
@@ -228,9 +267,9 @@ pub fn groebner_q(
         let basis = f4(&images, order, budget)?;
         // A lift waiting for its confirming prime.
         if let Some(candidate) = pending.take() {
-            if agrees_mod(&candidate, &basis, p)
-                && is_groebner_basis_of(&candidate, &inputs, order, budget)?
-            {
+            let agree = agrees_mod(&candidate, &basis, p);
+            let ok = agree && verify(&candidate, &inputs, order, budget)?;
+            if ok {
                 let mut out = candidate;
                 out.sort_by(|a, b| {
                     cmp_exps(
@@ -247,10 +286,38 @@ pub fn groebner_q(
             Some(k) => groups[k].add(&basis, p),
             None => groups.push(Lift::new(&basis, p, order)),
         }
-        let best = groups.iter().max_by_key(|g| g.primes).expect("non-empty");
+        let best = groups
+            .iter_mut()
+            .max_by_key(|g| g.primes)
+            .expect("non-empty");
         if best.leads == leads {
             pending = best.reconstruct(nvars);
         }
     }
     unreachable!("ran out of primes below 2^31")
+}
+
+/// Bases with at most this many terms get the full exact S-pair check.
+pub const EXACT_CHECK_TERMS: usize = 400;
+
+/// The exact part of the acceptance test (see the module comment): every
+/// input reduces to zero over Q, and for bases up to `EXACT_CHECK_TERMS`
+/// terms every S-pair does too.
+fn verify(
+    candidate: &[Poly<Q>],
+    inputs: &[Poly<Q>],
+    order: &MonomialOrder,
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    let terms: usize = candidate.iter().map(|g| g.len()).sum();
+    if terms <= EXACT_CHECK_TERMS {
+        return is_groebner_basis_of(candidate, inputs, order, budget);
+    }
+    for f in inputs {
+        budget.check()?;
+        if !super::buchberger::remainder_within(f, candidate, order, budget)?.is_zero() {
+            return Ok(false);
+        }
+    }
+    Ok(true)
 }
