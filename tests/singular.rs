@@ -1,0 +1,91 @@
+//! Our reduced bases against Singular's (`std` under `option(redSB)`), over
+//! Z/32003 and Q. Skips, saying so, when `Singular` is not on PATH.
+
+#[path = "common/singular.rs"]
+mod singular;
+
+use contact_lint::algebra::field::Zp;
+use contact_lint::algebra::groebner::groebner_basis;
+use contact_lint::algebra::reader::{cyclic, katsura, parse_system, System};
+use contact_lint::algebra::{Budget, Poly, QPoly};
+
+fn systems() -> Vec<(&'static str, System)> {
+    let text = [
+        (
+            "textbook",
+            "vars x, y\nx^3 - 2*x*y, x^2*y - 2*y^2 + x".to_string(),
+        ),
+        (
+            "lex",
+            "vars x, y, z\norder lex\nx^2 + y + z - 1, x + y^2 + z - 1, x + y + z^2 - 1"
+                .to_string(),
+        ),
+        (
+            "blocks",
+            "vars x, y, z, w\norder blocks 2 2\nx^2 - y*w + 3, x*y - z^2, y^3 - 2/3*x*w + z"
+                .to_string(),
+        ),
+        (
+            "twisted cubic",
+            "vars x, y, z\ny - x^2, z - x^3".to_string(),
+        ),
+        ("unit", "vars x, y\nx*y - 1, x^2, y + 5".to_string()),
+        ("katsura-5", katsura(5)),
+        ("cyclic-5", cyclic(5)),
+    ];
+    text.into_iter()
+        .map(|(n, t)| (n, parse_system(&t).unwrap()))
+        .collect()
+}
+
+fn ours_mod(sys: &System, p: u32) -> Vec<Poly<Zp>> {
+    groebner_basis(
+        &sys.polys_mod_p(p).unwrap(),
+        &sys.order,
+        &Budget::unlimited(),
+    )
+    .unwrap()
+}
+
+fn mod_p(g: &[QPoly], p: u32) -> Vec<Poly<Zp>> {
+    g.iter()
+        .map(|f| f.map_coeffs(|c| Zp::from_rational(c, p)).unwrap())
+        .collect()
+}
+
+fn sorted(mut v: Vec<String>) -> Vec<String> {
+    v.sort();
+    v
+}
+
+#[test]
+fn bases_agree_with_singular() {
+    if !singular::available() {
+        println!("skipped: Singular is not on PATH");
+        return;
+    }
+    let p = 32003;
+    for (name, sys) in systems() {
+        let theirs = singular::reduced_basis(&sys, "32003").expect("Singular ran");
+        let ours = ours_mod(&sys, p);
+        let show = |g: &[Poly<Zp>]| {
+            sorted(
+                g.iter()
+                    .map(|f| f.display_with(&sys.vars, &sys.order))
+                    .collect(),
+            )
+        };
+        assert_eq!(show(&ours), show(&mod_p(&theirs, p)), "{name} mod {p}");
+
+        let theirs_q = singular::reduced_basis(&sys, "0").expect("Singular ran");
+        let ours_q = groebner_basis(&sys.polys, &sys.order, &Budget::unlimited()).unwrap();
+        let show_q = |g: &[QPoly]| {
+            sorted(
+                g.iter()
+                    .map(|f| f.display_with(&sys.vars, &sys.order))
+                    .collect(),
+            )
+        };
+        assert_eq!(show_q(&ours_q), show_q(&theirs_q), "{name} over Q");
+    }
+}
