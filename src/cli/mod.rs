@@ -1,7 +1,127 @@
 //! The command line: check, analyze, explain, export, lsp.
-// TODO(issue 2)
+//!
+//! Exit codes: 0 nothing at error severity, 1 error diagnostics, 2 usage,
+//! I/O or internal failure.
+
+pub mod analyze;
+pub mod args;
+pub mod check;
+pub mod inputs;
+pub mod lint;
+
+use crate::analysis::Options;
+use crate::diagnostics::rules;
+use args::{AnalysisArgs, Cli, Command};
+use clap::Parser;
 
 /// Runs the CLI with the process arguments; returns the exit code.
 pub fn main() -> i32 {
-    0
+    run(std::env::args_os().collect())
+}
+
+/// Runs the CLI with these arguments (the first is the program name).
+pub fn run(args: Vec<std::ffi::OsString>) -> i32 {
+    let cli = match Cli::try_parse_from(args::with_default_command(args)) {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { 2 } else { 0 };
+        }
+    };
+    match cli.command {
+        Command::Check(a) => check::run(&a),
+        Command::Analyze(a) => analyze::run(&a),
+        Command::Explain { rule } => explain(&rule),
+        Command::Export(a) => export(&a),
+        Command::Lsp => crate::lsp::serve_stdio(),
+    }
+}
+
+pub fn options(a: &AnalysisArgs) -> Options {
+    let mut options = Options::default();
+    if let Some(seed) = a.seed {
+        options.seed = seed;
+    }
+    if let Some(limit) = a.timeout {
+        options.budget = crate::algebra::Budget::with_time(limit);
+    }
+    options
+}
+
+/// Prints to stdout, ignoring a closed pipe (`contact-lint ... | head`).
+pub fn print(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = out.write_all(text.as_bytes());
+    let _ = out.flush();
+}
+
+fn explain(name: &str) -> i32 {
+    match rules::rule(name) {
+        Some(rule) => {
+            print(&rules::explain(rule));
+            0
+        }
+        None => {
+            let mut list = String::new();
+            for r in rules::RULES {
+                list.push_str(&format!("  {:<26} {}\n", r.name, r.summary));
+            }
+            eprint!("contact-lint: unknown rule `{name}`. The rules are:\n{list}");
+            2
+        }
+    }
+}
+
+fn export(a: &args::ExportArgs) -> i32 {
+    use crate::analysis::export::{export, ExportTarget};
+    use crate::diagnostics::collect;
+    let bytes = match std::fs::read(&a.file) {
+        Ok(b) => b,
+        Err(e) => {
+            eprintln!("contact-lint: cannot read {}: {e}", a.file.display());
+            return 2;
+        }
+    };
+    let text = String::from_utf8_lossy(&bytes);
+    let (parse, checked, front) = collect::front_end(&text);
+    let model = collect::analyzable(&parse, &checked, &front);
+    let state = model
+        .as_ref()
+        .and_then(|m| m.states.iter().find(|s| s.name == a.state));
+    let (Some(model), Some(state)) = (model.as_ref(), state) else {
+        let declared = parse
+            .file
+            .items
+            .iter()
+            .any(|i| matches!(i, crate::syntax::ast::Item::State(s) if s.name.name == a.state));
+        if declared {
+            eprintln!(
+                "contact-lint: state `{}` has errors; run `contact-lint check {}`",
+                a.state,
+                a.file.display()
+            );
+        } else {
+            eprintln!(
+                "contact-lint: no state `{}` in {}",
+                a.state,
+                a.file.display()
+            );
+        }
+        return 2;
+    };
+    let target = match a.to {
+        args::ExportTo::Singular => ExportTarget::Singular,
+        args::ExportTo::Macaulay2 => ExportTarget::Macaulay2,
+    };
+    match export(model, state, target, &collect::fresh(&options(&a.analysis))) {
+        Ok(script) => {
+            print(&script);
+            0
+        }
+        Err(e) => {
+            eprintln!("contact-lint: cannot export `{}`: {e}", a.state);
+            2
+        }
+    }
 }

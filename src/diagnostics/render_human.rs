@@ -131,11 +131,8 @@ mod imp {
         style: &HumanStyle,
     ) -> String {
         let normalized = Normalized::new(text);
-        let source = Windowed {
-            name: path,
-            index: LineIndex::new(&normalized.text),
-            text: &normalized.text,
-        };
+        let normalized_index = LineIndex::new(&normalized.text);
+        let original_index = LineIndex::new(text);
         let theme = if style.color {
             GraphicalTheme::unicode()
         } else {
@@ -146,7 +143,18 @@ mod imp {
             .with_links(false);
         let mut out = String::new();
         for d in diagnostics {
-            let report = Report::new(d, &normalized, &source);
+            // miette's `file:line:col` header counts bytes of the text it
+            // sees; give it the column in characters of the original.
+            let column = original_index
+                .line_col(text, d.span.start, ColumnUnit::Char)
+                .col;
+            let source = Windowed {
+                name: path,
+                text: &normalized.text,
+                index: &normalized_index,
+                header: (normalized.map(d.span.start), column as usize),
+            };
+            let report = Report::new(d, &normalized, source);
             if handler.render_report(&mut out, &report).is_err() {
                 // A span miette cannot place: fall back to the plain form.
                 out.push_str(&format!("{}: {}: {}\n", path, d.rule, d.message));
@@ -161,11 +169,11 @@ mod imp {
         d: &'a Diagnostic,
         labels: Vec<LabeledSpan>,
         help: Option<String>,
-        source: &'a Windowed<'a>,
+        source: Windowed<'a>,
     }
 
     impl<'a> Report<'a> {
-        fn new(d: &'a Diagnostic, n: &Normalized, source: &'a Windowed<'a>) -> Report<'a> {
+        fn new(d: &'a Diagnostic, n: &Normalized, source: Windowed<'a>) -> Report<'a> {
             let span = |s: crate::syntax::Span| {
                 let start = n.map(s.start);
                 let end = n.map(s.end).max(start);
@@ -225,7 +233,7 @@ mod imp {
                 .map(|h| Box::new(h) as Box<dyn fmt::Display + 'b>)
         }
         fn source_code(&self) -> Option<&dyn SourceCode> {
-            Some(self.source)
+            Some(&self.source)
         }
         fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
             Some(Box::new(self.labels.iter().cloned()))
@@ -238,7 +246,9 @@ mod imp {
     struct Windowed<'a> {
         name: &'a str,
         text: &'a str,
-        index: LineIndex,
+        index: &'a LineIndex,
+        /// The primary span's start and its 0-based column in characters.
+        header: (usize, usize),
     }
 
     impl SourceCode for Windowed<'_> {
@@ -267,6 +277,11 @@ mod imp {
             let inner = SourceSpan::from(start - from..end - from);
             let contents = window.read_span(&inner, before, after)?;
             let data = contents.data();
+            let column = if before == 0 && after == 0 && start == self.header.0 {
+                self.header.1
+            } else {
+                contents.column()
+            };
             Ok(Box::new(MietteSpanContents::new_named(
                 self.name.to_string(),
                 data,
@@ -274,7 +289,7 @@ mod imp {
                     contents.span().offset() + from..contents.span().offset() + from + data.len(),
                 ),
                 contents.line() + first,
-                contents.column(),
+                column,
                 contents.line_count(),
             )))
         }

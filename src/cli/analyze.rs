@@ -1,0 +1,222 @@
+//! `contact-lint analyze`: the full report, as text or as the stable JSON of
+//! SPEC §5 (`contact-lint/analysis/v1`).
+
+use super::args::{AnalyzeArgs, AnalyzeFormat};
+use super::lint::{lint, Linted};
+use crate::analysis::{FileReport, PairVerdict, ParamReport, StateReport, TaylorTable};
+use crate::diagnostics::render_json::diagnostic_json;
+use crate::diagnostics::Located;
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+pub const SCHEMA: &str = "contact-lint/analysis/v1";
+
+pub fn run(a: &AnalyzeArgs) -> i32 {
+    let session = lint(&a.paths, &super::options(&a.analysis));
+    for f in &session.failures {
+        eprintln!("contact-lint: {f}");
+    }
+    let text = match a.format {
+        AnalyzeFormat::Json => {
+            let mut s = serde_json::to_string_pretty(&json_report(&session.files))
+                .expect("JSON values always serialize");
+            s.push('\n');
+            s
+        }
+        AnalyzeFormat::Text => {
+            let mut out = String::new();
+            for f in &session.files {
+                out.push_str(&text_report(f));
+            }
+            out.push_str(&super::check::human(
+                &session.outputs(),
+                &session,
+                &super::check::terminal_style(),
+            ));
+            out
+        }
+    };
+    super::print(&text);
+    session.exit_code()
+}
+
+/// The SPEC §5 document for these files.
+pub fn json_report(files: &[Linted]) -> Value {
+    let files: Vec<Value> = files.iter().map(file_json).collect();
+    json!({"schema": SCHEMA, "files": files})
+}
+
+fn file_json(f: &Linted) -> Value {
+    let at = Located::new(&f.collected.text);
+    let empty = FileReport::default();
+    let report = f.collected.report.as_ref().unwrap_or(&empty);
+    let model = &f.collected.checked.model;
+    let diagnostics: Vec<Value> = f
+        .collected
+        .diagnostics
+        .iter()
+        .map(|d| diagnostic_json(d, &at))
+        .collect();
+    let skipped: Vec<&String> = model
+        .states
+        .iter()
+        .map(|s| &s.name)
+        .chain(&model.skipped)
+        .filter(|n| !report.states.iter().any(|s| &s.name == *n))
+        .collect();
+    json!({
+        "path": f.name,
+        "analyzed": f.collected.report.is_some(),
+        "inputs": model.inputs,
+        "outputs": model.outputs,
+        "states": report.states.iter().map(state_json).collect::<Vec<_>>(),
+        "skipped_states": skipped,
+        "pairs": report.pairs.iter().map(|p| {
+            let mut v = json!({
+                "states": p.states,
+                "verdict": p.verdict.as_str(),
+                "witness": p.witness,
+                "notes": p.notes,
+            });
+            if let PairVerdict::Nested { special, general } = &p.verdict {
+                v["special"] = json!(special);
+                v["general"] = json!(general);
+            }
+            v
+        }).collect::<Vec<_>>(),
+        "diagnostics": diagnostics,
+    })
+}
+
+fn param_json(p: &ParamReport) -> Value {
+    json!({
+        "name": p.name,
+        "identifiability": p.identifiability.as_str(),
+        "values": p.values,
+        "images": p.images,
+    })
+}
+
+fn taylor_json(t: &TaylorTable) -> Value {
+    let coefficients: Vec<Value> = t
+        .coefficients
+        .iter()
+        .map(|c| json!({"output": c.output, "index": c.index, "value": c.value, "decisive": c.decisive}))
+        .collect();
+    json!({
+        "inputs": t.inputs,
+        "outputs": t.outputs,
+        "min_order": t.min_order,
+        "order_used": t.order_used,
+        "coefficients": coefficients,
+    })
+}
+
+fn state_json(s: &StateReport) -> Value {
+    json!({
+        "name": s.name,
+        "identifiability": s.identifiability.as_str(),
+        "solutions": s.solutions,
+        "params": s.params.iter().map(param_json).collect::<Vec<_>>(),
+        "exact": s.exact,
+        "taylor": taylor_json(&s.taylor),
+        "forms": s.forms.iter().map(|f| json!({"output": f.output, "text": f.text, "explicit": f.explicit})).collect::<Vec<_>>(),
+        "solution_maps": s.solution_maps,
+        "combinations": s.combinations,
+        "suggestion": s.suggestion.as_ref().map(|g| json!({"text": g.text, "fixes": g.fixes})),
+        "notes": s.notes,
+    })
+}
+
+fn count(n: Option<u64>, what: &str) -> String {
+    match n {
+        Some(1) => format!("1 {what}"),
+        Some(n) => format!("{n} {what}s"),
+        None => format!("infinitely many or unknown {what}s"),
+    }
+}
+
+/// The human-readable report of one file (before its diagnostics).
+pub fn text_report(f: &Linted) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "{}", f.name);
+    let Some(report) = &f.collected.report else {
+        let _ = writeln!(out, "  not analysed: fix the errors below first\n");
+        return out;
+    };
+    for s in &report.states {
+        let _ = writeln!(
+            out,
+            "  state {}: {} ({}{})",
+            s.name,
+            s.identifiability.as_str(),
+            count(s.solutions, "solution"),
+            if s.exact { "" } else { ", order-limited" }
+        );
+        for p in &s.params {
+            let images = if p.images.is_empty() {
+                String::new()
+            } else {
+                format!("; {} -> {}", p.name, p.images.join(" | "))
+            };
+            let _ = writeln!(
+                out,
+                "    {}: {} ({}){images}",
+                p.name,
+                p.identifiability.as_str(),
+                count(p.values, "value")
+            );
+        }
+        for form in &s.forms {
+            let _ = writeln!(out, "    output: {}", form.text);
+        }
+        for m in &s.solution_maps {
+            let _ = writeln!(out, "    other solution: {m}");
+        }
+        for c in &s.combinations {
+            let _ = writeln!(out, "    identifiable combination: {c}");
+        }
+        if let Some(g) = &s.suggestion {
+            let _ = writeln!(out, "    suggestion: {}", g.text);
+        }
+        let t = &s.taylor;
+        if !t.coefficients.is_empty() {
+            let _ = writeln!(
+                out,
+                "    Taylor coefficients (minimum order {}, used {}):",
+                t.min_order, t.order_used
+            );
+            for c in &t.coefficients {
+                let index: Vec<String> = c.index.iter().map(u32::to_string).collect();
+                let _ = writeln!(
+                    out,
+                    "      {}[{}] = {}{}",
+                    c.output,
+                    index.join(","),
+                    c.value,
+                    if c.decisive { "  (decisive)" } else { "" }
+                );
+            }
+        }
+        for n in &s.notes {
+            let _ = writeln!(out, "    note: {n}");
+        }
+    }
+    for p in &report.pairs {
+        let verdict = match &p.verdict {
+            PairVerdict::Nested { special, general } => {
+                format!("nested ({special} is special, {general} general)")
+            }
+            v => v.as_str().to_string(),
+        };
+        let _ = writeln!(out, "  {} / {}: {verdict}", p.states[0], p.states[1]);
+        if let Some(w) = &p.witness {
+            let _ = writeln!(out, "    witness: {w}");
+        }
+        for n in &p.notes {
+            let _ = writeln!(out, "    note: {n}");
+        }
+    }
+    out.push('\n');
+    out
+}

@@ -1,0 +1,127 @@
+//! The command-line grammar (clap derive).
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "contact-lint",
+    version,
+    about = "Lints .contact models: exact identifiability and distinguishability of robot contact states",
+    after_help = "With a path as the first argument, `check` is implied: `contact-lint examples/`."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Lint files and directories (every `*.contact` below); `-` reads stdin.
+    Check(CheckArgs),
+    /// The full analysis report of each file.
+    Analyze(AnalyzeArgs),
+    /// What a rule means, with an example.
+    Explain {
+        /// A rule name, e.g. `local-identifiability`.
+        rule: String,
+    },
+    /// Write a state's identifiability ideal as a script for another
+    /// computer algebra system.
+    Export(ExportArgs),
+    /// Run the language server on stdin/stdout.
+    Lsp,
+}
+
+#[derive(Debug, Args)]
+pub struct AnalysisArgs {
+    /// Seed of the generator of generic points (the default is fixed).
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+    /// Time limit for each state and each pair, in seconds.
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    pub timeout: Option<std::time::Duration>,
+}
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// Files or directories; `-` for stdin.
+    #[arg(required = true, value_name = "PATH")]
+    pub paths: Vec<PathBuf>,
+    #[arg(long, value_enum, default_value_t = CheckFormat::Human)]
+    pub format: CheckFormat,
+    #[command(flatten)]
+    pub analysis: AnalysisArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct AnalyzeArgs {
+    /// Files or directories; `-` for stdin.
+    #[arg(required = true, value_name = "FILE")]
+    pub paths: Vec<PathBuf>,
+    #[arg(long, value_enum, default_value_t = AnalyzeFormat::Text)]
+    pub format: AnalyzeFormat,
+    #[command(flatten)]
+    pub analysis: AnalysisArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    pub file: PathBuf,
+    /// The state to export.
+    #[arg(long, value_name = "NAME")]
+    pub state: String,
+    #[arg(long, value_enum)]
+    pub to: ExportTo,
+    #[command(flatten)]
+    pub analysis: AnalysisArgs,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CheckFormat {
+    Human,
+    Json,
+    Sarif,
+    Github,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum AnalyzeFormat {
+    Text,
+    Json,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ExportTo {
+    Singular,
+    Macaulay2,
+}
+
+fn parse_seconds(text: &str) -> Result<std::time::Duration, String> {
+    let seconds: f64 = text
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number of seconds"))?;
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= 86_400.0) {
+        return Err(format!(
+            "{text}: the timeout must be positive and at most one day"
+        ));
+    }
+    Ok(std::time::Duration::from_secs_f64(seconds))
+}
+
+/// The subcommand names, for the implied `check`.
+pub const SUBCOMMANDS: &[&str] = &["check", "analyze", "explain", "export", "lsp", "help"];
+
+/// Inserts `check` when the first argument is a path (or a `check` option).
+pub fn with_default_command(mut args: Vec<std::ffi::OsString>) -> Vec<std::ffi::OsString> {
+    if let Some(first) = args.get(1).and_then(|a| a.to_str().map(str::to_string)) {
+        let is_global_flag = matches!(first.as_str(), "-h" | "--help" | "-V" | "--version");
+        if !SUBCOMMANDS.contains(&first.as_str()) && !is_global_flag {
+            args.insert(1, "check".into());
+        }
+    } else if args.len() > 1 {
+        // A non-UTF-8 first argument can only be a path.
+        args.insert(1, "check".into());
+    }
+    args
+}

@@ -1,0 +1,128 @@
+//! Runs the diagnostics pipeline over the command line's inputs, with the
+//! configuration that applies to each.
+
+use super::inputs::{self, Input};
+use crate::analysis::Options;
+use crate::diagnostics::config::{self, Config, Loaded};
+use crate::diagnostics::{collect_bytes, Collected, FileDiagnostics, Severity};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+pub struct Linted {
+    pub input: Input,
+    pub name: String,
+    pub collected: Collected,
+}
+
+/// The result of linting every input.
+pub struct Session {
+    pub files: Vec<Linted>,
+    /// Every configuration file used, with its problems.
+    pub configs: Vec<(String, Loaded)>,
+    /// Paths that could not be read (exit code 2).
+    pub failures: Vec<String>,
+}
+
+impl Session {
+    /// Inputs plus configuration files with problems, in output order.
+    pub fn outputs(&self) -> Vec<FileDiagnostics<'_>> {
+        let configs = self
+            .configs
+            .iter()
+            .filter(|(_, l)| !l.problems.is_empty())
+            .map(|(name, l)| FileDiagnostics {
+                path: name,
+                text: &l.text,
+                diagnostics: &l.problems,
+            });
+        let files = self.files.iter().map(|f| FileDiagnostics {
+            path: &f.name,
+            text: &f.collected.text,
+            diagnostics: &f.collected.diagnostics,
+        });
+        configs.chain(files).collect()
+    }
+
+    /// 2 for an unreadable input, 1 for an error diagnostic, else 0.
+    pub fn exit_code(&self) -> i32 {
+        if !self.failures.is_empty() {
+            2
+        } else if self
+            .outputs()
+            .iter()
+            .any(|f| f.diagnostics.iter().any(|d| d.severity == Severity::Error))
+        {
+            1
+        } else {
+            0
+        }
+    }
+}
+
+/// Lints every path (files, directories, `-`).
+pub fn lint(paths: &[PathBuf], options: &Options) -> Session {
+    let (inputs, mut failures) = inputs::expand(paths);
+    let mut configs = Configs::default();
+    let mut files = Vec::new();
+    for input in inputs {
+        let bytes = match input.read() {
+            Ok(b) => b,
+            Err(e) => {
+                failures.push(format!("cannot read {}: {e}", input.display()));
+                continue;
+            }
+        };
+        let config = match configs.for_dir(&input.config_dir()) {
+            Ok(c) => c,
+            Err(message) => {
+                failures.push(message);
+                Config::default()
+            }
+        };
+        let collected = collect_bytes(&bytes, &config, options);
+        files.push(Linted {
+            name: input.display(),
+            input,
+            collected,
+        });
+    }
+    Session {
+        files,
+        configs: configs.loaded.into_values().collect(),
+        failures,
+    }
+}
+
+/// Configuration files read so far, each parsed once.
+#[derive(Default)]
+struct Configs {
+    /// By path of the TOML file; the key is also the display name.
+    loaded: BTreeMap<PathBuf, (String, Loaded)>,
+}
+
+impl Configs {
+    fn for_dir(&mut self, dir: &Path) -> Result<Config, String> {
+        let Some(path) = config::discover(dir) else {
+            return Ok(Config::default());
+        };
+        if let Some((_, l)) = self.loaded.get(&path) {
+            return Ok(l.config.clone());
+        }
+        let loaded =
+            config::load(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let config = loaded.config.clone();
+        let name = display_path(&path);
+        self.loaded.insert(path, (name, loaded));
+        Ok(config)
+    }
+}
+
+/// A path relative to the working directory when it lies below it.
+fn display_path(path: &Path) -> String {
+    std::env::current_dir()
+        .ok()
+        .and_then(|cwd| path.strip_prefix(cwd).ok().map(Path::to_path_buf))
+        .unwrap_or_else(|| path.to_path_buf())
+        .display()
+        .to_string()
+}

@@ -1,0 +1,552 @@
+//! The diagnostics layer on hand-built inputs: conversions from analysis
+//! reports (messages, help, fixes), allow comments, configuration, and a
+//! snapshot of each renderer for one file with several diagnostics (CRLF
+//! line endings, a tab, Unicode identifiers).
+
+use contact_lint::analysis::{
+    FileReport, Identifiability, PairReport, PairVerdict, ParamReport, StateReport,
+    SuggestedAssumption, TaylorTable,
+};
+use contact_lint::diagnostics::render_human::{self, HumanStyle};
+use contact_lint::diagnostics::suppress::Suppressions;
+use contact_lint::diagnostics::{
+    collect, config, convert, render_github, render_json, render_sarif, Config, Diagnostic,
+    FileDiagnostics, Severity,
+};
+use contact_lint::model::{Model, Param, StateModel};
+use contact_lint::syntax::ast::{self, Expr, ExprKind, Ident};
+use contact_lint::syntax::Span;
+
+const TEXT: &str = concat!(
+    "sensor rx, ry, θ, ω\r\n",
+    "input θ, rx\r\n",
+    "output ry\r\n",
+    "\r\n",
+    "state vertex_on_edge {\r\n",
+    "    param p1, p2\r\n",
+    "    param p5, c\r\n",
+    "    constraint p5 - p1*cos(θ) - p1*rx - p2*ry = 0\r\n",
+    "\tassume p2 !! 0\r\n",
+    "}\r\n",
+    "\r\n",
+    "state edge_on_vertex {\r\n",
+    "    param q1, q2, q5\r\n",
+    "    constraint q5 - q1*rx - q2*ry = 0\r\n",
+    "    constraint q1 + z = 1\r\n",
+    "}\r\n",
+);
+
+/// The span of the `n`-th (0-based) occurrence of `needle` in `TEXT`.
+fn span_of(needle: &str, n: usize) -> Span {
+    let start = TEXT
+        .match_indices(needle)
+        .nth(n)
+        .unwrap_or_else(|| panic!("{needle} #{n} not in fixture"))
+        .0;
+    Span::new(start, start + needle.len())
+}
+
+fn ident(name: &str, n: usize) -> Ident {
+    Ident {
+        name: name.to_string(),
+        span: span_of(name, n),
+    }
+}
+
+fn state_model(name: &str, params: &[&str]) -> StateModel {
+    StateModel {
+        name: name.to_string(),
+        doc: None,
+        name_span: span_of(name, 0),
+        span: span_of(name, 0),
+        params: params
+            .iter()
+            .map(|p| Param {
+                name: p.to_string(),
+                span: span_of(p, 0),
+            })
+            .collect(),
+        vars: vec![],
+        equations: vec![],
+        assumptions: vec![],
+        trig_identities: vec![],
+    }
+}
+
+/// The parts of the tree the diagnostics layer reads: the first state with
+/// its last member and closing brace, and the comments.
+fn tree(comments: Vec<ast::Comment>) -> ast::File {
+    let assume = span_of("assume p2 !! 0", 0);
+    let close = Span::new(assume.end + 2, assume.end + 3);
+    assert_eq!(&TEXT[close.range()], "}");
+    let state = ast::StateDecl {
+        keyword: span_of("state", 0),
+        name: ident("vertex_on_edge", 0),
+        doc: None,
+        members: vec![ast::Member::Assume(ast::AssumeDecl {
+            keyword: span_of("assume", 0),
+            expr: Expr {
+                kind: ExprKind::Error,
+                span: span_of("p2 !!", 0),
+            },
+            relation: ast::Relation::NonZero,
+            zero: span_of("0\r\n}", 0),
+            span: assume,
+        })],
+        span: span_of("state", 0).cover(close),
+        close_brace: Some(close),
+    };
+    let second = ast::StateDecl {
+        keyword: span_of("state", 1),
+        name: ident("edge_on_vertex", 0),
+        doc: None,
+        members: vec![],
+        span: span_of("state", 1),
+        close_brace: None,
+    };
+    ast::File {
+        items: vec![ast::Item::State(state), ast::Item::State(second)],
+        comments,
+    }
+}
+
+fn model() -> Model {
+    Model {
+        sensors: vec!["rx".into(), "ry".into(), "θ".into(), "ω".into()],
+        inputs: vec!["θ".into(), "rx".into()],
+        outputs: vec!["ry".into()],
+        states: vec![
+            state_model("vertex_on_edge", &["p1", "p2", "p5", "c"]),
+            state_model("edge_on_vertex", &["q1", "q2", "q5"]),
+        ],
+        skipped: vec![],
+    }
+}
+
+fn param(name: &str, class: Identifiability, values: Option<u64>, images: &[&str]) -> ParamReport {
+    ParamReport {
+        name: name.into(),
+        identifiability: class,
+        values,
+        images: images.iter().map(|s| s.to_string()).collect(),
+    }
+}
+
+fn state_report(name: &str, class: Identifiability, params: Vec<ParamReport>) -> StateReport {
+    StateReport {
+        name: name.into(),
+        identifiability: class,
+        solutions: None,
+        params,
+        exact: true,
+        taylor: TaylorTable::default(),
+        forms: vec![],
+        solution_maps: vec![],
+        combinations: vec![],
+        suggestion: None,
+        notes: vec![],
+    }
+}
+
+fn report() -> FileReport {
+    use Identifiability::*;
+    let mut first = state_report(
+        "vertex_on_edge",
+        Local,
+        vec![
+            param("p1", Global, Some(1), &[]),
+            param("p5", Local, Some(2), &["-p5"]),
+        ],
+    );
+    first.solutions = Some(2);
+    first.solution_maps = vec!["p1 -> -p1, p2 -> -p2, p5 -> -p5".into()];
+    first.suggestion = Some(SuggestedAssumption {
+        text: "assume p1 > 0".into(),
+        fixes: vec!["p5".into()],
+    });
+    let mut second = state_report(
+        "edge_on_vertex",
+        Unidentifiable,
+        vec![
+            param("q1", Global, Some(1), &[]),
+            param("q5", Unidentifiable, None, &[]),
+        ],
+    );
+    second.combinations = vec!["q5 - q1".into(), "q2".into()];
+    FileReport {
+        states: vec![first, second],
+        pairs: vec![PairReport {
+            states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
+            verdict: PairVerdict::Indistinguishable,
+            witness: None,
+            notes: vec![],
+        }],
+    }
+}
+
+/// Front-end diagnostics as the parser and model checks would report them.
+fn front_end() -> Vec<Diagnostic> {
+    vec![
+        Diagnostic::new(
+            "syntax-error",
+            span_of("!!", 0),
+            "expected `!=`, `>` or `<`, found `!`",
+        )
+        .in_state("vertex_on_edge"),
+        Diagnostic::new("unused-sensor", span_of("ω", 0), "sensor ω is never used")
+            .with_help("remove it, or use it in a constraint"),
+        Diagnostic::new(
+            "unused-param",
+            Span::from(span_of("c\r\n", 0).start..span_of("c\r\n", 0).start + 1),
+            "parameter c appears in no constraint",
+        )
+        .in_state("vertex_on_edge"),
+        Diagnostic::new("undefined-name", span_of("z", 0), "undefined name `z`")
+            .with_label(span_of("edge_on_vertex", 0), "in this state")
+            .with_help("declare it: `param z`")
+            .in_state("edge_on_vertex"),
+    ]
+}
+
+fn all_diagnostics() -> Vec<Diagnostic> {
+    let mut ds = front_end();
+    ds.extend(convert::from_report(
+        &report(),
+        &model(),
+        &tree(vec![]),
+        TEXT,
+    ));
+    collect::finish(ds, &Suppressions::default(), &Config::default())
+}
+
+#[test]
+fn report_conversions() {
+    let ds = convert::from_report(&report(), &model(), &tree(vec![]), TEXT);
+    let summary: Vec<(&str, &str, String, Option<String>)> = ds
+        .iter()
+        .map(|d| {
+            (
+                d.rule,
+                &TEXT[d.span.range()],
+                d.message.clone(),
+                d.help.clone(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        summary,
+        vec![
+            (
+                "local-identifiability",
+                "p5",
+                "parameter p5 only locally identifiable: 2 values, p5 -> -p5".to_string(),
+                Some("the other solution: p1 -> -p1, p2 -> -p2, p5 -> -p5".to_string())
+            ),
+            (
+                "unidentifiable-param",
+                "q5",
+                "parameter q5 is not identifiable from the sensors".to_string(),
+                Some("identifiable combination: q5 - q1".to_string())
+            ),
+            (
+                "indistinguishable-states",
+                "vertex_on_edge",
+                "states vertex_on_edge and edge_on_vertex are indistinguishable: each reproduces every output of the other".to_string(),
+                None
+            ),
+            (
+                "indistinguishable-states",
+                "edge_on_vertex",
+                "states edge_on_vertex and vertex_on_edge are indistinguishable: each reproduces every output of the other".to_string(),
+                None
+            ),
+        ]
+    );
+    assert_eq!(ds[0].severity, Severity::Warning);
+    assert_eq!(ds[2].labels.len(), 1);
+    assert_eq!(&TEXT[ds[2].labels[0].span.range()], "edge_on_vertex");
+    assert_eq!(ds[3].state.as_deref(), Some("edge_on_vertex"));
+}
+
+#[test]
+fn assume_fix_inserts_a_line_before_the_closing_brace() {
+    let ds = convert::from_report(&report(), &model(), &tree(vec![]), TEXT);
+    let fix = ds[0].fix.as_ref().expect("p5 gets the fix");
+    assert_eq!(fix.title, "add `assume p1 > 0`");
+    let mut fixed = TEXT.to_string();
+    for e in fix.edits.iter().rev() {
+        fixed.replace_range(e.span.range(), &e.new_text);
+    }
+    assert!(
+        fixed.contains("\tassume p2 !! 0\r\n\tassume p1 > 0\r\n}\r\n"),
+        "{fixed:?}"
+    );
+    // Only the parameters it fixes carry it.
+    assert!(ds[1].fix.is_none());
+}
+
+#[test]
+fn fix_on_a_one_line_state_goes_before_the_brace() {
+    let text = "state s { param a }";
+    let close = Span::new(text.len() - 1, text.len());
+    let file = ast::File {
+        items: vec![ast::Item::State(ast::StateDecl {
+            keyword: Span::new(0, 5),
+            name: Ident {
+                name: "s".into(),
+                span: Span::new(6, 7),
+            },
+            doc: None,
+            members: vec![],
+            span: Span::new(0, text.len()),
+            close_brace: Some(close),
+        })],
+        comments: vec![],
+    };
+    let mut sm = state_model("vertex_on_edge", &[]);
+    sm.name_span = Span::new(6, 7);
+    let fix = convert::assume_fix("assume a > 0", &sm, &file, text).unwrap();
+    assert_eq!(fix.edits[0].span, Span::new(close.start, close.start));
+    assert_eq!(fix.edits[0].new_text, "assume a > 0 ");
+}
+
+#[test]
+fn nested_pairs_and_inconclusive_verdicts() {
+    let mut r = report();
+    r.states.clear();
+    r.pairs[0].verdict = PairVerdict::Nested {
+        special: "edge_on_vertex".into(),
+        general: "vertex_on_edge".into(),
+    };
+    r.pairs.push(PairReport {
+        states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
+        verdict: PairVerdict::Inconclusive,
+        witness: None,
+        notes: vec!["time limit of 10000 ms exceeded".into()],
+    });
+    let mut s = state_report("edge_on_vertex", Identifiability::Inconclusive, vec![]);
+    s.notes = vec!["limit of 1000 critical pairs exceeded".into()];
+    r.states.push(s);
+    let ds = convert::from_report(&r, &model(), &tree(vec![]), TEXT);
+    let got: Vec<(&str, &str, &str)> = ds
+        .iter()
+        .map(|d| (d.rule, &TEXT[d.span.range()], d.message.as_str()))
+        .collect();
+    assert_eq!(
+        got,
+        vec![
+            (
+                "analysis-inconclusive",
+                "edge_on_vertex",
+                "identifiability of state edge_on_vertex is inconclusive: limit of 1000 critical pairs exceeded"
+            ),
+            (
+                "nested-states",
+                "edge_on_vertex",
+                "state edge_on_vertex is nested in vertex_on_edge: every output of edge_on_vertex can be produced by vertex_on_edge, not conversely"
+            ),
+            (
+                "nested-states",
+                "vertex_on_edge",
+                "state edge_on_vertex is nested in vertex_on_edge: every output of edge_on_vertex can be produced by vertex_on_edge, not conversely"
+            ),
+            (
+                "analysis-inconclusive",
+                "vertex_on_edge",
+                "could not decide whether vertex_on_edge and edge_on_vertex are distinguishable: time limit of 10000 ms exceeded"
+            ),
+        ]
+    );
+    assert_eq!(
+        ds[1].labels[0].message,
+        "vertex_on_edge (the general state)"
+    );
+    assert_eq!(
+        ds[2].labels[0].message,
+        "edge_on_vertex (the special state)"
+    );
+}
+
+fn comment(text: &str, needle: &str) -> (String, ast::Comment) {
+    let start = text.find(needle).unwrap();
+    let end = text[start..].find('\n').map_or(text.len(), |e| start + e);
+    (
+        text.to_string(),
+        ast::Comment {
+            text: text[start + 2..end].to_string(),
+            span: Span::new(start, end),
+        },
+    )
+}
+
+#[test]
+fn allow_comments_silence_rules_in_their_state_only() {
+    let text = "// contact-lint: allow(unused-param, unused-parms)\n// why: c is for later\nstate a { param c }\n\nstate b { param c }\n";
+    let (_, c) = comment(text, "// contact-lint");
+    let (_, why) = comment(text, "// why");
+    let state = |name: &str, at: usize| {
+        ast::Item::State(ast::StateDecl {
+            keyword: Span::new(at, at + 5),
+            name: Ident {
+                name: name.into(),
+                span: Span::new(at + 6, at + 7),
+            },
+            doc: None,
+            members: vec![],
+            span: Span::new(at, at + 19),
+            close_brace: Some(Span::new(at + 18, at + 19)),
+        })
+    };
+    let a = text.find("state a").unwrap();
+    let b = text.find("state b").unwrap();
+    let file = ast::File {
+        items: vec![state("a", a), state("b", b)],
+        comments: vec![c, why],
+    };
+    let s = Suppressions::of(&file, text);
+    assert_eq!(s.problems.len(), 1);
+    let p = &s.problems[0];
+    assert_eq!(p.rule, "unknown-rule");
+    assert_eq!(&text[p.span.range()], "unused-parms");
+    assert_eq!(p.message, "unknown rule `unused-parms` in allow comment");
+    assert_eq!(p.help.as_deref(), Some("did you mean `unused-param`?"));
+
+    let unused = |state: &str| {
+        Diagnostic::new(
+            "unused-param",
+            Span::new(0, 1),
+            "parameter c appears in no constraint",
+        )
+        .in_state(state)
+    };
+    let other = Diagnostic::new("undefined-name", Span::new(0, 1), "x").in_state("a");
+    let kept = s.apply(vec![unused("a"), unused("b"), other.clone()]);
+    assert_eq!(kept, vec![unused("b"), other]);
+}
+
+#[test]
+fn allow_comment_not_right_above_a_state_does_nothing() {
+    let text = "// contact-lint: allow(unused-param)\n\nstate a { param c }\n";
+    let (_, c) = comment(text, "//");
+    let at = text.find("state").unwrap();
+    let file = ast::File {
+        items: vec![ast::Item::State(ast::StateDecl {
+            keyword: Span::new(at, at + 5),
+            name: Ident {
+                name: "a".into(),
+                span: Span::new(at + 6, at + 7),
+            },
+            doc: None,
+            members: vec![],
+            span: Span::new(at, text.len() - 1),
+            close_brace: None,
+        })],
+        comments: vec![c],
+    };
+    assert!(Suppressions::of(&file, text).allowed.is_empty());
+}
+
+#[test]
+fn config_overrides_and_turns_off() {
+    let l = config::parse(
+        "[rules]\nunused-param = \"error\"\nunused-sensor = \"off\"\nundefined-name = \"hint\"\n",
+    );
+    assert!(l.problems.is_empty());
+    let ds = collect::finish(front_end(), &Suppressions::default(), &l.config);
+    let got: Vec<(&str, Severity)> = ds.iter().map(|d| (d.rule, d.severity)).collect();
+    assert_eq!(
+        got,
+        vec![
+            ("unused-param", Severity::Error),
+            ("syntax-error", Severity::Error),
+            ("undefined-name", Severity::Hint),
+        ]
+    );
+}
+
+#[test]
+fn config_discovery_walks_up() {
+    let root = std::env::temp_dir().join(format!("contact-lint-cfg-{}", std::process::id()));
+    let deep = root.join("a").join("b");
+    std::fs::create_dir_all(&deep).unwrap();
+    std::fs::write(root.join(config::FILE_NAME), "[rules]\n").unwrap();
+    assert_eq!(config::discover(&deep), Some(root.join(config::FILE_NAME)));
+    std::fs::write(deep.join(config::FILE_NAME), "[rules]\n").unwrap();
+    assert_eq!(config::discover(&deep), Some(deep.join(config::FILE_NAME)));
+    assert_eq!(
+        config::discover(&root.join("a")),
+        Some(root.join(config::FILE_NAME))
+    );
+    std::fs::remove_dir_all(&root).unwrap();
+}
+
+fn outputs(ds: &[Diagnostic]) -> Vec<FileDiagnostics<'_>> {
+    vec![FileDiagnostics {
+        path: "models/peg θ.contact",
+        text: TEXT,
+        diagnostics: ds,
+    }]
+}
+
+#[test]
+fn human_snapshot() {
+    let ds = all_diagnostics();
+    let mut out = render_human::render_file(
+        "models/peg θ.contact",
+        TEXT,
+        &ds,
+        &HumanStyle {
+            color: false,
+            width: 80,
+        },
+    );
+    out.push_str(&render_human::summary_line(
+        contact_lint::diagnostics::Counts::of(&ds),
+        1,
+    ));
+    insta::assert_snapshot!(out);
+}
+
+#[test]
+fn json_snapshot() {
+    let ds = all_diagnostics();
+    insta::assert_snapshot!(render_json::render(&outputs(&ds)));
+}
+
+#[test]
+fn sarif_snapshot() {
+    let ds = all_diagnostics();
+    let sarif = render_sarif::render(&outputs(&ds));
+    let v: serde_json::Value = serde_json::from_str(&sarif).unwrap();
+    assert_eq!(v["version"], "2.1.0");
+    assert_eq!(
+        v["runs"][0]["tool"]["driver"]["rules"]
+            .as_array()
+            .unwrap()
+            .len(),
+        contact_lint::diagnostics::rules::RULES.len()
+    );
+    // The rules list is long and unrelated to this file: snapshot the results.
+    insta::assert_snapshot!(serde_json::to_string_pretty(&v["runs"][0]["results"]).unwrap());
+}
+
+#[test]
+fn github_snapshot() {
+    let ds = all_diagnostics();
+    insta::assert_snapshot!(render_github::render(&outputs(&ds)));
+}
+
+#[test]
+fn github_escapes_messages_and_properties() {
+    let text = "a\n";
+    let d = Diagnostic::new("unused-param", Span::new(0, 1), "100% sure\r\nnext line");
+    let out = render_github::render(&[FileDiagnostics {
+        path: "dir,x/a:b.contact",
+        text,
+        diagnostics: &[d],
+    }]);
+    assert_eq!(
+        out,
+        "::warning file=dir%2Cx/a%3Ab.contact,line=1,col=1,endLine=1,endColumn=2,title=unused-param::100%25 sure%0D%0Anext line\n"
+    );
+}
