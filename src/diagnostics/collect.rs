@@ -142,7 +142,17 @@ fn collect_with(
     diagnostics.extend(front);
     let report = analyzable(&parse, &checked, &diagnostics).map(|model| {
         let report = analysis::analyze(&model, &fresh(options));
-        diagnostics.extend(convert::from_report(&report, &model, &parse.file, &text));
+        let unused: Vec<Span> = diagnostics
+            .iter()
+            .filter(|d| d.rule == "unused-param")
+            .map(|d| d.span)
+            .collect();
+        // An unused parameter is trivially unidentifiable: say it once.
+        diagnostics.extend(
+            convert::from_report(&report, &model, &parse.file, &text)
+                .into_iter()
+                .filter(|d| !(d.rule == "unidentifiable-param" && unused.contains(&d.span))),
+        );
         report
     });
     let suppressions = Suppressions::of(&parse.file, &text);

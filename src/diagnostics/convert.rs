@@ -139,15 +139,16 @@ fn state_diagnostics(
             } else {
                 sr.notes.join("; ")
             };
-            out.push(
-                Diagnostic::new(
-                    "analysis-inconclusive",
-                    sm.name_span,
-                    format!("identifiability of state {name} is inconclusive: {why}"),
-                )
-                .with_help("raise the limit (e.g. `--timeout`) or simplify the state")
-                .in_state(name.clone()),
-            );
+            let mut d = Diagnostic::new(
+                "analysis-inconclusive",
+                sm.name_span,
+                format!("identifiability of state {name} is inconclusive: {why}"),
+            )
+            .in_state(name.clone());
+            if why.contains("limit") {
+                d.help = Some("raise the limit (e.g. `--timeout`) or simplify the state".into());
+            }
+            out.push(d);
         }
         _ => {}
     }

@@ -1,0 +1,497 @@
+//! The built binary: exit codes, inputs (files, directories, stdin, bad
+//! paths, bad bytes, hostile input), formats, configuration and allow
+//! comments end to end.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+const BIN: &str = env!("CARGO_BIN_EXE_contact-lint");
+
+const CLEAN: &str =
+    "sensor x, f\ninput x\noutput f\nstate spring {\n    param k\n    constraint f = k*x\n}\n";
+const UNUSED: &str =
+    "sensor x, f\ninput x\noutput f\nstate spring {\n    param k, c\n    constraint f = k*x\n}\n";
+const UNDEFINED: &str = "sensor x, f\ninput x\noutput f\nstate spring {\n    param k\n    constraint f = k*(x - z)\n}\n";
+
+/// A fresh scratch directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("contact-lint-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
+    let path = dir.join(name);
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent).unwrap();
+    }
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn run_in(dir: &Path, args: &[&str], stdin: Option<&[u8]>) -> Output {
+    let mut child = Command::new(BIN)
+        .args(args)
+        .current_dir(dir)
+        .env_remove("NO_COLOR")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut input = child.stdin.take().unwrap();
+    input.write_all(stdin.unwrap_or_default()).unwrap();
+    drop(input);
+    child.wait_with_output().unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    serde_json::from_slice(&o.stdout).unwrap_or_else(|e| panic!("{e}: {}", stdout(o)))
+}
+
+/// (rule, severity, line, column) of every diagnostic of the first file.
+fn rules_of(v: &serde_json::Value) -> Vec<(String, String, u64, u64)> {
+    v["files"][0]["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| {
+            (
+                d["rule"].as_str().unwrap().to_string(),
+                d["severity"].as_str().unwrap().to_string(),
+                d["start"]["line"].as_u64().unwrap(),
+                d["start"]["column"].as_u64().unwrap(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn clean_file_exits_0_with_a_summary() {
+    let dir = scratch("clean");
+    write(&dir, "a.contact", CLEAN);
+    let o = run_in(&dir, &["check", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "0 warnings, 0 errors in 1 file\n");
+}
+
+#[test]
+fn a_path_first_implies_check() {
+    let dir = scratch("implied");
+    write(&dir, "a.contact", UNUSED);
+    let o = run_in(&dir, &["a.contact", "--format", "json"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(
+        rules_of(&json(&o)),
+        vec![("unused-param".into(), "warning".into(), 5, 14)]
+    );
+}
+
+#[test]
+fn error_diagnostics_exit_1() {
+    let dir = scratch("errors");
+    write(&dir, "a.contact", UNDEFINED);
+    let o = run_in(&dir, &["check", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(1));
+    let out = stdout(&o);
+    assert!(out.contains("undefined-name"), "{out}");
+    assert!(out.contains("a.contact:6:"), "{out}");
+    assert!(out.ends_with("0 warnings, 1 error in 1 file\n"), "{out}");
+    // No colour codes when stdout is not a terminal.
+    assert!(!out.contains('\u{1b}'), "{out}");
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    let dir = scratch("usage");
+    write(&dir, "a.contact", CLEAN);
+    let o = run_in(&dir, &["check", "--format", "yaml", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("yaml"), "{}", stderr(&o));
+    let o = run_in(&dir, &["check", "--timeout", "-1", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(2));
+    let o = run_in(&dir, &["check"], None);
+    assert_eq!(o.status.code(), Some(2));
+    let o = run_in(&dir, &["--help"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(stdout(&o).contains("analyze"));
+}
+
+#[test]
+fn missing_path_exits_2_and_still_checks_the_rest() {
+    let dir = scratch("missing");
+    write(&dir, "a.contact", UNDEFINED);
+    let o = run_in(&dir, &["check", "nope.contact", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        stderr(&o),
+        "contact-lint: nope.contact: no such file or directory\n"
+    );
+    assert!(stdout(&o).contains("undefined-name"));
+}
+
+#[test]
+fn version() {
+    let o = run_in(&std::env::temp_dir(), &["--version"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(
+        stdout(&o),
+        format!("contact-lint {}\n", env!("CARGO_PKG_VERSION"))
+    );
+}
+
+#[test]
+fn stdin_is_dash() {
+    let dir = scratch("stdin");
+    let o = run_in(
+        &dir,
+        &["check", "--format", "github", "-"],
+        Some(UNDEFINED.as_bytes()),
+    );
+    assert_eq!(o.status.code(), Some(1));
+    let out = stdout(&o);
+    assert!(
+        out.starts_with(
+            "::error file=<stdin>,line=6,col=27,endLine=6,endColumn=28,title=undefined-name::"
+        ),
+        "{out}"
+    );
+}
+
+#[test]
+fn directories_expand_to_sorted_contact_files() {
+    let dir = scratch("dirs");
+    write(&dir, "models/b.contact", CLEAN);
+    write(&dir, "models/a/z.contact", UNUSED);
+    write(&dir, "models/a.contact", CLEAN);
+    write(&dir, "models/notes.txt", "not a model");
+    write(&dir, "models/.hidden/x.contact", UNDEFINED);
+    let o = run_in(
+        &dir,
+        &["check", "--format", "json", "models", "-"],
+        Some(CLEAN.as_bytes()),
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let v = json(&o);
+    let paths: Vec<&str> = v["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["path"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        paths,
+        // Sorted by path components: a directory's files stay together.
+        vec![
+            "models/a/z.contact",
+            "models/a.contact",
+            "models/b.contact",
+            "<stdin>"
+        ]
+    );
+    assert_eq!(v["summary"]["warnings"], 1);
+    assert_eq!(v["summary"]["files"], 4);
+}
+
+#[test]
+fn invalid_utf8_is_a_syntax_error_at_the_first_bad_byte() {
+    let dir = scratch("utf8");
+    let mut bytes = b"sensor x, f\ninput x\noutput f\n// caf".to_vec();
+    bytes.extend([0xC3, 0x28, b'\n']);
+    write(&dir, "bad.contact", &bytes);
+    let o = run_in(&dir, &["check", "--format", "json", "bad.contact"], None);
+    assert_eq!(o.status.code(), Some(1));
+    let v = json(&o);
+    let first = v["files"][0]["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|d| d["rule"] == "syntax-error")
+        .expect("a syntax error");
+    assert_eq!(first["message"], "invalid UTF-8 at byte 35");
+    assert_eq!(first["start"], serde_json::json!({"line": 4, "column": 7}));
+}
+
+#[test]
+fn empty_file_reports_missing_io() {
+    let dir = scratch("empty");
+    write(&dir, "empty.contact", "");
+    let o = run_in(&dir, &["check", "--format", "json", "empty.contact"], None);
+    assert_eq!(o.status.code(), Some(1));
+    let rules: Vec<String> = rules_of(&json(&o)).into_iter().map(|r| r.0).collect();
+    assert_eq!(rules, vec!["missing-io", "missing-io"]);
+}
+
+#[test]
+fn deeply_nested_parentheses_end_in_a_diagnostic() {
+    let dir = scratch("nested");
+    let depth = 100_000;
+    let text = format!(
+        "sensor x, f\ninput x\noutput f\nstate s {{\n    param k\n    constraint f = {}k{}\n}}\n",
+        "(".repeat(depth),
+        ")".repeat(depth)
+    );
+    write(&dir, "deep.contact", text);
+    let o = run_in(&dir, &["check", "--format", "json", "deep.contact"], None);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let v = json(&o);
+    assert!(v["summary"]["errors"].as_u64().unwrap() >= 1);
+}
+
+#[test]
+fn two_megabytes_of_random_tokens_end_in_diagnostics() {
+    let dir = scratch("random");
+    const TOKENS: &[&str] = &[
+        "state",
+        "param",
+        "constraint",
+        "assume",
+        "sensor",
+        "input",
+        "output",
+        "let",
+        "const",
+        "{",
+        "}",
+        "(",
+        ")",
+        "=",
+        "!=",
+        ">",
+        "<",
+        "+",
+        "-",
+        "*",
+        "/",
+        "^",
+        ",",
+        "x",
+        "θ",
+        "p1",
+        "1.5e3",
+        "\"doc\"",
+        "// c\n",
+        "\n",
+        "sin",
+        "#",
+        "@",
+    ];
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut text = String::new();
+    while text.len() < 2_000_000 {
+        // xorshift64: a fixed, reproducible token stream.
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        text.push_str(TOKENS[(state % TOKENS.len() as u64) as usize]);
+        text.push(' ');
+    }
+    write(&dir, "random.contact", text);
+    let o = run_in(
+        &dir,
+        &["check", "--format", "github", "random.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stdout(&o).contains("title=syntax-error"));
+}
+
+#[test]
+fn config_is_found_by_walking_up_and_overrides_severities() {
+    let dir = scratch("config");
+    write(
+        &dir,
+        "contact-lint.toml",
+        "[rules]\nunused-param = \"error\"\n",
+    );
+    write(&dir, "deep/er/a.contact", UNUSED);
+    let o = run_in(
+        &dir.join("deep"),
+        &["check", "--format", "json", "er/a.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        rules_of(&json(&o)),
+        vec![("unused-param".into(), "error".into(), 5, 14)]
+    );
+
+    write(
+        &dir,
+        "deep/contact-lint.toml",
+        "[rules]\nunused-param = \"off\"\n",
+    );
+    let o = run_in(
+        &dir,
+        &["check", "--format", "json", "deep/er/a.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(rules_of(&json(&o)), vec![]);
+}
+
+#[test]
+fn config_problems_are_diagnostics_on_the_toml_file() {
+    let dir = scratch("badconfig");
+    write(
+        &dir,
+        "contact-lint.toml",
+        "[rules]\nunused-parm = \"error\"\nunused-sensor = \"loud\"\n",
+    );
+    write(&dir, "a.contact", CLEAN);
+    let o = run_in(&dir, &["check", "--format", "github", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        stdout(&o),
+        "::error file=contact-lint.toml,line=2,col=1,endLine=2,endColumn=12,title=invalid-config::unknown rule `unused-parm`%0Ahelp: did you mean `unused-param`?\n\
+         ::error file=contact-lint.toml,line=3,col=17,endLine=3,endColumn=23,title=invalid-config::invalid level \"loud\" for rule `unused-sensor`%0Ahelp: use one of \"error\", \"warning\", \"info\", \"hint\", \"off\"\n"
+    );
+}
+
+#[test]
+fn allow_comments_end_to_end() {
+    let dir = scratch("allow");
+    let text = "sensor x, f\ninput x\noutput f\n// contact-lint: allow(unused-param, unused-params)\nstate spring {\n    param k, c\n    constraint f = k*x\n}\nstate other {\n    param k, c\n    constraint f = k*x\n}\n";
+    write(&dir, "a.contact", text);
+    let o = run_in(&dir, &["check", "--format", "json", "a.contact"], None);
+    let got: Vec<(String, u64)> = rules_of(&json(&o))
+        .into_iter()
+        .map(|r| (r.0, r.2))
+        .collect();
+    assert!(got.contains(&("unknown-rule".to_string(), 4)), "{got:?}");
+    assert!(got.contains(&("unused-param".to_string(), 10)), "{got:?}");
+    assert!(!got.iter().any(|(_, line)| *line == 6), "{got:?}");
+}
+
+#[test]
+fn sarif_output_is_sarif() {
+    let dir = scratch("sarif");
+    write(&dir, "a.contact", UNDEFINED);
+    let o = run_in(&dir, &["check", "--format", "sarif", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(1));
+    let v = json(&o);
+    assert_eq!(v["version"], "2.1.0");
+    let run = &v["runs"][0];
+    assert_eq!(run["tool"]["driver"]["name"], "contact-lint");
+    let result = &run["results"][0];
+    assert_eq!(result["ruleId"], "undefined-name");
+    assert_eq!(result["level"], "error");
+    assert_eq!(
+        result["locations"][0]["physicalLocation"]["region"],
+        serde_json::json!({"startLine": 6, "startColumn": 27, "endLine": 6, "endColumn": 28})
+    );
+    assert_eq!(
+        result["locations"][0]["physicalLocation"]["artifactLocation"]["uri"],
+        "a.contact"
+    );
+}
+
+#[test]
+fn analyze_json_has_the_spec_shape() {
+    let dir = scratch("analyze");
+    write(&dir, "a.contact", CLEAN);
+    let o = run_in(&dir, &["analyze", "--format", "json", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["schema"], "contact-lint/analysis/v1");
+    let file = &v["files"][0];
+    assert_eq!(file["path"], "a.contact");
+    let state = &file["states"][0];
+    assert_eq!(state["name"], "spring");
+    assert_eq!(state["identifiability"], "global");
+    assert_eq!(state["solutions"], 1);
+    assert_eq!(state["params"][0]["name"], "k");
+    assert_eq!(state["params"][0]["identifiability"], "global");
+    assert_eq!(state["params"][0]["values"], 1);
+    assert!(state["exact"].is_boolean());
+    assert_eq!(state["taylor"]["inputs"], serde_json::json!(["x"]));
+    assert_eq!(state["taylor"]["outputs"], serde_json::json!(["f"]));
+    assert_eq!(file["pairs"], serde_json::json!([]));
+    assert_eq!(file["diagnostics"], serde_json::json!([]));
+}
+
+#[test]
+fn analyze_reports_errors_with_exit_1() {
+    let dir = scratch("analyze-errors");
+    write(&dir, "a.contact", UNDEFINED);
+    let o = run_in(&dir, &["analyze", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stdout(&o).contains("undefined-name"));
+}
+
+#[test]
+fn explain_known_and_unknown_rules() {
+    let dir = std::env::temp_dir();
+    let o = run_in(&dir, &["explain", "local-identifiability"], None);
+    assert_eq!(o.status.code(), Some(0));
+    let out = stdout(&o);
+    assert!(
+        out.starts_with("local-identifiability (warning by default)\n"),
+        "{out}"
+    );
+    assert!(out.contains("assume p1 > 0"));
+    let o = run_in(&dir, &["explain", "no-such-rule"], None);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(err.contains("unknown rule `no-such-rule`"));
+    assert!(err.contains("nested-states"));
+}
+
+#[test]
+fn export_prints_a_script_or_explains_why_not() {
+    let dir = scratch("export");
+    write(&dir, "a.contact", CLEAN);
+    let o = run_in(
+        &dir,
+        &[
+            "export",
+            "a.contact",
+            "--state",
+            "spring",
+            "--to",
+            "singular",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("ring"), "{}", stdout(&o));
+    let o = run_in(
+        &dir,
+        &[
+            "export",
+            "a.contact",
+            "--state",
+            "nope",
+            "--to",
+            "macaulay2",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o), "contact-lint: no state `nope` in a.contact\n");
+    write(&dir, "b.contact", UNDEFINED);
+    let o = run_in(
+        &dir,
+        &[
+            "export",
+            "b.contact",
+            "--state",
+            "spring",
+            "--to",
+            "singular",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("has errors"));
+}
