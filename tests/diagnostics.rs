@@ -498,6 +498,7 @@ fn human_snapshot() {
         &HumanStyle {
             color: false,
             width: 80,
+            max_per_file: 100,
         },
     );
     out.push_str(&render_human::summary_line(
@@ -505,6 +506,21 @@ fn human_snapshot() {
         1,
     ));
     insta::assert_snapshot!(out);
+}
+
+#[test]
+fn human_caps_reports_per_file() {
+    let ds = all_diagnostics();
+    let style = HumanStyle {
+        color: false,
+        width: 80,
+        max_per_file: 2,
+    };
+    let out = render_human::render_file("a.contact", TEXT, &ds, &style);
+    assert_eq!(out.matches('╭').count(), 3, "{out}"); // two reports, one with two snippets
+    assert!(
+        out.ends_with("a.contact: 6 more diagnostics not shown (`--format json` lists all)\n\n")
+    );
 }
 
 #[test]

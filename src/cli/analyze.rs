@@ -154,10 +154,16 @@ pub fn text_report(f: &Linted) -> String {
             if s.exact { "" } else { ", order-limited" }
         );
         for p in &s.params {
-            let images = if p.images.is_empty() {
+            let images: Vec<&str> = p
+                .images
+                .iter()
+                .map(String::as_str)
+                .filter(|im| *im != p.name)
+                .collect();
+            let images = if images.is_empty() {
                 String::new()
             } else {
-                format!("; {} -> {}", p.name, p.images.join(" | "))
+                format!("; {} -> {}", p.name, images.join(" | "))
             };
             let _ = writeln!(
                 out,

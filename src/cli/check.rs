@@ -31,7 +31,11 @@ pub fn terminal_style() -> HumanStyle {
         .and_then(|c| c.parse().ok())
         .filter(|w: &usize| *w >= 40)
         .unwrap_or(100);
-    HumanStyle { color, width }
+    HumanStyle {
+        color,
+        width,
+        ..HumanStyle::default()
+    }
 }
 
 /// Every file's reports, then the summary line.

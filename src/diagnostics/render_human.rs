@@ -13,6 +13,9 @@ pub struct HumanStyle {
     /// Colours and Unicode art (a terminal), or plain Unicode art.
     pub color: bool,
     pub width: usize,
+    /// Draw at most this many reports per file (a garbage file can have
+    /// hundreds of thousands); the rest are counted in one line.
+    pub max_per_file: usize,
 }
 
 impl Default for HumanStyle {
@@ -20,6 +23,7 @@ impl Default for HumanStyle {
         HumanStyle {
             color: false,
             width: 100,
+            max_per_file: 200,
         }
     }
 }
@@ -112,7 +116,16 @@ pub fn render_file(
     if diagnostics.is_empty() {
         return String::new();
     }
-    imp::render_file(path, text, diagnostics, style)
+    let shown = diagnostics.len().min(style.max_per_file);
+    let mut out = imp::render_file(path, text, &diagnostics[..shown], style);
+    let hidden = diagnostics.len() - shown;
+    if hidden > 0 {
+        out.push_str(&format!(
+            "{path}: {hidden} more diagnostic{} not shown (`--format json` lists all)\n\n",
+            if hidden == 1 { "" } else { "s" }
+        ));
+    }
+    out
 }
 
 #[cfg(feature = "fancy")]

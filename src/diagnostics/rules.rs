@@ -359,9 +359,13 @@ pub fn names() -> impl Iterator<Item = &'static str> {
 
 /// The text printed by `contact-lint explain RULE`.
 pub fn explain(rule: &Rule) -> String {
+    let mut summary = rule.summary.to_string();
+    if let Some(first) = summary.get(..1) {
+        summary.replace_range(..1, &first.to_uppercase());
+    }
     format!(
-        "{} ({} by default)\n\n{}.\n\n{}",
-        rule.name, rule.default_severity, rule.summary, rule.explanation
+        "{} ({} by default)\n\n{summary}.\n\n{}",
+        rule.name, rule.default_severity, rule.explanation
     )
 }
 
