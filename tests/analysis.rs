@@ -116,3 +116,27 @@ fn hand_built_examples_match_expected() {
     }
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
+
+#[test]
+#[ignore]
+fn debug_circle_point() {
+    let m = common::hand_built("round_hole.contact");
+    let s = &m.states[0];
+    println!("{:?}", s.var_names());
+    let mut rng = contact_lint::analysis::generic::Rng::new(3);
+    let p = contact_lint::analysis::implicit::surface_point(&m, s, &mut rng);
+    println!("{p:?}");
+    let n = s.nvars();
+    let unknown = vec![true; n];
+    let fixed = vec![None; n];
+    let eqs = vec![s.equations[0].poly.clone()];
+    let p = contact_lint::analysis::generic::find_point(
+        &eqs,
+        &Default::default(),
+        &unknown,
+        &fixed,
+        &mut rng,
+        5,
+    );
+    println!("{p:?}");
+}

@@ -414,6 +414,10 @@ fn quadric_point(e: &QPoly, rng: &mut Rng) -> Option<Vec<(usize, Q)>> {
             };
             point[last] = root;
             let _ = li;
+            // A singular point (the vertex of a cone) gives no parametrisation.
+            if vars.iter().all(|&v| e.derivative(v).eval(&point).is_zero()) {
+                continue;
+            }
             base = Some(point);
             break 'search;
         }
@@ -429,7 +433,7 @@ fn quadric_point(e: &QPoly, rng: &mut Rng) -> Option<Vec<(usize, Q)>> {
         }
         // e(base + t dir) = t * lin + t^2 * quad (e(base) = 0).
         let (quad, lin) = line_coeffs(e, &base, &dir);
-        if quad.is_zero() {
+        if quad.is_zero() || lin.is_zero() {
             continue;
         }
         let t = -lin / quad;

@@ -65,6 +65,8 @@ pub struct Decision {
     pub q: Option<Vec<Q>>,
     pub u_star: Vec<Option<Q>>,
     pub outputs: Option<Vec<(QPoly, QPoly)>>,
+    /// For order-limited verdicts, the Taylor order that decided.
+    pub order_used: Option<u32>,
 }
 
 impl Decision {
@@ -79,6 +81,7 @@ impl Decision {
             q: None,
             u_star: Vec::new(),
             outputs: None,
+            order_used: None,
         }
     }
 }
@@ -143,21 +146,13 @@ fn decide_within(
     options: &Options,
     budget: &Budget,
 ) -> Result<Decision, Exceeded> {
-    let np = state.params.len();
     let mut rng = Rng::for_task(options.seed, &state.name);
     let u_star = input_point(state, &mut rng);
     let Some(q) = param_point(state, &u_star, &mut rng) else {
         return consistency_without_point(state, budget);
     };
     let Some(outputs) = explicit_outputs(model, state) else {
-        let mut d = Decision::bare(
-            Identifiability::Inconclusive,
-            np,
-            "an output enters the constraints non-linearly; the order-limited Taylor analysis is not available for it yet".into(),
-        );
-        d.exact = false;
-        d.q = Some(q);
-        return Ok(d);
+        return decide_implicit(model, state, options, budget);
     };
     let side_u = Side {
         state,
@@ -177,6 +172,37 @@ fn decide_within(
         options.seed
     ));
     let solved = Solved::solve(system, budget)?;
+    let (verdict, solutions, params) = classify(state, &solved, budget, &mut notes)?;
+    Ok(Decision {
+        verdict,
+        solutions,
+        params,
+        notes,
+        exact: true,
+        solved: Some(solved),
+        q: Some(q),
+        u_star,
+        outputs: Some(outputs),
+        order_used: None,
+    })
+}
+
+/// The verdict, solution count and parameter classes of a solved system.
+#[allow(clippy::type_complexity)]
+fn classify(
+    state: &StateModel,
+    solved: &Solved,
+    budget: &Budget,
+    notes: &mut Vec<String>,
+) -> Result<
+    (
+        Identifiability,
+        Option<u64>,
+        Vec<(Identifiability, Option<u64>)>,
+    ),
+    Exceeded,
+> {
+    let np = state.params.len();
     let mut params = vec![(Identifiability::Inconclusive, None); np];
     let (verdict, solutions) = match solved.dim {
         None => {
@@ -214,22 +240,85 @@ fn decide_within(
                 "S(q) has dimension {d}; it is infinite over the reals assuming q is a smooth point of it"
             ));
             for (i, slot) in params.iter_mut().enumerate() {
-                *slot = param_by_elimination(state, &solved, i, budget, &mut notes)?;
+                *slot = param_by_elimination(state, solved, i, budget, notes)?;
             }
             (Identifiability::Unidentifiable, None)
         }
     };
-    Ok(Decision {
-        verdict,
-        solutions,
-        params,
-        notes,
-        exact: true,
-        solved: Some(solved),
-        q: Some(q),
-        u_star,
-        outputs: Some(outputs),
-    })
+    Ok((verdict, solutions, params))
+}
+
+/// Outputs that enter non-linearly: Taylor coefficient equations at a
+/// generic point of the output surface, order raised until the solution
+/// set (dimension and real count) is the same at two consecutive orders.
+fn decide_implicit(
+    model: &Model,
+    state: &StateModel,
+    options: &Options,
+    budget: &Budget,
+) -> Result<Decision, Exceeded> {
+    use super::implicit::{implicit_system, min_order, surface_point};
+    let np = state.params.len();
+    let mut rng = Rng::for_task(options.seed, &format!("implicit|{}", state.name));
+    let Some(point) = surface_point(model, state, &mut rng) else {
+        let mut d = consistency_without_point(state, budget)?;
+        if d.verdict == Identifiability::Inconclusive {
+            d.notes = vec!["no rational point (q, u0, y0) on the output surface was found".into()];
+        }
+        return Ok(d);
+    };
+    let k = unknown_vars(state).len();
+    let beta = super::generic::param_equations(state).len();
+    let m0 = min_order(model.outputs.len(), model.inputs.len(), k, beta);
+    const EXTRA_ORDERS: u32 = 4;
+    // A positive-dimensional set must persist over three orders, a finite
+    // count over two, before it is taken as the answer.
+    let mut history: Vec<(Option<usize>, Option<u64>)> = Vec::new();
+    for m in m0..=m0 + EXTRA_ORDERS {
+        budget.check()?;
+        let Some(system) = implicit_system(model, state, &point, &point, m) else {
+            break;
+        };
+        let solved = Solved::solve(system, budget)?;
+        let count = solved.count_real(budget)?;
+        let now = (solved.dim, count);
+        history.push(now);
+        let needed = if solved.dim == Some(0) { 2 } else { 3 };
+        let settled =
+            history.len() >= needed && history[history.len() - needed..].iter().all(|h| *h == now);
+        if settled {
+            let mut notes = vec![
+                format!(
+                    "order-limited: an output enters non-linearly; Taylor coefficients at a generic point ({}) through order {m} give the same solution set as through order {}",
+                    describe_point(state, &point),
+                    m + 1 - needed as u32
+                ),
+            ];
+            let (verdict, solutions, params) = classify(state, &solved, budget, &mut notes)?;
+            return Ok(Decision {
+                verdict,
+                solutions,
+                params,
+                notes,
+                exact: false,
+                solved: Some(solved),
+                q: Some(point),
+                u_star: Vec::new(),
+                outputs: None,
+                order_used: Some(m + 1 - needed as u32),
+            });
+        }
+    }
+    let mut d = Decision::bare(
+        Identifiability::Inconclusive,
+        np,
+        format!(
+            "order-limited analysis did not settle: the solution set still changed at order {}",
+            m0 + EXTRA_ORDERS
+        ),
+    );
+    d.exact = false;
+    Ok(d)
 }
 
 /// When no rational point was found: decide whether H and the assumptions

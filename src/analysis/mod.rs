@@ -16,6 +16,7 @@ pub mod export;
 pub mod generic;
 pub mod identifiability;
 pub mod identity;
+pub mod implicit;
 pub mod maps;
 pub mod render;
 pub mod witness;

@@ -1,0 +1,405 @@
+//! Identifiability when an output enters the constraints non-linearly:
+//! Taylor coefficient equations at a generic point (u0, y0) of the output
+//! surface of q, raising the order until the solution count stops
+//! shrinking (the verdict is then order-limited, `exact: false`).
+//!
+//! (u0, y0) is a rational point with F(q, u0, y0) = 0 (found like any
+//! generic point), so the derivatives y_α of q's output at u0 are exact
+//! rationals: each order solves J y_α = -(lower terms), J = ∂F/∂y. The
+//! equations for p are D^α F(p, u0, y0, y_·) = 0 for |α| <= m: p's output
+//! passes through the same point with the same derivatives.
+
+use super::generic::{find_point, is_input_side, is_param_side, param_equations, Conditions, Rng};
+use super::identity::{unknown_vars, IdentitySystem};
+use crate::algebra::QPoly;
+use crate::model::{EquationKind, Model, StateModel, VarKind};
+use crate::syntax::ast::Relation;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use std::collections::HashMap;
+
+type Q = BigRational;
+
+/// The minimum order of the paper's eq. (11) and (14): the smallest m with
+/// n_o * C(m + n_i, n_i) >= n - β.
+pub fn min_order(n_outputs: usize, n_inputs: usize, n_params: usize, beta: usize) -> u32 {
+    let needed = n_params.saturating_sub(beta) as u128;
+    if needed == 0 || n_outputs == 0 || n_inputs == 0 {
+        return 0;
+    }
+    let count = |m: u32| {
+        let mut c: u128 = 1;
+        for k in 1..=n_inputs as u128 {
+            c = c.saturating_mul(m as u128 + k) / k;
+        }
+        c.saturating_mul(n_outputs as u128)
+    };
+    let mut m = 0;
+    while count(m) < needed {
+        m += 1;
+    }
+    m
+}
+
+/// The jet ring: the state's variables, then y_{o,α} for 1 <= |α| <= order.
+struct Jets {
+    n: usize,
+    total: usize,
+    /// (output var index, α) -> ring index; α = 0 is the output variable.
+    index: HashMap<(usize, Vec<u32>), usize>,
+    alphas: Vec<Vec<u32>>,
+}
+
+fn multi_indices(n_inputs: usize, order: u32) -> Vec<Vec<u32>> {
+    let mut out = vec![vec![0; n_inputs]];
+    let mut frontier = out.clone();
+    for _ in 0..order {
+        let mut next = Vec::new();
+        for a in &frontier {
+            for j in 0..n_inputs {
+                let mut b = a.clone();
+                b[j] += 1;
+                if !next.contains(&b) {
+                    next.push(b);
+                }
+            }
+        }
+        out.extend(next.iter().cloned());
+        frontier = next;
+    }
+    out
+}
+
+impl Jets {
+    fn new(state: &StateModel, outputs: &[usize], n_inputs: usize, order: u32) -> Jets {
+        let n = state.nvars();
+        let alphas = multi_indices(n_inputs, order);
+        let mut index = HashMap::new();
+        let mut total = n;
+        for &y in outputs {
+            for a in &alphas {
+                if a.iter().all(|&x| x == 0) {
+                    index.insert((y, a.clone()), y);
+                } else {
+                    index.insert((y, a.clone()), total);
+                    total += 1;
+                }
+            }
+        }
+        Jets {
+            n,
+            total,
+            index,
+            alphas,
+        }
+    }
+
+    /// The total derivative d/du_j (through trig and the output jets).
+    fn derive(&self, state: &StateModel, f: &QPoly, input_var: usize) -> QPoly {
+        let total = self.total;
+        let mut acc = f.derivative(input_var);
+        for (v, var) in state.vars.iter().enumerate() {
+            match var.kind {
+                VarKind::Cos(j) if j == input_var && f.uses_var(v) => {
+                    if let Some(s) = state.var_index(&VarKind::Sin(j)) {
+                        acc = acc.sub(&f.derivative(v).mul(&QPoly::q_var(total, s)));
+                    }
+                }
+                VarKind::Sin(j) if j == input_var && f.uses_var(v) => {
+                    if let Some(c) = state.var_index(&VarKind::Cos(j)) {
+                        acc = acc.add(&f.derivative(v).mul(&QPoly::q_var(total, c)));
+                    }
+                }
+                _ => {}
+            }
+        }
+        let k = match state.vars[input_var].kind {
+            VarKind::Input(k) => k,
+            _ => unreachable!("an input variable"),
+        };
+        for ((y, a), &idx) in &self.index {
+            if !f.uses_var(idx) {
+                continue;
+            }
+            let mut b = a.clone();
+            b[k] += 1;
+            let Some(&next) = self.index.get(&(*y, b)) else {
+                continue;
+            };
+            acc = acc.add(&f.derivative(idx).mul(&QPoly::q_var(total, next)));
+        }
+        let _ = self.n;
+        acc
+    }
+}
+
+/// Builds the identity system of order `order` for an implicit state.
+/// `q` holds the parameter-side values, `point` the values of the inputs,
+/// their trig and the outputs at (u0, y0). `None` when a derivative cannot
+/// be solved for (singular ∂F/∂y at the point).
+pub fn implicit_system(
+    model: &Model,
+    state: &StateModel,
+    q: &[Q],
+    point: &[Q],
+    order: u32,
+) -> Option<IdentitySystem> {
+    let n = state.nvars();
+    let ni = model.inputs.len();
+    let outs: Vec<usize> = (0..model.outputs.len())
+        .map(|j| state.var_index(&VarKind::Output(j)))
+        .collect::<Option<_>>()?;
+    let inputs: Vec<Option<usize>> = (0..ni)
+        .map(|i| state.var_index(&VarKind::Input(i)))
+        .collect();
+    let jets = Jets::new(state, &outs, ni, order);
+    let total = jets.total;
+    let lift = |p: &QPoly| p.rename_vars(&(0..n).collect::<Vec<_>>(), total);
+    let fs: Vec<QPoly> = state
+        .equations
+        .iter()
+        .filter(|e| e.kind == EquationKind::Sensor)
+        .map(|e| lift(&e.poly))
+        .collect();
+    // D^α F for every α, built from a parent by one derivative.
+    let mut derived: HashMap<Vec<u32>, Vec<QPoly>> = HashMap::new();
+    for a in &jets.alphas {
+        let polys = match a.iter().position(|&x| x > 0) {
+            None => fs.clone(),
+            Some(j) => {
+                let mut parent = a.clone();
+                parent[j] -= 1;
+                match inputs[j] {
+                    Some(u) => derived[&parent]
+                        .iter()
+                        .map(|f| jets.derive(state, f, u))
+                        .collect(),
+                    // An input absent from this state: derivatives vanish.
+                    None => vec![QPoly::zero(total); fs.len()],
+                }
+            }
+        };
+        derived.insert(a.clone(), polys);
+    }
+    // The q side: jets of q's output at (u0, y0), order by order.
+    let mut values: Vec<Option<Q>> = vec![None; total];
+    for v in 0..n {
+        values[v] = Some(if is_param_side(state, v) {
+            q[v].clone()
+        } else {
+            point[v].clone()
+        });
+    }
+    for a in &jets.alphas {
+        if a.iter().all(|&x| x == 0) {
+            continue;
+        }
+        let unknown: Vec<usize> = outs.iter().map(|&y| jets.index[&(y, a.clone())]).collect();
+        // Each D^α F_k is linear in the unknown jets: coefficients and rest.
+        let mut mat: Vec<Vec<Q>> = Vec::new();
+        let mut rhs: Vec<Q> = Vec::new();
+        for f in &derived[a] {
+            let mut row = vec![Q::zero(); unknown.len()];
+            let mut rest = Q::zero();
+            for (m, c) in f.terms() {
+                let mut t = c.clone();
+                let mut which = None;
+                for (v, &e) in m.0.iter().enumerate() {
+                    if e == 0 {
+                        continue;
+                    }
+                    if let Some(pos) = unknown.iter().position(|&u| u == v) {
+                        which = Some(pos);
+                        continue;
+                    }
+                    t *= num_traits::pow(values[v].clone()?, e as usize);
+                }
+                match which {
+                    Some(pos) => row[pos] += t,
+                    None => rest += t,
+                }
+            }
+            mat.push(row);
+            rhs.push(-rest);
+        }
+        let sol = solve_linear(mat, rhs)?;
+        for (u, s) in unknown.iter().zip(sol) {
+            values[*u] = Some(s);
+        }
+    }
+    // The p side: every D^α F with the point and q's jets substituted.
+    let unknowns = unknown_vars(state);
+    let k = unknowns.len();
+    let subst = |f: &QPoly| -> QPoly {
+        let mut vals: Vec<Option<QPoly>> = vec![None; total];
+        let mut keep: Vec<Option<usize>> = vec![None; total];
+        for v in 0..total {
+            if let Some(i) = unknowns.iter().position(|&w| w == v) {
+                keep[v] = Some(i);
+            } else if v < n && is_param_side(state, v) {
+                vals[v] = Some(QPoly::zero(k));
+            } else {
+                vals[v] = Some(QPoly::constant(
+                    k,
+                    values[v].clone().unwrap_or_else(Q::zero),
+                ));
+            }
+        }
+        f.substitute(&vals, &keep, k)
+    };
+    let mut equations: Vec<QPoly> = Vec::new();
+    for a in &jets.alphas {
+        for f in &derived[a] {
+            let p = subst(f);
+            if !p.is_zero() {
+                let p = p.primitive();
+                if !equations.contains(&p) {
+                    equations.push(p);
+                }
+            }
+        }
+    }
+    let coefficient_count = equations.len();
+    for h in param_equations(state) {
+        let p = subst(&lift(&h));
+        if !p.is_zero() && !equations.contains(&p) {
+            equations.push(p);
+        }
+    }
+    let mut nonzero: Vec<QPoly> = Vec::new();
+    let mut positive: Vec<QPoly> = Vec::new();
+    for a in &state.assumptions {
+        let p = subst(&lift(&a.poly));
+        let param_only = a.poly.vars().iter().all(|&v| is_param_side(state, v));
+        match a.relation {
+            Relation::Positive | Relation::Negative if param_only => {
+                let p = if a.relation == Relation::Negative {
+                    p.neg()
+                } else {
+                    p
+                };
+                if !p.is_constant() {
+                    positive.push(p);
+                }
+            }
+            _ => {
+                if !p.is_constant() && !nonzero.contains(&p) {
+                    nonzero.push(p);
+                }
+            }
+        }
+    }
+    // ∂F/∂y at p must not vanish (the output is determined there too).
+    let jac: Vec<Vec<QPoly>> = fs
+        .iter()
+        .map(|f| outs.iter().map(|&y| subst(&f.derivative(y))).collect())
+        .collect();
+    let det = determinant(&jac, k);
+    if !det.is_constant() {
+        nonzero.push(det.primitive());
+    }
+    let nz = nonzero.len();
+    let nn = k + nz;
+    let up = |p: &QPoly| p.rename_vars(&(0..k).collect::<Vec<_>>(), nn);
+    let mut names: Vec<String> = unknowns
+        .iter()
+        .map(|&v| state.vars[v].name.clone())
+        .collect();
+    for i in 0..nz {
+        names.push(format!("z{}", i + 1));
+    }
+    Some(IdentitySystem {
+        unknowns,
+        names,
+        equations: equations.iter().map(up).collect(),
+        nonzero: nonzero.iter().map(up).collect(),
+        positive: positive.iter().map(up).collect(),
+        notes: Vec::new(),
+        coefficient_count,
+    })
+}
+
+fn determinant(a: &[Vec<QPoly>], n: usize) -> QPoly {
+    match a.len() {
+        0 => QPoly::from_i64(n, 1),
+        1 => a[0][0].clone(),
+        m => {
+            let mut acc = QPoly::zero(n);
+            for j in 0..m {
+                let minor: Vec<Vec<QPoly>> = a[1..]
+                    .iter()
+                    .map(|r| {
+                        r.iter()
+                            .enumerate()
+                            .filter(|(c, _)| *c != j)
+                            .map(|(_, p)| p.clone())
+                            .collect()
+                    })
+                    .collect();
+                let t = a[0][j].mul(&determinant(&minor, n));
+                acc = if j % 2 == 0 { acc.add(&t) } else { acc.sub(&t) };
+            }
+            acc
+        }
+    }
+}
+
+/// Solves a square linear system over Q; `None` if singular.
+fn solve_linear(mut a: Vec<Vec<Q>>, mut b: Vec<Q>) -> Option<Vec<Q>> {
+    let n = b.len();
+    for col in 0..n {
+        let piv = (col..n).find(|&r| !a[r][col].is_zero())?;
+        a.swap(col, piv);
+        b.swap(col, piv);
+        let inv = Q::one() / &a[col][col];
+        for r in 0..n {
+            if r == col || a[r][col].is_zero() {
+                continue;
+            }
+            let f = &a[r][col] * &inv;
+            for c in col..n {
+                let t = &f * &a[col][c];
+                a[r][c] -= t;
+            }
+            let t = &f * &b[col];
+            b[r] -= t;
+        }
+    }
+    Some((0..n).map(|i| &b[i] / &a[i][i]).collect())
+}
+
+/// A generic point (q, u0, y0) of the state drawn jointly: H(q) = 0,
+/// F(q, u0, y0) = 0, the assumptions hold and ∂F/∂y is non-singular. One
+/// vector indexed by the state's variables.
+pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option<Vec<Q>> {
+    let n = state.nvars();
+    let outs: Vec<usize> = (0..model.outputs.len())
+        .filter_map(|j| state.var_index(&VarKind::Output(j)))
+        .collect();
+    let unknown: Vec<bool> = (0..n)
+        .map(|v| is_param_side(state, v) || is_input_side(state, v) || outs.contains(&v))
+        .collect();
+    let fixed: Vec<Option<Q>> = (0..n)
+        .map(|v| if unknown[v] { None } else { Some(Q::zero()) })
+        .collect();
+    let sensor: Vec<QPoly> = state
+        .equations
+        .iter()
+        .filter(|e| e.kind == EquationKind::Sensor)
+        .map(|e| e.poly.clone())
+        .collect();
+    let jac: Vec<Vec<QPoly>> = sensor
+        .iter()
+        .map(|f| outs.iter().map(|&y| f.derivative(y)).collect())
+        .collect();
+    let mut eqs = sensor;
+    eqs.extend(param_equations(state));
+    for t in &state.trig_identities {
+        if !t.vars().iter().all(|&v| is_param_side(state, v)) {
+            eqs.push(t.clone());
+        }
+    }
+    let mut conds = Conditions::of_state(state);
+    conds.nonzero.push(determinant(&jac, n));
+    find_point(&eqs, &conds, &unknown, &fixed, rng, 40)
+}
