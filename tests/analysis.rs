@@ -140,3 +140,25 @@ fn debug_circle_point() {
     );
     println!("{p:?}");
 }
+
+fn load(file: &str) -> contact_lint::model::Model {
+    let path = format!("{}/examples/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let parsed = contact_lint::syntax::parse(&text);
+    let checked = contact_lint::model::check(&parsed.file);
+    assert!(checked.model.skipped.is_empty(), "{file}: {:?}", checked.issues);
+    checked.model
+}
+
+#[test]
+fn example_files_match_expected() {
+    let mut bad = Vec::new();
+    for f in common::EXAMPLES {
+        let m = load(f);
+        let r = analyze(&m, &options());
+        for x in common::mismatches(&r, &common::expected(f)) {
+            bad.push(format!("{f}: {x}"));
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
