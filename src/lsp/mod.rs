@@ -1,8 +1,45 @@
-//! The language server (tower-lsp-server on tokio).
-// TODO(issue 5): being written.
+//! The language server (tower-lsp-server on tokio). Only this folder knows
+//! LSP types; the feature modules (`symbols`, `semantic`, `completion`, ...)
+//! work on byte spans and plain data, and `convert` turns their answers into
+//! LSP values in the negotiated position encoding.
+
+pub mod completion;
+pub mod convert;
+pub mod document;
+pub mod encoding;
+pub mod semantic;
+pub mod server;
+pub mod snapshot;
+pub mod symbols;
+
+pub use server::Backend;
+
+use tower_lsp_server::{ClientSocket, LspService, Server};
+
+/// The service and its client socket, for serving on any transport (and
+/// for in-process tests).
+pub fn service() -> (LspService<Backend>, ClientSocket) {
+    LspService::new(Backend::new)
+}
 
 /// Serves LSP on stdin/stdout until the client exits; returns the exit code.
 pub fn serve_stdio() -> i32 {
-    eprintln!("contact-lint lsp: not implemented yet");
-    2
+    let runtime = match tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+    {
+        Ok(rt) => rt,
+        Err(e) => {
+            eprintln!("contact-lint lsp: cannot start the runtime: {e}");
+            return 2;
+        }
+    };
+    runtime.block_on(async {
+        let (service, socket) = service();
+        Server::new(tokio::io::stdin(), tokio::io::stdout(), socket)
+            .serve(service)
+            .await;
+    });
+    0
 }
