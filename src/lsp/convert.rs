@@ -2,6 +2,8 @@
 
 use super::completion::{Candidate, CandidateKind};
 use super::encoding::PosConv;
+use super::hover::HoverText;
+use super::inlay::Hint;
 use super::semantic::{SemanticToken as Token, TokenKind};
 use super::symbols::{SymbolIndex, SymbolKind};
 use tower_lsp_server::ls_types::{
@@ -113,4 +115,27 @@ pub fn document_symbols(conv: PosConv<'_>, symbols: &SymbolIndex) -> Vec<Documen
     }
     out.sort_by_key(|(start, _)| *start);
     out.into_iter().map(|(_, s)| s).collect()
+}
+
+pub fn hover(conv: PosConv<'_>, h: &HoverText) -> lsp::Hover {
+    lsp::Hover {
+        contents: lsp::HoverContents::Markup(lsp::MarkupContent {
+            kind: lsp::MarkupKind::Markdown,
+            value: h.markdown.clone(),
+        }),
+        range: Some(conv.range(h.span)),
+    }
+}
+
+pub fn inlay_hint(conv: PosConv<'_>, h: &Hint) -> lsp::InlayHint {
+    lsp::InlayHint {
+        position: conv.position(h.at),
+        label: lsp::InlayHintLabel::String(h.label.clone()),
+        kind: None,
+        text_edits: None,
+        tooltip: None,
+        padding_left: Some(true),
+        padding_right: None,
+        data: None,
+    }
 }

@@ -3,10 +3,14 @@
 //! work on byte spans and plain data, and `convert` turns their answers into
 //! LSP values in the negotiated position encoding.
 
+pub mod actions;
 pub mod completion;
 pub mod convert;
 pub mod document;
 pub mod encoding;
+pub mod hover;
+pub mod inlay;
+pub mod results;
 pub mod semantic;
 pub mod server;
 pub mod snapshot;

@@ -6,9 +6,11 @@ use super::completion;
 use super::convert;
 use super::document::{DocumentText, TextChange};
 use super::encoding::{Encoding, PosConv};
+use super::results::Results;
 use super::semantic;
 use super::snapshot::Snapshot;
 use super::symbols;
+use super::{actions, hover, inlay};
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -21,6 +23,8 @@ use tower_lsp_server::{Client, LanguageServer};
 struct OpenDocument {
     text: DocumentText,
     snapshot: Arc<Snapshot>,
+    /// The analysis results of `snapshot`'s version, as far as they are in.
+    results: Arc<Results>,
     cancel: Arc<AtomicBool>,
 }
 
@@ -58,6 +62,14 @@ impl Backend {
         st.docs.get(uri).map(|d| (d.snapshot.clone(), st.encoding))
     }
 
+    /// The snapshot with its analysis results so far.
+    fn view(&self, uri: &Uri) -> Option<(Arc<Snapshot>, Arc<Results>, Encoding)> {
+        let st = self.lock();
+        st.docs
+            .get(uri)
+            .map(|d| (d.snapshot.clone(), d.results.clone(), st.encoding))
+    }
+
     /// Replaces the document's snapshot (synchronously, before any await)
     /// and cancels the analysis of the previous version.
     fn update(&self, uri: &Uri, text: DocumentText) -> Arc<Snapshot> {
@@ -74,6 +86,7 @@ impl Backend {
             uri.clone(),
             OpenDocument {
                 text,
+                results: Arc::new(Results::new(snapshot.version)),
                 snapshot: snapshot.clone(),
                 cancel: Arc::new(AtomicBool::new(false)),
             },
@@ -116,6 +129,13 @@ impl LanguageServer for Backend {
                     TextDocumentSyncKind::INCREMENTAL,
                 )),
                 hover_provider: Some(HoverProviderCapability::Simple(true)),
+                inlay_hint_provider: Some(OneOf::Left(true)),
+                code_action_provider: Some(CodeActionProviderCapability::Options(
+                    CodeActionOptions {
+                        code_action_kinds: Some(vec![CodeActionKind::QUICKFIX]),
+                        ..Default::default()
+                    },
+                )),
                 definition_provider: Some(OneOf::Left(true)),
                 references_provider: Some(OneOf::Left(true)),
                 rename_provider: Some(OneOf::Right(RenameOptions {
@@ -187,6 +207,28 @@ impl LanguageServer for Backend {
         }
         let _guard = self.publish.lock().await;
         self.client.publish_diagnostics(uri, Vec::new(), None).await;
+    }
+
+    async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
+        let (uri, pos) = position_params(&params.text_document_position_params);
+        let Some((snap, results, enc)) = self.view(uri) else {
+            return Ok(None);
+        };
+        let conv = PosConv::new(&snap.text, &snap.index, enc);
+        let offset = conv.offset(pos);
+        Ok(hover::hover(&snap, &results, offset).map(|h| convert::hover(conv, &h)))
+    }
+
+    async fn inlay_hint(&self, params: InlayHintParams) -> Result<Option<Vec<InlayHint>>> {
+        let Some((snap, results, enc)) = self.view(&params.text_document.uri) else {
+            return Ok(None);
+        };
+        let conv = PosConv::new(&snap.text, &snap.index, enc);
+        let span = conv.span(params.range);
+        let hints = inlay::param_hints(&snap, &results, span.range());
+        Ok(Some(
+            hints.iter().map(|h| convert::inlay_hint(conv, h)).collect(),
+        ))
     }
 
     async fn goto_definition(
