@@ -139,3 +139,73 @@ pub fn inlay_hint(conv: PosConv<'_>, h: &Hint) -> lsp::InlayHint {
         data: None,
     }
 }
+
+fn severity(s: crate::diagnostics::Severity) -> lsp::DiagnosticSeverity {
+    use crate::diagnostics::Severity;
+    match s {
+        Severity::Error => lsp::DiagnosticSeverity::ERROR,
+        Severity::Warning => lsp::DiagnosticSeverity::WARNING,
+        Severity::Info => lsp::DiagnosticSeverity::INFORMATION,
+        Severity::Hint => lsp::DiagnosticSeverity::HINT,
+    }
+}
+
+/// A diagnostic as LSP sees it: the rule as `code`, the help line appended
+/// to the message, the labels as related information.
+pub fn diagnostic(
+    conv: PosConv<'_>,
+    uri: &lsp::Uri,
+    d: &crate::diagnostics::Diagnostic,
+) -> lsp::Diagnostic {
+    let mut message = d.message.clone();
+    if let Some(help) = &d.help {
+        message.push_str("\nhelp: ");
+        message.push_str(help);
+    }
+    let related: Vec<lsp::DiagnosticRelatedInformation> = d
+        .labels
+        .iter()
+        .map(|l| lsp::DiagnosticRelatedInformation {
+            location: lsp::Location::new(uri.clone(), conv.range(l.span)),
+            message: l.message.clone(),
+        })
+        .collect();
+    lsp::Diagnostic {
+        range: conv.range(d.span),
+        severity: Some(severity(d.severity)),
+        code: Some(lsp::NumberOrString::String(d.rule.to_string())),
+        code_description: None,
+        source: Some("contact-lint".into()),
+        message,
+        related_information: (!related.is_empty()).then_some(related),
+        tags: None,
+        data: None,
+    }
+}
+
+pub fn text_edit(conv: PosConv<'_>, span: crate::syntax::Span, text: &str) -> lsp::TextEdit {
+    lsp::TextEdit::new(conv.range(span), text.to_string())
+}
+
+/// A quick fix editing this one document.
+pub fn quick_fix(
+    uri: &lsp::Uri,
+    title: String,
+    edits: Vec<lsp::TextEdit>,
+    diagnostic: Option<lsp::Diagnostic>,
+    preferred: bool,
+) -> lsp::CodeActionOrCommand {
+    lsp::CodeActionOrCommand::CodeAction(lsp::CodeAction {
+        title,
+        kind: Some(lsp::CodeActionKind::QUICKFIX),
+        diagnostics: diagnostic.map(|d| vec![d]),
+        edit: Some(lsp::WorkspaceEdit {
+            changes: Some(std::collections::HashMap::from([(uri.clone(), edits)])),
+            ..Default::default()
+        }),
+        command: None,
+        is_preferred: preferred.then_some(true),
+        disabled: None,
+        data: None,
+    })
+}

@@ -5,6 +5,7 @@ use super::results::Results;
 use super::snapshot::Snapshot;
 use super::symbols::SymbolKind;
 use crate::analysis::{Identifiability, ParamReport, StateReport, TaylorTable};
+use crate::diagnostics::{rules, Diagnostic};
 use crate::syntax::ast::{Item, Member};
 use crate::syntax::Span;
 use std::fmt::Write;
@@ -16,8 +17,50 @@ pub struct HoverText {
     pub span: Span,
 }
 
-/// What to show at byte `offset`, if anything.
-pub fn hover(snap: &Snapshot, results: &Results, offset: usize) -> Option<HoverText> {
+/// What to show at byte `offset`, if anything: the name or constraint
+/// under the cursor, then the explanation of each diagnostic there.
+pub fn hover(
+    snap: &Snapshot,
+    results: &Results,
+    diagnostics: &[Diagnostic],
+    offset: usize,
+) -> Option<HoverText> {
+    let subject = subject_hover(snap, results, offset);
+    let mut explained: Vec<&str> = Vec::new();
+    let mut notes = String::new();
+    let mut span = subject.as_ref().map(|h| h.span);
+    for d in diagnostics {
+        if !(d.span.start <= offset && offset <= d.span.end) || explained.contains(&d.rule) {
+            continue;
+        }
+        explained.push(d.rule);
+        span.get_or_insert(d.span);
+        let Some(rule) = rules::rule(d.rule) else {
+            continue;
+        };
+        let _ = write!(
+            notes,
+            "\n\n---\n\n**{}** ({}): {}\n\n{}",
+            rule.name,
+            d.severity,
+            rule.summary,
+            rule.explanation.trim_end()
+        );
+    }
+    match (subject, span) {
+        (Some(mut h), _) => {
+            h.markdown.push_str(&notes);
+            Some(h)
+        }
+        (None, Some(span)) if !notes.is_empty() => Some(HoverText {
+            markdown: notes.trim_start_matches("\n\n---\n\n").to_string(),
+            span,
+        }),
+        _ => None,
+    }
+}
+
+fn subject_hover(snap: &Snapshot, results: &Results, offset: usize) -> Option<HoverText> {
     let symbols = &snap.symbols;
     if let Some(occ) = symbols.occurrence_at(offset) {
         if let Some(id) = occ.symbol {

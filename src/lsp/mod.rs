@@ -11,6 +11,7 @@ pub mod encoding;
 pub mod hover;
 pub mod inlay;
 pub mod results;
+pub mod run;
 pub mod semantic;
 pub mod server;
 pub mod snapshot;

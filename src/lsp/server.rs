@@ -1,30 +1,42 @@
-//! The language server: document sync, the analysis runs, and one thin
-//! handler per request that converts positions, calls a feature function
-//! and converts its answer.
+//! The language server: document sync, the background analysis, and one
+//! thin handler per request that converts positions, calls a feature
+//! function and converts its answer.
 
-use super::completion;
-use super::convert;
 use super::document::{DocumentText, TextChange};
 use super::encoding::{Encoding, PosConv};
 use super::results::Results;
-use super::semantic;
 use super::snapshot::Snapshot;
-use super::symbols;
-use super::{actions, hover, inlay};
+use super::{actions, completion, convert, hover, inlay, run, semantic, symbols};
+use crate::analysis::cache::Cache;
+use crate::diagnostics::{config, Config, Diagnostic};
+use serde_json::{json, Value};
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use tower_lsp_server::jsonrpc::{Error, Result};
+use tower_lsp_server::ls_types::notification::Notification;
 use tower_lsp_server::ls_types::*;
 use tower_lsp_server::{Client, LanguageServer};
 
-/// An open document: its text, the snapshot of its current version, and
-/// the cancel flag of the analysis running for that version.
+/// Sent after the analysis of a version finished, when the client asked
+/// for it with `initializationOptions: {"analysisEvents": true}` (tests,
+/// benchmarks): `{uri, version, cacheHits, cacheMisses}`.
+pub enum AnalysisFinished {}
+
+impl Notification for AnalysisFinished {
+    type Params = Value;
+    const METHOD: &'static str = "contactLint/analysisFinished";
+}
+
+/// An open document: its text, the snapshot of its current version, what
+/// the analysis found so far, and the cancel flag of that analysis.
 struct OpenDocument {
     text: DocumentText,
     snapshot: Arc<Snapshot>,
-    /// The analysis results of `snapshot`'s version, as far as they are in.
     results: Arc<Results>,
+    /// The diagnostics last published for this version.
+    diagnostics: Arc<Vec<Diagnostic>>,
     cancel: Arc<AtomicBool>,
 }
 
@@ -32,80 +44,277 @@ struct OpenDocument {
 struct State {
     encoding: Encoding,
     docs: HashMap<Uri, OpenDocument>,
+    /// Configuration by the directory discovery started from.
+    configs: HashMap<PathBuf, Config>,
+}
+
+struct Inner {
+    client: Client,
+    state: Mutex<State>,
+    /// Serialises publications, so that a stale version never overwrites
+    /// the diagnostics of a newer one (the version is checked under it).
+    publish: tokio::sync::Mutex<()>,
+    /// Per-state results shared across edits and documents.
+    cache: Arc<Cache>,
+    progress_supported: AtomicBool,
+    events: AtomicBool,
+    next_token: AtomicU64,
+    seed: u64,
 }
 
 pub struct Backend {
-    client: Client,
-    state: Arc<Mutex<State>>,
-    /// Serialises publications so that a stale version never overwrites
-    /// the diagnostics of a newer one (checked under this lock).
-    publish: Arc<tokio::sync::Mutex<()>>,
+    inner: Arc<Inner>,
 }
 
-impl Backend {
-    pub fn new(client: Client) -> Backend {
-        Backend {
-            client,
-            state: Arc::new(Mutex::new(State::default())),
-            publish: Arc::new(tokio::sync::Mutex::new(())),
-        }
-    }
+type View = (Arc<Snapshot>, Arc<Results>, Arc<Vec<Diagnostic>>, Encoding);
 
+impl Inner {
     fn lock(&self) -> std::sync::MutexGuard<'_, State> {
         // A panic in one handler must not take every later request down.
         self.state.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    /// The current snapshot of a document and the encoding, if it is open.
-    fn snapshot(&self, uri: &Uri) -> Option<(Arc<Snapshot>, Encoding)> {
+    fn view(&self, uri: &Uri) -> Option<View> {
         let st = self.lock();
-        st.docs.get(uri).map(|d| (d.snapshot.clone(), st.encoding))
+        st.docs.get(uri).map(|d| {
+            (
+                d.snapshot.clone(),
+                d.results.clone(),
+                d.diagnostics.clone(),
+                st.encoding,
+            )
+        })
     }
 
-    /// The snapshot with its analysis results so far.
-    fn view(&self, uri: &Uri) -> Option<(Arc<Snapshot>, Arc<Results>, Encoding)> {
-        let st = self.lock();
-        st.docs
-            .get(uri)
-            .map(|d| (d.snapshot.clone(), d.results.clone(), st.encoding))
-    }
-
-    /// Replaces the document's snapshot (synchronously, before any await)
-    /// and cancels the analysis of the previous version.
-    fn update(&self, uri: &Uri, text: DocumentText) -> Arc<Snapshot> {
+    /// Installs a new version (synchronously, before any await), cancels
+    /// the analysis of the previous one; returns the snapshot and the
+    /// cancel flag of its analysis.
+    fn install(&self, uri: &Uri, text: DocumentText) -> (Arc<Snapshot>, Arc<AtomicBool>) {
         let snapshot = Arc::new(Snapshot::build(
             text.version,
             text.text.clone(),
             text.index.clone(),
         ));
+        let cancel = Arc::new(AtomicBool::new(false));
         let mut st = self.lock();
         if let Some(old) = st.docs.get(uri) {
             old.cancel.store(true, Ordering::Relaxed);
         }
+        let mut results = Results::new(snapshot.version);
+        results.skipped = snapshot.checked.model.skipped.clone();
+        if let Some(m) = &snapshot.model {
+            results.skipped = m.skipped.clone();
+        }
+        results.done = snapshot.model.is_none();
         st.docs.insert(
             uri.clone(),
             OpenDocument {
                 text,
-                results: Arc::new(Results::new(snapshot.version)),
                 snapshot: snapshot.clone(),
-                cancel: Arc::new(AtomicBool::new(false)),
+                results: Arc::new(results),
+                diagnostics: Arc::new(Vec::new()),
+                cancel: cancel.clone(),
             },
         );
-        snapshot
+        (snapshot, cancel)
     }
 
-    async fn publish(&self, uri: Uri, version: i32) {
+    /// The configuration for a document: the nearest `contact-lint.toml`
+    /// above it (cached per directory until a watched change).
+    fn config_for(&self, uri: &Uri) -> Config {
+        let Some(path) = uri.to_file_path() else {
+            return Config::default();
+        };
+        let dir = config::start_dir(&path);
+        if let Some(c) = self.lock().configs.get(&dir) {
+            return c.clone();
+        }
+        let loaded = config::discover(&dir)
+            .and_then(|p| config::load(&p).ok())
+            .map(|l| l.config)
+            .unwrap_or_default();
+        self.lock().configs.insert(dir, loaded.clone());
+        loaded
+    }
+
+    /// Publishes the diagnostics of `version` if it is still current.
+    async fn publish(&self, uri: &Uri, version: i32) {
         let _guard = self.publish.lock().await;
-        let Some((snap, _)) = self.snapshot(&uri) else {
+        let Some((snap, results, _, enc)) = self.view(uri) else {
             return;
         };
         if snap.version != version {
             return;
         }
-        let diags = Vec::new();
+        let config = self.config_for(uri);
+        let diags = Arc::new(snap.diagnostics(&results, &config));
+        {
+            let mut st = self.lock();
+            match st.docs.get_mut(uri) {
+                Some(d) if d.snapshot.version == version => d.diagnostics = diags.clone(),
+                _ => return,
+            }
+        }
+        let conv = PosConv::new(&snap.text, &snap.index, enc);
+        let lsp_diags = diags
+            .iter()
+            .map(|d| convert::diagnostic(conv, uri, d))
+            .collect();
         self.client
-            .publish_diagnostics(uri, diags, Some(version))
+            .publish_diagnostics(uri.clone(), lsp_diags, Some(version))
             .await;
+    }
+
+    /// Stores a result for `version` if it is still current.
+    fn store(&self, uri: &Uri, version: i32, f: impl FnOnce(&mut Results)) -> bool {
+        let mut st = self.lock();
+        match st.docs.get_mut(uri) {
+            Some(d) if d.snapshot.version == version => {
+                f(Arc::make_mut(&mut d.results));
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// Analyses the states of a version one by one on blocking threads,
+    /// publishing as each result arrives, then the pairs.
+    async fn analyze(self: Arc<Self>, uri: Uri, snap: Arc<Snapshot>, cancel: Arc<AtomicBool>) {
+        let version = snap.version;
+        let before = self.cache.stats();
+        let Some(model) = snap.model.clone().map(Arc::new) else {
+            self.finished(&uri, version, before).await;
+            return;
+        };
+        let n = model.states.len();
+        let progress = self.begin_progress(&uri, n).await;
+        for i in 0..n {
+            if cancel.load(Ordering::Relaxed) {
+                break;
+            }
+            let (m, c, cache, seed) =
+                (model.clone(), cancel.clone(), self.cache.clone(), self.seed);
+            let report = tokio::task::spawn_blocking(move || {
+                run::state(&m, i, &run::options(seed, &c), &cache)
+            })
+            .await;
+            if cancel.load(Ordering::Relaxed) {
+                break;
+            }
+            if let Ok(Some(report)) = report {
+                if !self.store(&uri, version, |r| r.states.push(report)) {
+                    break;
+                }
+                self.publish(&uri, version).await;
+            }
+            if let Some(p) = &progress {
+                let name = &model.states[i].name;
+                p.report_with_message(
+                    format!("{name} ({}/{n})", i + 1),
+                    (100 * (i + 1) / (n + 1)) as u32,
+                )
+                .await;
+            }
+        }
+        if !cancel.load(Ordering::Relaxed) && n > 1 {
+            let (m, c, cache, seed) =
+                (model.clone(), cancel.clone(), self.cache.clone(), self.seed);
+            let pairs = tokio::task::spawn_blocking(move || {
+                run::pairs(&m, &run::options(seed, &c), &cache)
+            })
+            .await;
+            if let (false, Ok(pairs)) = (cancel.load(Ordering::Relaxed), pairs) {
+                self.store(&uri, version, |r| r.pairs = pairs);
+            }
+        }
+        if let Some(p) = progress {
+            p.finish().await;
+        }
+        if cancel.load(Ordering::Relaxed) {
+            return;
+        }
+        self.store(&uri, version, |r| r.done = true);
+        self.publish(&uri, version).await;
+        self.finished(&uri, version, before).await;
+    }
+
+    async fn begin_progress(
+        &self,
+        uri: &Uri,
+        states: usize,
+    ) -> Option<
+        tower_lsp_server::OngoingProgress<
+            tower_lsp_server::Bounded,
+            tower_lsp_server::NotCancellable,
+        >,
+    > {
+        if states == 0 || !self.progress_supported.load(Ordering::Relaxed) {
+            return None;
+        }
+        let n = self.next_token.fetch_add(1, Ordering::Relaxed);
+        let token = NumberOrString::String(format!("contact-lint/analysis/{n}"));
+        self.client
+            .create_work_done_progress(token.clone())
+            .await
+            .ok()?;
+        let name = uri
+            .path()
+            .as_str()
+            .rsplit('/')
+            .next()
+            .unwrap_or("")
+            .to_string();
+        Some(
+            self.client
+                .progress(token, format!("Analysing {name}"))
+                .with_percentage(0)
+                .begin()
+                .await,
+        )
+    }
+
+    async fn finished(&self, uri: &Uri, version: i32, before: crate::analysis::cache::CacheStats) {
+        if !self.events.load(Ordering::Relaxed) {
+            return;
+        }
+        let after = self.cache.stats();
+        self.client
+            .send_notification::<AnalysisFinished>(json!({
+                "uri": uri.as_str(),
+                "version": version,
+                "cacheHits": after.hits - before.hits,
+                "cacheMisses": after.misses - before.misses,
+            }))
+            .await;
+    }
+
+    /// Publishes the first diagnostics of a new version at once, then
+    /// starts its analysis in the background.
+    async fn changed(self: &Arc<Self>, uri: Uri, snap: Arc<Snapshot>, cancel: Arc<AtomicBool>) {
+        self.publish(&uri, snap.version).await;
+        tokio::spawn(self.clone().analyze(uri, snap, cancel));
+    }
+}
+
+impl Backend {
+    pub fn new(client: Client) -> Backend {
+        Backend {
+            inner: Arc::new(Inner {
+                client,
+                state: Mutex::new(State::default()),
+                publish: tokio::sync::Mutex::new(()),
+                cache: Arc::new(Cache::new()),
+                progress_supported: AtomicBool::new(false),
+                events: AtomicBool::new(false),
+                next_token: AtomicU64::new(0),
+                seed: crate::analysis::Options::default().seed,
+            }),
+        }
+    }
+
+    /// The shared analysis cache (its hit and miss counts, for tests).
+    pub fn cache(&self) -> &Cache {
+        &self.inner.cache
     }
 }
 
@@ -116,8 +325,23 @@ fn position_params(p: &TextDocumentPositionParams) -> (&Uri, Position) {
 impl LanguageServer for Backend {
     async fn initialize(&self, params: InitializeParams) -> Result<InitializeResult> {
         let encoding = Encoding::negotiate(&params.capabilities);
-        self.lock().encoding = encoding;
-        let legend = convert::legend();
+        self.inner.lock().encoding = encoding;
+        let progress = params
+            .capabilities
+            .window
+            .as_ref()
+            .and_then(|w| w.work_done_progress)
+            .unwrap_or(false);
+        self.inner
+            .progress_supported
+            .store(progress, Ordering::Relaxed);
+        let events = params
+            .initialization_options
+            .as_ref()
+            .and_then(|o| o.get("analysisEvents"))
+            .and_then(Value::as_bool)
+            .unwrap_or(false);
+        self.inner.events.store(events, Ordering::Relaxed);
         Ok(InitializeResult {
             server_info: Some(ServerInfo {
                 name: "contact-lint".into(),
@@ -147,7 +371,7 @@ impl LanguageServer for Backend {
                 semantic_tokens_provider: Some(
                     SemanticTokensServerCapabilities::SemanticTokensOptions(
                         SemanticTokensOptions {
-                            legend,
+                            legend: convert::legend(),
                             full: Some(SemanticTokensFullOptions::Bool(true)),
                             range: None,
                             work_done_progress_options: Default::default(),
@@ -160,9 +384,24 @@ impl LanguageServer for Backend {
         })
     }
 
+    async fn initialized(&self, _: InitializedParams) {
+        // Reload the configuration when a `contact-lint.toml` changes.
+        let registration = Registration {
+            id: "contact-lint-config".into(),
+            method: "workspace/didChangeWatchedFiles".into(),
+            register_options: Some(json!({
+                "watchers": [{"globPattern": format!("**/{}", config::FILE_NAME)}]
+            })),
+        };
+        let _ = self
+            .inner
+            .client
+            .register_capability(vec![registration])
+            .await;
+    }
+
     async fn shutdown(&self) -> Result<()> {
-        let st = self.lock();
-        for doc in st.docs.values() {
+        for doc in self.inner.lock().docs.values() {
             doc.cancel.store(true, Ordering::Relaxed);
         }
         Ok(())
@@ -171,8 +410,8 @@ impl LanguageServer for Backend {
     async fn did_open(&self, params: DidOpenTextDocumentParams) {
         let doc = params.text_document;
         let text = DocumentText::new(doc.version, doc.text);
-        let snap = self.update(&doc.uri, text);
-        self.publish(doc.uri, snap.version).await;
+        let (snap, cancel) = self.inner.install(&doc.uri, text);
+        self.inner.changed(doc.uri, snap, cancel).await;
     }
 
     async fn did_change(&self, params: DidChangeTextDocumentParams) {
@@ -185,42 +424,68 @@ impl LanguageServer for Backend {
                 text: c.text,
             })
             .collect();
-        // Apply under the lock before any await: concurrent handlers must
-        // see the edits in the order the client sent them.
-        let text = {
-            let st = self.lock();
-            let Some(doc) = st.docs.get(&uri) else {
-                return;
-            };
-            let mut text = doc.text.clone();
-            text.apply(params.text_document.version, &changes, st.encoding);
-            text
+        // Applied and installed under the lock before any await, so that
+        // concurrent handlers see the edits in the order they were sent.
+        let installed = {
+            let st = self.inner.lock();
+            st.docs.get(&uri).map(|doc| {
+                let mut text = doc.text.clone();
+                text.apply(params.text_document.version, &changes, st.encoding);
+                text
+            })
         };
-        let snap = self.update(&uri, text);
-        self.publish(uri, snap.version).await;
+        let Some(text) = installed else {
+            return;
+        };
+        let (snap, cancel) = self.inner.install(&uri, text);
+        self.inner.changed(uri, snap, cancel).await;
     }
 
     async fn did_close(&self, params: DidCloseTextDocumentParams) {
         let uri = params.text_document.uri;
-        if let Some(doc) = self.lock().docs.remove(&uri) {
+        if let Some(doc) = self.inner.lock().docs.remove(&uri) {
             doc.cancel.store(true, Ordering::Relaxed);
         }
-        let _guard = self.publish.lock().await;
-        self.client.publish_diagnostics(uri, Vec::new(), None).await;
+        let _guard = self.inner.publish.lock().await;
+        self.inner
+            .client
+            .publish_diagnostics(uri, Vec::new(), None)
+            .await;
+    }
+
+    async fn did_change_watched_files(&self, params: DidChangeWatchedFilesParams) {
+        let touches_config = params
+            .changes
+            .iter()
+            .any(|c| c.uri.as_str().ends_with(config::FILE_NAME));
+        if !touches_config {
+            return;
+        }
+        let open: Vec<(Uri, i32)> = {
+            let mut st = self.inner.lock();
+            st.configs.clear();
+            st.docs
+                .iter()
+                .map(|(u, d)| (u.clone(), d.snapshot.version))
+                .collect()
+        };
+        for (uri, version) in open {
+            self.inner.publish(&uri, version).await;
+        }
     }
 
     async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
         let (uri, pos) = position_params(&params.text_document_position_params);
-        let Some((snap, results, enc)) = self.view(uri) else {
+        let Some((snap, results, diags, enc)) = self.inner.view(uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);
         let offset = conv.offset(pos);
-        Ok(hover::hover(&snap, &results, offset).map(|h| convert::hover(conv, &h)))
+        Ok(hover::hover(&snap, &results, &diags, offset).map(|h| convert::hover(conv, &h)))
     }
 
     async fn inlay_hint(&self, params: InlayHintParams) -> Result<Option<Vec<InlayHint>>> {
-        let Some((snap, results, enc)) = self.view(&params.text_document.uri) else {
+        let Some((snap, results, _, enc)) = self.inner.view(&params.text_document.uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);
@@ -231,12 +496,54 @@ impl LanguageServer for Backend {
         ))
     }
 
+    async fn code_action(&self, params: CodeActionParams) -> Result<Option<CodeActionResponse>> {
+        let uri = &params.text_document.uri;
+        let Some((snap, _, diags, enc)) = self.inner.view(uri) else {
+            return Ok(None);
+        };
+        let conv = PosConv::new(&snap.text, &snap.index, enc);
+        let span = conv.span(params.range);
+        let mut out = Vec::new();
+        for d in diags.iter() {
+            if d.span.start > span.end || d.span.end < span.start {
+                continue;
+            }
+            let lsp_diag = convert::diagnostic(conv, uri, d);
+            if let Some(fix) = &d.fix {
+                let edits = fix
+                    .edits
+                    .iter()
+                    .map(|e| convert::text_edit(conv, e.span, &e.new_text))
+                    .collect();
+                out.push(convert::quick_fix(
+                    uri,
+                    fix.title.clone(),
+                    edits,
+                    Some(lsp_diag.clone()),
+                    true,
+                ));
+            }
+            if let Some(state) = &d.state {
+                if let Some(edit) = actions::allow_rule(&snap, state, d.rule) {
+                    out.push(convert::quick_fix(
+                        uri,
+                        format!("Allow `{}` in state `{state}`", d.rule),
+                        vec![convert::text_edit(conv, edit.span, &edit.text)],
+                        Some(lsp_diag),
+                        false,
+                    ));
+                }
+            }
+        }
+        Ok(Some(out))
+    }
+
     async fn goto_definition(
         &self,
         params: GotoDefinitionParams,
     ) -> Result<Option<GotoDefinitionResponse>> {
         let (uri, pos) = position_params(&params.text_document_position_params);
-        let Some((snap, enc)) = self.snapshot(uri) else {
+        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);
@@ -252,7 +559,7 @@ impl LanguageServer for Backend {
 
     async fn references(&self, params: ReferenceParams) -> Result<Option<Vec<Location>>> {
         let (uri, pos) = position_params(&params.text_document_position);
-        let Some((snap, enc)) = self.snapshot(uri) else {
+        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);
@@ -278,7 +585,7 @@ impl LanguageServer for Backend {
         params: TextDocumentPositionParams,
     ) -> Result<Option<PrepareRenameResponse>> {
         let (uri, pos) = position_params(&params);
-        let Some((snap, enc)) = self.snapshot(uri) else {
+        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);
@@ -290,7 +597,7 @@ impl LanguageServer for Backend {
 
     async fn rename(&self, params: RenameParams) -> Result<Option<WorkspaceEdit>> {
         let (uri, pos) = position_params(&params.text_document_position);
-        let Some((snap, enc)) = self.snapshot(uri) else {
+        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);
@@ -325,7 +632,7 @@ impl LanguageServer for Backend {
         &self,
         params: DocumentSymbolParams,
     ) -> Result<Option<DocumentSymbolResponse>> {
-        let Some((snap, enc)) = self.snapshot(&params.text_document.uri) else {
+        let Some((snap, _, _, enc)) = self.inner.view(&params.text_document.uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);
@@ -338,7 +645,7 @@ impl LanguageServer for Backend {
         &self,
         params: SemanticTokensParams,
     ) -> Result<Option<SemanticTokensResult>> {
-        let Some((snap, enc)) = self.snapshot(&params.text_document.uri) else {
+        let Some((snap, _, _, enc)) = self.inner.view(&params.text_document.uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);
@@ -351,7 +658,7 @@ impl LanguageServer for Backend {
 
     async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {
         let (uri, pos) = position_params(&params.text_document_position);
-        let Some((snap, enc)) = self.snapshot(uri) else {
+        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
             return Ok(None);
         };
         let conv = PosConv::new(&snap.text, &snap.index, enc);

@@ -1,9 +1,16 @@
 //! What the server knows about one version of a document, computed at once
-//! on every change: the tree, the names, the checked model. Immutable and
-//! shared (`Arc`) by every request answered for that version.
+//! on every change: the tree, the names, the checked model and the front
+//! end's diagnostics. Immutable and shared (`Arc`) by every request
+//! answered for that version.
 
+use super::results::Results;
 use super::symbols::SymbolIndex;
-use crate::model::{self, Checked};
+use crate::analysis::FileReport;
+use crate::diagnostics::collect;
+use crate::diagnostics::convert;
+use crate::diagnostics::suppress::Suppressions;
+use crate::diagnostics::{Config, Diagnostic};
+use crate::model::{self, Checked, Model};
 use crate::syntax::{self, LineIndex, Parse};
 
 #[derive(Debug)]
@@ -14,6 +21,11 @@ pub struct Snapshot {
     pub parse: Parse,
     pub symbols: SymbolIndex,
     pub checked: Checked,
+    /// Syntax and model diagnostics (default severities, unsuppressed).
+    pub front: Vec<Diagnostic>,
+    /// The part of the model fit for analysis (`None`: nothing is).
+    pub model: Option<Model>,
+    pub suppressions: Suppressions,
 }
 
 impl Snapshot {
@@ -21,6 +33,14 @@ impl Snapshot {
         let parse = syntax::parse(&text);
         let symbols = SymbolIndex::build(&parse.file);
         let checked = model::check(&parse.file);
+        let mut front: Vec<Diagnostic> = parse
+            .errors
+            .iter()
+            .map(convert::from_syntax_error)
+            .collect();
+        front.extend(checked.issues.iter().map(convert::from_issue));
+        let model = collect::analyzable(&parse, &checked, &front);
+        let suppressions = Suppressions::of(&parse.file, &text);
         Snapshot {
             version,
             text,
@@ -28,6 +48,28 @@ impl Snapshot {
             parse,
             symbols,
             checked,
+            front,
+            model,
+            suppressions,
         }
+    }
+
+    /// Every diagnostic of this version with the analysis results so far,
+    /// configured and suppressed, sorted by position.
+    pub fn diagnostics(&self, results: &Results, config: &Config) -> Vec<Diagnostic> {
+        let mut all = self.front.clone();
+        if let Some(model) = &self.model {
+            let report = FileReport {
+                states: results.states.clone(),
+                pairs: results.pairs.clone(),
+            };
+            all.extend(convert::from_report(
+                &report,
+                model,
+                &self.parse.file,
+                &self.text,
+            ));
+        }
+        collect::finish(all, &self.suppressions, config)
     }
 }

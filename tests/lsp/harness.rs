@@ -88,10 +88,16 @@ impl Client {
 
     /// `initialize` with these client capabilities, then `initialized`.
     pub async fn initialize(&mut self, capabilities: Value) -> Value {
+        self.initialize_with(capabilities, Value::Null).await
+    }
+
+    /// `initialize` with capabilities and `initializationOptions`.
+    pub async fn initialize_with(&mut self, capabilities: Value, options: Value) -> Value {
         let result = self
             .request(
                 "initialize",
-                json!({"processId": null, "rootUri": null, "capabilities": capabilities}),
+                json!({"processId": null, "rootUri": null, "capabilities": capabilities,
+                       "initializationOptions": options}),
             )
             .await
             .expect("initialize succeeds");
@@ -120,6 +126,22 @@ impl Client {
                        "text": text}]}),
         )
         .await;
+    }
+
+    /// Replaces the whole of line `line` (without its newline).
+    pub async fn replace_line(&mut self, uri: &str, version: i32, line: u32, with: &str) {
+        self.edit(uri, version, [line, 0, line + 1, 0], &format!("{with}\n"))
+            .await;
+    }
+
+    /// Waits for the end of the analysis of `version` (the server sends
+    /// `contactLint/analysisFinished` when the client asked for
+    /// `analysisEvents`); returns its params (cache hits and misses).
+    pub async fn analysis_finished(&mut self, version: i32) -> Value {
+        self.wait_for("contactLint/analysisFinished", |p| {
+            p["version"] == json!(version)
+        })
+        .await
     }
 
     /// The next message of `method` matching `pred`, waiting for it.

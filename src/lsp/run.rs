@@ -1,0 +1,49 @@
+//! The analysis steps the server runs in the background, as plain
+//! functions (no LSP, no async): one state at a time, so results can be
+//! published as they arrive, then the pairs. Every step goes through the
+//! shared per-state cache and honours the cancel flag.
+
+use crate::algebra::Budget;
+use crate::analysis::{self, cache::Cache, Options, PairReport, StateReport};
+use crate::model::Model;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::Duration;
+
+/// The time budget of each state and of the pair phase.
+pub const TIME_LIMIT: Duration = Duration::from_secs(10);
+
+/// Options whose budget starts now and stops when `cancel` is set.
+pub fn options(seed: u64, cancel: &Arc<AtomicBool>) -> Options {
+    Options {
+        seed,
+        budget: Budget::with_time(TIME_LIMIT).cancelled_by(cancel.clone()),
+    }
+}
+
+/// The model restricted to some of its states (the file-level data kept).
+fn restricted(model: &Model, states: &[usize]) -> Model {
+    Model {
+        sensors: model.sensors.clone(),
+        inputs: model.inputs.clone(),
+        outputs: model.outputs.clone(),
+        states: states.iter().map(|&i| model.states[i].clone()).collect(),
+        skipped: Vec::new(),
+    }
+}
+
+/// The report of state `i` (from the cache when its lowered form was
+/// analysed before).
+pub fn state(model: &Model, i: usize, options: &Options, cache: &Cache) -> Option<StateReport> {
+    analysis::analyze_cached(&restricted(model, &[i]), options, cache)
+        .states
+        .pop()
+}
+
+/// Every pair of states (the states themselves come from the cache).
+pub fn pairs(model: &Model, options: &Options, cache: &Cache) -> Vec<PairReport> {
+    if model.states.len() < 2 {
+        return Vec::new();
+    }
+    analysis::analyze_cached(model, options, cache).pairs
+}
