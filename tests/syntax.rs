@@ -764,3 +764,23 @@ proptest! {
         prop_assert!(s[end..].chars().all(skipped));
     }
 }
+
+#[test]
+fn every_example_parses_cleanly_and_formats_to_a_fixed_point() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(dir).expect("examples/") {
+        let path = entry.expect("entry").path();
+        if path.extension().is_none_or(|e| e != "contact") {
+            continue;
+        }
+        seen += 1;
+        let text = std::fs::read_to_string(&path).expect("read");
+        let p = parse(&text);
+        assert!(p.errors.is_empty(), "{}: {:?}", path.display(), p.errors);
+        let formatted = format(&text).expect("valid");
+        assert_eq!(format(&formatted).as_deref(), Some(formatted.as_str()));
+        assert_eq!(token_texts(&text), token_texts(&formatted));
+    }
+    assert!(seen >= 2);
+}
