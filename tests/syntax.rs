@@ -76,9 +76,7 @@ fn assert_spans_in_text(text: &str, p: &Parse) {
 
 #[test]
 fn the_papers_peg_in_hole_file() {
-    let text = std::fs::read_to_string("/work/shared/examples/peg_in_hole.contact")
-        .or_else(|_| std::fs::read_to_string("examples/peg_in_hole.contact"))
-        .expect("peg_in_hole.contact");
+    let text = peg_text();
     let file = parse_ok(&text);
     let lists: Vec<(NameListKind, Vec<&str>)> = file
         .items
@@ -647,9 +645,8 @@ proptest! {
 use contact_lint::syntax::format::format;
 
 fn peg_text() -> String {
-    std::fs::read_to_string("/work/shared/examples/peg_in_hole.contact")
-        .or_else(|_| std::fs::read_to_string("examples/peg_in_hole.contact"))
-        .expect("peg_in_hole.contact")
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/peg_in_hole.contact");
+    std::fs::read_to_string(path).expect("examples/peg_in_hole.contact")
 }
 
 /// The code tokens and (trimmed) comments of a text, without positions.
