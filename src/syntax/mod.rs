@@ -20,6 +20,12 @@ pub struct Parse {
 }
 
 /// Parses a whole file. Never panics, never fails: see `Parse`.
+///
+/// Errors are sorted by position, one per mistake (the parser resumes at the
+/// next statement keyword or `}`). Expressions deeper than
+/// `parser::MAX_NESTING` or longer than `parser::MAX_OPERATORS` become
+/// `ExprKind::Error` with a diagnostic, so any tree it returns is at most
+/// `MAX_NESTING + MAX_OPERATORS + 1` deep.
 pub fn parse(text: &str) -> Parse {
     parser::parse(text)
 }
