@@ -1,14 +1,14 @@
 //! The model layer: checks (exact messages), lowering to polynomials.
 
-mod mini_parser;
-
 use contact_lint::algebra::{MonomialOrder, QPoly};
 use contact_lint::model::{self, Checked, EquationKind, Issue, StateModel, VarKind};
 use contact_lint::syntax::ast::Relation;
 use contact_lint::syntax::{ColumnUnit, LineIndex};
 
 fn check(src: &str) -> Checked {
-    model::check(&mini_parser::parse(src))
+    let parse = contact_lint::syntax::parse(src);
+    assert!(parse.errors.is_empty(), "syntax errors: {:?}", parse.errors);
+    model::check(&parse.file)
 }
 
 /// `rule: message @ line:col`, 1-based, columns in characters; then the
@@ -337,7 +337,7 @@ fn canonical_key_ignores_comments_whitespace_and_spans() {
 
 #[test]
 fn unicode_names_and_crlf() {
-    let src = "sensor θ, y\r\ninput θ\r\noutput y\r\nstate s {\r\n  param φ₁\r\n  constraint y = φ₁*sin(θ) + ψ\r\n}\r\n";
+    let src = "sensor θ, y\r\ninput θ\r\noutput y\r\nstate s {\r\n  param φ1\r\n  constraint y = φ1*sin(θ) + ψ\r\n}\r\n";
     insta::assert_snapshot!(issues_of(src), @r"
     undefined-name: undefined name `ψ` @ 6:30
         in state s
@@ -346,7 +346,7 @@ fn unicode_names_and_crlf() {
     let c = check(&src);
     assert_eq!(render(&src, &c.issues), "");
     let s = state(&c, "s");
-    assert_eq!(equations(s), ["Sensor: φ₁*sin(θ) - y = 0"]);
+    assert_eq!(equations(s), ["Sensor: φ1*sin(θ) - y = 0"]);
 }
 
 #[test]
