@@ -81,8 +81,8 @@ fn assumptions(s: &StateModel) -> Vec<String> {
         .collect()
 }
 
-const PEG_IN_HOLE: &str = include_str!("fixtures/peg_in_hole.contact");
-const SPRING: &str = include_str!("fixtures/spring_contact.contact");
+const PEG_IN_HOLE: &str = include_str!("../examples/peg_in_hole.contact");
+const SPRING: &str = include_str!("../examples/spring_contact.contact");
 
 // Variables: the ring order params, inputs, outputs, trig pairs.
 fn v(n: usize, i: usize) -> QPoly {
@@ -174,6 +174,32 @@ fn peg_in_hole_lowers_to_the_papers_equations() {
         q1.mul(&q1).add(&q2.mul(&q2)).sub(&QPoly::from_i64(n, 1))
     );
     assert!(s2.assumptions.is_empty());
+}
+
+#[test]
+fn every_example_checks_cleanly() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "contact"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 2);
+    for path in files {
+        let src = std::fs::read_to_string(&path).unwrap();
+        let c = check(&src);
+        assert_eq!(render(&src, &c.issues), "", "{}", path.display());
+        assert!(c.model.skipped.is_empty(), "{}", path.display());
+        for s in &c.model.states {
+            assert!(
+                s.equations.iter().any(|e| e.kind == EquationKind::Sensor),
+                "{}: {}",
+                path.display(),
+                s.name
+            );
+        }
+    }
 }
 
 #[test]
