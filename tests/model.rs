@@ -1,5 +1,7 @@
 //! The model layer: checks (exact messages), lowering to polynomials.
 
+mod common;
+
 use contact_lint::algebra::{MonomialOrder, QPoly};
 use contact_lint::model::{self, Checked, EquationKind, Issue, StateModel, VarKind};
 use contact_lint::syntax::ast::Relation;
@@ -475,6 +477,52 @@ fn constant_lets_in_exponents_and_zero_powers() {
     );
     assert_eq!(r, "");
     assert_eq!(equations(state(&c, "s")), ["Sensor: p^2 - y + 1 = 0"]);
+}
+
+/// The lowering agrees with the hand-built models the analysis tests use
+/// (built independently, from the papers' equations, in `tests/common`).
+#[test]
+fn lowered_examples_equal_the_hand_built_models() {
+    // Spans differ; signs may too (compare primitive forms).
+    fn key(s: &StateModel) -> Vec<String> {
+        let names = s.var_names();
+        let show = |p: &QPoly| p.primitive().display_with(&names, &MonomialOrder::Lex);
+        let mut k = vec![format!("vars {names:?}")];
+        k.extend(
+            s.equations
+                .iter()
+                .map(|e| format!("{:?} {}", e.kind, show(&e.poly))),
+        );
+        k.extend(s.assumptions.iter().map(|a| {
+            // `b - a > 0` is `a - b < 0`.
+            let flip = a.poly.content() < num_rational::BigRational::from_integer(0.into());
+            let rel = match (a.relation, flip) {
+                (Relation::Positive, true) => Relation::Negative,
+                (Relation::Negative, true) => Relation::Positive,
+                (r, _) => r,
+            };
+            format!("assume {} {rel:?} {}", show(&a.poly), a.implicit)
+        }));
+        k.extend(
+            s.trig_identities
+                .iter()
+                .map(|t| format!("trig {}", show(t))),
+        );
+        k
+    }
+    for f in common::EXAMPLES {
+        let src = std::fs::read_to_string(format!("{}/examples/{f}", env!("CARGO_MANIFEST_DIR")))
+            .unwrap();
+        let c = check(&src);
+        let hand = common::hand_built(f);
+        assert_eq!(c.model.inputs, hand.inputs, "{f}");
+        assert_eq!(c.model.outputs, hand.outputs, "{f}");
+        assert_eq!(c.model.states.len(), hand.states.len(), "{f}");
+        for (a, b) in c.model.states.iter().zip(&hand.states) {
+            assert_eq!(a.name, b.name, "{f}");
+            assert_eq!(key(a), key(b), "{f}: {}", a.name);
+        }
+    }
 }
 
 mod random_trees {
