@@ -426,10 +426,13 @@ fn missing_io() {
 fn outputs_not_determined() {
     let src = "sensor theta, y, z\ninput theta\noutput y, z\n\
                state s { param p\n constraint y = p*theta }\n\
-               state t { param p\n constraint y + z - z = p*theta }";
+               state t { param p\n constraint y + z - z = p*theta }\n\
+               state u { param p\n constraint y + z = p*theta\n constraint 2*y + 2*z = p }\n\
+               state w { param p\n constraint y + z = p*theta\n constraint y - z = p }";
     let c = check(src);
     insta::assert_snapshot!(render(src, &c.issues));
-    assert_eq!(c.model.skipped, ["s", "t"]);
+    assert_eq!(c.model.skipped, ["s", "t", "u"]);
+    assert_eq!(c.model.states[0].name, "w");
 }
 
 #[test]

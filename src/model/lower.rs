@@ -553,6 +553,85 @@ impl<'g, 'a> Lowerer<'g, 'a> {
     }
 }
 
+/// Whether `dF/dy` (sensor equations by outputs) has full column rank at a
+/// generic point. Evaluated exactly at a few seeded pseudo-random points
+/// (trig pairs on the unit circle, so `c^2 + s^2 = 1` holds); full rank at
+/// one point proves generic full rank, so a model is only rejected when
+/// every point is singular.
+fn jacobian_has_full_rank(ring: &Ring, equations: &[Equation]) -> bool {
+    let outputs: Vec<usize> = (0..ring.nvars())
+        .filter(|&v| matches!(ring.vars[v].kind, VarKind::Output(_)))
+        .collect();
+    if outputs.is_empty() {
+        return true;
+    }
+    let rows: Vec<Vec<QPoly>> = equations
+        .iter()
+        .filter(|e| e.kind == EquationKind::Sensor)
+        .map(|e| outputs.iter().map(|&y| e.poly.derivative(y)).collect())
+        .collect();
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = move || {
+        // xorshift64: deterministic, so the same file gets the same answer.
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    for _ in 0..3 {
+        let mut point = vec![BigRational::zero(); ring.nvars()];
+        for v in 0..ring.nvars() {
+            if let VarKind::Cos(_) = ring.vars[v].kind {
+                // (c, s) = ((1 - t^2)/(1 + t^2), 2t/(1 + t^2))
+                let t = BigRational::new(
+                    ((next() % 89) as i64 + 1).into(),
+                    ((next() % 31) as i64 + 2).into(),
+                );
+                let one = BigRational::from_integer(1.into());
+                let d = &one + &t * &t;
+                point[v] = (&one - &t * &t) / &d;
+                point[v + 1] = (&t + &t) / &d;
+            } else if !matches!(ring.vars[v].kind, VarKind::Sin(_)) {
+                let n = (next() % 199) as i64 - 99;
+                let d = (next() % 37) as i64 + 1;
+                point[v] = BigRational::new(n.into(), d.into());
+            }
+        }
+        let matrix: Vec<Vec<BigRational>> = rows
+            .iter()
+            .map(|r| r.iter().map(|p| p.eval(&point)).collect())
+            .collect();
+        if rank(matrix) == outputs.len() {
+            return true;
+        }
+    }
+    false
+}
+
+/// The rank of a matrix over Q (Gaussian elimination).
+fn rank(mut m: Vec<Vec<BigRational>>) -> usize {
+    let cols = m.first().map_or(0, |r| r.len());
+    let mut r = 0;
+    for c in 0..cols {
+        let Some(p) = (r..m.len()).find(|&i| !m[i][c].is_zero()) else {
+            continue;
+        };
+        m.swap(r, p);
+        for i in r + 1..m.len() {
+            if m[i][c].is_zero() {
+                continue;
+            }
+            let f = &m[i][c] / &m[r][c];
+            for j in c..cols {
+                let sub = &f * &m[r][j];
+                m[i][j] -= sub;
+            }
+        }
+        r += 1;
+    }
+    r
+}
+
 /// One more than the 64-bit words of the largest coefficient.
 fn coefficient_words(p: &QPoly) -> usize {
     let bits = p
@@ -716,6 +795,27 @@ pub(crate) fn lower_state<'a>(
                 ok = false;
             }
         }
+    }
+    if ok && !jacobian_has_full_rank(&ring, &equations) {
+        let names: Vec<String> = g
+            .outputs
+            .iter()
+            .map(|&s| format!("`{}`", g.sensors[s].name))
+            .collect();
+        l.issues.push(
+            Issue::new(
+                "output-not-determined",
+                state.name.span,
+                format!(
+                    "the constraints of state `{}` do not determine the outputs {}: they are dependent in the outputs",
+                    state.name.name,
+                    names.join(", ")
+                ),
+            )
+            .with_help("each output needs its own independent constraint")
+            .in_state(&state.name.name),
+        );
+        ok = false;
     }
     let issues = l.issues;
     if !ok {
