@@ -205,6 +205,13 @@ struct Engine<'a> {
     buf: Vec<u32>,
 }
 
+/// The rows of a matrix with their monomials, and its columns (unsorted).
+struct Preprocessed {
+    pivots: Vec<(u32, Product, Vec<u32>)>,
+    todo: Vec<(Product, Vec<u32>)>,
+    columns: Vec<u32>,
+}
+
 /// Sparse matrix rows in column indices (column 0 is the largest monomial).
 struct SparseRow {
     cols: Vec<u32>,
@@ -247,13 +254,12 @@ impl<'a> Engine<'a> {
     /// monomial, all monomials of the matrix).
     fn preprocess(
         &mut self,
-        mut pivots: Vec<(u32, Product)>,
+        pivots: Vec<(u32, Product)>,
         todo: &[Product],
-    ) -> Result<(Vec<(u32, Product)>, Vec<u32>), Exceeded> {
+    ) -> Result<Preprocessed, Exceeded> {
         let mut seen = vec![false; self.mons.len()];
         let mut columns: Vec<u32> = Vec::new();
         let mut stack: Vec<u32> = Vec::new();
-        let mut tmp = Vec::new();
         let mark = |m: u32, seen: &mut Vec<bool>, columns: &mut Vec<u32>, stack: &mut Vec<u32>| {
             if m as usize >= seen.len() {
                 seen.resize(m as usize + 1, false);
@@ -273,16 +279,23 @@ impl<'a> Engine<'a> {
                 columns.push(lead);
             }
         }
-        let firsts: Vec<Product> = pivots
-            .iter()
-            .map(|p| p.1)
-            .chain(todo.iter().copied())
-            .collect();
-        for pr in firsts {
-            self.product_mons(pr, &mut tmp);
-            for &m in &tmp {
+        let mut pivot_rows = Vec::with_capacity(pivots.len());
+        for (lead, pr) in pivots {
+            let mut ms = Vec::new();
+            self.product_mons(pr, &mut ms);
+            for &m in &ms {
                 mark(m, &mut seen, &mut columns, &mut stack);
             }
+            pivot_rows.push((lead, pr, ms));
+        }
+        let mut todo_rows = Vec::with_capacity(todo.len());
+        for &pr in todo {
+            let mut ms = Vec::new();
+            self.product_mons(pr, &mut ms);
+            for &m in &ms {
+                mark(m, &mut seen, &mut columns, &mut stack);
+            }
+            todo_rows.push((pr, ms));
         }
         let mut count = 0u64;
         while let Some(m) = stack.pop() {
@@ -297,21 +310,24 @@ impl<'a> Engine<'a> {
                     mult,
                     poly: k as u32,
                 };
-                pivots.push((m, pr));
-                self.product_mons(pr, &mut tmp);
-                for &t in &tmp[1..] {
+                let mut ms = Vec::new();
+                self.product_mons(pr, &mut ms);
+                for &t in &ms[1..] {
                     mark(t, &mut seen, &mut columns, &mut stack);
                 }
+                pivot_rows.push((m, pr, ms));
             }
         }
-        Ok((pivots, columns))
+        Ok(Preprocessed {
+            pivots: pivot_rows,
+            todo: todo_rows,
+            columns,
+        })
     }
 
-    fn to_sparse(&mut self, pr: Product, col_of: &[u32]) -> SparseRow {
-        let mut tmp = Vec::new();
-        self.product_mons(pr, &mut tmp);
+    fn to_sparse(&self, pr: Product, mons: &[u32], col_of: &[u32]) -> SparseRow {
         SparseRow {
-            cols: tmp.iter().map(|&m| col_of[m as usize]).collect(),
+            cols: mons.iter().map(|&m| col_of[m as usize]).collect(),
             coefs: self.basis[pr.poly as usize].coefs.clone(),
         }
     }
@@ -326,7 +342,11 @@ impl<'a> Engine<'a> {
         todo: Vec<Product>,
         tail_only: bool,
     ) -> Result<Vec<Row>, Exceeded> {
-        let (pivots, mut columns) = self.preprocess(pivots, &todo)?;
+        let Preprocessed {
+            pivots,
+            todo,
+            mut columns,
+        } = self.preprocess(pivots, &todo)?;
         let order = self.order;
         let mons = &self.mons;
         columns.sort_unstable_by(|&a, &b| mons.cmp(order, b, a));
@@ -337,8 +357,8 @@ impl<'a> Engine<'a> {
         let ncols = columns.len();
         let mut pivot_rows: Vec<Option<SparseRow>> = (0..ncols).map(|_| None).collect();
         let mut nnz = 0u64;
-        for (lead, pr) in pivots {
-            let r = self.to_sparse(pr, &col_of);
+        for (lead, pr, ms) in pivots {
+            let r = self.to_sparse(pr, &ms, &col_of);
             nnz += r.cols.len() as u64;
             let c = col_of[lead as usize] as usize;
             if pivot_rows[c].is_none() {
@@ -346,7 +366,7 @@ impl<'a> Engine<'a> {
             }
         }
         let mut todo_rows: Vec<SparseRow> =
-            todo.iter().map(|&pr| self.to_sparse(pr, &col_of)).collect();
+            todo.iter().map(|(pr, ms)| self.to_sparse(*pr, ms, &col_of)).collect();
         nnz += todo_rows.iter().map(|r| r.cols.len() as u64).sum::<u64>();
         self.budget.check_terms(nnz)?;
         self.budget.check()?;
