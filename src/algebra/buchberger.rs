@@ -134,7 +134,7 @@ fn normal_form<F: Field>(
     let mut i = 0;
     while i < p.len() {
         steps += 1;
-        if steps % 64 == 0 {
+        if steps.is_multiple_of(64) {
             budget.check()?;
             budget.check_terms((p.len() - i + done.len()) as u64)?;
         }

@@ -300,7 +300,7 @@ impl<'a> Engine<'a> {
         let mut count = 0u64;
         while let Some(m) = stack.pop() {
             count += 1;
-            if count % 256 == 0 {
+            if count.is_multiple_of(256) {
                 self.budget.check()?;
             }
             if let Some(k) = self.find_reducer(m) {
@@ -365,8 +365,10 @@ impl<'a> Engine<'a> {
                 pivot_rows[c] = Some(r);
             }
         }
-        let mut todo_rows: Vec<SparseRow> =
-            todo.iter().map(|(pr, ms)| self.to_sparse(*pr, ms, &col_of)).collect();
+        let mut todo_rows: Vec<SparseRow> = todo
+            .iter()
+            .map(|(pr, ms)| self.to_sparse(*pr, ms, &col_of))
+            .collect();
         nnz += todo_rows.iter().map(|r| r.cols.len() as u64).sum::<u64>();
         self.budget.check_terms(nnz)?;
         self.budget.check()?;
