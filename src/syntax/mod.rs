@@ -3,7 +3,9 @@
 
 pub mod ast;
 pub mod error;
+pub mod format;
 pub mod lexer;
+pub mod number;
 pub mod parser;
 pub mod span;
 
