@@ -169,9 +169,9 @@ impl RealRoot {
         }
     }
 
-    /// The sign of `g` at the root, exactly: zero is detected through the
-    /// gcd with the defining polynomial, otherwise the interval is refined
-    /// until `g` has no root in it.
+    /// The sign of `g` at the root, exactly. Interval evaluation on the
+    /// refined isolating interval decides non-zero signs quickly; a zero is
+    /// detected through the gcd with the defining polynomial.
     pub fn sign_of(&mut self, g: &UPoly, budget: &Budget) -> Result<i8, Exceeded> {
         if let Some(x) = self.as_rational() {
             return Ok(g.sign_at(x));
@@ -180,22 +180,43 @@ impl RealRoot {
         if g.is_constant() {
             return Ok(sign_q(&g.coeff(0)));
         }
+        for _ in 0..24 {
+            budget.check()?;
+            if let Some(s) = self.sign_by_enclosure(&g) {
+                return Ok(s);
+            }
+            self.bisect();
+        }
         let h = self.poly.gcd(&g);
         // Roots of h are roots of poly, so neither endpoint is a root of h
         // and h has at most one root (ours) inside.
         if !h.is_constant() && h.sign_at(&self.interval.lo) != h.sign_at(&self.interval.hi) {
             return Ok(0);
         }
+        // g does not vanish at the root, so the enclosure eventually
+        // excludes zero.
         loop {
             budget.check()?;
-            if let Some(x) = self.as_rational() {
-                return Ok(g.sign_at(x));
-            }
-            let s = g.sign_at(&self.interval.lo);
-            if s != 0 && descartes_bound(&g, &self.interval.lo, &self.interval.hi) == 0 {
+            if let Some(s) = self.sign_by_enclosure(&g) {
                 return Ok(s);
             }
             self.bisect();
+        }
+    }
+
+    /// The sign of `g` on the whole isolating interval, if interval
+    /// evaluation shows it is constant there.
+    fn sign_by_enclosure(&self, g: &UPoly) -> Option<i8> {
+        if let Some(x) = self.as_rational() {
+            return Some(g.sign_at(x));
+        }
+        let (a, b) = enclosure(g, &self.interval);
+        if a.is_positive() {
+            Some(1)
+        } else if b.is_negative() {
+            Some(-1)
+        } else {
+            None
         }
     }
 
@@ -272,6 +293,26 @@ impl fmt::Display for RealRoot {
             ),
         }
     }
+}
+
+/// A closed interval `[a, b]` holding `g(x)` for every `x` in the closed
+/// interval `iv` (interval Horner evaluation).
+pub fn enclosure(g: &UPoly, iv: &Interval) -> (Q, Q) {
+    if iv.is_point() {
+        let v = g.eval(&iv.lo);
+        return (v.clone(), v);
+    }
+    let mut lo = Q::zero();
+    let mut hi = Q::zero();
+    for c in g.coeffs().iter().rev() {
+        // [lo, hi] * [iv.lo, iv.hi] + c
+        let p = [&lo * &iv.lo, &lo * &iv.hi, &hi * &iv.lo, &hi * &iv.hi];
+        let min = p.iter().min().expect("four").clone();
+        let max = p.iter().max().expect("four").clone();
+        lo = min + c;
+        hi = max + c;
+    }
+    (lo, hi)
 }
 
 /// Moves the endpoints of an interval holding one root of `r.poly` off the

@@ -16,7 +16,7 @@ use super::ideal::{dimension, is_unit, IdealError};
 use super::monomial::MonomialOrder;
 use super::poly::QPoly;
 use super::quotient::Quotient;
-use super::real_roots::{real_roots, Interval, RealRoot};
+use super::real_roots::{enclosure, real_roots, Interval, RealRoot};
 use super::univariate::UPoly;
 use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
@@ -365,8 +365,8 @@ pub fn real_solutions(polys: &[QPoly], budget: &Budget) -> Result<RealSolutions,
         let mut coords = Vec::with_capacity(n);
         for v in 0..n {
             let mut t = tau.clone();
-            let (rank, value) = locate(&mut t, &shape.g[v], &coordinate_roots[v], budget)?;
-            let mut value = value.clone();
+            let rank = locate(&mut t, &shape.g[v], &mut coordinate_roots[v], budget)?;
+            let mut value = coordinate_roots[v][rank].clone();
             let sign = value.sign();
             coords.push(Coordinate { value, rank, sign });
         }
@@ -383,35 +383,38 @@ pub fn real_solutions(polys: &[QPoly], budget: &Budget) -> Result<RealSolutions,
 }
 
 /// Which of the real roots `roots` (ascending, disjoint intervals) equals
-/// `g(τ)`; one of them does.
-fn locate<'a>(
+/// `g(τ)`; one of them does. `g(τ)` lies in the interval enclosure of `g`
+/// over τ's isolating interval, so once exactly one root's interval meets
+/// that enclosure, it is that root; refining τ and the roots gets there.
+fn locate(
     tau: &mut RealRoot,
     g: &UPoly,
-    roots: &'a [RealRoot],
+    roots: &mut [RealRoot],
     budget: &Budget,
-) -> Result<(usize, &'a RealRoot), Exceeded> {
+) -> Result<usize, Exceeded> {
     if roots.len() == 1 {
-        return Ok((0, &roots[0]));
+        return Ok(0);
     }
-    let shifted = |c: &Q| g.sub(&UPoly::constant(c.clone()));
-    for (k, r) in roots.iter().enumerate() {
+    loop {
         budget.check()?;
-        let iv = r.interval();
-        if iv.is_point() {
-            if tau.sign_of(&shifted(&iv.lo), budget)? == 0 {
-                return Ok((k, r));
+        let (a, b) = enclosure(g, tau.interval());
+        let meeting: Vec<usize> = roots
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.interval().lo <= b && a <= r.interval().hi)
+            .map(|(k, _)| k)
+            .collect();
+        if let [k] = meeting[..] {
+            return Ok(k);
+        }
+        let width = &b - &a;
+        for &k in &meeting {
+            if roots[k].interval().width() > width {
+                roots[k].bisect();
             }
-            continue;
         }
-        // Neither endpoint is a root of the eliminant, so g(τ) differs from
-        // both and the two signs are never zero.
-        if tau.sign_of(&shifted(&iv.hi), budget)? < 0 && tau.sign_of(&shifted(&iv.lo), budget)? > 0
-        {
-            return Ok((k, r));
-        }
+        tau.bisect();
     }
-    // x_i = g_i(τ) is real and a root of e_i, so some interval holds it.
-    unreachable!("a coordinate of a real solution is not a real root of its eliminant")
 }
 
 /// A separating linear form and the representation `x_i = g_i(t)`.
