@@ -60,15 +60,27 @@ impl fmt::Display for Interval {
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub struct RealRoot {
     poly: UPoly,
+    /// `poly` with integer coefficients, for fast exact sign evaluation.
+    ints: Scaled,
     interval: Interval,
 }
 
 impl RealRoot {
     /// The rational number `x` as a root of `t - x`.
     pub fn rational(x: Q) -> Self {
+        let poly = UPoly::from_coeffs(vec![-x.clone(), Q::one()]);
         RealRoot {
-            poly: UPoly::from_coeffs(vec![-x.clone(), Q::one()]),
+            ints: Scaled::new(&poly),
+            poly,
             interval: Interval::point(x),
+        }
+    }
+
+    fn new(poly: UPoly, interval: Interval) -> Self {
+        RealRoot {
+            ints: Scaled::new(&poly),
+            poly,
+            interval,
         }
     }
 
@@ -92,10 +104,10 @@ impl RealRoot {
             return;
         }
         let mid = self.interval.midpoint();
-        let s = self.poly.sign_at(&mid);
+        let s = self.ints.sign_at(&mid);
         if s == 0 {
             self.interval = Interval::point(mid);
-        } else if s == self.poly.sign_at(&self.interval.lo) {
+        } else if s == self.ints.sign_at(&self.interval.lo) {
             self.interval.lo = mid;
         } else {
             self.interval.hi = mid;
@@ -119,8 +131,10 @@ impl RealRoot {
         if self.as_rational().is_some() {
             return Ok(true);
         }
-        let ints = self.poly.integer_coeffs();
-        let a = ints.last().expect("non-constant").abs();
+        if !self.ints.may_have_rational_root() {
+            return Ok(false);
+        }
+        let a = self.ints.ints.last().expect("non-constant").abs();
         self.refine_to(&Q::new(BigInt::one(), a.clone()), budget)?;
         if self.as_rational().is_some() {
             return Ok(true);
@@ -128,7 +142,7 @@ impl RealRoot {
         let aq = Q::from_integer(a.clone());
         let k = (&self.interval.lo * &aq).floor() + Q::one();
         let candidate = k / aq;
-        if candidate < self.interval.hi && self.poly.sign_at(&candidate) == 0 {
+        if candidate < self.interval.hi && self.ints.sign_at(&candidate) == 0 {
             self.interval = Interval::point(candidate);
             return Ok(true);
         }
@@ -146,12 +160,12 @@ impl RealRoot {
         if *c >= self.interval.hi {
             return Ordering::Less;
         }
-        let s = self.poly.sign_at(c);
+        let s = self.ints.sign_at(c);
         if s == 0 {
             // The only root inside the interval.
             self.interval = Interval::point(c.clone());
             Ordering::Equal
-        } else if s == self.poly.sign_at(&self.interval.lo) {
+        } else if s == self.ints.sign_at(&self.interval.lo) {
             self.interval.lo = c.clone();
             Ordering::Greater
         } else {
@@ -180,9 +194,10 @@ impl RealRoot {
         if g.is_constant() {
             return Ok(sign_q(&g.coeff(0)));
         }
+        let gs = Scaled::new(&g);
         for _ in 0..24 {
             budget.check()?;
-            if let Some(s) = self.sign_by_enclosure(&g) {
+            if let Some(s) = self.sign_by_enclosure(&gs) {
                 return Ok(s);
             }
             self.bisect();
@@ -197,7 +212,7 @@ impl RealRoot {
         // excludes zero.
         loop {
             budget.check()?;
-            if let Some(s) = self.sign_by_enclosure(&g) {
+            if let Some(s) = self.sign_by_enclosure(&gs) {
                 return Ok(s);
             }
             self.bisect();
@@ -206,11 +221,11 @@ impl RealRoot {
 
     /// The sign of `g` on the whole isolating interval, if interval
     /// evaluation shows it is constant there.
-    fn sign_by_enclosure(&self, g: &UPoly) -> Option<i8> {
+    fn sign_by_enclosure(&self, g: &Scaled) -> Option<i8> {
         if let Some(x) = self.as_rational() {
             return Some(g.sign_at(x));
         }
-        let (a, b) = enclosure(g, &self.interval);
+        let (a, b) = g.enclosure(&self.interval);
         if a.is_positive() {
             Some(1)
         } else if b.is_negative() {
@@ -246,10 +261,7 @@ impl RealRoot {
                 // intersection is non-empty, and if they were different roots
                 // of h the refinement below would separate them. Check that
                 // the root of h in self's interval also lies in other's.
-                let mut r = RealRoot {
-                    poly: h.squarefree_part(),
-                    interval: self.interval.clone(),
-                };
+                let mut r = RealRoot::new(h.squarefree_part(), self.interval.clone());
                 normalise(&mut r);
                 let in_other = r.cmp_rational(&other.interval.lo) == Ordering::Greater
                     && r.cmp_rational(&other.interval.hi) == Ordering::Less;
@@ -298,35 +310,124 @@ impl fmt::Display for RealRoot {
 /// A closed interval `[a, b]` holding `g(x)` for every `x` in the closed
 /// interval `iv` (interval Horner evaluation).
 pub fn enclosure(g: &UPoly, iv: &Interval) -> (Q, Q) {
-    if iv.is_point() {
-        let v = g.eval(&iv.lo);
-        return (v.clone(), v);
+    Scaled::new(g).enclosure(iv)
+}
+
+/// A polynomial as integer coefficients over a positive rational:
+/// `p = ints / scale`. Evaluating with integers (homogeneous Horner)
+/// avoids a gcd per operation.
+#[derive(Clone, PartialEq, Eq, Hash, Debug)]
+pub struct Scaled {
+    ints: Vec<BigInt>,
+    scale: Q,
+}
+
+impl Scaled {
+    pub fn new(p: &UPoly) -> Self {
+        let ints = p.integer_coeffs();
+        let scale = match ints.last() {
+            Some(a) => Q::from_integer(a.clone()) / p.leading_coeff(),
+            None => Q::one(),
+        };
+        Scaled { ints, scale }
     }
-    let mut lo = Q::zero();
-    let mut hi = Q::zero();
-    for c in g.coeffs().iter().rev() {
-        // [lo, hi] * [iv.lo, iv.hi] + c
-        let p = [&lo * &iv.lo, &lo * &iv.hi, &hi * &iv.lo, &hi * &iv.hi];
-        let min = p.iter().min().expect("four").clone();
-        let max = p.iter().max().expect("four").clone();
-        lo = min + c;
-        hi = max + c;
+
+    /// The sign of the polynomial at `c`.
+    pub fn sign_at(&self, c: &Q) -> i8 {
+        let (m, d) = (c.numer(), c.denom());
+        let mut acc = BigInt::zero();
+        let mut dp = BigInt::one();
+        for (k, a) in self.ints.iter().rev().enumerate() {
+            if k > 0 {
+                dp *= d;
+                acc *= m;
+            }
+            acc += a * &dp;
+        }
+        if acc.is_zero() {
+            0
+        } else if acc.is_negative() {
+            -1
+        } else {
+            1
+        }
     }
-    (lo, hi)
+
+    /// An enclosure of the values on the closed interval `iv`.
+    pub fn enclosure(&self, iv: &Interval) -> (Q, Q) {
+        if iv.is_point() || self.ints.is_empty() {
+            let v = if self.ints.is_empty() {
+                Q::zero()
+            } else {
+                UPoly::from_integers(&self.ints).eval(&iv.lo) / &self.scale
+            };
+            return (v.clone(), v);
+        }
+        let d = iv.lo.denom().lcm(iv.hi.denom());
+        let m1 = (&iv.lo * Q::from_integer(d.clone())).to_integer();
+        let m2 = (&iv.hi * Q::from_integer(d.clone())).to_integer();
+        let (mut lo, mut hi) = (BigInt::zero(), BigInt::zero());
+        let mut dp = BigInt::one();
+        for (k, a) in self.ints.iter().rev().enumerate() {
+            if k > 0 {
+                dp *= &d;
+                let p = [&lo * &m1, &lo * &m2, &hi * &m1, &hi * &m2];
+                lo = p.iter().min().expect("four").clone();
+                hi = p.iter().max().expect("four").clone();
+            }
+            let t = a * &dp;
+            lo += &t;
+            hi += &t;
+        }
+        // Divide by d^n * scale > 0.
+        let den = Q::from_integer(dp) * &self.scale;
+        (Q::from_integer(lo) / &den, Q::from_integer(hi) / &den)
+    }
+
+    /// `false` proves there is no rational root: some prime not dividing
+    /// the leading coefficient gives an image without roots (a rational
+    /// root's denominator divides the leading coefficient, so it reduces).
+    pub fn may_have_rational_root(&self) -> bool {
+        const PRIMES: [u64; 10] = [1009, 1013, 1019, 1021, 1031, 1033, 1039, 1049, 1051, 1061];
+        let Some(lead) = self.ints.last() else {
+            return true;
+        };
+        for p in PRIMES {
+            let pb = BigInt::from(p);
+            let coeffs: Vec<u64> = self
+                .ints
+                .iter()
+                .map(|c| {
+                    let r = c.mod_floor(&pb);
+                    r.to_u64_digits().1.first().copied().unwrap_or(0)
+                })
+                .collect();
+            if lead.mod_floor(&pb).is_zero() {
+                continue;
+            }
+            let has_root =
+                (0..p).any(|x| coeffs.iter().rev().fold(0u64, |acc, &c| (acc * x + c) % p) == 0);
+            if !has_root {
+                return false;
+            }
+        }
+        true
+    }
 }
 
 /// Moves the endpoints of an interval holding one root of `r.poly` off the
 /// roots of `r.poly`, keeping the one root inside (used when the interval came
 /// from elsewhere).
 fn normalise(r: &mut RealRoot) {
-    let p = r.poly.clone();
+    let p = r.ints.clone();
+    let dp = r.poly.derivative();
     let four = Q::from_integer(4.into());
     if r.interval.is_point() {
         return;
     }
     if p.sign_at(&r.interval.lo) == 0 {
         // Just right of a simple root the sign is that of the derivative.
-        let right = p.derivative().sign_at(&r.interval.lo);
+        let right = dp.sign_at(&r.interval.lo);
         loop {
             let c = &r.interval.lo + r.interval.width() / &four;
             match p.sign_at(&c) {
@@ -343,7 +444,7 @@ fn normalise(r: &mut RealRoot) {
         }
     }
     if p.sign_at(&r.interval.hi) == 0 {
-        let left = -p.derivative().sign_at(&r.interval.hi);
+        let left = -dp.sign_at(&r.interval.hi);
         loop {
             let c = &r.interval.hi - r.interval.width() / &four;
             match p.sign_at(&c) {
@@ -390,10 +491,7 @@ pub fn count_roots_in(p: &UPoly, lo: &Q, hi: &Q, budget: &Budget) -> Result<usiz
 /// Refines an isolating interval of a root of `p` (as returned by
 /// `isolate_real_roots`) until it is narrower than `width`.
 pub fn refine(p: &UPoly, interval: &Interval, width: &Q) -> Interval {
-    let mut r = RealRoot {
-        poly: p.squarefree_part(),
-        interval: interval.clone(),
-    };
+    let mut r = RealRoot::new(p.squarefree_part(), interval.clone());
     normalise(&mut r);
     r.refine_to(width, &Budget::unlimited())
         .expect("unlimited budget");
@@ -407,10 +505,7 @@ pub fn sign_at_root(
     g: &UPoly,
     budget: &Budget,
 ) -> Result<i8, Exceeded> {
-    let mut r = RealRoot {
-        poly: p.squarefree_part(),
-        interval: interval.clone(),
-    };
+    let mut r = RealRoot::new(p.squarefree_part(), interval.clone());
     normalise(&mut r);
     r.sign_of(g, budget)
 }
@@ -463,16 +558,10 @@ pub fn real_roots(p: &UPoly, budget: &Budget) -> Result<Vec<RealRoot>, Exceeded>
     }
     let mut roots: Vec<RealRoot> = points
         .into_iter()
-        .map(|x| RealRoot {
-            poly: s.clone(),
-            interval: Interval::point(x),
-        })
+        .map(|x| RealRoot::new(s.clone(), Interval::point(x)))
         .collect();
     for (lo, hi) in open {
-        let mut r = RealRoot {
-            poly: s.clone(),
-            interval: Interval::new(lo, hi),
-        };
+        let mut r = RealRoot::new(s.clone(), Interval::new(lo, hi));
         normalise(&mut r);
         roots.push(r);
     }

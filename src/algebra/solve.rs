@@ -16,7 +16,7 @@ use super::ideal::{dimension, is_unit, IdealError};
 use super::monomial::MonomialOrder;
 use super::poly::QPoly;
 use super::quotient::Quotient;
-use super::real_roots::{enclosure, real_roots, Interval, RealRoot};
+use super::real_roots::{real_roots, Interval, RealRoot, Scaled};
 use super::univariate::UPoly;
 use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
@@ -395,9 +395,10 @@ fn locate(
     if roots.len() == 1 {
         return Ok(0);
     }
+    let g = Scaled::new(g);
     loop {
         budget.check()?;
-        let (a, b) = enclosure(g, tau.interval());
+        let (a, b) = g.enclosure(tau.interval());
         let meeting: Vec<usize> = roots
             .iter()
             .enumerate()
