@@ -566,3 +566,57 @@ fn github_escapes_messages_and_properties() {
         "::warning file=dir%2Cx/a%3Ab.contact,line=1,col=1,endLine=1,endColumn=2,title=unused-param::100%25 sure%0D%0Anext line\n"
     );
 }
+
+/// The whole pipeline on real text: parser, model checks and analysis
+/// together, through every renderer's input.
+#[test]
+fn pipeline_snapshot_crlf_and_unicode() {
+    let text = concat!(
+        "// a pendulum-like contact with a Unicode angle\r\n",
+        "sensor θ, f, g\r\n",
+        "input θ, g\r\n",
+        "output f\r\n",
+        "\r\n",
+        "state swing {\r\n",
+        "    param k, c, p\r\n",
+        "    constraint f = k*cos(θ) + p^2\r\n",
+        "}\r\n",
+        "\r\n",
+        "state broken {\r\n",
+        "    param k\r\n",
+        "    constraint f = k*ψ\r\n",
+        "}\r\n",
+    );
+    let c = collect::collect(text, &Config::default(), &Default::default());
+    let located = contact_lint::diagnostics::Located::new(text);
+    let lines: Vec<String> = c
+        .diagnostics
+        .iter()
+        .map(|d| {
+            let (s, e) = located.range(d.span);
+            format!(
+                "{}:{}-{}:{} {} {} [{}] {}",
+                s.line,
+                s.column,
+                e.line,
+                e.column,
+                d.severity,
+                d.rule,
+                d.state.as_deref().unwrap_or("-"),
+                d.message
+            )
+        })
+        .collect();
+    insta::assert_snapshot!(lines.join("\n"));
+    let human = render_human::render_file(
+        "swing.contact",
+        text,
+        &c.diagnostics,
+        &HumanStyle {
+            color: false,
+            width: 80,
+            max_per_file: 100,
+        },
+    );
+    insta::assert_snapshot!(human);
+}
