@@ -543,7 +543,9 @@ fn sarif_snapshot() {
         contact_lint::diagnostics::rules::RULES.len()
     );
     // The rules list is long and unrelated to this file: snapshot the results.
-    insta::assert_snapshot!(serde_json::to_string_pretty(&v["runs"][0]["results"]).unwrap());
+    insta::assert_snapshot!(contact_lint::diagnostics::json_text::pretty(
+        &v["runs"][0]["results"]
+    ));
 }
 
 #[test]

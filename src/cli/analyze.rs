@@ -17,12 +17,7 @@ pub fn run(a: &AnalyzeArgs) -> i32 {
         eprintln!("contact-lint: {f}");
     }
     let text = match a.format {
-        AnalyzeFormat::Json => {
-            let mut s = serde_json::to_string_pretty(&json_report(&session.files))
-                .expect("JSON values always serialize");
-            s.push('\n');
-            s
-        }
+        AnalyzeFormat::Json => crate::diagnostics::json_text::pretty(&json_report(&session.files)),
         AnalyzeFormat::Text => {
             let mut out = String::new();
             for f in &session.files {

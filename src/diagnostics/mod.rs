@@ -7,6 +7,7 @@ pub mod collect;
 pub mod config;
 pub mod convert;
 pub mod diagnostic;
+pub mod json_text;
 pub mod position;
 pub mod render_github;
 pub mod render_human;

@@ -80,7 +80,5 @@ pub fn render(files: &[FileDiagnostics]) -> String {
             "files": files.len(),
         },
     });
-    let mut s = serde_json::to_string_pretty(&value).expect("JSON values always serialize");
-    s.push('\n');
-    s
+    super::json_text::pretty(&value)
 }

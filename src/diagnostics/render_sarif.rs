@@ -114,7 +114,5 @@ pub fn render(files: &[FileDiagnostics]) -> String {
             "results": results,
         }],
     });
-    let mut s = serde_json::to_string_pretty(&value).expect("JSON values always serialize");
-    s.push('\n');
-    s
+    super::json_text::pretty(&value)
 }
