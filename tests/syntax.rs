@@ -641,3 +641,126 @@ proptest! {
         }
     }
 }
+
+// ---------------------------------------------------------------- formatter
+
+use contact_lint::syntax::format::format;
+
+fn peg_text() -> String {
+    std::fs::read_to_string("/work/shared/examples/peg_in_hole.contact")
+        .or_else(|_| std::fs::read_to_string("examples/peg_in_hole.contact"))
+        .expect("peg_in_hole.contact")
+}
+
+/// The code tokens and (trimmed) comments of a text, without positions.
+fn token_texts(text: &str) -> Vec<(Token, String)> {
+    lex(text)
+        .into_iter()
+        .map(|(t, s)| (t, text[s.range()].trim_end().to_string()))
+        .collect()
+}
+
+#[test]
+fn formatting_the_papers_file() {
+    let text = peg_text();
+    let formatted = format(&text).expect("the file is valid");
+    insta::assert_snapshot!("format_peg_in_hole", formatted);
+    assert_eq!(format(&formatted).as_deref(), Some(formatted.as_str()));
+    assert_eq!(token_texts(&text), token_texts(&formatted));
+}
+
+const EVERY_STATEMENT: &str = "sensor a, b, θ\ninput a, θ\noutput b\nconst g = 9.81e-1\n\
+let k = -2*g^2/(1 + g)\nstate s \"doc\" {\n param p, r\n let m = p*r - -1\n\
+constraint b = m*sin(2*θ + a) + p\n constraint p^2 = 1\n assume p > 0\n assume r < 0\n\
+assume p - r != 0\n}\nstate t { }\n";
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// Re-spacing a valid file arbitrarily (spaces, newlines, CRLF, blank
+    /// lines, comments between any two tokens) formats to a fixed point that
+    /// keeps every token and comment in order.
+    #[test]
+    fn format_is_idempotent_and_keeps_tokens(
+        seps in proptest::collection::vec(0usize..7, 400),
+        which in 0usize..2,
+    ) {
+        let source = if which == 0 { peg_text() } else { EVERY_STATEMENT.to_string() };
+        const SEPS: [&str; 7] = [" ", "  ", "\n", "\r\n", "\n\n\n", " // note \n", "\t"];
+        let mut text = String::new();
+        for (i, (_, s)) in lex(&source).into_iter().enumerate() {
+            text.push_str(&source[s.range()]);
+            // A comment must end its line whatever separator was drawn.
+            let sep = SEPS[seps[i % seps.len()]];
+            text.push_str(if source[s.range()].starts_with("//") { "\n" } else { sep });
+        }
+        let once = format(&text).expect("valid input formats");
+        let twice = format(&once).expect("formatted output is valid");
+        prop_assert_eq!(&once, &twice);
+        prop_assert_eq!(token_texts(&text), token_texts(&once));
+        prop_assert!(once.ends_with('\n') && !once.ends_with("\n\n"));
+    }
+}
+
+#[test]
+fn each_bad_number_is_reported_once() {
+    let text = "const c = (1e99999) + f(2e-99999) * 3";
+    let p = parse(text);
+    let at: Vec<&str> = p.errors.iter().map(|e| &text[e.span.range()]).collect();
+    assert_eq!(at, vec!["1e99999", "2e-99999"]);
+    // The constant is kept, with the broken parts as error placeholders.
+    let Item::Const(c) = &p.file.items[0] else {
+        panic!()
+    };
+    assert_eq!(sexpr(&c.value), "(+ [<error>] (* (f <error>) 3))");
+}
+
+#[test]
+fn a_missing_brace_does_not_swallow_the_next_statements() {
+    let text = "state a {\n  param p\nstate b {\n  param q\n}\noutput y";
+    let p = parse(text);
+    assert_eq!(p.errors.len(), 1);
+    assert_eq!(&text[p.errors[0].span.range()], "state");
+    assert_eq!(p.errors[0].span.start, text.find("state b").unwrap());
+    let names: Vec<String> = p
+        .file
+        .items
+        .iter()
+        .map(|i| match i {
+            Item::State(s) => format!(
+                "{}:{}:{}",
+                s.name.name,
+                s.members.len(),
+                s.close_brace.is_some()
+            ),
+            Item::Names(l) => l.kind.keyword().to_string(),
+            _ => "?".into(),
+        })
+        .collect();
+    assert_eq!(names, vec!["a:1:false", "b:1:true", "output"]);
+}
+
+/// What the lexer skips between tokens.
+fn skipped(c: char) -> bool {
+    matches!(c, ' ' | '\t' | '\r' | '\n' | '\x0C' | '\u{FEFF}')
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// Tokens are in order, disjoint, on character boundaries, and only
+    /// whitespace lies between them.
+    #[test]
+    fn lex_covers_the_text(s in "\\PC{0,80}|[a-z0-9 +*/^(){}=<>!,\"\\n\\r#-]{0,80}") {
+        let tokens = lex(&s);
+        let mut end = 0;
+        for (_, span) in &tokens {
+            prop_assert!(span.start >= end && span.start < span.end && span.end <= s.len());
+            prop_assert!(s.is_char_boundary(span.start) && s.is_char_boundary(span.end));
+            let gap = &s[end..span.start];
+            prop_assert!(gap.chars().all(skipped), "{:?}", gap);
+            end = span.end;
+        }
+        prop_assert!(s[end..].chars().all(skipped));
+    }
+}
