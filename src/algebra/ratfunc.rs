@@ -1,5 +1,7 @@
 //! Rational functions over Q: a numerator and a denominator polynomial.
 //! (Owned by the Taylor-coefficient work; `gcd::gcd` makes them reduced.)
+//! Every value is kept reduced, so sums and products only need gcds of
+//! their parts (Henrici's algorithms), not of the whole result.
 
 use super::field::Field;
 use super::gcd::gcd;
@@ -36,6 +38,20 @@ impl RatFunc {
             den: den.scale(&inv),
         }
     }
+    /// `num / den` for coprime `num` and `den` (the caller knows they are):
+    /// only the denominator's content and sign are normalised, no gcd is
+    /// computed. Panics if `den` is zero.
+    pub fn from_coprime(num: QPoly, den: QPoly) -> Self {
+        assert!(!den.is_zero(), "zero denominator");
+        if num.is_zero() {
+            return Self::zero(den.nvars());
+        }
+        let inv = den.content().inv().expect("non-zero content");
+        RatFunc {
+            num: num.scale(&inv),
+            den: den.scale(&inv),
+        }
+    }
     pub fn from_poly(p: QPoly) -> Self {
         let n = p.nvars();
         RatFunc {
@@ -55,14 +71,37 @@ impl RatFunc {
     pub fn is_zero(&self) -> bool {
         self.num.is_zero()
     }
+    /// Henrici's sum: only `gcd(den, den')` and a gcd with it are taken,
+    /// never one of the whole result (both operands are reduced).
     pub fn add(&self, o: &Self) -> Self {
+        if self.is_zero() {
+            return o.clone();
+        }
+        if o.is_zero() {
+            return self.clone();
+        }
         if self.den == o.den {
             return RatFunc::new(self.num.add(&o.num), self.den.clone());
         }
-        RatFunc::new(
-            self.num.mul(&o.den).add(&o.num.mul(&self.den)),
-            self.den.mul(&o.den),
-        )
+        let g = gcd(&self.den, &o.den);
+        if g.is_constant() {
+            return RatFunc::from_coprime(
+                self.num.mul(&o.den).add(&o.num.mul(&self.den)),
+                self.den.mul(&o.den),
+            );
+        }
+        let (b, d) = (exact_div(&self.den, &g), exact_div(&o.den, &g));
+        let num = self.num.mul(&d).add(&o.num.mul(&b));
+        if num.is_zero() {
+            return Self::zero(self.nvars());
+        }
+        let h = gcd(&num, &g);
+        let (num, g) = if h.is_constant() {
+            (num, g)
+        } else {
+            (exact_div(&num, &h), exact_div(&g, &h))
+        };
+        RatFunc::from_coprime(num, b.mul(&d).mul(&g))
     }
     pub fn neg(&self) -> Self {
         RatFunc {
@@ -73,15 +112,29 @@ impl RatFunc {
     pub fn sub(&self, o: &Self) -> Self {
         self.add(&o.neg())
     }
+    /// Henrici's product: cross gcds of numerators and denominators only.
     pub fn mul(&self, o: &Self) -> Self {
-        RatFunc::new(self.num.mul(&o.num), self.den.mul(&o.den))
+        if self.is_zero() || o.is_zero() {
+            return Self::zero(self.nvars());
+        }
+        let cancel = |a: &QPoly, b: &QPoly| {
+            let g = gcd(a, b);
+            if g.is_constant() {
+                (a.clone(), b.clone())
+            } else {
+                (exact_div(a, &g), exact_div(b, &g))
+            }
+        };
+        let (a, d) = cancel(&self.num, &o.den);
+        let (c, b) = cancel(&o.num, &self.den);
+        RatFunc::from_coprime(a.mul(&c), b.mul(&d))
     }
     /// `None` when dividing by zero.
     pub fn div(&self, o: &Self) -> Option<Self> {
         if o.is_zero() {
             return None;
         }
-        Some(RatFunc::new(self.num.mul(&o.den), self.den.mul(&o.num)))
+        Some(self.mul(&RatFunc::from_coprime(o.den.clone(), o.num.clone())))
     }
     pub fn zero(nvars: usize) -> Self {
         Self::from_poly(QPoly::zero(nvars))
@@ -134,12 +187,14 @@ impl RatFunc {
     }
     /// ∂/∂x_var by the quotient rule.
     pub fn derivative(&self, var: usize) -> Self {
-        let n = self
-            .num
-            .derivative(var)
-            .mul(&self.den)
-            .sub(&self.num.mul(&self.den.derivative(var)));
-        RatFunc::new(n, self.den.mul(&self.den))
+        // (n/d)' = n'/d + (n/d)·(-d'/d): small gcds only.
+        let d = &self.den;
+        let first = RatFunc::new(self.num.derivative(var), d.clone());
+        let dd = d.derivative(var);
+        if dd.is_zero() {
+            return first;
+        }
+        first.add(&self.mul(&RatFunc::new(dd.neg(), d.clone())))
     }
 }
 
@@ -171,4 +226,65 @@ pub fn try_div(a: &QPoly, b: &QPoly) -> Option<QPoly> {
         quot = quot.add(&t);
     }
     Some(quot)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::monomial::Monomial;
+
+    fn p(t: &[([u32; 4], i64)]) -> QPoly {
+        QPoly::from_terms(
+            4,
+            t.iter()
+                .map(|(m, c)| (Monomial(m.to_vec()), super::super::field::q(*c))),
+        )
+    }
+
+    /// Cross-multiplied equality.
+    fn same(a: &RatFunc, b: &RatFunc) -> bool {
+        a.num().mul(b.den()) == b.num().mul(a.den())
+    }
+
+    #[test]
+    fn sum_with_a_shared_denominator_factor() {
+        // td = x^2 c^2 dd: a whole-result gcd of these (44 and 15 terms) was
+        // slow; Henrici's sum only needs gcd(td, dd) and a gcd with dd.
+        let tn = p(&[
+            ([4, 1, 2, 2], -3),
+            ([2, 2, 4, 2], 3),
+            ([2, 0, 1, 3], -6),
+            ([2, 0, 0, 2], -9),
+            ([1, 1, 1, 3], -18),
+            ([1, 0, 2, 2], 6),
+            ([1, 0, 1, 1], 18),
+            ([0, 1, 2, 2], 9),
+        ]);
+        let td = p(&[
+            ([4, 0, 4, 2], 1),
+            ([4, 0, 3, 1], 6),
+            ([4, 0, 2, 0], 9),
+            ([3, 1, 4, 2], 6),
+            ([3, 1, 3, 1], 18),
+            ([2, 2, 4, 2], 9),
+        ]);
+        let dn = p(&[([2, 1, 2, 0], 3), ([0, 0, 0, 0], -9)]);
+        let dd = p(&[
+            ([2, 0, 2, 2], 1),
+            ([2, 0, 1, 1], 6),
+            ([2, 0, 0, 0], 9),
+            ([1, 1, 2, 2], 6),
+            ([1, 1, 1, 1], 18),
+            ([0, 2, 2, 2], 9),
+        ]);
+        let a = RatFunc::new(tn.clone(), td.clone());
+        let b = RatFunc::new(dn.clone(), dd.clone());
+        let s = a.add(&b);
+        let want_num = tn.mul(&dd).add(&dn.mul(&td));
+        assert!(same(&s, &RatFunc::from_coprime(want_num, td.mul(&dd))));
+        // Reduced: the denominator is td (dd divides it).
+        assert_eq!(s.den(), &td.primitive());
+        assert!(same(&s.sub(&b), &a));
+        assert!(same(&s.mul(&b).div(&b).unwrap(), &s));
+    }
 }

@@ -9,6 +9,7 @@
 //! exponentially, even without a multivariate gcd.
 
 use super::trig_form::TrigPairs;
+use crate::algebra::gcd::gcd;
 use crate::algebra::poly::QPoly;
 use crate::algebra::ratfunc::{try_div, RatFunc};
 
@@ -152,10 +153,49 @@ impl Frac {
     }
 
     /// As a reduced rational function (numerator in trig normal form; the
-    /// denominator stays a product of its factors).
+    /// denominator stays a product of its factors). Each factor is split
+    /// by its gcd with the numerator, so only gcds with the (small)
+    /// factors are computed, never one with the whole denominator.
     pub fn to_ratfunc(&self, trig: &TrigPairs) -> RatFunc {
         let f = self.normalize(trig);
-        RatFunc::new(f.num.clone(), f.den_poly())
+        let nvars = f.num.nvars();
+        if f.num.is_zero() {
+            return RatFunc::zero(nvars);
+        }
+        let mut num = f.num;
+        let mut work = f.den;
+        let mut done: Vec<(QPoly, u32)> = Vec::new();
+        while let Some((fi, k)) = work.pop() {
+            let g = gcd(&num, &fi).primitive();
+            if g.is_constant() {
+                done.push((fi, k));
+                continue;
+            }
+            // fi = g·h; num / fi^k = (num / c^k) / (g^k · h'^k), h = c·h'.
+            let h = try_div(&fi, &g).expect("a gcd divides");
+            let c = h.content();
+            num = num.scale(&c.pow(-(k as i32)));
+            let mut left = k;
+            while left > 0 {
+                match try_div(&num, &g) {
+                    Some(q) => {
+                        num = q;
+                        left -= 1;
+                    }
+                    None => break,
+                }
+            }
+            if left > 0 {
+                work.push((g, left));
+            }
+            if !h.is_constant() {
+                work.push((h.primitive(), k));
+            }
+        }
+        let den = done
+            .iter()
+            .fold(QPoly::from_i64(nvars, 1), |acc, (f, k)| acc.mul(&f.pow(*k)));
+        RatFunc::from_coprime(num, den)
     }
 }
 

@@ -204,13 +204,22 @@ impl<'g, 'a> Walker<'g, 'a> {
             let c = self.g.consts[i];
             let what = match first {
                 Sym::Sensor(k) => format!("sensor `{}`", self.g.sensors[k].name),
-                Sym::Param(k) => format!("parameter `{}`", self.scope.map_or("?", |sc| sc.params[k].name.as_str())),
+                Sym::Param(k) => format!(
+                    "parameter `{}`",
+                    self.scope.map_or("?", |sc| sc.params[k].name.as_str())
+                ),
             };
-            self.report(Issue::new(
-                "unsupported-expression",
-                c.value.span,
-                format!("the value of const `{}` is not constant: it uses {what}", c.name.name),
-            ).with_help("a const is a known number; use `let` for an expression"));
+            self.report(
+                Issue::new(
+                    "unsupported-expression",
+                    c.value.span,
+                    format!(
+                        "the value of const `{}` is not constant: it uses {what}",
+                        c.name.name
+                    ),
+                )
+                .with_help("a const is a known number; use `let` for an expression"),
+            );
             s.tainted = true;
         }
         match def {
@@ -243,7 +252,11 @@ impl<'g, 'a> Walker<'g, 'a> {
         let all_lets = cycle.iter().all(|d| !matches!(d, Def::Const(_)));
         let quoted: Vec<String> = names.iter().map(|n| format!("`{}`", n.name)).collect();
         let message = if cycle.len() == 1 {
-            format!("{} {} refers to itself", if all_lets { "let" } else { "const" }, quoted[0])
+            format!(
+                "{} {} refers to itself",
+                if all_lets { "let" } else { "const" },
+                quoted[0]
+            )
         } else {
             let list = match quoted.split_last() {
                 Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
@@ -368,7 +381,11 @@ pub(crate) fn check_state<'a>(
     }
 }
 
-pub(crate) fn output_not_determined(g: &Globals<'_>, output: usize, state: &ast::StateDecl) -> Issue {
+pub(crate) fn output_not_determined(
+    g: &Globals<'_>,
+    output: usize,
+    state: &ast::StateDecl,
+) -> Issue {
     let y = &g.sensors[g.outputs[output]].name;
     Issue::new(
         "output-not-determined",
@@ -390,11 +407,7 @@ pub(crate) fn is_error(rule: &str) -> bool {
 /// File-level checks: every sensor used and given a role, and at least one
 /// input and one output.
 pub(crate) fn check_io(g: &Globals<'_>, used_sensors: &HashSet<usize>, issues: &mut Vec<Issue>) {
-    let anchor = g
-        .sensor_statements
-        .first()
-        .copied()
-        .unwrap_or_default();
+    let anchor = g.sensor_statements.first().copied().unwrap_or_default();
     if g.input_statements.is_empty() {
         issues.push(
             Issue::new(

@@ -48,7 +48,12 @@ impl Frac {
         if !self.den.is_empty() || !self.num.is_constant() {
             return None;
         }
-        Some(self.num.constant_term().cloned().unwrap_or_else(BigRational::zero))
+        Some(
+            self.num
+                .constant_term()
+                .cloned()
+                .unwrap_or_else(BigRational::zero),
+        )
     }
 }
 
@@ -314,7 +319,11 @@ impl<'g, 'a> Lowerer<'g, 'a> {
                     let den = if num.is_zero() {
                         Vec::new()
                     } else {
-                        a.den.into_iter().map(|(f, m)| (f, m * k)).filter(|(_, m)| *m > 0).collect()
+                        a.den
+                            .into_iter()
+                            .map(|(f, m)| (f, m * k))
+                            .filter(|(_, m)| *m > 0)
+                            .collect()
                     };
                     return Some(Frac { num, den });
                 }
@@ -462,7 +471,9 @@ impl<'g, 'a> Lowerer<'g, 'a> {
                 return None;
             }
             let k = c.to_integer();
-            let multiple = k.to_i64().filter(|k| k.unsigned_abs() <= MAX_ANGLE_MULTIPLE);
+            let multiple = k
+                .to_i64()
+                .filter(|k| k.unsigned_abs() <= MAX_ANGLE_MULTIPLE);
             total = total.saturating_add(k.abs().to_u64().unwrap_or(u64::MAX));
             let (Some(multiple), true) = (multiple, total <= MAX_ANGLE_MULTIPLE) else {
                 self.unsupported(
@@ -477,7 +488,13 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             let Some(&(cos_var, sin_var)) = self.ring.trig.get(&v) else {
                 // Every symbol under a trig function has its pair in the
                 // ring (the checks collect them); anything else is a bug.
-                self.unsupported(arg.span, format!("internal error: no trig variables for `{}`", self.ring.vars[v].name));
+                self.unsupported(
+                    arg.span,
+                    format!(
+                        "internal error: no trig variables for `{}`",
+                        self.ring.vars[v].name
+                    ),
+                );
                 return None;
             };
             angle.push(AngleTerm {
@@ -562,7 +579,12 @@ pub(crate) fn lower_state<'a>(
 ) -> (Option<StateModel>, Vec<Issue>) {
     let ring = build_ring(g, plan);
     let n = ring.nvars();
-    let mut l = Lowerer::new(g, Some(&plan.scope), &ring, Some((&state.name.name, state.span)));
+    let mut l = Lowerer::new(
+        g,
+        Some(&plan.scope),
+        &ring,
+        Some((&state.name.name, state.span)),
+    );
     let mut ok = true;
     let mut equations = Vec::new();
     let mut assumptions: Vec<Assumption> = Vec::new();

@@ -55,8 +55,16 @@ pub fn check(file: &ast::File) -> Checked {
 
     let mut model = Model {
         sensors: g.sensors.iter().map(|s| s.name.clone()).collect(),
-        inputs: g.inputs.iter().map(|&s| g.sensors[s].name.clone()).collect(),
-        outputs: g.outputs.iter().map(|&s| g.sensors[s].name.clone()).collect(),
+        inputs: g
+            .inputs
+            .iter()
+            .map(|&s| g.sensors[s].name.clone())
+            .collect(),
+        outputs: g
+            .outputs
+            .iter()
+            .map(|&s| g.sensors[s].name.clone())
+            .collect(),
         ..Model::default()
     };
     for (state, plan) in g.states.iter().zip(&plans) {

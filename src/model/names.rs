@@ -326,7 +326,8 @@ pub(crate) fn collect_scope<'a>(
                 continue;
             }
             if let Some(top) = g.names.get(id.name.as_str()) {
-                issues.push(duplicate(id, top.span, top.kind.described()).in_state(&state.name.name));
+                issues
+                    .push(duplicate(id, top.span, top.kind.described()).in_state(&state.name.name));
                 continue;
             }
             let index = match kind {
@@ -335,7 +336,9 @@ pub(crate) fn collect_scope<'a>(
                     scope.params.len() - 1
                 }
                 LocalKind::Let => {
-                    let Member::Let(l) = member else { unreachable!() };
+                    let Member::Let(l) = member else {
+                        unreachable!()
+                    };
                     debug_assert_eq!(k, 0);
                     scope.lets.push(l);
                     scope.lets.len() - 1

@@ -78,7 +78,10 @@ mod tests {
     use crate::algebra::MonomialOrder;
 
     fn show(p: &QPoly) -> String {
-        let names: Vec<String> = ["c1", "s1", "c2", "s2"].iter().map(|s| s.to_string()).collect();
+        let names: Vec<String> = ["c1", "s1", "c2", "s2"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
         p.display_with(&names, &MonomialOrder::Lex)
     }
 
