@@ -162,3 +162,17 @@ fn example_files_match_expected() {
     }
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
+
+#[test]
+fn paper_taylor_table_decides_at_order_two() {
+    let m = load("peg_in_hole.contact");
+    let r = state_report(&m, &m.states[0], &options());
+    assert_eq!(r.taylor.min_order, 2);
+    assert_eq!(r.taylor.order_used, 2);
+    assert_eq!(r.taylor.inputs, vec!["theta", "rx"]);
+    let a11 = r.taylor.coefficients.iter().find(|c| c.index == vec![0, 1]).unwrap();
+    assert_eq!(a11.value, "-p1/p2");
+    assert!(a11.decisive);
+    assert_eq!(r.taylor.coefficients.len(), 6);
+    println!("{:#?}", r.taylor);
+}

@@ -497,7 +497,35 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         suggestion: None,
         notes: d.notes.clone(),
     };
-    if let Some(outputs) = &d.outputs {
+    let budget = fresh_budget(&options.budget);
+    if let Ok(form) = super::io_form::input_output_form(model, state) {
+        let texts = super::io_form::render(model, state, &form);
+        let explicit = form.explicit.is_some();
+        for (j, text) in texts.into_iter().enumerate() {
+            report.forms.push(super::report::OutputForm {
+                output: if explicit {
+                    model.outputs.get(j).cloned().unwrap_or_default()
+                } else {
+                    model.outputs.join(", ")
+                },
+                text,
+                explicit,
+            });
+        }
+        let has_unknowns = d
+            .solved
+            .as_ref()
+            .is_some_and(|s| s.system.nunknowns() > 0);
+        if has_unknowns {
+            match super::taylor_table::taylor_table(model, state, &form, &d, &budget) {
+                Ok((table, notes)) => {
+                    report.taylor = table;
+                    report.notes.extend(notes);
+                }
+                Err(e) => report.notes.push(format!("Taylor table not computed: {e}")),
+            }
+        }
+    } else if let Some(outputs) = &d.outputs {
         let names = state.var_names();
         for (j, (num, den)) in outputs.iter().enumerate() {
             let y = model.outputs.get(j).cloned().unwrap_or_default();
@@ -508,7 +536,6 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             });
         }
     }
-    let budget = fresh_budget(&options.budget);
     if let (Some(solved), Some(q)) = (&d.solved, &d.q) {
         if d.verdict == Identifiability::Local {
             if let Err(e) = super::maps::solution_maps(state, solved, q, &mut report, &budget) {

@@ -25,6 +25,7 @@ pub mod identity;
 pub mod implicit;
 pub mod maps;
 pub mod render;
+pub mod taylor_table;
 pub mod witness;
 pub mod zero_dim;
 

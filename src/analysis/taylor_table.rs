@@ -1,0 +1,265 @@
+//! The Taylor table of a report: the coefficients through the order that
+//! decided, and which of them were decisive. For explicit outputs the
+//! verdict comes from the identity in the inputs; the table explains it:
+//! the lowest order m >= min_order at which the coefficient equations
+//! a_α(p, u0) = a_α(q, u0), |α| <= m, already give the same solution set.
+
+use super::generic::is_param_side;
+use super::identifiability::{Decision, Solved};
+use super::identity::{input_key, InputKey, IdentitySystem};
+use super::io_form::IoForm;
+use super::report::{TaylorCoefficient, TaylorTable};
+use super::taylor::{min_order, taylor_coefficients_within, Coefficient};
+use crate::algebra::ratfunc::RatFunc;
+use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::model::{Model, StateModel};
+use num_rational::BigRational;
+use num_traits::Zero;
+use std::collections::HashMap;
+
+type Q = BigRational;
+
+/// How many orders beyond `min_order` the table looks for the verdict.
+const EXTRA_ORDERS: u32 = 3;
+
+/// The input point u0 keyed by input, the same for every state of a file.
+pub fn input_values(state: &StateModel, u: &[Option<Q>]) -> HashMap<InputKey, Q> {
+    let mut out = HashMap::new();
+    for v in 0..state.nvars() {
+        if let (Some(k), Some(x)) = (input_key(state, v), &u[v]) {
+            out.insert(k, x.clone());
+        }
+    }
+    out
+}
+
+/// Polynomials of the coefficient `r` for the unknown side: inputs at u0,
+/// parameters kept as the system's first variables.
+pub fn at_u0_unknown(
+    state: &StateModel,
+    p: &QPoly,
+    sys: &IdentitySystem,
+    u0: &HashMap<InputKey, Q>,
+) -> QPoly {
+    let n = sys.nvars();
+    let mut values: Vec<Option<QPoly>> = vec![None; state.nvars()];
+    let mut keep: Vec<Option<usize>> = vec![None; state.nvars()];
+    for v in 0..state.nvars() {
+        if let Some(r) = sys.ring_index(v) {
+            keep[v] = Some(r);
+        } else {
+            let x = input_key(state, v)
+                .and_then(|k| u0.get(&k).cloned())
+                .unwrap_or_else(Q::zero);
+            values[v] = Some(QPoly::constant(n, x));
+        }
+    }
+    p.substitute(&values, &keep, n)
+}
+
+/// The value of a coefficient at the fixed point q (parameter side) and u0.
+pub fn at_point(state: &StateModel, r: &RatFunc, q: &[Q], u0: &HashMap<InputKey, Q>) -> Option<Q> {
+    let point: Vec<Q> = (0..state.nvars())
+        .map(|v| {
+            if is_param_side(state, v) {
+                q[v].clone()
+            } else {
+                input_key(state, v)
+                    .and_then(|k| u0.get(&k).cloned())
+                    .unwrap_or_else(Q::zero)
+            }
+        })
+        .collect();
+    let d = r.den().eval(&point);
+    if d.is_zero() {
+        return None;
+    }
+    Some(r.num().eval(&point) / d)
+}
+
+/// The system a_α(p, u0) = value_α for the given coefficients, with the
+/// conditions of `base` and each coefficient's denominator non-zero.
+pub fn coefficient_system(
+    state: &StateModel,
+    coeffs: &[(&Coefficient, Q)],
+    base: &IdentitySystem,
+    u0: &HashMap<InputKey, Q>,
+    with_h: bool,
+) -> IdentitySystem {
+    let k = base.nunknowns();
+    // Work in the unknowns only, then add z variables for every condition.
+    let small = IdentitySystem {
+        names: base.names[..k].to_vec(),
+        ..base.clone()
+    };
+    let mut equations: Vec<QPoly> = Vec::new();
+    let mut nonzero: Vec<QPoly> = base.nonzero.iter().map(|p| to_unknowns(p, k)).collect();
+    for (c, value) in coeffs {
+        let num = at_u0_unknown(state, c.value.num(), &small, u0);
+        let den = at_u0_unknown(state, c.value.den(), &small, u0);
+        let e = num.sub(&den.scale(value));
+        if !e.is_zero() {
+            let e = e.primitive();
+            if !equations.contains(&e) {
+                equations.push(e);
+            }
+        }
+        if !den.is_constant() {
+            let d = den.primitive();
+            if !nonzero.contains(&d) {
+                nonzero.push(d);
+            }
+        }
+    }
+    let coefficient_count = equations.len();
+    if with_h {
+        for h in &base.equations[base.coefficient_count..] {
+            equations.push(to_unknowns(h, k));
+        }
+    }
+    let n = k + nonzero.len();
+    let up = |p: &QPoly| p.rename_vars(&(0..k).collect::<Vec<_>>(), n);
+    let mut names = base.names[..k].to_vec();
+    for i in 0..nonzero.len() {
+        names.push(format!("z{}", i + 1));
+    }
+    IdentitySystem {
+        unknowns: base.unknowns.clone(),
+        names,
+        equations: equations.iter().map(up).collect(),
+        nonzero: nonzero.iter().map(up).collect(),
+        positive: base
+            .positive
+            .iter()
+            .map(|p| up(&to_unknowns(p, k)))
+            .collect(),
+        notes: Vec::new(),
+        coefficient_count,
+    }
+}
+
+/// A polynomial of the solve ring that only uses the first `k` variables
+/// (the unknowns), moved into a ring of `k` variables.
+pub fn to_unknowns(p: &QPoly, k: usize) -> QPoly {
+    let map: Vec<usize> = (0..p.nvars()).map(|v| v.min(k.saturating_sub(1))).collect();
+    p.rename_vars(&map, k.max(1))
+}
+
+/// The Taylor table for a decided explicit state.
+pub fn taylor_table(
+    model: &Model,
+    state: &StateModel,
+    form: &IoForm,
+    decision: &Decision,
+    budget: &Budget,
+) -> Result<(TaylorTable, Vec<String>), Exceeded> {
+    let mut notes = Vec::new();
+    let mut table = TaylorTable {
+        inputs: model.inputs.clone(),
+        outputs: model.outputs.clone(),
+        ..TaylorTable::default()
+    };
+    let Some(solved) = &decision.solved else {
+        return Ok((table, notes));
+    };
+    let sys = &solved.system;
+    let beta = super::generic::param_equations(state).len();
+    let m0 = min_order(model.outputs.len(), model.inputs.len(), sys.nunknowns(), beta);
+    table.min_order = m0;
+    let Some(q) = &decision.q else {
+        return Ok((table, notes));
+    };
+    if let Some(m) = decision.order_used {
+        // Order-limited verdicts: the orders used are the decisive ones.
+        let coeffs = taylor_coefficients_within(model, state, form, m, budget)?;
+        table.order_used = m;
+        table.coefficients = render(model, &coeffs, m);
+        return Ok((table, notes));
+    }
+    let u0 = input_values(state, &decision.u_star);
+    let target = (solved.dim, solved.count_real(budget)?);
+    let top = m0 + EXTRA_ORDERS;
+    let coeffs = taylor_coefficients_within(model, state, form, top, budget)?;
+    let mut valued: Vec<(&Coefficient, Q)> = Vec::new();
+    for c in &coeffs {
+        match at_point(state, &c.value, q, &u0) {
+            Some(v) => valued.push((c, v)),
+            None => {
+                notes.push("a Taylor coefficient is undefined at the generic point".into());
+                return Ok((table, notes));
+            }
+        }
+    }
+    let mut decided = None;
+    for m in m0..=top {
+        budget.check()?;
+        let upto: Vec<(&Coefficient, Q)> = valued
+            .iter()
+            .filter(|(c, _)| c.index.iter().sum::<u32>() <= m)
+            .map(|(c, v)| (*c, v.clone()))
+            .collect();
+        let cs = coefficient_system(state, &upto, sys, &u0, true);
+        let s = Solved::solve(cs, budget)?;
+        if (s.dim, s.count_real(budget)?) == target {
+            decided = Some(m);
+            break;
+        }
+    }
+    match decided {
+        Some(m) => {
+            table.order_used = m;
+            table.coefficients = render(model, &coeffs, m);
+        }
+        None => {
+            table.order_used = top;
+            table.coefficients = render(model, &coeffs, top)
+                .into_iter()
+                .map(|mut c| {
+                    c.decisive = false;
+                    c
+                })
+                .collect();
+            notes.push(format!(
+                "the Taylor coefficients through order {top} do not yet give the exact verdict (found from the identity in the inputs)"
+            ));
+        }
+    }
+    Ok((table, notes))
+}
+
+fn render(model: &Model, coeffs: &[Coefficient], upto: u32) -> Vec<TaylorCoefficient> {
+    coeffs
+        .iter()
+        .filter(|c| c.index.iter().sum::<u32>() <= upto)
+        .map(|c| TaylorCoefficient {
+            output: model.outputs.get(c.output).cloned().unwrap_or_default(),
+            index: c.index.clone(),
+            value: c.text.clone(),
+            decisive: true,
+        })
+        .collect()
+}
+
+/// The paper's name of a coefficient: `a21` for α = (1, 1) with two inputs
+/// (a_nk, α = (n-k, k)), `a[1,0,2]` otherwise; the output is named when
+/// there are several.
+pub fn coefficient_name(letter: &str, model: &Model, c: &Coefficient) -> String {
+    let n: u32 = c.index.iter().sum();
+    let base = match c.index.len() {
+        2 => format!("{letter}{}{}", n, c.index[1]),
+        1 => format!("{letter}{n}"),
+        _ => format!(
+            "{letter}[{}]",
+            c.index
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(",")
+        ),
+    };
+    if model.outputs.len() > 1 {
+        format!("{base}({})", model.outputs[c.output])
+    } else {
+        base
+    }
+}
