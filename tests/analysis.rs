@@ -146,7 +146,11 @@ fn load(file: &str) -> contact_lint::model::Model {
     let text = std::fs::read_to_string(&path).unwrap();
     let parsed = contact_lint::syntax::parse(&text);
     let checked = contact_lint::model::check(&parsed.file);
-    assert!(checked.model.skipped.is_empty(), "{file}: {:?}", checked.issues);
+    assert!(
+        checked.model.skipped.is_empty(),
+        "{file}: {:?}",
+        checked.issues
+    );
     checked.model
 }
 
@@ -170,9 +174,22 @@ fn paper_taylor_table_decides_at_order_two() {
     assert_eq!(r.taylor.min_order, 2);
     assert_eq!(r.taylor.order_used, 2);
     assert_eq!(r.taylor.inputs, vec!["theta", "rx"]);
-    let a11 = r.taylor.coefficients.iter().find(|c| c.index == vec![0, 1]).unwrap();
+    let a11 = r
+        .taylor
+        .coefficients
+        .iter()
+        .find(|c| c.index == vec![0, 1])
+        .unwrap();
     assert_eq!(a11.value, "-p1/p2");
     assert!(a11.decisive);
     assert_eq!(r.taylor.coefficients.len(), 6);
     println!("{:#?}", r.taylor);
+}
+
+#[test]
+fn paper_states_are_distinguished_by_a21() {
+    let m = load("peg_in_hole.contact");
+    let f = analyze(&m, &options());
+    assert_eq!(f.pairs[0].verdict, PairVerdict::Distinguishable);
+    assert_eq!(f.pairs[0].witness.as_deref(), Some("a21 = b21"));
 }

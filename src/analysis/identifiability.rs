@@ -512,10 +512,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
                 explicit,
             });
         }
-        let has_unknowns = d
-            .solved
-            .as_ref()
-            .is_some_and(|s| s.system.nunknowns() > 0);
+        let has_unknowns = d.solved.as_ref().is_some_and(|s| s.system.nunknowns() > 0);
         if has_unknowns {
             match super::taylor_table::taylor_table(model, state, &form, &d, &budget) {
                 Ok((table, notes)) => {

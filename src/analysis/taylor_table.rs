@@ -6,7 +6,7 @@
 
 use super::generic::is_param_side;
 use super::identifiability::{Decision, Solved};
-use super::identity::{input_key, InputKey, IdentitySystem};
+use super::identity::{input_key, IdentitySystem, InputKey};
 use super::io_form::IoForm;
 use super::report::{TaylorCoefficient, TaylorTable};
 use super::taylor::{min_order, taylor_coefficients_within, Coefficient};
@@ -164,7 +164,12 @@ pub fn taylor_table(
     };
     let sys = &solved.system;
     let beta = super::generic::param_equations(state).len();
-    let m0 = min_order(model.outputs.len(), model.inputs.len(), sys.nunknowns(), beta);
+    let m0 = min_order(
+        model.outputs.len(),
+        model.inputs.len(),
+        sys.nunknowns(),
+        beta,
+    );
     table.min_order = m0;
     let Some(q) = &decision.q else {
         return Ok((table, notes));
