@@ -62,49 +62,6 @@ fn spring_verdicts() {
 }
 
 #[test]
-#[ignore]
-fn debug_pair_system() {
-    use contact_lint::analysis::generic::*;
-    use contact_lint::analysis::identity::*;
-    let m = common::peg_in_hole();
-    let (a, b) = (&m.states[0], &m.states[1]);
-    for (sp, ge) in [(a, b), (b, a)] {
-        let gs = explicit_outputs(&m, sp).unwrap();
-        let gg = explicit_outputs(&m, ge).unwrap();
-        let mut rng = Rng::new(5);
-        let u = input_point(sp, &mut rng);
-        let p = param_point(sp, &u, &mut rng).unwrap();
-        let ug = input_point(ge, &mut rng);
-        let sys = identity_system(
-            &Side {
-                state: ge,
-                outputs: &gg,
-                point: None,
-            },
-            &Side {
-                state: sp,
-                outputs: &gs,
-                point: Some(&p),
-            },
-            &ug,
-        );
-        for g in sys.generators() {
-            println!(
-                "{}",
-                g.display_with(&sys.names, &contact_lint::algebra::MonomialOrder::Grevlex)
-            );
-        }
-        let t = std::time::Instant::now();
-        let gb = contact_lint::algebra::groebner::groebner_basis(
-            &sys.generators(),
-            &contact_lint::algebra::MonomialOrder::Grevlex,
-            &contact_lint::algebra::Budget::with_time(std::time::Duration::from_secs(20)),
-        );
-        println!("{:?} {:?}", t.elapsed(), gb.map(|g| g.len()));
-    }
-}
-
-#[test]
 fn hand_built_examples_match_expected() {
     let mut bad = Vec::new();
     for f in common::EXAMPLES {
@@ -115,30 +72,6 @@ fn hand_built_examples_match_expected() {
         }
     }
     assert!(bad.is_empty(), "{}", bad.join("\n"));
-}
-
-#[test]
-#[ignore]
-fn debug_circle_point() {
-    let m = common::hand_built("round_hole.contact");
-    let s = &m.states[0];
-    println!("{:?}", s.var_names());
-    let mut rng = contact_lint::analysis::generic::Rng::new(3);
-    let p = contact_lint::analysis::implicit::surface_point(&m, s, &mut rng);
-    println!("{p:?}");
-    let n = s.nvars();
-    let unknown = vec![true; n];
-    let fixed = vec![None; n];
-    let eqs = vec![s.equations[0].poly.clone()];
-    let p = contact_lint::analysis::generic::find_point(
-        &eqs,
-        &Default::default(),
-        &unknown,
-        &fixed,
-        &mut rng,
-        5,
-    );
-    println!("{p:?}");
 }
 
 fn load(file: &str) -> contact_lint::model::Model {
@@ -192,4 +125,157 @@ fn paper_states_are_distinguished_by_a21() {
     let f = analyze(&m, &options());
     assert_eq!(f.pairs[0].verdict, PairVerdict::Distinguishable);
     assert_eq!(f.pairs[0].witness.as_deref(), Some("a21 = b21"));
+}
+
+fn parse_model(text: &str) -> contact_lint::model::Model {
+    let parsed = contact_lint::syntax::parse(text);
+    let checked = contact_lint::model::check(&parsed.file);
+    assert!(checked.model.skipped.is_empty(), "{:?}", checked.issues);
+    checked.model
+}
+
+#[test]
+fn states_without_a_real_point_are_inconsistent() {
+    let m = parse_model(
+        "sensor x, y input x output y
+         state imaginary { param a, b constraint y = a*x + b constraint a^2 + b^2 = -1 }
+         state wrong_sign { param a constraint y = a*x constraint a = -1 assume a > 0 }",
+    );
+    let f = analyze(&m, &options());
+    for s in &f.states {
+        assert_eq!(
+            s.identifiability,
+            Identifiability::Inconsistent,
+            "{}: {:?}",
+            s.name,
+            s.notes
+        );
+    }
+}
+
+#[test]
+fn a_cancelled_analysis_is_inconclusive_and_names_the_limit() {
+    let m = load("peg_in_hole.contact");
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let o = Options {
+        budget: contact_lint::algebra::Budget::unlimited().cancelled_by(flag),
+        ..options()
+    };
+    let f = analyze(&m, &o);
+    for s in &f.states {
+        assert_eq!(s.identifiability, Identifiability::Inconclusive);
+        assert!(
+            s.notes.iter().any(|n| n.contains("cancelled")),
+            "{:?}",
+            s.notes
+        );
+    }
+    assert_eq!(f.pairs[0].verdict, PairVerdict::Inconclusive);
+}
+
+#[test]
+fn the_seed_changes_the_point_not_the_verdict() {
+    let m = load("peg_in_hole.contact");
+    let a = state_report(&m, &m.states[0], &options());
+    let again = state_report(&m, &m.states[0], &options());
+    assert_eq!(a, again, "same seed, same report");
+    let other = state_report(
+        &m,
+        &m.states[0],
+        &Options {
+            seed: 12345,
+            ..options()
+        },
+    );
+    assert_ne!(a.notes, other.notes, "another seed draws another point");
+    assert_eq!(other.identifiability, a.identifiability);
+    assert_eq!(other.solutions, a.solutions);
+    assert_eq!(other.solution_maps, a.solution_maps);
+}
+
+#[test]
+fn cache_recomputes_only_the_changed_state_and_its_pairs() {
+    use contact_lint::analysis::analyze_cached;
+    use contact_lint::analysis::cache::Cache;
+    let text = std::fs::read_to_string(format!(
+        "{}/examples/snap_fit.contact",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let cache = Cache::new();
+    let m = parse_model(&text);
+    let first = analyze_cached(&m, &options(), &cache);
+    assert_eq!(cache.stats().misses, 3); // two states, one pair
+    assert_eq!(first, analyze(&m, &options()));
+    // Comments and whitespace do not matter.
+    let m2 = parse_model(&text.replace("// A sign", "//   a sign"));
+    analyze_cached(&m2, &options(), &cache);
+    assert_eq!(cache.stats().hits, 3);
+    // Changing one state recomputes it and the pair only.
+    let m3 = parse_model(&text.replace("assume b - a > 0", "assume a - b > 0"));
+    let third = analyze_cached(&m3, &options(), &cache);
+    assert_eq!(cache.stats().misses, 5);
+    assert_eq!(cache.stats().hits, 4);
+    assert_eq!(third.states[0].identifiability, Identifiability::Global);
+}
+
+#[test]
+fn real_counts_agree_with_the_solver() {
+    // The Hermite-form counts of the identity systems against the exact
+    // real solutions of `algebra::solve`.
+    use contact_lint::analysis::identifiability::decide;
+    for f in common::EXAMPLES {
+        let m = load(f);
+        for s in &m.states {
+            let d = decide(&m, s, &options());
+            let Some(solved) = &d.solved else { continue };
+            if solved.dim != Some(0) {
+                continue;
+            }
+            let budget = contact_lint::algebra::Budget::unlimited();
+            let mut sols =
+                contact_lint::algebra::solve::real_solutions(&solved.system.generators(), &budget)
+                    .expect("zero-dimensional");
+            for p in &solved.system.positive {
+                sols = sols
+                    .filter_poly(
+                        p,
+                        contact_lint::algebra::solve::SignCondition::Positive,
+                        &budget,
+                    )
+                    .unwrap();
+            }
+            assert_eq!(
+                Some(sols.points.len() as u64),
+                d.solutions,
+                "{f}: {}",
+                s.name
+            );
+        }
+    }
+}
+
+#[test]
+fn unidentifiable_states_report_combinations() {
+    let m = load("vertex_on_plane_yaw.contact");
+    let r = state_report(&m, &m.states[0], &options());
+    assert_eq!(r.combinations, vec!["(d - n3*v3)/n3"], "{r:#?}");
+    let m = load("snap_fit.contact");
+    let r = state_report(&m, &m.states[1], &options());
+    assert_eq!(r.solution_maps, vec!["a -> b, b -> a"]);
+    assert_eq!(r.suggestion, None, "no single sign separates a from b");
+    let m = load("oblique_spring.contact");
+    let r = state_report(&m, &m.states[1], &options());
+    assert_eq!(r.solution_maps, vec!["k -> -k, n1 -> -n1, n2 -> -n2"]);
+    assert_eq!(
+        r.suggestion.map(|s| s.text).as_deref(),
+        Some("assume k > 0")
+    );
+    let m = load("normal_or_angle.contact");
+    let r = state_report(&m, &m.states[1], &options());
+    assert_eq!(r.solution_maps, vec!["phi -> phi + pi, d -> -d"]);
+    let m = load("round_hole.contact");
+    let r = state_report(&m, &m.states[0], &options());
+    assert!(!r.exact);
+    assert_eq!(r.taylor.order_used, 2);
 }

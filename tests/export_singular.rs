@@ -38,6 +38,12 @@ fn run_singular(script: &str) -> Vec<i64> {
         .collect()
 }
 
+fn load(file: &str) -> Model {
+    let path = format!("{}/examples/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    contact_lint::model::check(&contact_lint::syntax::parse(&text).file).model
+}
+
 fn check_model(m: &Model) {
     let o = Options::default();
     for s in &m.states {
@@ -59,8 +65,9 @@ fn exported_ideals_agree_with_singular() {
         eprintln!("Singular not installed: skipping (apt-get install singular)");
         return;
     }
-    check_model(&common::peg_in_hole());
-    check_model(&common::spring_contact());
+    for f in common::EXAMPLES {
+        check_model(&load(f));
+    }
 }
 
 #[test]

@@ -391,12 +391,18 @@ fn consistency_without_point(state: &StateModel, budget: &Budget) -> Result<Deci
                 ))
             }
         }
-        Some(_) => Ok(Decision::bare(
-            Identifiability::Inconclusive,
-            np,
-            "no rational parameter point satisfying the constraints and assumptions was found"
-                .into(),
-        )),
+        Some(_) => {
+            // No real point at all, even without the sign conditions?
+            match crate::algebra::solve::has_real_point(&gens, budget) {
+                Ok(Some(false)) => Ok(inconsistent("they have no real solution")),
+                Err(crate::algebra::solve::SolveError::Exceeded(e)) => Err(e),
+                _ => Ok(Decision::bare(
+                    Identifiability::Inconclusive,
+                    np,
+                    "no rational parameter point satisfying the constraints and assumptions was found".into(),
+                )),
+            }
+        }
     }
 }
 
@@ -548,7 +554,13 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         }
     }
     if d.verdict == Identifiability::Local {
-        report.suggestion = suggest_sign(model, state, options, &report.params);
+        report.suggestion = suggest_sign(
+            model,
+            state,
+            options,
+            &report.params,
+            report.solutions.unwrap_or(0),
+        );
     }
     report
 }
@@ -560,9 +572,18 @@ fn suggest_sign(
     state: &StateModel,
     options: &Options,
     params: &[ParamReport],
+    solutions: u64,
 ) -> Option<SuggestedAssumption> {
+    // Every non-trivial solution must be recognised and send this
+    // parameter to its negative: then its sign separates q from all of them
+    // wherever q lies, not only at the point drawn. The re-decision below
+    // confirms it at a fresh point satisfying the assumption.
     for (i, p) in params.iter().enumerate() {
         if p.identifiability != Identifiability::Local {
+            continue;
+        }
+        let negated = format!("-{}", p.name);
+        if p.images.len() + 1 != solutions as usize || p.images.iter().any(|im| *im != negated) {
             continue;
         }
         let v = state.var_index(&VarKind::Param(i))?;

@@ -357,9 +357,9 @@ fn solve_linear(mut a: Vec<Vec<Q>>, mut b: Vec<Q>) -> Option<Vec<Q>> {
                 continue;
             }
             let f = &a[r][col] * &inv;
-            for c in col..n {
-                let t = &f * &a[col][c];
-                a[r][c] -= t;
+            let pivot_row = a[col].clone();
+            for (x, y) in a[r].iter_mut().zip(&pivot_row).skip(col) {
+                *x -= &f * y;
             }
             let t = &f * &b[col];
             b[r] -= t;

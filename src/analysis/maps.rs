@@ -34,8 +34,8 @@ pub fn solution_maps(
     for r in 0..k {
         let mu = quotient.value_polynomial(&crate::algebra::QPoly::q_var(n, r), budget)?;
         let mut c: Vec<Q> = vec![qv[r].clone()];
-        for w in 0..k {
-            for v in [qv[w].clone(), -qv[w].clone()] {
+        for qw in &qv {
+            for v in [qw.clone(), -qw.clone()] {
                 if !c.contains(&v) {
                     c.push(v);
                 }

@@ -25,8 +25,8 @@ const EXTRA_ORDERS: u32 = 3;
 /// The input point u0 keyed by input, the same for every state of a file.
 pub fn input_values(state: &StateModel, u: &[Option<Q>]) -> HashMap<InputKey, Q> {
     let mut out = HashMap::new();
-    for v in 0..state.nvars() {
-        if let (Some(k), Some(x)) = (input_key(state, v), &u[v]) {
+    for (v, x) in u.iter().enumerate().take(state.nvars()) {
+        if let (Some(k), Some(x)) = (input_key(state, v), x) {
             out.insert(k, x.clone());
         }
     }
