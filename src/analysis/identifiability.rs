@@ -391,12 +391,18 @@ fn consistency_without_point(state: &StateModel, budget: &Budget) -> Result<Deci
                 ))
             }
         }
-        Some(_) => Ok(Decision::bare(
-            Identifiability::Inconclusive,
-            np,
-            "no rational parameter point satisfying the constraints and assumptions was found"
-                .into(),
-        )),
+        Some(_) => {
+            // No real point at all, even without the sign conditions?
+            match crate::algebra::solve::has_real_point(&gens, budget) {
+                Ok(Some(false)) => Ok(inconsistent("they have no real solution")),
+                Err(crate::algebra::solve::SolveError::Exceeded(e)) => Err(e),
+                _ => Ok(Decision::bare(
+                    Identifiability::Inconclusive,
+                    np,
+                    "no rational parameter point satisfying the constraints and assumptions was found".into(),
+                )),
+            }
+        }
     }
 }
 
@@ -497,7 +503,32 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         suggestion: None,
         notes: d.notes.clone(),
     };
-    if let Some(outputs) = &d.outputs {
+    let budget = fresh_budget(&options.budget);
+    if let Ok(form) = super::io_form::input_output_form(model, state) {
+        let texts = super::io_form::render(model, state, &form);
+        let explicit = form.explicit.is_some();
+        for (j, text) in texts.into_iter().enumerate() {
+            report.forms.push(super::report::OutputForm {
+                output: if explicit {
+                    model.outputs.get(j).cloned().unwrap_or_default()
+                } else {
+                    model.outputs.join(", ")
+                },
+                text,
+                explicit,
+            });
+        }
+        let has_unknowns = d.solved.as_ref().is_some_and(|s| s.system.nunknowns() > 0);
+        if has_unknowns {
+            match super::taylor_table::taylor_table(model, state, &form, &d, &budget) {
+                Ok((table, notes)) => {
+                    report.taylor = table;
+                    report.notes.extend(notes);
+                }
+                Err(e) => report.notes.push(format!("Taylor table not computed: {e}")),
+            }
+        }
+    } else if let Some(outputs) = &d.outputs {
         let names = state.var_names();
         for (j, (num, den)) in outputs.iter().enumerate() {
             let y = model.outputs.get(j).cloned().unwrap_or_default();
@@ -508,7 +539,6 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             });
         }
     }
-    let budget = fresh_budget(&options.budget);
     if let (Some(solved), Some(q)) = (&d.solved, &d.q) {
         if d.verdict == Identifiability::Local {
             if let Err(e) = super::maps::solution_maps(state, solved, q, &mut report, &budget) {
@@ -524,7 +554,13 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         }
     }
     if d.verdict == Identifiability::Local {
-        report.suggestion = suggest_sign(model, state, options, &report.params);
+        report.suggestion = suggest_sign(
+            model,
+            state,
+            options,
+            &report.params,
+            report.solutions.unwrap_or(0),
+        );
     }
     report
 }
@@ -536,9 +572,18 @@ fn suggest_sign(
     state: &StateModel,
     options: &Options,
     params: &[ParamReport],
+    solutions: u64,
 ) -> Option<SuggestedAssumption> {
+    // Every non-trivial solution must be recognised and send this
+    // parameter to its negative: then its sign separates q from all of them
+    // wherever q lies, not only at the point drawn. The re-decision below
+    // confirms it at a fresh point satisfying the assumption.
     for (i, p) in params.iter().enumerate() {
         if p.identifiability != Identifiability::Local {
+            continue;
+        }
+        let negated = format!("-{}", p.name);
+        if p.images.len() + 1 != solutions as usize || p.images.iter().any(|im| *im != negated) {
             continue;
         }
         let v = state.var_index(&VarKind::Param(i))?;
