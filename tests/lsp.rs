@@ -395,3 +395,334 @@ async fn requests_for_unopened_documents_and_bad_positions_do_not_fail() {
     assert_eq!(err["code"], -32601);
     assert_eq!(c.request("shutdown", Value::Null).await, Ok(Value::Null));
 }
+
+// ---------------------------------------------------------------------
+// With the analysis: the paper's example and a generated 20-state file.
+
+const PAPER_URI: &str = "file:///tmp/paper/peg_in_hole.contact";
+
+fn paper() -> String {
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/peg_in_hole.contact"
+    ))
+    .unwrap()
+}
+
+/// Opens the paper's example and waits for the end of its analysis.
+async fn paper_analysed() -> (Client, String) {
+    let mut c = Client::new();
+    c.initialize_with(json!({}), json!({"analysisEvents": true}))
+        .await;
+    let text = paper();
+    c.open(PAPER_URI, 1, &text).await;
+    c.analysis_finished(1).await;
+    (c, text)
+}
+
+fn rules_of(diags: &[Value]) -> Vec<String> {
+    diags
+        .iter()
+        .map(|d| d["code"].as_str().unwrap().to_string())
+        .collect()
+}
+
+#[tokio::test]
+async fn syntax_diagnostics_come_at_once_and_analysis_ones_as_they_arrive() {
+    let mut c = Client::new();
+    c.initialize_with(json!({}), json!({"analysisEvents": true}))
+        .await;
+    let text = paper();
+    c.open(PAPER_URI, 1, &text).await;
+    // The first publication is the front end's: nothing to report.
+    let first = c.diagnostics(1, |_| true).await;
+    assert_eq!(first, Vec::<Value>::new());
+    // Then the warnings of the analysis, state by state.
+    let diags = c
+        .diagnostics(1, |d| rules_of(d).iter().filter(|r| *r == "local-identifiability").count() >= 6)
+        .await;
+    let p1 = diags
+        .iter()
+        .find(|d| d["message"].as_str().unwrap().contains("p1"))
+        .expect("a warning about p1");
+    assert_eq!(p1["source"], "contact-lint");
+    assert_eq!(p1["severity"], 2);
+    let (line, col) = find(&text, "p1, p2", 0);
+    assert_eq!(range_of(p1), (line as u64, col as u64, line as u64, col as u64 + 2));
+    c.analysis_finished(1).await;
+
+    // A syntax error is reported at once for the new version.
+    let (line, _) = find(&text, "constraint p1^2", 0);
+    c.edit(PAPER_URI, 2, [line, 4, line, 14], "constraint p1^2 +").await;
+    let diags = c.diagnostics(2, |d| !d.is_empty()).await;
+    assert!(rules_of(&diags).contains(&"syntax-error".to_string()), "{diags:?}");
+}
+
+#[tokio::test]
+async fn hovers_explain_params_states_outputs_constraints_and_rules() {
+    let (mut c, text) = paper_analysed().await;
+    let hover = |v: Value| v["contents"]["value"].as_str().unwrap_or("").to_string();
+
+    let (line, col) = find(&text, "p1, p2", 0);
+    let h = hover(
+        c.request("textDocument/hover", doc_position(PAPER_URI, line, col))
+            .await
+            .unwrap(),
+    );
+    assert!(h.starts_with("**param `p1`** of state `vertex_on_edge`"), "{h}");
+    assert!(h.contains("locally identifiable: 2 values"), "{h}");
+    assert!(h.contains("-p1"), "solution map missing: {h}");
+    // The cursor is also on the warning: its rule is explained.
+    assert!(h.contains("**local-identifiability** (warning)"), "{h}");
+
+    let (line, col) = find(&text, "vertex_on_edge", 0);
+    let h = hover(
+        c.request("textDocument/hover", doc_position(PAPER_URI, line, col + 3))
+            .await
+            .unwrap(),
+    );
+    assert!(h.contains("locally identifiable (2 solutions)"), "{h}");
+    assert!(h.contains("| `p3` | global |"), "{h}");
+    assert!(h.contains("- `edge_on_vertex`: distinguishable"), "{h}");
+
+    let (line, col) = find(&text, "output ry", 0);
+    let h = hover(
+        c.request("textDocument/hover", doc_position(PAPER_URI, line, col + 7))
+            .await
+            .unwrap(),
+    );
+    assert!(h.starts_with("**output `ry`**"), "{h}");
+    assert!(h.contains("*state `vertex_on_edge`*") && h.contains("*state `edge_on_vertex`*"));
+    assert!(h.contains("minimum order m = 2"), "{h}");
+    assert!(h.contains("| `a_10` | `ry` |"), "{h}");
+    assert!(h.contains("✓"), "no decisive coefficient marked: {h}");
+
+    let (line, col) = find(&text, "constraint p5", 0);
+    let h = hover(
+        c.request("textDocument/hover", doc_position(PAPER_URI, line, col + 2))
+            .await
+            .unwrap(),
+    );
+    assert!(h.contains("with sensors (part of F(p, s) = 0)"), "{h}");
+    assert!(h.contains("input-output form") && h.contains("ry ="), "{h}");
+
+    let (line, col) = find(&text, "constraint p1^2", 0);
+    let h = hover(
+        c.request("textDocument/hover", doc_position(PAPER_URI, line, col + 2))
+            .await
+            .unwrap(),
+    );
+    assert!(h.contains("on the parameters only"), "{h}");
+}
+
+#[tokio::test]
+async fn inlay_hints_show_each_params_class() {
+    let (mut c, text) = paper_analysed().await;
+    let hints = c
+        .request(
+            "textDocument/inlayHint",
+            json!({"textDocument": {"uri": PAPER_URI}, "range": {
+                "start": {"line": 0, "character": 0}, "end": {"line": 15, "character": 0}}}),
+        )
+        .await
+        .unwrap();
+    let got: Vec<(u64, u64, String)> = hints
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|h| {
+            (
+                h["position"]["line"].as_u64().unwrap(),
+                h["position"]["character"].as_u64().unwrap(),
+                h["label"].as_str().unwrap().to_string(),
+            )
+        })
+        .collect();
+    let at = |name: &str| {
+        let (l, c) = find(&text, name, 0);
+        (l as u64, c as u64 + 2)
+    };
+    let want: Vec<(u64, u64, String)> = [
+        ("p1,", "local ×2"),
+        ("p2 ", "local ×2"),
+        ("p3,", "global"),
+        ("p4 ", "global"),
+        ("p5 ", "local ×2"),
+    ]
+    .iter()
+    .map(|(n, l)| {
+        let (line, col) = at(n);
+        (line, col, l.to_string())
+    })
+    .collect();
+    assert_eq!(got, want);
+}
+
+#[tokio::test]
+async fn code_actions_offer_the_verified_fix_and_the_allow_comment() {
+    let (mut c, text) = paper_analysed().await;
+    let (line, col) = find(&text, "p1, p2", 0);
+    let actions = c
+        .request(
+            "textDocument/codeAction",
+            json!({"textDocument": {"uri": PAPER_URI},
+                   "range": {"start": {"line": line, "character": col},
+                             "end": {"line": line, "character": col}},
+                   "context": {"diagnostics": []}}),
+        )
+        .await
+        .unwrap();
+    let actions = actions.as_array().unwrap();
+    let titles: Vec<&str> = actions.iter().map(|a| a["title"].as_str().unwrap()).collect();
+    let allow = actions
+        .iter()
+        .find(|a| a["title"] == "Allow `local-identifiability` in state `vertex_on_edge`")
+        .unwrap_or_else(|| panic!("no allow action in {titles:?}"));
+    let edit = &allow["edit"]["changes"][PAPER_URI][0];
+    let (state_line, _) = find(&text, "state vertex_on_edge", 0);
+    assert_eq!(edit["newText"], "// contact-lint: allow(local-identifiability)\n");
+    assert_eq!(range_of(edit), (state_line as u64, 0, state_line as u64, 0));
+    assert_eq!(allow["diagnostics"][0]["code"], "local-identifiability");
+    // The fix the analysis verified: the sign of the normal.
+    let fix = actions
+        .iter()
+        .find(|a| a["isPreferred"] == true)
+        .unwrap_or_else(|| panic!("no verified fix in {titles:?}"));
+    let new_text = fix["edit"]["changes"][PAPER_URI][0]["newText"].as_str().unwrap();
+    assert!(new_text.contains("assume p"), "{new_text}");
+
+    // Applying the allow edit silences the rule in that state only.
+    c.edit(
+        PAPER_URI,
+        2,
+        [state_line, 0, state_line, 0],
+        "// contact-lint: allow(local-identifiability)\n",
+    )
+    .await;
+    c.analysis_finished(2).await;
+    let (version, diags) = c.latest_diagnostics();
+    assert_eq!(version, 2);
+    let messages: Vec<&str> = diags.iter().map(|d| d["message"].as_str().unwrap()).collect();
+    assert!(messages.iter().all(|m| !m.contains("p1")), "{messages:?}");
+    assert!(messages.iter().any(|m| m.contains("q1")), "{messages:?}");
+}
+
+/// `n` states with distinct output functions (so every pair is
+/// distinguishable) and a global parameter pair each.
+fn generated(n: usize) -> String {
+    let mut s = String::from("sensor x, f\ninput x\noutput f\n");
+    for i in 0..n {
+        s += &format!(
+            "state s{i} {{\n    param k{i}, c{i}\n    constraint f = k{i}*x^{} + c{i}\n}}\n",
+            i + 1
+        );
+    }
+    s
+}
+
+#[tokio::test]
+async fn an_edit_reanalyses_only_its_state_and_its_pairs() {
+    let mut c = Client::new();
+    c.initialize_with(json!({}), json!({"analysisEvents": true}))
+        .await;
+    let uri = "file:///tmp/gen/twenty.contact";
+    let text = generated(20);
+    c.open(uri, 1, &text).await;
+    let first = c.analysis_finished(1).await;
+    assert_eq!(first["cacheMisses"], 20 + 190, "{first}");
+
+    // A change to s7's constraint: s7 and its 19 pairs are new.
+    let (line, _) = find(&text, "constraint f = k7*", 0);
+    c.replace_line(uri, 2, line, "    constraint f = k7*x^8 + c7 + 1").await;
+    let second = c.analysis_finished(2).await;
+    assert_eq!(second["cacheMisses"], 1 + 19, "{second}");
+
+    // A comment and blank lines: nothing is analysed again.
+    c.edit(uri, 3, [0, 0, 0, 0], "// twenty states\n\n").await;
+    let third = c.analysis_finished(3).await;
+    assert_eq!(third["cacheMisses"], 0, "{third}");
+    assert!(third["cacheHits"].as_u64().unwrap() >= 20 + 190, "{third}");
+}
+
+#[tokio::test]
+async fn after_fifty_rapid_edits_the_last_versions_diagnostics_win() {
+    let mut c = Client::new();
+    c.initialize_with(
+        json!({"window": {"workDoneProgress": true}}),
+        json!({"analysisEvents": true}),
+    )
+    .await;
+    let text = paper();
+    c.open(PAPER_URI, 1, &text).await;
+    let (line, _) = find(&text, "- p1*rx - p2*ry = 0", 0);
+    for v in 2..=51 {
+        // Each version has another constant: every analysis is new work,
+        // cancelled by the next edit.
+        c.replace_line(PAPER_URI, v, line, &format!("               - p1*rx - p2*ry = {v}"))
+            .await;
+    }
+    c.analysis_finished(51).await;
+    // The server may still flush publications queued before the end.
+    tokio::time::sleep(std::time::Duration::from_millis(200)).await;
+    c.drain();
+    let versions: Vec<i64> = c
+        .seen
+        .iter()
+        .filter(|m| m.method == "textDocument/publishDiagnostics")
+        .map(|m| m.params["version"].as_i64().unwrap())
+        .collect();
+    assert!(versions.windows(2).all(|w| w[0] <= w[1]), "stale after newer: {versions:?}");
+    assert_eq!(versions.last(), Some(&51));
+    // The last publication carries the analysis of version 51.
+    let last = c
+        .seen
+        .iter()
+        .rev()
+        .find(|m| m.method == "textDocument/publishDiagnostics")
+        .unwrap();
+    let rules = rules_of(last.params["diagnostics"].as_array().unwrap());
+    assert!(rules.contains(&"local-identifiability".to_string()), "{rules:?}");
+    // Work done progress was created by the server and ended.
+    assert!(c
+        .seen
+        .iter()
+        .any(|m| m.method == "window/workDoneProgress/create" && m.is_request));
+    assert!(c
+        .seen
+        .iter()
+        .any(|m| m.method == "$/progress" && m.params["value"]["kind"] == "end"));
+}
+
+#[tokio::test]
+async fn configuration_is_read_per_folder_and_reloaded_when_it_changes() {
+    let dir = std::env::temp_dir().join(format!("contact-lint-lsp-config-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("peg.contact");
+    let config = dir.join("contact-lint.toml");
+    std::fs::write(&config, "[rules]\nlocal-identifiability = \"error\"\n").unwrap();
+    let uri = format!("file://{}", file.display());
+    let mut c = Client::new();
+    c.initialize_with(json!({}), json!({"analysisEvents": true}))
+        .await;
+    c.open(&uri, 1, &paper()).await;
+    c.analysis_finished(1).await;
+    let (_, diags) = c.latest_diagnostics();
+    let local: Vec<&Value> = diags
+        .iter()
+        .filter(|d| d["code"] == "local-identifiability")
+        .collect();
+    assert_eq!(local.len(), 6, "{diags:?}");
+    assert!(local.iter().all(|d| d["severity"] == 1), "{diags:?}");
+    // Turned off: the reload publishes again without them.
+    std::fs::write(&config, "[rules]\nlocal-identifiability = \"off\"\n").unwrap();
+    c.notify(
+        "workspace/didChangeWatchedFiles",
+        json!({"changes": [{"uri": format!("file://{}", config.display()), "type": 2}]}),
+    )
+    .await;
+    let diags = c
+        .diagnostics(1, |d| !rules_of(d).contains(&"local-identifiability".to_string()))
+        .await;
+    assert!(diags.is_empty(), "{diags:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}

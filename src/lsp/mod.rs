@@ -46,5 +46,9 @@ pub fn serve_stdio() -> i32 {
             .serve(service)
             .await;
     });
+    // The stdin reader blocks in a read that only the client's next byte
+    // or EOF ends, and analyses stop at their next budget check: do not
+    // wait for either after `exit`.
+    runtime.shutdown_timeout(std::time::Duration::from_millis(200));
     0
 }

@@ -57,6 +57,8 @@ struct Inner {
     /// Per-state results shared across edits and documents.
     cache: Arc<Cache>,
     progress_supported: AtomicBool,
+    /// The client can watch files for us (dynamic registration).
+    watch_supported: AtomicBool,
     events: AtomicBool,
     next_token: AtomicU64,
     seed: u64,
@@ -305,6 +307,7 @@ impl Backend {
                 publish: tokio::sync::Mutex::new(()),
                 cache: Arc::new(Cache::new()),
                 progress_supported: AtomicBool::new(false),
+                watch_supported: AtomicBool::new(false),
                 events: AtomicBool::new(false),
                 next_token: AtomicU64::new(0),
                 seed: crate::analysis::Options::default().seed,
@@ -342,6 +345,14 @@ impl LanguageServer for Backend {
             .and_then(Value::as_bool)
             .unwrap_or(false);
         self.inner.events.store(events, Ordering::Relaxed);
+        let watch = params
+            .capabilities
+            .workspace
+            .as_ref()
+            .and_then(|w| w.did_change_watched_files.as_ref())
+            .and_then(|w| w.dynamic_registration)
+            .unwrap_or(false);
+        self.inner.watch_supported.store(watch, Ordering::Relaxed);
         Ok(InitializeResult {
             server_info: Some(ServerInfo {
                 name: "contact-lint".into(),
@@ -385,6 +396,9 @@ impl LanguageServer for Backend {
     }
 
     async fn initialized(&self, _: InitializedParams) {
+        if !self.inner.watch_supported.load(Ordering::Relaxed) {
+            return;
+        }
         // Reload the configuration when a `contact-lint.toml` changes.
         let registration = Registration {
             id: "contact-lint-config".into(),

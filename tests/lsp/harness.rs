@@ -177,6 +177,22 @@ impl Client {
             .unwrap_or_default()
     }
 
+    /// The diagnostics of the latest `publishDiagnostics` seen so far.
+    pub fn latest_diagnostics(&mut self) -> (i64, Vec<Value>) {
+        self.drain();
+        let p = &self
+            .seen
+            .iter()
+            .rev()
+            .find(|m| m.method == "textDocument/publishDiagnostics")
+            .expect("diagnostics were published")
+            .params;
+        (
+            p["version"].as_i64().unwrap_or(-1),
+            p["diagnostics"].as_array().cloned().unwrap_or_default(),
+        )
+    }
+
     /// Everything already queued, without waiting.
     pub fn drain(&mut self) -> Vec<ServerMessage> {
         let mut out = Vec::new();

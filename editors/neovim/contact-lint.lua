@@ -1,0 +1,64 @@
+-- contact-lint for Neovim (0.7 or later): `*.contact` files get the
+-- `contact` filetype, and every such buffer is attached to one
+-- `contact-lint lsp` server per root directory.
+--
+-- Use: copy this file to ~/.config/nvim/lua/contact-lint.lua and add
+-- `require('contact-lint')` to init.lua, or `:luafile` it. Set
+-- `vim.g.contact_lint_cmd = {'/path/to/contact-lint', 'lsp'}` first if the
+-- binary is not on PATH.
+
+local M = {}
+local clients = {} -- root directory -> client id
+
+-- The directory holding contact-lint.toml or .git above the file, else the
+-- file's own directory.
+local function root_of(file)
+  local dir = vim.fn.fnamemodify(file, ':p:h')
+  local found = vim.fn.findfile('contact-lint.toml', dir .. ';')
+  if found ~= '' then
+    return vim.fn.fnamemodify(found, ':p:h')
+  end
+  local git = vim.fn.finddir('.git', dir .. ';')
+  if git ~= '' then
+    return vim.fn.fnamemodify(git, ':p:h:h')
+  end
+  return dir
+end
+
+function M.attach(buf)
+  local file = vim.api.nvim_buf_get_name(buf)
+  local root = root_of(file)
+  local id = clients[root]
+  if id == nil or vim.lsp.get_client_by_id(id) == nil then
+    id = vim.lsp.start_client({
+      name = 'contact-lint',
+      cmd = vim.g.contact_lint_cmd or { 'contact-lint', 'lsp' },
+      root_dir = root,
+      workspace_folders = { { uri = vim.uri_from_fname(root), name = root } },
+    })
+    clients[root] = id
+  end
+  if id then
+    vim.lsp.buf_attach_client(buf, id)
+  end
+  return id
+end
+
+local group = vim.api.nvim_create_augroup('contact-lint', { clear = true })
+vim.api.nvim_create_autocmd({ 'BufRead', 'BufNewFile' }, {
+  group = group,
+  pattern = '*.contact',
+  callback = function(args)
+    vim.bo[args.buf].filetype = 'contact'
+    vim.bo[args.buf].commentstring = '// %s'
+  end,
+})
+vim.api.nvim_create_autocmd('FileType', {
+  group = group,
+  pattern = 'contact',
+  callback = function(args)
+    M.attach(args.buf)
+  end,
+})
+
+return M

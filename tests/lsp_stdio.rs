@@ -1,0 +1,162 @@
+//! The built binary as a language server on stdio: real JSON-RPC framing
+//! (`Content-Length` headers parsed, bodies read to their exact length).
+
+use serde_json::{json, Value};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::mpsc;
+use std::time::Duration;
+
+const TIMEOUT: Duration = Duration::from_secs(120);
+
+struct Server {
+    child: Child,
+    stdin: ChildStdin,
+    messages: mpsc::Receiver<Value>,
+    next_id: i64,
+}
+
+/// Reads one framed message: headers up to an empty line, then exactly
+/// `Content-Length` bytes. `None` at the end of the stream.
+fn read_message(r: &mut impl BufRead) -> Option<Value> {
+    let mut length = None;
+    loop {
+        let mut line = String::new();
+        if r.read_line(&mut line).ok()? == 0 {
+            return None;
+        }
+        let line = line.trim_end_matches(['\r', '\n']);
+        if line.is_empty() {
+            break;
+        }
+        let (name, value) = line.split_once(':')?;
+        if name.eq_ignore_ascii_case("content-length") {
+            length = value.trim().parse::<usize>().ok();
+        }
+    }
+    let mut body = vec![0; length?];
+    r.read_exact(&mut body).ok()?;
+    serde_json::from_slice(&body).ok()
+}
+
+impl Server {
+    fn start() -> Server {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_contact-lint"))
+            .arg("lsp")
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("the server starts");
+        let stdin = child.stdin.take().unwrap();
+        let mut stdout = BufReader::new(child.stdout.take().unwrap());
+        let (tx, messages) = mpsc::channel();
+        std::thread::spawn(move || {
+            while let Some(m) = read_message(&mut stdout) {
+                if tx.send(m).is_err() {
+                    break;
+                }
+            }
+        });
+        Server {
+            child,
+            stdin,
+            messages,
+            next_id: 1,
+        }
+    }
+
+    fn send_raw(&mut self, body: &[u8]) {
+        write!(self.stdin, "Content-Length: {}\r\n\r\n", body.len()).unwrap();
+        self.stdin.write_all(body).unwrap();
+        self.stdin.flush().unwrap();
+    }
+
+    fn send(&mut self, v: Value) {
+        self.send_raw(v.to_string().as_bytes());
+    }
+
+    fn notify(&mut self, method: &str, params: Value) {
+        self.send(json!({"jsonrpc": "2.0", "method": method, "params": params}));
+    }
+
+    /// Sends a request; answers the server's own requests with `null`
+    /// meanwhile; returns the response.
+    fn request(&mut self, method: &str, params: Value) -> Value {
+        let id = self.next_id;
+        self.next_id += 1;
+        self.send(json!({"jsonrpc": "2.0", "id": id, "method": method, "params": params}));
+        self.wait(|m| m.get("method").is_none() && m["id"] == json!(id))
+    }
+
+    fn wait(&mut self, mut pred: impl FnMut(&Value) -> bool) -> Value {
+        loop {
+            let m = self
+                .messages
+                .recv_timeout(TIMEOUT)
+                .expect("the server answers in time");
+            if m.get("method").is_some() && m.get("id").is_some() {
+                let id = m["id"].clone();
+                self.send(json!({"jsonrpc": "2.0", "id": id, "result": null}));
+            }
+            if pred(&m) {
+                return m;
+            }
+        }
+    }
+}
+
+#[test]
+fn a_session_over_stdio() {
+    let mut s = Server::start();
+    let init = s.request(
+        "initialize",
+        json!({"processId": null, "rootUri": null, "capabilities": {
+            "general": {"positionEncodings": ["utf-32", "utf-16"]}}}),
+    );
+    assert_eq!(init["result"]["capabilities"]["positionEncoding"], "utf-32");
+    s.notify("initialized", json!({}));
+
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/peg_in_hole.contact"
+    ))
+    .unwrap();
+    let uri = "file:///tmp/stdio/peg_in_hole.contact";
+    s.notify(
+        "textDocument/didOpen",
+        json!({"textDocument": {"uri": uri, "languageId": "contact", "version": 1, "text": text}}),
+    );
+    // The analysis warnings arrive for version 1.
+    let published = s.wait(|m| {
+        m["method"] == "textDocument/publishDiagnostics"
+            && m["params"]["version"] == 1
+            && m["params"]["diagnostics"]
+                .as_array()
+                .is_some_and(|d| d.iter().any(|d| d["code"] == "local-identifiability"))
+    });
+    let diags = published["params"]["diagnostics"].as_array().unwrap();
+    assert!(diags.iter().all(|d| d["source"] == "contact-lint"));
+
+    // Garbage in a well-framed message, then a header without a body
+    // length: the server reports or skips them and keeps serving.
+    s.send_raw(b"{not json");
+    let err = s.wait(|m| m.get("error").is_some());
+    assert_eq!(err["error"]["code"], -32700);
+    s.send_raw(br#"{"jsonrpc": "2.0", "id": 99, "method": 17}"#);
+
+    let symbols = s.request("textDocument/documentSymbol", json!({"textDocument": {"uri": uri}}));
+    let names: Vec<&str> = symbols["result"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["rx", "ry", "theta", "vertex_on_edge", "edge_on_vertex"]);
+
+    let shutdown = s.request("shutdown", Value::Null);
+    assert_eq!(shutdown["result"], Value::Null);
+    s.notify("exit", Value::Null);
+    let status = s.child.wait().expect("the server exits");
+    assert!(status.success(), "{status}");
+}
