@@ -369,3 +369,27 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_trace_learnt_on_one_prime_gives_the_basis_on_another() {
+    use contact_lint::algebra::f4::{f4_traced, Trace, TraceMode};
+    let s = read(&katsura(5));
+    let mut trace = Trace::default();
+    let (p, q) = (32003, 2_147_483_629);
+    let learnt = f4_traced(
+        &s.polys_mod_p(p).unwrap(),
+        &s.order,
+        &Budget::unlimited(),
+        TraceMode::Record(&mut trace),
+    )
+    .unwrap();
+    assert_eq!(learnt, gb_p(&s, p));
+    let followed = f4_traced(
+        &s.polys_mod_p(q).unwrap(),
+        &s.order,
+        &Budget::unlimited(),
+        TraceMode::Replay(&trace),
+    )
+    .unwrap();
+    assert_eq!(followed, gb_p(&s, q));
+}

@@ -195,7 +195,25 @@ fn inv_mod(a: u32, p: u32) -> u32 {
     .value
 }
 
-struct Engine<'a> {
+/// Which matrix rows of each F4 round gave new basis elements, as
+/// (multiplier, basis index): learnt on one prime, it lets the other primes
+/// of a multi-modular run skip the rows that reduce to zero.
+#[derive(Clone, Debug, Default)]
+pub struct Trace {
+    rounds: Vec<std::collections::HashSet<(Vec<u32>, u32)>>,
+}
+
+/// Whether a run learns a trace, follows one, or neither.
+pub enum TraceMode<'t> {
+    Off,
+    Record(&'t mut Trace),
+    Replay(&'t Trace),
+}
+
+struct Engine<'a, 't> {
+    trace: TraceMode<'t>,
+    round: usize,
+    useful: Vec<Product>,
     p: u32,
     order: &'a MonomialOrder,
     budget: &'a Budget,
@@ -218,7 +236,7 @@ struct SparseRow {
     coefs: Vec<u32>,
 }
 
-impl<'a> Engine<'a> {
+impl Engine<'_, '_> {
     fn lead(&self, k: usize) -> u32 {
         self.basis[k].mons[0]
     }
@@ -365,21 +383,29 @@ impl<'a> Engine<'a> {
                 pivot_rows[c] = Some(r);
             }
         }
-        let mut todo_rows: Vec<SparseRow> = todo
+        let mut todo_rows: Vec<(SparseRow, Product)> = todo
             .iter()
-            .map(|(pr, ms)| self.to_sparse(*pr, ms, &col_of))
+            .map(|(pr, ms)| (self.to_sparse(*pr, ms, &col_of), *pr))
             .collect();
-        nnz += todo_rows.iter().map(|r| r.cols.len() as u64).sum::<u64>();
+        nnz += todo_rows.iter().map(|r| r.0.cols.len() as u64).sum::<u64>();
         self.budget.check_terms(nnz)?;
         self.budget.check()?;
         // Sparse rows with the lowest leads first pivot fewer columns.
-        todo_rows.sort_by_key(|r| std::cmp::Reverse(r.cols[0]));
+        // Ties broken by content, not by monomial ids, so that a traced run
+        // meets the rows in the same order as the run that learnt the trace.
+        let mons = &self.mons;
+        todo_rows.sort_by(|a, b| {
+            b.0.cols[0]
+                .cmp(&a.0.cols[0])
+                .then(a.1.poly.cmp(&b.1.poly))
+                .then_with(|| mons.exps(a.1.mult).cmp(mons.exps(b.1.mult)))
+        });
 
         let p = self.p as i64;
         let p2 = p * p;
         let mut dense = vec![0i64; ncols];
         let mut out: Vec<Row> = Vec::new();
-        for (k, row) in todo_rows.iter().enumerate() {
+        for (k, (row, product)) in todo_rows.iter().enumerate() {
             if k % 16 == 0 {
                 self.budget.check()?;
             }
@@ -460,6 +486,7 @@ impl<'a> Engine<'a> {
                 mons: r.cols.iter().map(|&c| columns[c as usize]).collect(),
                 coefs: r.coefs.clone(),
             });
+            self.useful.push(*product);
             pivot_rows[lead] = Some(r);
         }
         Ok(out)
@@ -502,7 +529,29 @@ impl<'a> Engine<'a> {
                     }
                 }
             }
+            let round = self.round;
+            self.round += 1;
+            let mut todo = todo;
+            if let TraceMode::Replay(trace) = self.trace {
+                if let Some(useful) = trace.rounds.get(round) {
+                    let mons = &self.mons;
+                    todo.retain(|pr| useful.contains(&(mons.exps(pr.mult).to_vec(), pr.poly)));
+                    if todo.is_empty() {
+                        continue;
+                    }
+                }
+            }
+            self.useful.clear();
             let new_rows = self.reduce_matrix(pivots, todo, false)?;
+            if let TraceMode::Record(trace) = &mut self.trace {
+                let mons = &self.mons;
+                trace.rounds.push(
+                    self.useful
+                        .iter()
+                        .map(|pr| (mons.exps(pr.mult).to_vec(), pr.poly))
+                        .collect(),
+                );
+            }
             for r in new_rows {
                 if self.mons.deg[r.mons[0] as usize] == 0 {
                     // The unit ideal.
@@ -566,6 +615,18 @@ pub fn f4(
     order: &MonomialOrder,
     budget: &Budget,
 ) -> Result<Vec<Poly<Zp>>, Exceeded> {
+    f4_traced(polys, order, budget, TraceMode::Off)
+}
+
+/// `f4`, learning or following a `Trace`. A followed trace from another
+/// prime gives the right basis when that prime and this one behave alike
+/// (the multi-modular engine confirms its result on an untraced prime).
+pub fn f4_traced(
+    polys: &[Poly<Zp>],
+    order: &MonomialOrder,
+    budget: &Budget,
+    trace: TraceMode<'_>,
+) -> Result<Vec<Poly<Zp>>, Exceeded> {
     let inputs: Vec<&Poly<Zp>> = polys.iter().filter(|p| !p.is_zero()).collect();
     let Some(first) = inputs.first() else {
         return Ok(Vec::new());
@@ -573,6 +634,9 @@ pub fn f4(
     let nvars = first.nvars();
     let p = first.terms()[0].1.modulus;
     let mut engine = Engine {
+        trace,
+        round: 0,
+        useful: Vec::new(),
         p,
         order,
         budget,

@@ -24,7 +24,7 @@
 
 use super::buchberger::is_groebner_basis_of;
 use super::budget::{Budget, Exceeded};
-use super::f4::f4;
+use super::f4::{f4, f4_traced, Trace, TraceMode};
 use super::field::{Field, Zp, Q};
 use super::gb_pairs::cmp_exps;
 use super::monomial::{Monomial, MonomialOrder};
@@ -249,6 +249,10 @@ pub fn groebner_q(
         .collect();
     let mut groups: Vec<Lift> = Vec::new();
     let mut pending: Option<Vec<Poly<Q>>> = None;
+    // The first prime learns which matrix rows matter; later primes follow
+    // it, except the confirming ones, which compute in full.
+    let mut trace = Trace::default();
+    let mut tracing = Tracing::Learn;
     for p in (Primes {
         next: (1u32 << 31) - 1,
     }) {
@@ -264,11 +268,26 @@ pub fn groebner_q(
         else {
             continue;
         };
-        let basis = f4(&images, order, budget)?;
+        let basis = match (&tracing, pending.is_some()) {
+            (Tracing::Follow, false) => {
+                f4_traced(&images, order, budget, TraceMode::Replay(&trace))?
+            }
+            (Tracing::Learn, _) => {
+                tracing = Tracing::Follow;
+                f4_traced(&images, order, budget, TraceMode::Record(&mut trace))?
+            }
+            _ => f4(&images, order, budget)?,
+        };
         // A lift waiting for its confirming prime.
         if let Some(candidate) = pending.take() {
             let agree = agrees_mod(&candidate, &basis, p);
             let ok = agree && verify(&candidate, &inputs, order, budget)?;
+            if !ok && tracing == Tracing::Follow {
+                // The traced images may share one error: start again from
+                // this full computation, without the trace.
+                tracing = Tracing::Off;
+                groups.clear();
+            }
             if ok {
                 let mut out = candidate;
                 out.sort_by(|a, b| {
@@ -295,6 +314,13 @@ pub fn groebner_q(
         }
     }
     unreachable!("ran out of primes below 2^31")
+}
+
+#[derive(PartialEq, Eq)]
+enum Tracing {
+    Learn,
+    Follow,
+    Off,
 }
 
 /// Bases with at most this many terms get the full exact S-pair check.
