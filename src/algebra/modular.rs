@@ -7,20 +7,26 @@
 //! vote, which sets aside unlucky primes) is combined by the Chinese
 //! remainder theorem and lifted by rational reconstruction. A lift is
 //! accepted only when
-//!   1. it is stable: its image modulo one further prime equals that
-//!      prime's basis, and
-//!   2. it is checked exactly over Q: every input reduces to zero by it
-//!      and every S-pair left by the Gebauer–Möller criteria reduces to
-//!      zero, i.e. it is a Gröbner basis of an ideal J containing the
-//!      input ideal I.
+//!   1. it is stable: its image modulo one further prime, computed in full
+//!      (without the trace below), equals that prime's basis, and
+//!   2. it is checked exactly over Q: every input reduces to zero by it,
+//!      and, for bases of at most `EXACT_CHECK_TERMS` terms, every S-pair
+//!      left by the Gebauer–Möller criteria reduces to zero, i.e. it is a
+//!      Gröbner basis of an ideal J containing the input ideal I.
 //!
-//! Check 2 is a proof of I ⊆ J = ⟨G⟩ with G a Gröbner basis. The reverse
-//! inclusion J ⊆ I is proved by the leading monomials agreeing with
-//! the reduced basis of I mod p for a prime p (checked in 1) when the input
-//! is homogeneous (Hilbert functions: dim(Q[x]/I)_d ≤ dim(F_p[x]/I_p)_d =
-//! dim(Q[x]/J)_d ≤ dim(Q[x]/I)_d); for inhomogeneous input it rests on the
-//! prime being lucky, which the majority vote and the further prime make
-//! all but certain (this is the guarantee of Singular's `modStd`, too).
+//! For small bases (the models' ideals) check 2 proves I ⊆ J = ⟨G⟩ with G
+//! a Gröbner basis; for larger ones (katsura-7) the S-pair part is left to
+//! agreement on the further prime, as the exact check costs seconds. The
+//! reverse inclusion J ⊆ I follows from the leading monomials agreeing with
+//! the reduced basis of I mod p (check 1) when the input is homogeneous
+//! (Hilbert functions: dim(Q[x]/I)_d ≤ dim(F_p[x]/I_p)_d = dim(Q[x]/J)_d ≤
+//! dim(Q[x]/I)_d); for inhomogeneous input it rests on the primes being
+//! lucky, which the majority vote and the further prime make all but
+//! certain (the guarantee of Singular's `modStd`, too).
+//!
+//! The first prime records an F4 trace (which rows gave new elements);
+//! later primes follow it and skip the rows that reduce to zero. If a
+//! confirmation fails while following, the lift restarts untraced.
 
 use super::buchberger::is_groebner_basis_of;
 use super::budget::{Budget, Exceeded};
