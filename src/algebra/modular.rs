@@ -7,24 +7,30 @@
 //! vote, which sets aside unlucky primes) is combined by the Chinese
 //! remainder theorem and lifted by rational reconstruction. A lift is
 //! accepted only when
-//!   1. it is stable: its image modulo one further prime equals that
-//!      prime's basis, and
-//!   2. it is checked exactly over Q: every input reduces to zero by it
-//!      and every S-pair left by the Gebauer–Möller criteria reduces to
-//!      zero, i.e. it is a Gröbner basis of an ideal J containing the
-//!      input ideal I.
+//!   1. it is stable: its image modulo one further prime, computed in full
+//!      (without the trace below), equals that prime's basis, and
+//!   2. it is checked exactly over Q: every input reduces to zero by it,
+//!      and, for bases of at most `EXACT_CHECK_TERMS` terms, every S-pair
+//!      left by the Gebauer–Möller criteria reduces to zero, i.e. it is a
+//!      Gröbner basis of an ideal J containing the input ideal I.
 //!
-//! Check 2 is a proof of I ⊆ J = ⟨G⟩ with G a Gröbner basis. The reverse
-//! inclusion J ⊆ I is proved by the leading monomials agreeing with
-//! the reduced basis of I mod p for a prime p (checked in 1) when the input
-//! is homogeneous (Hilbert functions: dim(Q[x]/I)_d ≤ dim(F_p[x]/I_p)_d =
-//! dim(Q[x]/J)_d ≤ dim(Q[x]/I)_d); for inhomogeneous input it rests on the
-//! prime being lucky, which the majority vote and the further prime make
-//! all but certain (this is the guarantee of Singular's `modStd`, too).
+//! For small bases (the models' ideals) check 2 proves I ⊆ J = ⟨G⟩ with G
+//! a Gröbner basis; for larger ones (katsura-7) the S-pair part is left to
+//! agreement on the further prime, as the exact check costs seconds. The
+//! reverse inclusion J ⊆ I follows from the leading monomials agreeing with
+//! the reduced basis of I mod p (check 1) when the input is homogeneous
+//! (Hilbert functions: dim(Q[x]/I)_d ≤ dim(F_p[x]/I_p)_d = dim(Q[x]/J)_d ≤
+//! dim(Q[x]/I)_d); for inhomogeneous input it rests on the primes being
+//! lucky, which the majority vote and the further prime make all but
+//! certain (the guarantee of Singular's `modStd`, too).
+//!
+//! The first prime records an F4 trace (which rows gave new elements);
+//! later primes follow it and skip the rows that reduce to zero. If a
+//! confirmation fails while following, the lift restarts untraced.
 
 use super::buchberger::is_groebner_basis_of;
 use super::budget::{Budget, Exceeded};
-use super::f4::f4;
+use super::f4::{f4, f4_traced, Trace, TraceMode};
 use super::field::{Field, Zp, Q};
 use super::gb_pairs::cmp_exps;
 use super::monomial::{Monomial, MonomialOrder};
@@ -249,6 +255,10 @@ pub fn groebner_q(
         .collect();
     let mut groups: Vec<Lift> = Vec::new();
     let mut pending: Option<Vec<Poly<Q>>> = None;
+    // The first prime learns which matrix rows matter; later primes follow
+    // it, except the confirming ones, which compute in full.
+    let mut trace = Trace::default();
+    let mut tracing = Tracing::Learn;
     for p in (Primes {
         next: (1u32 << 31) - 1,
     }) {
@@ -264,11 +274,26 @@ pub fn groebner_q(
         else {
             continue;
         };
-        let basis = f4(&images, order, budget)?;
+        let basis = match (&tracing, pending.is_some()) {
+            (Tracing::Follow, false) => {
+                f4_traced(&images, order, budget, TraceMode::Replay(&trace))?
+            }
+            (Tracing::Learn, _) => {
+                tracing = Tracing::Follow;
+                f4_traced(&images, order, budget, TraceMode::Record(&mut trace))?
+            }
+            _ => f4(&images, order, budget)?,
+        };
         // A lift waiting for its confirming prime.
         if let Some(candidate) = pending.take() {
             let agree = agrees_mod(&candidate, &basis, p);
             let ok = agree && verify(&candidate, &inputs, order, budget)?;
+            if !ok && tracing == Tracing::Follow {
+                // The traced images may share one error: start again from
+                // this full computation, without the trace.
+                tracing = Tracing::Off;
+                groups.clear();
+            }
             if ok {
                 let mut out = candidate;
                 out.sort_by(|a, b| {
@@ -295,6 +320,13 @@ pub fn groebner_q(
         }
     }
     unreachable!("ran out of primes below 2^31")
+}
+
+#[derive(PartialEq, Eq)]
+enum Tracing {
+    Learn,
+    Follow,
+    Off,
 }
 
 /// Bases with at most this many terms get the full exact S-pair check.
