@@ -13,10 +13,11 @@ use super::derivation::{Derivation, Frac};
 use super::expr_text::{ratfunc_text, Names};
 use super::io_form::{denominator_hints, partial_through_trig, IoForm};
 use super::poly_matrix::det;
+use super::report::{TaylorCoefficient, TaylorTable};
 use super::trig_form::TrigPairs;
 use crate::algebra::ratfunc::RatFunc;
 use crate::algebra::{Budget, Exceeded, QPoly};
-use crate::model::{Model, StateModel};
+use crate::model::{EquationKind, Model, StateModel};
 use std::collections::HashMap;
 
 /// One Taylor coefficient.
@@ -198,6 +199,50 @@ pub fn taylor_coefficients_within(
         }
     }
     Ok(out)
+}
+
+/// The number of parameter-only equations of a state (the paper's β).
+pub fn param_equation_count(state: &StateModel) -> usize {
+    state
+        .equations
+        .iter()
+        .filter(|e| e.kind == EquationKind::Param)
+        .count()
+}
+
+/// The report's Taylor table of a state: [`min_order`] and the
+/// coefficients through `order` (the minimum order when `None`), none of
+/// them marked decisive (the verdict sets that).
+pub fn taylor_table(
+    model: &Model,
+    state: &StateModel,
+    form: &IoForm,
+    order: Option<u32>,
+    budget: &Budget,
+) -> Result<TaylorTable, Exceeded> {
+    let m0 = min_order(
+        model.outputs.len(),
+        model.inputs.len(),
+        state.params.len(),
+        param_equation_count(state),
+    );
+    let order = order.unwrap_or(m0);
+    let coefficients = taylor_coefficients_within(model, state, form, order, budget)?
+        .into_iter()
+        .map(|c| TaylorCoefficient {
+            output: model.outputs.get(c.output).cloned().unwrap_or_default(),
+            index: c.index,
+            value: c.text,
+            decisive: false,
+        })
+        .collect();
+    Ok(TaylorTable {
+        inputs: model.inputs.clone(),
+        outputs: model.outputs.clone(),
+        min_order: m0,
+        order_used: order,
+        coefficients,
+    })
 }
 
 #[cfg(test)]
