@@ -453,7 +453,7 @@ async fn syntax_diagnostics_come_at_once_and_analysis_ones_as_they_arrive() {
 
     // A syntax error is reported at once for the new version.
     let (line, _) = find(&text, "constraint p1^2", 0);
-    c.edit(PAPER_URI, 2, [line, 4, line, 14], "constraint p1^2 +").await;
+    c.edit(PAPER_URI, 2, [line, 4, line, 14], "constraint *").await;
     let diags = c.diagnostics(2, |d| !d.is_empty()).await;
     assert!(rules_of(&diags).contains(&"syntax-error".to_string()), "{diags:?}");
 }
@@ -725,4 +725,38 @@ async fn configuration_is_read_per_folder_and_reloaded_when_it_changes() {
         .await;
     assert!(diags.is_empty(), "{diags:?}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[tokio::test]
+async fn formatting_replaces_the_document_with_its_canonical_form() {
+    let mut c = Client::new();
+    c.initialize(json!({})).await;
+    let messy = "sensor   x,y\ninput x\noutput y\nstate s {param a constraint y=a*x}\n";
+    c.open(URI, 1, messy).await;
+    let edits = c
+        .request(
+            "textDocument/formatting",
+            json!({"textDocument": {"uri": URI}, "options": {"tabSize": 4, "insertSpaces": true}}),
+        )
+        .await
+        .unwrap();
+    let edits = edits.as_array().unwrap();
+    assert_eq!(edits.len(), 1);
+    assert_eq!(range_of(&edits[0]), (0, 0, 4, 0));
+    let formatted = edits[0]["newText"].as_str().unwrap();
+    assert_eq!(
+        Some(formatted.to_string()),
+        contact_lint::syntax::format::format(messy)
+    );
+    assert!(formatted.contains("sensor x, y"), "{formatted}");
+    // A file with a syntax error is left alone.
+    c.edit(URI, 2, [3, 0, 3, 0], "const = \n").await;
+    let none = c
+        .request(
+            "textDocument/formatting",
+            json!({"textDocument": {"uri": URI}, "options": {"tabSize": 4, "insertSpaces": true}}),
+        )
+        .await
+        .unwrap();
+    assert_eq!(none, Value::Null);
 }

@@ -202,12 +202,11 @@ fn state_hover(name: &str, results: &Results) -> String {
 }
 
 fn state_summary(s: &mut String, r: &StateReport) {
-    let _ = write!(s, "\n\n{}", class_text(r.identifiability, r.solutions));
-    if r.identifiability == Identifiability::Local {
-        if let Some(n) = r.solutions {
-            let _ = write!(s, " ({n} solutions)");
-        }
-    }
+    let class = match (r.identifiability, r.solutions) {
+        (Identifiability::Local, Some(n)) => format!("locally identifiable ({n} solutions)"),
+        (c, n) => class_text(c, n),
+    };
+    let _ = write!(s, "\n\n{class}");
     if !r.exact {
         s.push_str(" — order-limited");
     }

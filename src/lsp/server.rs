@@ -378,6 +378,7 @@ impl LanguageServer for Backend {
                     work_done_progress_options: Default::default(),
                 })),
                 document_symbol_provider: Some(OneOf::Left(true)),
+                document_formatting_provider: Some(OneOf::Left(true)),
                 completion_provider: Some(CompletionOptions::default()),
                 semantic_tokens_provider: Some(
                     SemanticTokensServerCapabilities::SemanticTokensOptions(
@@ -640,6 +641,22 @@ impl LanguageServer for Backend {
             changes: Some(HashMap::from([(uri.clone(), edits)])),
             ..Default::default()
         }))
+    }
+
+    async fn formatting(&self, params: DocumentFormattingParams) -> Result<Option<Vec<TextEdit>>> {
+        let Some((snap, _, _, enc)) = self.inner.view(&params.text_document.uri) else {
+            return Ok(None);
+        };
+        // `None` when the file has syntax errors: leave it as it is.
+        let Some(formatted) = crate::syntax::format::format(&snap.text) else {
+            return Ok(None);
+        };
+        if formatted == snap.text {
+            return Ok(Some(Vec::new()));
+        }
+        let conv = PosConv::new(&snap.text, &snap.index, enc);
+        let whole = crate::syntax::Span::new(0, snap.text.len());
+        Ok(Some(vec![convert::text_edit(conv, whole, &formatted)]))
     }
 
     async fn document_symbol(
