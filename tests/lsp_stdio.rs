@@ -145,14 +145,20 @@ fn a_session_over_stdio() {
     assert_eq!(err["error"]["code"], -32700);
     s.send_raw(br#"{"jsonrpc": "2.0", "id": 99, "method": 17}"#);
 
-    let symbols = s.request("textDocument/documentSymbol", json!({"textDocument": {"uri": uri}}));
+    let symbols = s.request(
+        "textDocument/documentSymbol",
+        json!({"textDocument": {"uri": uri}}),
+    );
     let names: Vec<&str> = symbols["result"]
         .as_array()
         .unwrap()
         .iter()
         .map(|s| s["name"].as_str().unwrap())
         .collect();
-    assert_eq!(names, ["rx", "ry", "theta", "vertex_on_edge", "edge_on_vertex"]);
+    assert_eq!(
+        names,
+        ["rx", "ry", "theta", "vertex_on_edge", "edge_on_vertex"]
+    );
 
     let shutdown = s.request("shutdown", Value::Null);
     assert_eq!(shutdown["result"], Value::Null);
