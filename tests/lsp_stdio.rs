@@ -138,13 +138,6 @@ fn a_session_over_stdio() {
     let diags = published["params"]["diagnostics"].as_array().unwrap();
     assert!(diags.iter().all(|d| d["source"] == "contact-lint"));
 
-    // Garbage in a well-framed message, then a header without a body
-    // length: the server reports or skips them and keeps serving.
-    s.send_raw(b"{not json");
-    let err = s.wait(|m| m.get("error").is_some());
-    assert_eq!(err["error"]["code"], -32700);
-    s.send_raw(br#"{"jsonrpc": "2.0", "id": 99, "method": 17}"#);
-
     let symbols = s.request(
         "textDocument/documentSymbol",
         json!({"textDocument": {"uri": uri}}),

@@ -48,6 +48,8 @@ local group = vim.api.nvim_create_augroup('contact-lint', { clear = true })
 vim.api.nvim_create_autocmd({ 'BufRead', 'BufNewFile' }, {
   group = group,
   pattern = '*.contact',
+  -- Setting the filetype must fire the FileType autocommand below.
+  nested = true,
   callback = function(args)
     vim.bo[args.buf].filetype = 'contact'
     vim.bo[args.buf].commentstring = '// %s'

@@ -63,8 +63,11 @@ local ok, err = pcall(function()
   if vim.bo[buf].filetype ~= 'contact' then
     fail('filetype not detected: ' .. vim.bo[buf].filetype)
   end
-  local clients = vim.lsp.buf_get_clients(buf)
-  if next(clients) == nil then
+  -- Neovim lists a client for the buffer once it is initialized.
+  local attached = vim.wait(30000, function()
+    return next(vim.lsp.buf_get_clients(buf)) ~= nil
+  end, 20)
+  if not attached then
     fail('no client attached')
   end
   say('attached')
