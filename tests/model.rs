@@ -1,6 +1,6 @@
 //! The model layer: checks (exact messages), lowering to polynomials.
 
-mod mini_parser;
+mod common;
 
 use contact_lint::algebra::{MonomialOrder, QPoly};
 use contact_lint::model::{self, Checked, EquationKind, Issue, StateModel, VarKind};
@@ -8,7 +8,9 @@ use contact_lint::syntax::ast::Relation;
 use contact_lint::syntax::{ColumnUnit, LineIndex};
 
 fn check(src: &str) -> Checked {
-    model::check(&mini_parser::parse(src))
+    let parse = contact_lint::syntax::parse(src);
+    assert!(parse.errors.is_empty(), "syntax errors: {:?}", parse.errors);
+    model::check(&parse.file)
 }
 
 /// `rule: message @ line:col`, 1-based, columns in characters; then the
@@ -81,8 +83,8 @@ fn assumptions(s: &StateModel) -> Vec<String> {
         .collect()
 }
 
-const PEG_IN_HOLE: &str = include_str!("fixtures/peg_in_hole.contact");
-const SPRING: &str = include_str!("fixtures/spring_contact.contact");
+const PEG_IN_HOLE: &str = include_str!("../examples/peg_in_hole.contact");
+const SPRING: &str = include_str!("../examples/spring_contact.contact");
 
 // Variables: the ring order params, inputs, outputs, trig pairs.
 fn v(n: usize, i: usize) -> QPoly {
@@ -174,6 +176,32 @@ fn peg_in_hole_lowers_to_the_papers_equations() {
         q1.mul(&q1).add(&q2.mul(&q2)).sub(&QPoly::from_i64(n, 1))
     );
     assert!(s2.assumptions.is_empty());
+}
+
+#[test]
+fn every_example_checks_cleanly() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "contact"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 2);
+    for path in files {
+        let src = std::fs::read_to_string(&path).unwrap();
+        let c = check(&src);
+        assert_eq!(render(&src, &c.issues), "", "{}", path.display());
+        assert!(c.model.skipped.is_empty(), "{}", path.display());
+        for s in &c.model.states {
+            assert!(
+                s.equations.iter().any(|e| e.kind == EquationKind::Sensor),
+                "{}: {}",
+                path.display(),
+                s.name
+            );
+        }
+    }
 }
 
 #[test]
@@ -337,7 +365,7 @@ fn canonical_key_ignores_comments_whitespace_and_spans() {
 
 #[test]
 fn unicode_names_and_crlf() {
-    let src = "sensor θ, y\r\ninput θ\r\noutput y\r\nstate s {\r\n  param φ₁\r\n  constraint y = φ₁*sin(θ) + ψ\r\n}\r\n";
+    let src = "sensor θ, y\r\ninput θ\r\noutput y\r\nstate s {\r\n  param φ1\r\n  constraint y = φ1*sin(θ) + ψ\r\n}\r\n";
     insta::assert_snapshot!(issues_of(src), @r"
     undefined-name: undefined name `ψ` @ 6:30
         in state s
@@ -346,7 +374,7 @@ fn unicode_names_and_crlf() {
     let c = check(&src);
     assert_eq!(render(&src, &c.issues), "");
     let s = state(&c, "s");
-    assert_eq!(equations(s), ["Sensor: φ₁*sin(θ) - y = 0"]);
+    assert_eq!(equations(s), ["Sensor: φ1*sin(θ) - y = 0"]);
 }
 
 #[test]
@@ -398,10 +426,13 @@ fn missing_io() {
 fn outputs_not_determined() {
     let src = "sensor theta, y, z\ninput theta\noutput y, z\n\
                state s { param p\n constraint y = p*theta }\n\
-               state t { param p\n constraint y + z - z = p*theta }";
+               state t { param p\n constraint y + z - z = p*theta }\n\
+               state u { param p\n constraint y + z = p*theta\n constraint 2*y + 2*z = p }\n\
+               state w { param p\n constraint y + z = p*theta\n constraint y - z = p }";
     let c = check(src);
     insta::assert_snapshot!(render(src, &c.issues));
-    assert_eq!(c.model.skipped, ["s", "t"]);
+    assert_eq!(c.model.skipped, ["s", "t", "u"]);
+    assert_eq!(c.model.states[0].name, "w");
 }
 
 #[test]
@@ -449,6 +480,52 @@ fn constant_lets_in_exponents_and_zero_powers() {
     );
     assert_eq!(r, "");
     assert_eq!(equations(state(&c, "s")), ["Sensor: p^2 - y + 1 = 0"]);
+}
+
+/// The lowering agrees with the hand-built models the analysis tests use
+/// (built independently, from the papers' equations, in `tests/common`).
+#[test]
+fn lowered_examples_equal_the_hand_built_models() {
+    // Spans differ; signs may too (compare primitive forms).
+    fn key(s: &StateModel) -> Vec<String> {
+        let names = s.var_names();
+        let show = |p: &QPoly| p.primitive().display_with(&names, &MonomialOrder::Lex);
+        let mut k = vec![format!("vars {names:?}")];
+        k.extend(
+            s.equations
+                .iter()
+                .map(|e| format!("{:?} {}", e.kind, show(&e.poly))),
+        );
+        k.extend(s.assumptions.iter().map(|a| {
+            // `b - a > 0` is `a - b < 0`.
+            let flip = a.poly.content() < num_rational::BigRational::from_integer(0.into());
+            let rel = match (a.relation, flip) {
+                (Relation::Positive, true) => Relation::Negative,
+                (Relation::Negative, true) => Relation::Positive,
+                (r, _) => r,
+            };
+            format!("assume {} {rel:?} {}", show(&a.poly), a.implicit)
+        }));
+        k.extend(
+            s.trig_identities
+                .iter()
+                .map(|t| format!("trig {}", show(t))),
+        );
+        k
+    }
+    for f in common::EXAMPLES {
+        let src = std::fs::read_to_string(format!("{}/examples/{f}", env!("CARGO_MANIFEST_DIR")))
+            .unwrap();
+        let c = check(&src);
+        let hand = common::hand_built(f);
+        assert_eq!(c.model.inputs, hand.inputs, "{f}");
+        assert_eq!(c.model.outputs, hand.outputs, "{f}");
+        assert_eq!(c.model.states.len(), hand.states.len(), "{f}");
+        for (a, b) in c.model.states.iter().zip(&hand.states) {
+            assert_eq!(a.name, b.name, "{f}");
+            assert_eq!(key(a), key(b), "{f}: {}", a.name);
+        }
+    }
 }
 
 mod random_trees {
