@@ -146,7 +146,11 @@ fn load(file: &str) -> contact_lint::model::Model {
     let text = std::fs::read_to_string(&path).unwrap();
     let parsed = contact_lint::syntax::parse(&text);
     let checked = contact_lint::model::check(&parsed.file);
-    assert!(checked.model.skipped.is_empty(), "{file}: {:?}", checked.issues);
+    assert!(
+        checked.model.skipped.is_empty(),
+        "{file}: {:?}",
+        checked.issues
+    );
     checked.model
 }
 

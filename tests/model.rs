@@ -673,3 +673,29 @@ mod random_trees {
         }
     }
 }
+
+#[test]
+fn long_chains_do_not_overflow_the_stack() {
+    // The parser allows 5000 operators in one expression: a tree that deep.
+    let sum = vec!["p"; 4999].join(" + ");
+    let (c, r) = lowered(&format!(
+        "state s {{ param p\n constraint y = {sum} * theta }}"
+    ));
+    assert_eq!(r, "");
+    assert_eq!(
+        equations(state(&c, "s")),
+        ["Sensor: p*theta + 4998*p - y = 0"]
+    );
+    // A long chain of lets, each using the one before.
+    let mut src = String::from("let a0 = theta\n");
+    for i in 1..2000 {
+        src.push_str(&format!("let a{i} = a{} + 1\n", i - 1));
+    }
+    src.push_str("state s { param p\n constraint y = p*a1999 }");
+    let (c, r) = lowered(&src);
+    assert_eq!(r, "");
+    assert_eq!(
+        equations(state(&c, "s")),
+        ["Sensor: p*theta + 1999*p - y = 0"]
+    );
+}

@@ -195,6 +195,21 @@ impl<'g, 'a> Walker<'g, 'a> {
                 ..Summary::default()
             };
         }
+        if self.stack.len() >= super::lower::MAX_LET_DEPTH {
+            let name = self.g.def_name(def, self.scope);
+            self.report(Issue::new(
+                "unsupported-expression",
+                name.span,
+                format!(
+                    "lets nested too deeply (more than {} levels)",
+                    super::lower::MAX_LET_DEPTH
+                ),
+            ));
+            return Summary {
+                tainted: true,
+                ..Summary::default()
+            };
+        }
         self.stack.push(def);
         let mut s = Summary::default();
         let value = self.g.def_value(def, self.scope);

@@ -25,6 +25,8 @@ pub const MAX_TERMS: usize = 100_000;
 pub const MAX_DEGREE: u64 = 4096;
 /// The largest exponent of `^`.
 pub const MAX_EXPONENT: u32 = 64;
+/// How deeply lets may be expanded inside each other.
+pub const MAX_LET_DEPTH: usize = 4000;
 /// Coefficient multiplications allowed for one product, and for one state.
 const MAX_PRODUCT_WORK: usize = 1_000_000;
 const MAX_TOTAL_WORK: usize = 4_000_000;
@@ -91,6 +93,8 @@ pub(crate) struct Lowerer<'g, 'a> {
     /// Non-constant divisors (primitive), in order of occurrence.
     pub implicit: Vec<(QPoly, Span)>,
     work: usize,
+    /// How many lets are being expanded inside each other.
+    depth: usize,
 }
 
 const TRIG_HELP: &str = "write e.g. `sin(2*theta + phi)`; `sin(theta/2)`, `sin(theta^2)` and `sin(1)` cannot be expanded into polynomials";
@@ -111,6 +115,7 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             issues: Vec::new(),
             implicit: Vec::new(),
             work: 0,
+            depth: 0,
         }
     }
 
@@ -388,11 +393,21 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         if let Some(f) = self.memo.get(&def) {
             return f.clone();
         }
+        if self.depth >= MAX_LET_DEPTH {
+            let name = self.g.def_name(def, self.scope);
+            self.unsupported(
+                name.span,
+                format!("lets nested too deeply (more than {MAX_LET_DEPTH} levels)"),
+            );
+            return None;
+        }
         // A placeholder guards against cycles (the checks reject them, so
         // this only matters for robustness).
         self.memo.insert(def, None);
         let value = self.g.def_value(def, self.scope);
+        self.depth += 1;
         let f = self.expr(value);
+        self.depth -= 1;
         self.memo.insert(def, f.clone());
         f
     }

@@ -28,6 +28,23 @@ pub struct Checked {
 ///
 /// Issues come sorted by position (then rule), each reported once.
 pub fn check(file: &ast::File) -> Checked {
+    // The passes recurse over expression trees (the parser allows 5000
+    // operators in a chain) and through lets; a thread with a large stack
+    // keeps that safe whatever thread the caller runs on.
+    std::thread::scope(|scope| {
+        std::thread::Builder::new()
+            .name("contact-lint-model".into())
+            .stack_size(STACK_SIZE)
+            .spawn_scoped(scope, || check_on_this_thread(file))
+            .ok()
+            .and_then(|h| h.join().ok())
+    })
+    .unwrap_or_else(|| check_on_this_thread(file))
+}
+
+const STACK_SIZE: usize = 64 << 20;
+
+fn check_on_this_thread(file: &ast::File) -> Checked {
     let mut issues = Vec::new();
     let g = names::collect_globals(file, &mut issues);
     let mut top = checks::check_top(&g, &mut issues);
