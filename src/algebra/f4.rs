@@ -531,7 +531,6 @@ impl Engine<'_, '_> {
             }
             let round = self.round;
             self.round += 1;
-            let mut todo = todo;
             if let TraceMode::Replay(trace) = self.trace {
                 if let Some(useful) = trace.rounds.get(round) {
                     let mons = &self.mons;
