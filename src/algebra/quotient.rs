@@ -259,7 +259,7 @@ fn walk(
     if var == bounds.len() {
         out.push(current.clone());
         budget.check_terms(out.len() as u64)?;
-        if out.len() % 1024 == 0 {
+        if out.len().is_multiple_of(1024) {
             budget.check()?;
         }
         return Ok(());

@@ -98,11 +98,21 @@ struct Shape {
     m_t: UPoly,
     /// `x_i = g[i](t)` on every solution.
     g: Vec<UPoly>,
+    /// Q[X]/J for the radical J: a polynomial in J vanishes at every solution.
+    radical: Option<Quotient>,
 }
 
 impl Shape {
     /// `f(g_1(t), ..., g_n(t)) mod m_t`.
     fn pull_back(&self, f: &QPoly, budget: &Budget) -> Result<UPoly, Exceeded> {
+        let reduced;
+        let f = match &self.radical {
+            Some(q) => {
+                reduced = q.normal_form(f);
+                &reduced
+            }
+            None => f,
+        };
         let mut powers: HashMap<(usize, u32), UPoly> = HashMap::new();
         let mut acc = UPoly::zero();
         for (m, c) in f.terms() {
@@ -112,11 +122,10 @@ impl Shape {
                 if e == 0 {
                     continue;
                 }
-                if !powers.contains_key(&(v, e)) {
-                    let p = pow_mod(&self.g[v], e, &self.m_t);
-                    powers.insert((v, e), p);
-                }
-                term = term.mul(&powers[&(v, e)]).rem(&self.m_t);
+                let p = powers
+                    .entry((v, e))
+                    .or_insert_with(|| pow_mod(&self.g[v], e, &self.m_t));
+                term = term.mul(p).rem(&self.m_t);
             }
             acc = acc.add(&term);
         }
@@ -319,6 +328,7 @@ pub fn real_solutions(polys: &[QPoly], budget: &Budget) -> Result<RealSolutions,
             t: QPoly::zero(0),
             m_t: UPoly::x(),
             g: Vec::new(),
+            radical: None,
         });
         return Ok(RealSolutions {
             points: vec![RealPoint {
@@ -363,10 +373,10 @@ pub fn real_solutions(polys: &[QPoly], budget: &Budget) -> Result<RealSolutions,
     let mut points = Vec::new();
     for tau in real_roots(&shape.m_t, budget)? {
         let mut coords = Vec::with_capacity(n);
-        for v in 0..n {
+        for (g, roots) in shape.g.iter().zip(coordinate_roots.iter_mut()) {
             let mut t = tau.clone();
-            let rank = locate(&mut t, &shape.g[v], &mut coordinate_roots[v], budget)?;
-            let mut value = coordinate_roots[v][rank].clone();
+            let rank = locate(&mut t, g, roots, budget)?;
+            let mut value = roots[rank].clone();
             let sign = value.sign();
             coords.push(Coordinate { value, rank, sign });
         }
@@ -449,7 +459,12 @@ fn separate(radical: &Quotient, elims: &[UPoly], budget: &Budget) -> Result<Shap
         };
         budget.check()?;
         if let Some((m_t, g)) = radical.express_in_powers(&t, &vars, budget)? {
-            return Ok(Shape { t, m_t, g });
+            return Ok(Shape {
+                t,
+                m_t,
+                g,
+                radical: Some(radical.clone()),
+            });
         }
     }
 }
