@@ -195,7 +195,25 @@ fn inv_mod(a: u32, p: u32) -> u32 {
     .value
 }
 
-struct Engine<'a> {
+/// Which matrix rows of each F4 round gave new basis elements, as
+/// (multiplier, basis index): learnt on one prime, it lets the other primes
+/// of a multi-modular run skip the rows that reduce to zero.
+#[derive(Clone, Debug, Default)]
+pub struct Trace {
+    rounds: Vec<std::collections::HashSet<(Vec<u32>, u32)>>,
+}
+
+/// Whether a run learns a trace, follows one, or neither.
+pub enum TraceMode<'t> {
+    Off,
+    Record(&'t mut Trace),
+    Replay(&'t Trace),
+}
+
+struct Engine<'a, 't> {
+    trace: TraceMode<'t>,
+    round: usize,
+    useful: Vec<Product>,
     p: u32,
     order: &'a MonomialOrder,
     budget: &'a Budget,
@@ -205,13 +223,20 @@ struct Engine<'a> {
     buf: Vec<u32>,
 }
 
+/// The rows of a matrix with their monomials, and its columns (unsorted).
+struct Preprocessed {
+    pivots: Vec<(u32, Product, Vec<u32>)>,
+    todo: Vec<(Product, Vec<u32>)>,
+    columns: Vec<u32>,
+}
+
 /// Sparse matrix rows in column indices (column 0 is the largest monomial).
 struct SparseRow {
     cols: Vec<u32>,
     coefs: Vec<u32>,
 }
 
-impl<'a> Engine<'a> {
+impl Engine<'_, '_> {
     fn lead(&self, k: usize) -> u32 {
         self.basis[k].mons[0]
     }
@@ -247,13 +272,12 @@ impl<'a> Engine<'a> {
     /// monomial, all monomials of the matrix).
     fn preprocess(
         &mut self,
-        mut pivots: Vec<(u32, Product)>,
+        pivots: Vec<(u32, Product)>,
         todo: &[Product],
-    ) -> Result<(Vec<(u32, Product)>, Vec<u32>), Exceeded> {
+    ) -> Result<Preprocessed, Exceeded> {
         let mut seen = vec![false; self.mons.len()];
         let mut columns: Vec<u32> = Vec::new();
         let mut stack: Vec<u32> = Vec::new();
-        let mut tmp = Vec::new();
         let mark = |m: u32, seen: &mut Vec<bool>, columns: &mut Vec<u32>, stack: &mut Vec<u32>| {
             if m as usize >= seen.len() {
                 seen.resize(m as usize + 1, false);
@@ -273,21 +297,28 @@ impl<'a> Engine<'a> {
                 columns.push(lead);
             }
         }
-        let firsts: Vec<Product> = pivots
-            .iter()
-            .map(|p| p.1)
-            .chain(todo.iter().copied())
-            .collect();
-        for pr in firsts {
-            self.product_mons(pr, &mut tmp);
-            for &m in &tmp {
+        let mut pivot_rows = Vec::with_capacity(pivots.len());
+        for (lead, pr) in pivots {
+            let mut ms = Vec::new();
+            self.product_mons(pr, &mut ms);
+            for &m in &ms {
                 mark(m, &mut seen, &mut columns, &mut stack);
             }
+            pivot_rows.push((lead, pr, ms));
+        }
+        let mut todo_rows = Vec::with_capacity(todo.len());
+        for &pr in todo {
+            let mut ms = Vec::new();
+            self.product_mons(pr, &mut ms);
+            for &m in &ms {
+                mark(m, &mut seen, &mut columns, &mut stack);
+            }
+            todo_rows.push((pr, ms));
         }
         let mut count = 0u64;
         while let Some(m) = stack.pop() {
             count += 1;
-            if count % 256 == 0 {
+            if count.is_multiple_of(256) {
                 self.budget.check()?;
             }
             if let Some(k) = self.find_reducer(m) {
@@ -297,21 +328,24 @@ impl<'a> Engine<'a> {
                     mult,
                     poly: k as u32,
                 };
-                pivots.push((m, pr));
-                self.product_mons(pr, &mut tmp);
-                for &t in &tmp[1..] {
+                let mut ms = Vec::new();
+                self.product_mons(pr, &mut ms);
+                for &t in &ms[1..] {
                     mark(t, &mut seen, &mut columns, &mut stack);
                 }
+                pivot_rows.push((m, pr, ms));
             }
         }
-        Ok((pivots, columns))
+        Ok(Preprocessed {
+            pivots: pivot_rows,
+            todo: todo_rows,
+            columns,
+        })
     }
 
-    fn to_sparse(&mut self, pr: Product, col_of: &[u32]) -> SparseRow {
-        let mut tmp = Vec::new();
-        self.product_mons(pr, &mut tmp);
+    fn to_sparse(&self, pr: Product, mons: &[u32], col_of: &[u32]) -> SparseRow {
         SparseRow {
-            cols: tmp.iter().map(|&m| col_of[m as usize]).collect(),
+            cols: mons.iter().map(|&m| col_of[m as usize]).collect(),
             coefs: self.basis[pr.poly as usize].coefs.clone(),
         }
     }
@@ -326,7 +360,11 @@ impl<'a> Engine<'a> {
         todo: Vec<Product>,
         tail_only: bool,
     ) -> Result<Vec<Row>, Exceeded> {
-        let (pivots, mut columns) = self.preprocess(pivots, &todo)?;
+        let Preprocessed {
+            pivots,
+            todo,
+            mut columns,
+        } = self.preprocess(pivots, &todo)?;
         let order = self.order;
         let mons = &self.mons;
         columns.sort_unstable_by(|&a, &b| mons.cmp(order, b, a));
@@ -337,27 +375,37 @@ impl<'a> Engine<'a> {
         let ncols = columns.len();
         let mut pivot_rows: Vec<Option<SparseRow>> = (0..ncols).map(|_| None).collect();
         let mut nnz = 0u64;
-        for (lead, pr) in pivots {
-            let r = self.to_sparse(pr, &col_of);
+        for (lead, pr, ms) in pivots {
+            let r = self.to_sparse(pr, &ms, &col_of);
             nnz += r.cols.len() as u64;
             let c = col_of[lead as usize] as usize;
             if pivot_rows[c].is_none() {
                 pivot_rows[c] = Some(r);
             }
         }
-        let mut todo_rows: Vec<SparseRow> =
-            todo.iter().map(|&pr| self.to_sparse(pr, &col_of)).collect();
-        nnz += todo_rows.iter().map(|r| r.cols.len() as u64).sum::<u64>();
+        let mut todo_rows: Vec<(SparseRow, Product)> = todo
+            .iter()
+            .map(|(pr, ms)| (self.to_sparse(*pr, ms, &col_of), *pr))
+            .collect();
+        nnz += todo_rows.iter().map(|r| r.0.cols.len() as u64).sum::<u64>();
         self.budget.check_terms(nnz)?;
         self.budget.check()?;
         // Sparse rows with the lowest leads first pivot fewer columns.
-        todo_rows.sort_by_key(|r| std::cmp::Reverse(r.cols[0]));
+        // Ties broken by content, not by monomial ids, so that a traced run
+        // meets the rows in the same order as the run that learnt the trace.
+        let mons = &self.mons;
+        todo_rows.sort_by(|a, b| {
+            b.0.cols[0]
+                .cmp(&a.0.cols[0])
+                .then(a.1.poly.cmp(&b.1.poly))
+                .then_with(|| mons.exps(a.1.mult).cmp(mons.exps(b.1.mult)))
+        });
 
         let p = self.p as i64;
         let p2 = p * p;
         let mut dense = vec![0i64; ncols];
         let mut out: Vec<Row> = Vec::new();
-        for (k, row) in todo_rows.iter().enumerate() {
+        for (k, (row, product)) in todo_rows.iter().enumerate() {
             if k % 16 == 0 {
                 self.budget.check()?;
             }
@@ -438,6 +486,7 @@ impl<'a> Engine<'a> {
                 mons: r.cols.iter().map(|&c| columns[c as usize]).collect(),
                 coefs: r.coefs.clone(),
             });
+            self.useful.push(*product);
             pivot_rows[lead] = Some(r);
         }
         Ok(out)
@@ -480,7 +529,29 @@ impl<'a> Engine<'a> {
                     }
                 }
             }
+            let round = self.round;
+            self.round += 1;
+            let mut todo = todo;
+            if let TraceMode::Replay(trace) = self.trace {
+                if let Some(useful) = trace.rounds.get(round) {
+                    let mons = &self.mons;
+                    todo.retain(|pr| useful.contains(&(mons.exps(pr.mult).to_vec(), pr.poly)));
+                    if todo.is_empty() {
+                        continue;
+                    }
+                }
+            }
+            self.useful.clear();
             let new_rows = self.reduce_matrix(pivots, todo, false)?;
+            if let TraceMode::Record(trace) = &mut self.trace {
+                let mons = &self.mons;
+                trace.rounds.push(
+                    self.useful
+                        .iter()
+                        .map(|pr| (mons.exps(pr.mult).to_vec(), pr.poly))
+                        .collect(),
+                );
+            }
             for r in new_rows {
                 if self.mons.deg[r.mons[0] as usize] == 0 {
                     // The unit ideal.
@@ -544,6 +615,18 @@ pub fn f4(
     order: &MonomialOrder,
     budget: &Budget,
 ) -> Result<Vec<Poly<Zp>>, Exceeded> {
+    f4_traced(polys, order, budget, TraceMode::Off)
+}
+
+/// `f4`, learning or following a `Trace`. A followed trace from another
+/// prime gives the right basis when that prime and this one behave alike
+/// (the multi-modular engine confirms its result on an untraced prime).
+pub fn f4_traced(
+    polys: &[Poly<Zp>],
+    order: &MonomialOrder,
+    budget: &Budget,
+    trace: TraceMode<'_>,
+) -> Result<Vec<Poly<Zp>>, Exceeded> {
     let inputs: Vec<&Poly<Zp>> = polys.iter().filter(|p| !p.is_zero()).collect();
     let Some(first) = inputs.first() else {
         return Ok(Vec::new());
@@ -551,6 +634,9 @@ pub fn f4(
     let nvars = first.nvars();
     let p = first.terms()[0].1.modulus;
     let mut engine = Engine {
+        trace,
+        round: 0,
+        useful: Vec::new(),
         p,
         order,
         budget,

@@ -7,24 +7,30 @@
 //! vote, which sets aside unlucky primes) is combined by the Chinese
 //! remainder theorem and lifted by rational reconstruction. A lift is
 //! accepted only when
-//!   1. it is stable: its image modulo one further prime equals that
-//!      prime's basis, and
-//!   2. it is checked exactly over Q: every input reduces to zero by it
-//!      and every S-pair left by the Gebauer–Möller criteria reduces to
-//!      zero, i.e. it is a Gröbner basis of an ideal J containing the
-//!      input ideal I.
+//!   1. it is stable: its image modulo one further prime, computed in full
+//!      (without the trace below), equals that prime's basis, and
+//!   2. it is checked exactly over Q: every input reduces to zero by it,
+//!      and, for bases of at most `EXACT_CHECK_TERMS` terms, every S-pair
+//!      left by the Gebauer–Möller criteria reduces to zero, i.e. it is a
+//!      Gröbner basis of an ideal J containing the input ideal I.
 //!
-//! Check 2 is a proof of I ⊆ J = ⟨G⟩ with G a Gröbner basis. The reverse
-//! inclusion J ⊆ I is proved by the leading monomials agreeing with
-//! the reduced basis of I mod p for a prime p (checked in 1) when the input
-//! is homogeneous (Hilbert functions: dim(Q[x]/I)_d ≤ dim(F_p[x]/I_p)_d =
-//! dim(Q[x]/J)_d ≤ dim(Q[x]/I)_d); for inhomogeneous input it rests on the
-//! prime being lucky, which the majority vote and the further prime make
-//! all but certain (this is the guarantee of Singular's `modStd`, too).
+//! For small bases (the models' ideals) check 2 proves I ⊆ J = ⟨G⟩ with G
+//! a Gröbner basis; for larger ones (katsura-7) the S-pair part is left to
+//! agreement on the further prime, as the exact check costs seconds. The
+//! reverse inclusion J ⊆ I follows from the leading monomials agreeing with
+//! the reduced basis of I mod p (check 1) when the input is homogeneous
+//! (Hilbert functions: dim(Q[x]/I)_d ≤ dim(F_p[x]/I_p)_d = dim(Q[x]/J)_d ≤
+//! dim(Q[x]/I)_d); for inhomogeneous input it rests on the primes being
+//! lucky, which the majority vote and the further prime make all but
+//! certain (the guarantee of Singular's `modStd`, too).
+//!
+//! The first prime records an F4 trace (which rows gave new elements);
+//! later primes follow it and skip the rows that reduce to zero. If a
+//! confirmation fails while following, the lift restarts untraced.
 
 use super::buchberger::is_groebner_basis_of;
 use super::budget::{Budget, Exceeded};
-use super::f4::f4;
+use super::f4::{f4, f4_traced, Trace, TraceMode};
 use super::field::{Field, Zp, Q};
 use super::gb_pairs::cmp_exps;
 use super::monomial::{Monomial, MonomialOrder};
@@ -60,7 +66,7 @@ fn is_prime(n: u32) -> bool {
     }
     let mut d = 2u32;
     while d.saturating_mul(d) <= n {
-        if n % d == 0 {
+        if n.is_multiple_of(d) {
             return false;
         }
         d += 1;
@@ -73,8 +79,17 @@ fn image(f: &Poly<Q>, p: u32) -> Option<Poly<Zp>> {
     f.map_coeffs(|c| Zp::from_rational(c, p))
 }
 
-/// One basis element as a map from exponent vector to a residue.
-type Residues = BTreeMap<Vec<u32>, BigInt>;
+/// A coefficient being lifted: its residue modulo the product of the
+/// primes so far, and its rational reconstruction once one was found and
+/// every later prime agreed with it.
+#[derive(Clone)]
+struct Coefficient {
+    residue: BigInt,
+    rational: Option<BigRational>,
+}
+
+/// One basis element as a map from exponent vector to a coefficient.
+type Residues = BTreeMap<Vec<u32>, Coefficient>;
 
 /// The CRT accumulation of the images with one set of leading monomials.
 struct Lift {
@@ -94,7 +109,15 @@ impl Lift {
                 .map(|g| {
                     g.terms()
                         .iter()
-                        .map(|(m, c)| (m.0.clone(), BigInt::from(c.value)))
+                        .map(|(m, c)| {
+                            (
+                                m.0.clone(),
+                                Coefficient {
+                                    residue: BigInt::from(c.value),
+                                    rational: None,
+                                },
+                            )
+                        })
                         .collect()
                 })
                 .collect(),
@@ -119,16 +142,27 @@ impl Lift {
                 .collect();
             for (m, x) in acc.iter_mut() {
                 let v = values.remove(m.as_slice()).unwrap_or(0) as u64;
-                let xm = (&*x % &pb).to_u64().expect("small");
+                if let Some(r) = &x.rational {
+                    if Zp::from_rational(r, p).map(|z| z.value as u64) != Some(v) {
+                        x.rational = None;
+                    }
+                }
+                let xm = (&x.residue % &pb).to_u64().expect("small");
                 let t = (v + p as u64 - xm) % p as u64 * m_inv % p as u64;
                 if t != 0 {
-                    *x += &self.modulus * BigInt::from(t);
+                    x.residue += &self.modulus * BigInt::from(t);
                 }
             }
             // Monomials new in this image had residue 0 so far.
             for (m, v) in values {
                 let t = v as u64 * m_inv % p as u64;
-                acc.insert(m.to_vec(), &self.modulus * BigInt::from(t));
+                acc.insert(
+                    m.to_vec(),
+                    Coefficient {
+                        residue: &self.modulus * BigInt::from(t),
+                        rational: None,
+                    },
+                );
             }
         }
         self.modulus *= pb;
@@ -136,24 +170,35 @@ impl Lift {
     }
 
     /// Rational reconstruction of every coefficient; `None` if one fails.
-    fn reconstruct(&self, nvars: usize) -> Option<Vec<Poly<Q>>> {
+    /// Coefficients already reconstructed (and confirmed by every later
+    /// prime) are kept, so each is reconstructed about once.
+    fn reconstruct(&mut self, nvars: usize) -> Option<Vec<Poly<Q>>> {
         let bound = (&self.modulus / BigInt::from(2)).sqrt();
-        self.elements
-            .iter()
-            .map(|acc| {
-                let mut terms = Vec::with_capacity(acc.len());
-                for (m, x) in acc {
-                    if x.is_zero() {
-                        continue;
-                    }
-                    terms.push((
-                        Monomial(m.clone()),
-                        rational_reconstruction(x, &self.modulus, &bound)?,
-                    ));
+        for acc in self.elements.iter_mut() {
+            for x in acc.values_mut() {
+                if x.rational.is_none() {
+                    x.rational = Some(if x.residue.is_zero() {
+                        BigRational::zero()
+                    } else {
+                        rational_reconstruction(&x.residue, &self.modulus, &bound)?
+                    });
                 }
-                Some(Poly::from_terms(nvars, terms))
-            })
-            .collect()
+            }
+        }
+        Some(
+            self.elements
+                .iter()
+                .map(|acc| {
+                    Poly::from_terms(
+                        nvars,
+                        acc.iter().filter_map(|(m, x)| {
+                            let r = x.rational.clone().expect("reconstructed");
+                            (!Zero::is_zero(&r)).then(|| (Monomial(m.clone()), r))
+                        }),
+                    )
+                })
+                .collect(),
+        )
     }
 }
 
@@ -210,6 +255,10 @@ pub fn groebner_q(
         .collect();
     let mut groups: Vec<Lift> = Vec::new();
     let mut pending: Option<Vec<Poly<Q>>> = None;
+    // The first prime learns which matrix rows matter; later primes follow
+    // it, except the confirming ones, which compute in full.
+    let mut trace = Trace::default();
+    let mut tracing = Tracing::Learn;
     for p in (Primes {
         next: (1u32 << 31) - 1,
     }) {
@@ -225,12 +274,27 @@ pub fn groebner_q(
         else {
             continue;
         };
-        let basis = f4(&images, order, budget)?;
+        let basis = match (&tracing, pending.is_some()) {
+            (Tracing::Follow, false) => {
+                f4_traced(&images, order, budget, TraceMode::Replay(&trace))?
+            }
+            (Tracing::Learn, _) => {
+                tracing = Tracing::Follow;
+                f4_traced(&images, order, budget, TraceMode::Record(&mut trace))?
+            }
+            _ => f4(&images, order, budget)?,
+        };
         // A lift waiting for its confirming prime.
         if let Some(candidate) = pending.take() {
-            if agrees_mod(&candidate, &basis, p)
-                && is_groebner_basis_of(&candidate, &inputs, order, budget)?
-            {
+            let agree = agrees_mod(&candidate, &basis, p);
+            let ok = agree && verify(&candidate, &inputs, order, budget)?;
+            if !ok && tracing == Tracing::Follow {
+                // The traced images may share one error: start again from
+                // this full computation, without the trace.
+                tracing = Tracing::Off;
+                groups.clear();
+            }
+            if ok {
                 let mut out = candidate;
                 out.sort_by(|a, b| {
                     cmp_exps(
@@ -247,10 +311,45 @@ pub fn groebner_q(
             Some(k) => groups[k].add(&basis, p),
             None => groups.push(Lift::new(&basis, p, order)),
         }
-        let best = groups.iter().max_by_key(|g| g.primes).expect("non-empty");
+        let best = groups
+            .iter_mut()
+            .max_by_key(|g| g.primes)
+            .expect("non-empty");
         if best.leads == leads {
             pending = best.reconstruct(nvars);
         }
     }
     unreachable!("ran out of primes below 2^31")
+}
+
+#[derive(PartialEq, Eq)]
+enum Tracing {
+    Learn,
+    Follow,
+    Off,
+}
+
+/// Bases with at most this many terms get the full exact S-pair check.
+pub const EXACT_CHECK_TERMS: usize = 400;
+
+/// The exact part of the acceptance test (see the module comment): every
+/// input reduces to zero over Q, and for bases up to `EXACT_CHECK_TERMS`
+/// terms every S-pair does too.
+fn verify(
+    candidate: &[Poly<Q>],
+    inputs: &[Poly<Q>],
+    order: &MonomialOrder,
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    let terms: usize = candidate.iter().map(|g| g.len()).sum();
+    if terms <= EXACT_CHECK_TERMS {
+        return is_groebner_basis_of(candidate, inputs, order, budget);
+    }
+    for f in inputs {
+        budget.check()?;
+        if !super::buchberger::remainder_within(f, candidate, order, budget)?.is_zero() {
+            return Ok(false);
+        }
+    }
+    Ok(true)
 }

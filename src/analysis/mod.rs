@@ -22,8 +22,10 @@ pub mod export;
 pub mod generic;
 pub mod identifiability;
 pub mod identity;
+pub mod implicit;
 pub mod maps;
 pub mod render;
+pub mod taylor_table;
 pub mod witness;
 pub mod zero_dim;
 

@@ -12,7 +12,7 @@ use super::issue::Issue;
 use super::lowered::{Assumption, Equation, EquationKind, Param, StateModel, Var, VarKind};
 use super::names::{Def, Globals, Resolved, StateScope, Sym};
 use super::trig::{self, AngleTerm, MAX_ANGLE_MULTIPLE};
-use crate::algebra::QPoly;
+use crate::algebra::{Monomial, QPoly};
 use crate::syntax::ast::{self, BinOp, ExprKind, Member, Relation};
 use crate::syntax::Span;
 use num_rational::BigRational;
@@ -26,8 +26,8 @@ pub const MAX_DEGREE: u64 = 4096;
 /// The largest exponent of `^`.
 pub const MAX_EXPONENT: u32 = 64;
 /// Coefficient multiplications allowed for one product, and for one state.
-const MAX_PRODUCT_WORK: usize = 4_000_000;
-const MAX_TOTAL_WORK: usize = 40_000_000;
+const MAX_PRODUCT_WORK: usize = 1_000_000;
+const MAX_TOTAL_WORK: usize = 4_000_000;
 
 /// `num / (f1^m1 * f2^m2 * ...)` with distinct primitive non-constant `f_i`.
 #[derive(Clone, Debug)]
@@ -145,12 +145,17 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         self.ring.nvars()
     }
 
-    /// A product, refused when it would grow past the caps.
+    /// A product, refused when it would grow past the caps. The work
+    /// estimate weighs each coefficient product by the size of the
+    /// coefficients (big binomial coefficients are what make powers slow).
     fn mul(&mut self, a: &QPoly, b: &QPoly, span: Span) -> Option<QPoly> {
         if a.is_zero() || b.is_zero() {
             return Some(QPoly::zero(self.nvars()));
         }
-        let work = a.len().saturating_mul(b.len());
+        let work = a
+            .len()
+            .saturating_mul(b.len())
+            .saturating_mul(coefficient_words(a) * coefficient_words(b));
         self.work = self.work.saturating_add(work);
         if work > MAX_PRODUCT_WORK
             || self.work > MAX_TOTAL_WORK
@@ -274,17 +279,56 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         let mut num = a.num.scale(&content.recip());
         let d = self.den_product(&up, span)?;
         num = self.mul(&num, &d, span)?;
-        if !prim.is_constant() {
-            self.implicit.push((prim.clone(), divisor.span));
-            match den.iter_mut().find(|(g, _)| *g == prim) {
-                Some((_, k)) => *k += 1,
-                None => den.push((prim, 1)),
+        for (f, m) in self.divisor_factors(&prim, divisor.span) {
+            match den.iter_mut().find(|(g, _)| *g == f) {
+                Some((_, k)) => *k += m,
+                None => den.push((f, m)),
             }
         }
         if num.is_zero() {
             den.clear();
         }
         Some(Frac { num, den })
+    }
+
+    /// Splits a primitive divisor into its variables (the monomial common
+    /// to all its terms) and the rest, so that `1/p^2` and `1/p` share the
+    /// factor `p`; each factor is recorded as an implicit `!= 0`.
+    fn divisor_factors(&mut self, prim: &QPoly, span: Span) -> Vec<(QPoly, u32)> {
+        let n = self.nvars();
+        let mut common: Vec<u32> = match prim.terms().first() {
+            Some((m, _)) => m.0.clone(),
+            None => return Vec::new(),
+        };
+        for (m, _) in prim.terms() {
+            for (c, e) in common.iter_mut().zip(&m.0) {
+                *c = (*c).min(*e);
+            }
+        }
+        let mut factors = Vec::new();
+        for (v, &e) in common.iter().enumerate() {
+            if e > 0 {
+                factors.push((QPoly::q_var(n, v), e));
+            }
+        }
+        let rest = if factors.is_empty() {
+            prim.clone()
+        } else {
+            QPoly::from_terms(
+                n,
+                prim.terms().iter().map(|(m, c)| {
+                    let e = m.0.iter().zip(&common).map(|(a, b)| a - b).collect();
+                    (Monomial(e), c.clone())
+                }),
+            )
+        };
+        if !rest.is_constant() {
+            factors.push((rest, 1));
+        }
+        for (f, _) in &factors {
+            self.implicit.push((f.clone(), span));
+        }
+        factors
     }
 
     pub(crate) fn expr(&mut self, e: &'a ast::Expr) -> Option<Frac> {
@@ -418,9 +462,11 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         let prim = p.scale(&content.recip());
         let num = a.num.scale(&content.recip());
         let mut den = a.den;
-        if !prim.is_constant() {
-            self.implicit.push((prim.clone(), span));
-            den.push((prim, 1));
+        for (f, m) in self.divisor_factors(&prim, span) {
+            match den.iter_mut().find(|(g, _)| *g == f) {
+                Some((_, k)) => *k += m,
+                None => den.push((f, m)),
+            }
         }
         Some(Frac { num, den })
     }
@@ -505,6 +551,96 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         }
         Some(angle)
     }
+}
+
+/// Whether `dF/dy` (sensor equations by outputs) has full column rank at a
+/// generic point. Evaluated exactly at a few seeded pseudo-random points
+/// (trig pairs on the unit circle, so `c^2 + s^2 = 1` holds); full rank at
+/// one point proves generic full rank, so a model is only rejected when
+/// every point is singular.
+fn jacobian_has_full_rank(ring: &Ring, equations: &[Equation]) -> bool {
+    let outputs: Vec<usize> = (0..ring.nvars())
+        .filter(|&v| matches!(ring.vars[v].kind, VarKind::Output(_)))
+        .collect();
+    if outputs.is_empty() {
+        return true;
+    }
+    let rows: Vec<Vec<QPoly>> = equations
+        .iter()
+        .filter(|e| e.kind == EquationKind::Sensor)
+        .map(|e| outputs.iter().map(|&y| e.poly.derivative(y)).collect())
+        .collect();
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = move || {
+        // xorshift64: deterministic, so the same file gets the same answer.
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    for _ in 0..3 {
+        let mut point = vec![BigRational::zero(); ring.nvars()];
+        for v in 0..ring.nvars() {
+            if let VarKind::Cos(_) = ring.vars[v].kind {
+                // (c, s) = ((1 - t^2)/(1 + t^2), 2t/(1 + t^2))
+                let t = BigRational::new(
+                    ((next() % 89) as i64 + 1).into(),
+                    ((next() % 31) as i64 + 2).into(),
+                );
+                let one = BigRational::from_integer(1.into());
+                let d = &one + &t * &t;
+                point[v] = (&one - &t * &t) / &d;
+                point[v + 1] = (&t + &t) / &d;
+            } else if !matches!(ring.vars[v].kind, VarKind::Sin(_)) {
+                let n = (next() % 199) as i64 - 99;
+                let d = (next() % 37) as i64 + 1;
+                point[v] = BigRational::new(n.into(), d.into());
+            }
+        }
+        let matrix: Vec<Vec<BigRational>> = rows
+            .iter()
+            .map(|r| r.iter().map(|p| p.eval(&point)).collect())
+            .collect();
+        if rank(matrix) == outputs.len() {
+            return true;
+        }
+    }
+    false
+}
+
+/// The rank of a matrix over Q (Gaussian elimination).
+fn rank(mut m: Vec<Vec<BigRational>>) -> usize {
+    let cols = m.first().map_or(0, |r| r.len());
+    let mut r = 0;
+    for c in 0..cols {
+        let Some(p) = (r..m.len()).find(|&i| !m[i][c].is_zero()) else {
+            continue;
+        };
+        m.swap(r, p);
+        for i in r + 1..m.len() {
+            if m[i][c].is_zero() {
+                continue;
+            }
+            let f = &m[i][c] / &m[r][c];
+            for j in c..cols {
+                let sub = &f * &m[r][j];
+                m[i][j] -= sub;
+            }
+        }
+        r += 1;
+    }
+    r
+}
+
+/// One more than the 64-bit words of the largest coefficient.
+fn coefficient_words(p: &QPoly) -> usize {
+    let bits = p
+        .terms()
+        .iter()
+        .map(|(_, c)| c.numer().bits() + c.denom().bits())
+        .max()
+        .unwrap_or(0);
+    1 + (bits / 64) as usize
 }
 
 fn strip_parens(e: &ast::Expr) -> &ast::Expr {
@@ -659,6 +795,27 @@ pub(crate) fn lower_state<'a>(
                 ok = false;
             }
         }
+    }
+    if ok && !jacobian_has_full_rank(&ring, &equations) {
+        let names: Vec<String> = g
+            .outputs
+            .iter()
+            .map(|&s| format!("`{}`", g.sensors[s].name))
+            .collect();
+        l.issues.push(
+            Issue::new(
+                "output-not-determined",
+                state.name.span,
+                format!(
+                    "the constraints of state `{}` do not determine the outputs {}: they are dependent in the outputs",
+                    state.name.name,
+                    names.join(", ")
+                ),
+            )
+            .with_help("each output needs its own independent constraint")
+            .in_state(&state.name.name),
+        );
+        ok = false;
     }
     let issues = l.issues;
     if !ok {
