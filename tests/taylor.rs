@@ -806,3 +806,81 @@ proptest! {
         prop_assert!(trig.normal_form(&p).degree_in(3) <= 1);
     }
 }
+
+// ---------------------------------------------------------------------------
+// End to end: the example file through the parser and the lowering.
+
+use contact_lint::algebra::Budget;
+use contact_lint::analysis::taylor::taylor_table;
+
+fn lowered_example(file: &str) -> Model {
+    let path = format!("{}/examples/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path)
+        .or_else(|_| std::fs::read_to_string(format!("/work/shared/examples/{file}")))
+        .expect("example file");
+    let parsed = contact_lint::syntax::parse(&text);
+    assert!(parsed.errors.is_empty(), "{:?}", parsed.errors);
+    let checked = contact_lint::model::check(&parsed.file);
+    assert!(checked.model.skipped.is_empty(), "{:?}", checked.issues);
+    checked.model
+}
+
+/// The reader over a lowered state's own ring.
+fn ring_of(state: &StateModel) -> Ring {
+    Ring {
+        vars: state.vars.clone(),
+    }
+}
+
+#[test]
+fn peg_in_hole_file_gives_the_papers_coefficients() {
+    let m = lowered_example("peg_in_hole.contact");
+    assert_eq!(m.inputs, vec!["theta", "rx"]);
+    let s1 = &m.states[0];
+    let f1 = input_output_form(&m, s1).unwrap();
+    let r1 = ring_of(s1);
+    let g = &f1.explicit.as_ref().unwrap()[0];
+    assert_equiv(
+        s1,
+        g,
+        &r1.rat("(p5 - (p1*p3 + p2*p4)*cos(theta) - (p2*p3 - p1*p4)*sin(theta) - p1*rx)/p2"),
+        "eq. 15",
+    );
+    let t1 = taylor_table(&m, s1, &f1, None, &Budget::unlimited()).unwrap();
+    assert_eq!((t1.min_order, t1.order_used), (2, 2));
+    assert_eq!(t1.coefficients.len(), 6);
+    let a11 = &t1.coefficients[2];
+    assert_eq!((a11.output.as_str(), &a11.index[..]), ("ry", &[0, 1][..]));
+    assert_eq!(a11.value, "-p1/p2");
+    assert_eq!(t1.coefficients[4].value, "0");
+
+    let s2 = &m.states[1];
+    let f2 = input_output_form(&m, s2).unwrap();
+    let r2 = ring_of(s2);
+    let cs = taylor_coefficients(&m, s2, &f2, 2);
+    assert_equiv(
+        s2,
+        &coefficient(&cs, 0, &[1, 1]).value,
+        &r2.rat("(q1^2 + q2^2)/(q2*cos(theta0) + q1*sin(theta0))^2"),
+        "b21",
+    );
+    assert!(coefficient(&cs, 0, &[0, 2]).value.is_zero());
+    assert_texts_read_back(&r2, s2, &cs);
+}
+
+#[test]
+fn spring_file_coefficients() {
+    let m = lowered_example("spring_contact.contact");
+    for s in &m.states {
+        let form = input_output_form(&m, s).unwrap();
+        let r = ring_of(s);
+        let cs = taylor_coefficients(&m, s, &form, 2);
+        // f = k*(x - x0) (+ f0): f' = k, f'' = 0.
+        assert_equiv(s, &cs[1].value, &r.rat("k"), "f'");
+        assert!(cs[2].value.is_zero());
+        assert_eq!(cs[1].text, "k");
+    }
+    let s = &m.states[1];
+    let form = input_output_form(&m, s).unwrap();
+    assert_eq!(render(&m, s, &form), vec!["f = -k*x0 + f0 + k*x"]);
+}
