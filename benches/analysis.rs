@@ -46,14 +46,20 @@ fn singular_ms(model: &Model, options: &Options) -> Option<f64> {
     Some(total)
 }
 
+/// Median of `runs` runs; a single run when the first takes over a second.
 fn median_ms(mut f: impl FnMut(), runs: usize) -> f64 {
-    let mut times: Vec<Duration> = (0..runs)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed()
-        })
-        .collect();
+    let t = Instant::now();
+    f();
+    let first = t.elapsed();
+    if first > Duration::from_secs(1) {
+        return first.as_secs_f64() * 1000.0;
+    }
+    let mut times: Vec<Duration> = vec![first];
+    for _ in 1..runs {
+        let t = Instant::now();
+        f();
+        times.push(t.elapsed());
+    }
     times.sort();
     times[runs / 2].as_secs_f64() * 1000.0
 }
@@ -72,7 +78,7 @@ fn main() {
     ));
     files.push(format!("{root}/benches/models/edge_on_edge.contact"));
     let options = Options {
-        budget: contact_lint::algebra::Budget::with_time(Duration::from_secs(60)),
+        budget: contact_lint::algebra::Budget::with_time(Duration::from_secs(20)),
         ..Options::default()
     };
     for path in files {
