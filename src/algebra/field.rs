@@ -26,6 +26,7 @@ pub trait Field: Clone + PartialEq + Eq + Hash + Debug + Display + Send + Sync +
         other.inv().map(|i| self.mul(&i))
     }
     /// An integer in the same field as `self`.
+    #[allow(clippy::wrong_self_convention)] // `self` names the field
     fn from_i64_like(&self, n: i64) -> Self;
 }
 
@@ -79,7 +80,7 @@ pub struct Zp {
 
 impl Zp {
     pub fn new(value: i64, modulus: u32) -> Self {
-        debug_assert!(modulus >= 2 && modulus < (1 << 31));
+        debug_assert!((2..(1 << 31)).contains(&modulus));
         let m = modulus as i64;
         Zp {
             value: value.rem_euclid(m) as u32,

@@ -637,9 +637,9 @@ fn rank(mut m: Vec<Vec<BigRational>>) -> usize {
                 continue;
             }
             let f = &m[i][c] / &m[r][c];
-            for j in c..cols {
-                let sub = &f * &m[r][j];
-                m[i][j] -= sub;
+            let (top, rest) = m.split_at_mut(i);
+            for (x, pivot) in rest[0][c..cols].iter_mut().zip(&top[r][c..cols]) {
+                *x -= &f * pivot;
             }
         }
         r += 1;
