@@ -503,7 +503,7 @@ mod tests {
             .collect();
         assert_eq!(
             shown,
-            vec!["x1 + x2 + x3", "x1*x2 + x2*x3 + x1*x3", "x1*x2*x3 - 1"]
+            vec!["x1 + x2 + x3", "x1*x2 + x1*x3 + x2*x3", "x1*x2*x3 - 1"]
         );
     }
 }
