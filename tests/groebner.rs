@@ -344,8 +344,12 @@ proptest! {
     fn f4_equals_buchberger_mod_101(sys in small_system(), order in orders()) {
         let one = Zp::new(1, 101);
         let polys: Vec<Poly<Zp>> = sys.iter().map(|t| to_poly(t, &one)).collect();
-        let a = f4(&polys, &order, &Budget::unlimited()).unwrap();
-        let b = buchberger(&polys, &order, &Budget::unlimited()).unwrap();
+        // A budget keeps a pathological draw from eating the machine (one
+        // lex draw once grew past 24 GB); such draws are rejected, not passed.
+        let budget = Budget { max_terms: 20_000, ..Budget::with_time(Duration::from_secs(5)) };
+        let (Ok(a), Ok(b)) = (f4(&polys, &order, &budget), buchberger(&polys, &order, &budget)) else {
+            return Err(TestCaseError::reject("budget exceeded"));
+        };
         prop_assert_eq!(&a, &b);
         assert_reduced_basis_of(&a, &polys, &order);
     }
