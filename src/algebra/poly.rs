@@ -371,11 +371,16 @@ impl<F: Field> Poly<F> {
     /// Formats with the given variable names (`x^2*y - 3/2*z + 1`), in the
     /// `.contact` expression syntax, terms in descending `order`.
     pub fn display_with(&self, names: &[String], order: &MonomialOrder) -> String {
-        if self.is_zero() {
+        Self::display_terms(&self.sorted_terms(order), names)
+    }
+
+    /// Formats terms in the given order (the caller chooses it).
+    pub fn display_terms(terms: &[(Monomial, F)], names: &[String]) -> String {
+        if terms.is_empty() {
             return "0".into();
         }
         let mut s = String::new();
-        for (k, (m, c)) in self.sorted_terms(order).iter().enumerate() {
+        for (k, (m, c)) in terms.iter().enumerate() {
             let cs = c.to_string();
             let negative = cs.starts_with('-');
             let mag = cs.trim_start_matches('-');

@@ -14,32 +14,7 @@ pub fn render_poly_ascending(p: &QPoly, names: &[String]) -> String {
             .cmp(&b.0.degree())
             .then_with(|| MonomialOrder::Lex.cmp(&b.0, &a.0))
     });
-    let mut s = String::new();
-    for (k, (m, c)) in terms.iter().enumerate() {
-        let cs = c.to_string();
-        let negative = cs.starts_with('-');
-        let mag = cs.trim_start_matches('-');
-        if k == 0 {
-            if negative {
-                s.push('-');
-            }
-        } else {
-            s.push_str(if negative { " - " } else { " + " });
-        }
-        let mut factors: Vec<String> = Vec::new();
-        if m.is_one() || mag != "1" {
-            factors.push(mag.to_string());
-        }
-        for (v, &e) in m.0.iter().enumerate() {
-            match e {
-                0 => {}
-                1 => factors.push(names[v].clone()),
-                _ => factors.push(format!("{}^{}", names[v], e)),
-            }
-        }
-        s.push_str(&factors.join("*"));
-    }
-    s
+    QPoly::display_terms(&terms, names)
 }
 
 fn grouped(p: &QPoly, names: &[String]) -> String {
