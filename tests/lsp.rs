@@ -656,6 +656,7 @@ async fn an_edit_reanalyses_only_its_state_and_its_pairs() {
     c.open(uri, 1, &text).await;
     let first = c.analysis_finished(1).await;
     assert_eq!(first["cacheMisses"], 20 + 190, "{first}");
+    assert_eq!(first["cacheHits"], 0, "{first}");
 
     // A change to s7's constraint: s7 and its 19 pairs are new.
     let (line, _) = find(&text, "constraint f = k7*", 0);
@@ -663,12 +664,13 @@ async fn an_edit_reanalyses_only_its_state_and_its_pairs() {
         .await;
     let second = c.analysis_finished(2).await;
     assert_eq!(second["cacheMisses"], 1 + 19, "{second}");
+    assert_eq!(second["cacheHits"], 19 + 171, "{second}");
 
     // A comment and blank lines: nothing is analysed again.
     c.edit(uri, 3, [0, 0, 0, 0], "// twenty states\n\n").await;
     let third = c.analysis_finished(3).await;
     assert_eq!(third["cacheMisses"], 0, "{third}");
-    assert!(third["cacheHits"].as_u64().unwrap() >= 20 + 190, "{third}");
+    assert_eq!(third["cacheHits"], 20 + 190, "{third}");
 }
 
 #[tokio::test]

@@ -53,7 +53,9 @@ impl Cache {
         self.pairs.lock().unwrap().clear();
     }
 
-    fn state(&self, model: &Model, s: &StateModel, options: &Options) -> StateReport {
+    /// The report of one state of `model`, from the cache when its lowered
+    /// form was analysed before.
+    pub fn state(&self, model: &Model, s: &StateModel, options: &Options) -> StateReport {
         let key = (state_key(model, s), options.seed);
         if let Some(r) = self.states.lock().unwrap().get(&key) {
             self.hits.fetch_add(1, Ordering::Relaxed);
@@ -68,7 +70,9 @@ impl Cache {
         r
     }
 
-    fn pair(&self, model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
+    /// The report of the pair (`a`, `b`) of `model`'s states, from the cache
+    /// when both lowered forms were compared before.
+    pub fn pair(&self, model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
         let key = (state_key(model, a), state_key(model, b), options.seed);
         if let Some(r) = self.pairs.lock().unwrap().get(&key) {
             self.hits.fetch_add(1, Ordering::Relaxed);

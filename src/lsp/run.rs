@@ -21,31 +21,25 @@ pub fn options(seed: u64, cancel: &Arc<AtomicBool>) -> Options {
     }
 }
 
-/// The model restricted to some of its states (the file-level data kept).
-fn restricted(model: &Model, states: &[usize]) -> Model {
-    Model {
-        sensors: model.sensors.clone(),
-        inputs: model.inputs.clone(),
-        outputs: model.outputs.clone(),
-        states: states.iter().map(|&i| model.states[i].clone()).collect(),
-        skipped: Vec::new(),
-    }
-}
-
 /// The report of state `i` (from the cache when its lowered form was
 /// analysed before).
 pub fn state(model: &Model, i: usize, options: &Options, cache: &Cache) -> Option<StateReport> {
-    analysis::analyze_cached(&restricted(model, &[i]), options, cache)
-        .states
-        .pop()
+    let s = model.states.get(i)?;
+    Some(cache.state(model, s, options))
 }
 
-/// Every pair of states (the states themselves come from the cache).
+/// Every pair of states, through the cache's pair entries only: the states
+/// were analysed one by one before, so looking them up again would count
+/// hits that did no work.
 pub fn pairs(model: &Model, options: &Options, cache: &Cache) -> Vec<PairReport> {
-    if model.states.len() < 2 {
-        return Vec::new();
+    let states = &model.states;
+    let mut out = Vec::new();
+    for i in 0..states.len() {
+        for j in i + 1..states.len() {
+            out.push(cache.pair(model, &states[i], &states[j], options));
+        }
     }
-    analysis::analyze_cached(model, options, cache).pairs
+    out
 }
 
 /// The Taylor coefficient table of state `i` through the minimum order of
