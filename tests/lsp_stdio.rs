@@ -159,3 +159,54 @@ fn a_session_over_stdio() {
     let status = s.child.wait().expect("the server exits");
     assert!(status.success(), "{status}");
 }
+
+/// Frames the server cannot decode are answered with JSON-RPC errors and
+/// the session goes on (tower-lsp-server alone would end it at the first).
+#[test]
+fn garbage_on_stdin_is_answered_and_the_session_goes_on() {
+    let mut s = Server::start();
+    s.send_raw(b"this is not json");
+    s.send_raw(b"\xff\xfe\xfd");
+    s.send_raw(b"[1, 2, 3]");
+    s.send_raw(br#"{"id": 7, "method": "initialize"}"#);
+    write!(
+        s.stdin,
+        "Content-Type: text/plain\r\n\r\nrandom bytes \x01\x02\r\n\r\n"
+    )
+    .unwrap();
+    write!(s.stdin, "Content-Length: banana\r\n\r\n").unwrap();
+    s.stdin.flush().unwrap();
+    let mut errors = Vec::new();
+    for _ in 0..6 {
+        let m = s.wait(|m| m.get("error").is_some());
+        assert_eq!(m["id"], Value::Null, "{m}");
+        errors.push(m["error"]["code"].as_i64().unwrap());
+    }
+    assert_eq!(errors, [-32700, -32700, -32600, -32600, -32700, -32700]);
+
+    let init = s.request(
+        "initialize",
+        json!({"processId": null, "rootUri": null, "capabilities": {}}),
+    );
+    assert!(init["result"]["capabilities"].is_object(), "{init}");
+    s.notify("initialized", json!({}));
+    s.send_raw(b"{\"jsonrpc\": \"2.0\", \"method\": ");
+    let uri = "file:///tmp/stdio/after_garbage.contact";
+    s.notify(
+        "textDocument/didOpen",
+        json!({"textDocument": {"uri": uri, "languageId": "contact", "version": 1,
+            "text": "sensor x, f\ninput x\noutput f\nstate s {\n  param k\n  constraint f = k*x +\n}\n"}}),
+    );
+    let published = s.wait(|m| m["method"] == "textDocument/publishDiagnostics");
+    assert_eq!(published["params"]["uri"], uri);
+    assert!(!published["params"]["diagnostics"]
+        .as_array()
+        .unwrap()
+        .is_empty());
+
+    let shutdown = s.request("shutdown", Value::Null);
+    assert_eq!(shutdown["result"], Value::Null);
+    s.notify("exit", Value::Null);
+    let status = s.child.wait().expect("the server exits");
+    assert!(status.success(), "{status}");
+}

@@ -72,7 +72,13 @@ impl Cache {
 
     /// The report of the pair (`a`, `b`) of `model`'s states, from the cache
     /// when both lowered forms were compared before.
-    pub fn pair(&self, model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
+    pub fn pair(
+        &self,
+        model: &Model,
+        a: &StateModel,
+        b: &StateModel,
+        options: &Options,
+    ) -> PairReport {
         let key = (state_key(model, a), state_key(model, b), options.seed);
         if let Some(r) = self.pairs.lock().unwrap().get(&key) {
             self.hits.fetch_add(1, Ordering::Relaxed);

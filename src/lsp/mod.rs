@@ -15,10 +15,12 @@ pub mod run;
 pub mod semantic;
 pub mod server;
 pub mod snapshot;
+pub mod stdio_guard;
 pub mod symbols;
 
 pub use server::Backend;
 
+use std::sync::Arc;
 use tower_lsp_server::{ClientSocket, LspService, Server};
 
 /// The service and its client socket, for serving on any transport (and
@@ -42,9 +44,22 @@ pub fn serve_stdio() -> i32 {
     };
     runtime.block_on(async {
         let (service, socket) = service();
-        Server::new(tokio::io::stdin(), tokio::io::stdout(), socket)
+        // The server talks to the guard over in-memory pipes; the guard
+        // owns the real stdin and stdout (see `stdio_guard`).
+        let (server_in, guard_in) = tokio::io::duplex(1 << 16);
+        let (server_out, guard_out) = tokio::io::duplex(1 << 16);
+        let stdout = Arc::new(tokio::sync::Mutex::new(tokio::io::stdout()));
+        tokio::spawn(stdio_guard::filter_input(
+            tokio::io::stdin(),
+            guard_in,
+            stdout.clone(),
+        ));
+        let output = tokio::spawn(stdio_guard::forward_output(guard_out, stdout));
+        Server::new(server_in, server_out, socket)
             .serve(service)
             .await;
+        // The server's last frames are still in the pipe: write them out.
+        let _ = output.await;
     });
     // The stdin reader blocks in a read that only the client's next byte
     // or EOF ends, and analyses stop at their next budget check: do not
