@@ -60,16 +60,49 @@ impl Iterator for Primes {
     }
 }
 
+/// Miller–Rabin with bases 2, 7 and 61, exact for every `u32` (trial
+/// division up to 2^15.5 cost a quarter of a small analysis).
 fn is_prime(n: u32) -> bool {
     if n < 2 {
         return false;
     }
-    let mut d = 2u32;
-    while d.saturating_mul(d) <= n {
-        if n.is_multiple_of(d) {
+    for p in [2u32, 3, 5, 7, 11, 13, 61] {
+        if n == p {
+            return true;
+        }
+        if n.is_multiple_of(p) {
             return false;
         }
-        d += 1;
+    }
+    let n64 = u64::from(n);
+    let mul = |a: u64, b: u64| a * b % n64;
+    let pow = |mut b: u64, mut e: u64| {
+        let mut r = 1u64;
+        b %= n64;
+        while e > 0 {
+            if e & 1 == 1 {
+                r = mul(r, b);
+            }
+            b = mul(b, b);
+            e >>= 1;
+        }
+        r
+    };
+    let d0 = n64 - 1;
+    let s = d0.trailing_zeros();
+    let d = d0 >> s;
+    'witness: for a in [2u64, 7, 61] {
+        let mut x = pow(a, d);
+        if x == 1 || x == n64 - 1 {
+            continue;
+        }
+        for _ in 1..s {
+            x = mul(x, x);
+            if x == n64 - 1 {
+                continue 'witness;
+            }
+        }
+        return false;
     }
     true
 }
@@ -234,6 +267,37 @@ fn agrees_mod(candidate: &[Poly<Q>], basis: &[Poly<Zp>], p: u32) -> bool {
             .all(|(c, b)| image(c, p).as_ref() == Some(b))
 }
 
+/// The reduced basis of the image modulo one large prime: a forecast of
+/// the basis over Q (the same leading monomials for all but finitely many
+/// primes), for cheaply filtering candidates that are then decided exactly.
+/// `None` when the first primes tried do not reduce every input.
+pub fn groebner_mod_prime(
+    polys: &[Poly<Q>],
+    order: &MonomialOrder,
+    budget: &Budget,
+) -> Result<Option<Vec<Poly<Zp>>>, Exceeded> {
+    let inputs: Vec<&Poly<Q>> = polys.iter().filter(|p| !p.is_zero()).collect();
+    for p in (Primes {
+        next: (1u32 << 31) - 1,
+    })
+    .take(4)
+    {
+        let pb = BigInt::from(p);
+        let keeps_leads = inputs.iter().all(|f| {
+            let lead = f.leading_term(order).expect("non-zero").1;
+            !(lead.numer() % &pb).is_zero()
+        });
+        let images = inputs
+            .iter()
+            .map(|f| image(f, p))
+            .collect::<Option<Vec<_>>>();
+        if let (true, Some(images)) = (keeps_leads, images) {
+            return f4(&images, order, budget).map(Some);
+        }
+    }
+    Ok(None)
+}
+
 /// The reduced Gröbner basis over Q (see the module comment for how the
 /// result is checked).
 pub fn groebner_q(
@@ -352,4 +416,25 @@ fn verify(
         }
     }
     Ok(true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::is_prime;
+
+    #[test]
+    fn miller_rabin_agrees_with_trial_division() {
+        let slow = |n: u32| {
+            let n = u64::from(n);
+            n >= 2 && (2u64..).take_while(|d| d * d <= n).all(|d| n % d != 0)
+        };
+        // Small numbers, the top of the range the engine draws from, and
+        // strong pseudoprimes to some of the bases.
+        let cases = (0..20_000u32)
+            .chain((1u32 << 31) - 20_000..(1u32 << 31))
+            .chain([25_326_001, 3_215_031_751, 4_294_967_291, u32::MAX]);
+        for n in cases {
+            assert_eq!(is_prime(n), slow(n), "{n}");
+        }
+    }
 }
