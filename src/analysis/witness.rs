@@ -10,7 +10,8 @@ use super::io_form::input_output_form;
 use super::taylor::{min_order, taylor_coefficients_within, Coefficient};
 use super::taylor_table::{at_point, coefficient_name, coefficient_system};
 use super::Options;
-use crate::algebra::{Budget, Exceeded};
+use crate::algebra::modular::groebner_mod_prime;
+use crate::algebra::{Budget, Exceeded, MonomialOrder};
 use crate::model::{Model, StateModel, VarKind};
 use num_rational::BigRational;
 use std::collections::HashMap;
@@ -34,6 +35,29 @@ fn state_values(state: &StateModel, u0: &HashMap<InputKey, Q>) -> Vec<Option<Q>>
     (0..state.nvars())
         .map(|v| super::identity::input_key(state, v).and_then(|k| u0.get(&k).cloned()))
         .collect()
+}
+
+/// Whether the system's image modulo a large prime has positive dimension
+/// (its solution set over Q then almost surely does too). Only used to skip
+/// candidates; a witness is always confirmed over Q.
+fn positive_dimensional_mod_p(
+    sys: &super::identity::IdentitySystem,
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    let order = MonomialOrder::Grevlex;
+    let Some(gb) = groebner_mod_prime(&sys.generators(), &order, budget)? else {
+        return Ok(false);
+    };
+    let n = sys.nvars();
+    let leads: Vec<Vec<usize>> = gb
+        .iter()
+        .filter_map(|p| p.leading_term(&order))
+        .map(|(m, _)| (0..n).filter(|&v| m.0[v] > 0).collect())
+        .collect();
+    if leads.iter().any(|s| s.is_empty()) {
+        return Ok(false);
+    }
+    Ok(!super::zero_dim::max_independent(&leads, n).is_empty())
 }
 
 /// E.g. `a21 = b21`, where `a` is the first state's coefficient.
@@ -125,33 +149,43 @@ fn one_way(
         count(unknown),
         beta(unknown),
     )) + 1;
-    let cf = taylor_coefficients_within(model, fixed, &ff, top, budget)?;
-    let cu = taylor_coefficients_within(model, unknown, &fu, top, budget)?;
-    let by_index: HashMap<(usize, Vec<u32>), &Coefficient> = cu
-        .iter()
-        .map(|c| ((c.output, c.index.clone()), c))
-        .collect();
-    for c in &cf {
-        budget.check()?;
-        let Some(value) = at_point(fixed, &c.value, &p, &u0) else {
-            continue;
-        };
-        let Some(other) = by_index.get(&(c.output, c.index.clone())) else {
-            continue;
-        };
-        let sys = coefficient_system(unknown, &[(other, value)], &base, &u0, true);
-        let s = Solved::solve(sys, budget)?;
-        let impossible = match s.dim {
-            None => true,
-            Some(0) => s.count_real(budget)? == Some(0),
-            Some(_) => false,
-        };
-        if impossible {
-            return Ok(Some(format!(
-                "{} = {}",
-                coefficient_name(fixed_letter, model, c),
-                coefficient_name(unknown_letter, model, other)
-            )));
+    // Order by order, lowest first (the paper's argument stops at the first
+    // coefficient that cannot match), so higher orders are only expanded
+    // when the lower ones all match.
+    for m in 0..=top {
+        let cf = taylor_coefficients_within(model, fixed, &ff, m, budget)?;
+        let cu = taylor_coefficients_within(model, unknown, &fu, m, budget)?;
+        let by_index: HashMap<(usize, Vec<u32>), &Coefficient> = cu
+            .iter()
+            .map(|c| ((c.output, c.index.clone()), c))
+            .collect();
+        for c in cf.iter().filter(|c| c.index.iter().sum::<u32>() == m) {
+            budget.check()?;
+            let Some(value) = at_point(fixed, &c.value, &p, &u0) else {
+                continue;
+            };
+            let Some(other) = by_index.get(&(c.output, c.index.clone())) else {
+                continue;
+            };
+            let sys = coefficient_system(unknown, &[(other, value)], &base, &u0, true);
+            if positive_dimensional_mod_p(&sys, budget)? {
+                // Solvable for all but finitely many primes' worth of bad
+                // luck: not a witness, and not worth an exact computation.
+                continue;
+            }
+            let s = Solved::solve(sys, budget)?;
+            let impossible = match s.dim {
+                None => true,
+                Some(0) => s.count_real(budget)? == Some(0),
+                Some(_) => false,
+            };
+            if impossible {
+                return Ok(Some(format!(
+                    "{} = {}",
+                    coefficient_name(fixed_letter, model, c),
+                    coefficient_name(unknown_letter, model, other)
+                )));
+            }
         }
     }
     Ok(None)
