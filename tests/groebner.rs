@@ -374,6 +374,31 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// The integer-only zero test agrees with exact evaluation, on points
+    /// that are roots by construction as often as on random ones.
+    #[test]
+    fn vanishing_in_integers_agrees_with_evaluation(
+        sys in small_system(),
+        point in proptest::collection::vec((-9i64..10, 1i64..8), 3),
+        shift in proptest::bool::ANY,
+    ) {
+        let one = Q::from_integer(1.into());
+        let x: Vec<Q> = point.iter().map(|&(a, b)| Q::new(a.into(), b.into())).collect();
+        for t in &sys {
+            let mut f = to_poly(t, &one).scale(&Q::new(3.into(), 7.into()));
+            if shift {
+                // f - f(x) vanishes at x.
+                let v = f.eval(&x);
+                f = f.sub(&QPoly::constant(3, v));
+            }
+            prop_assert_eq!(f.vanishes_at(&x), f.eval(&x) == Q::from_integer(0.into()));
+        }
+    }
+}
+
 #[test]
 fn a_trace_learnt_on_one_prime_gives_the_basis_on_another() {
     use contact_lint::algebra::f4::{f4_traced, Trace, TraceMode};

@@ -436,6 +436,50 @@ impl Poly<BigRational> {
         self.scale(&self.content().recip())
     }
 
+    /// Whether the polynomial vanishes at a rational point, in integer
+    /// arithmetic: with x_v = a_v/b_v, the value times lcm(coefficient
+    /// denominators) * prod b_v^(deg_v) is a sum of integer terms, so no
+    /// fraction is normalised on the way (much faster than `eval`).
+    pub fn vanishes_at(&self, point: &[BigRational]) -> bool {
+        let nvars = point.len().min(self.nvars);
+        let mut degs = vec![0u32; nvars];
+        let mut l = BigInt::one();
+        for (m, c) in &self.terms {
+            for (d, &e) in degs.iter_mut().zip(&m.0) {
+                *d = (*d).max(e);
+            }
+            l = l.lcm(c.denom());
+        }
+        let powers = |x: &BigInt, top: u32| {
+            let mut v = Vec::with_capacity(top as usize + 1);
+            v.push(BigInt::one());
+            for i in 0..top as usize {
+                let next = &v[i] * x;
+                v.push(next);
+            }
+            v
+        };
+        let nums: Vec<Vec<BigInt>> = (0..nvars)
+            .map(|v| powers(point[v].numer(), degs[v]))
+            .collect();
+        let dens: Vec<Vec<BigInt>> = (0..nvars)
+            .map(|v| powers(point[v].denom(), degs[v]))
+            .collect();
+        let mut acc = BigInt::zero();
+        for (m, c) in &self.terms {
+            let mut t = c.numer() * (&l / c.denom());
+            for v in 0..nvars {
+                let e = m.0[v];
+                if degs[v] > 0 {
+                    t *= &nums[v][e as usize];
+                    t *= &dens[v][(degs[v] - e) as usize];
+                }
+            }
+            acc += t;
+        }
+        acc.is_zero()
+    }
+
     /// Evaluates at a rational point (one value per variable).
     pub fn eval(&self, point: &[BigRational]) -> BigRational {
         let mut acc = BigRational::zero();

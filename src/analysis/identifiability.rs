@@ -24,6 +24,9 @@ pub struct Solved {
     /// `None` for the unit ideal.
     pub dim: Option<usize>,
     pub quotient: Option<Quotient>,
+    /// Every solution as an exact point, once found (see
+    /// `maps::all_solutions_exact`); kept so the solution maps reuse it.
+    pub points: std::sync::OnceLock<Option<Vec<Vec<Q>>>>,
 }
 
 impl Solved {
@@ -41,6 +44,7 @@ impl Solved {
             gb,
             dim,
             quotient,
+            points: std::sync::OnceLock::new(),
         })
     }
 
@@ -172,7 +176,7 @@ fn decide_within(
         options.seed
     ));
     let solved = Solved::solve(system, budget)?;
-    let (verdict, solutions, params) = classify(state, &solved, budget, &mut notes)?;
+    let (verdict, solutions, params) = classify(state, &solved, &q, budget, &mut notes)?;
     Ok(Decision {
         verdict,
         solutions,
@@ -192,6 +196,7 @@ fn decide_within(
 fn classify(
     state: &StateModel,
     solved: &Solved,
+    q: &[Q],
     budget: &Budget,
     notes: &mut Vec<String>,
 ) -> Result<
@@ -211,6 +216,38 @@ fn classify(
         }
         Some(0) => {
             let quotient = solved.quotient.as_ref().expect("zero-dimensional");
+            let qv = super::maps::q_values(solved, q);
+            if let Some(points) = super::maps::all_solutions_exact(solved, &qv, budget)? {
+                // Every solution is a known rational point: count directly
+                // instead of through Hermite forms.
+                let real: Vec<&Vec<Q>> = points
+                    .iter()
+                    .filter(|p| super::maps::satisfies_signs(solved, p))
+                    .collect();
+                for (i, slot) in params.iter_mut().enumerate() {
+                    let Some(f) = param_function(state, &solved.system, i) else {
+                        *slot = (Identifiability::Unidentifiable, None);
+                        continue;
+                    };
+                    let mut values: Vec<Q> = real.iter().map(|p| f.eval(p)).collect();
+                    values.sort();
+                    values.dedup();
+                    *slot = match values.len() {
+                        0 => (Identifiability::Inconclusive, None),
+                        1 => (Identifiability::Global, Some(1)),
+                        v => (Identifiability::Local, Some(v as u64)),
+                    };
+                }
+                let verdict = match real.len() {
+                    0 => {
+                        notes.push("internal error: no real solution, but q is one".into());
+                        (Identifiability::Inconclusive, None)
+                    }
+                    1 => (Identifiability::Global, Some(1)),
+                    k => (Identifiability::Local, Some(k as u64)),
+                };
+                return Ok((verdict.0, verdict.1, params));
+            }
             let k = quotient.count_real(&solved.system.positive, budget)?;
             for (i, slot) in params.iter_mut().enumerate() {
                 let Some(f) = param_function(state, &solved.system, i) else {
@@ -294,7 +331,8 @@ fn decide_implicit(
                     m + 1 - needed as u32
                 ),
             ];
-            let (verdict, solutions, params) = classify(state, &solved, budget, &mut notes)?;
+            let (verdict, solutions, params) =
+                classify(state, &solved, &point, budget, &mut notes)?;
             return Ok(Decision {
                 verdict,
                 solutions,

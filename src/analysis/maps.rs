@@ -23,58 +23,23 @@ pub fn solution_maps(
     report: &mut StateReport,
     budget: &Budget,
 ) -> Result<(), Exceeded> {
-    let sys = &solved.system;
-    let Some(quotient) = &solved.quotient else {
-        return Ok(());
+    let qv = q_values(solved, q);
+    let known = all_solutions_exact(solved, &qv, budget)?
+        .map(|points| points.into_iter().map(|p| p[..qv.len()].to_vec()).collect());
+    let found = match known {
+        Some(points) => Some(points),
+        None => recognisable_solutions(solved, &qv, budget)?,
     };
-    let k = sys.nunknowns();
-    let n = sys.nvars();
-    let qv: Vec<Q> = sys.unknowns.iter().map(|&v| q[v].clone()).collect();
-    let mut cands: Vec<Vec<Q>> = Vec::with_capacity(k);
-    for r in 0..k {
-        let mu = quotient.value_polynomial(&crate::algebra::QPoly::q_var(n, r), budget)?;
-        let mut c: Vec<Q> = vec![qv[r].clone()];
-        for qw in &qv {
-            for v in [qw.clone(), -qw.clone()] {
-                if !c.contains(&v) {
-                    c.push(v);
-                }
-            }
-        }
-        if !c.contains(&Q::zero()) {
-            c.push(Q::zero());
-        }
-        c.retain(|v| eval_uni(&mu, v).is_zero());
-        cands.push(c);
-    }
-    let total: usize = cands.iter().map(|c| c.len().max(1)).product();
-    if cands.iter().any(|c| c.is_empty()) || total > MAX_CANDIDATES {
+    let Some(found) = found else {
         report
             .notes
             .push("the non-trivial solutions are not of the form ±q_j; no map shown".into());
         return Ok(());
-    }
-    let mut found: Vec<Vec<Q>> = Vec::new();
-    let mut idx = vec![0usize; k];
-    'enumerate: loop {
-        budget.check()?;
-        let p: Vec<Q> = (0..k).map(|r| cands[r][idx[r]].clone()).collect();
-        if is_solution(solved, &p) && p != qv {
-            found.push(p);
-        }
-        let mut r = 0;
-        loop {
-            if r == k {
-                break 'enumerate;
-            }
-            idx[r] += 1;
-            if idx[r] < cands[r].len() {
-                break;
-            }
-            idx[r] = 0;
-            r += 1;
-        }
-    }
+    };
+    let found: Vec<Vec<Q>> = found
+        .into_iter()
+        .filter(|p| p != &qv && satisfies_signs(solved, p))
+        .collect();
     let expected = report.solutions.unwrap_or(0).saturating_sub(1) as usize;
     if found.len() < expected {
         report.notes.push(format!(
@@ -94,7 +59,133 @@ pub fn solution_maps(
     Ok(())
 }
 
-fn is_solution(solved: &Solved, p: &[Q]) -> bool {
+/// The generic point's values of the system's unknowns.
+pub fn q_values(solved: &Solved, q: &[Q]) -> Vec<Q> {
+    solved
+        .system
+        .unknowns
+        .iter()
+        .map(|&v| q[v].clone())
+        .collect()
+}
+
+/// The solutions of the zero-dimensional system (in the unknowns, sign
+/// conditions not applied) whose coordinates are each ±q_j or 0, found by
+/// filtering candidates with each coordinate's value polynomial and then
+/// checking whole points exactly. `None` when some coordinate has no such
+/// candidate or there are too many combinations.
+pub fn recognisable_solutions(
+    solved: &Solved,
+    qv: &[Q],
+    budget: &Budget,
+) -> Result<Option<Vec<Vec<Q>>>, Exceeded> {
+    let sys = &solved.system;
+    let Some(quotient) = &solved.quotient else {
+        return Ok(None);
+    };
+    let k = sys.nunknowns();
+    let n = sys.nvars();
+    let mut cands: Vec<Vec<Q>> = Vec::with_capacity(k);
+    for r in 0..k {
+        let mu = quotient.value_polynomial(&crate::algebra::QPoly::q_var(n, r), budget)?;
+        let mut c: Vec<Q> = vec![qv[r].clone()];
+        for qw in qv {
+            for v in [qw.clone(), -qw.clone()] {
+                if !c.contains(&v) {
+                    c.push(v);
+                }
+            }
+        }
+        if !c.contains(&Q::zero()) {
+            c.push(Q::zero());
+        }
+        c.retain(|v| eval_uni(&mu, v).is_zero());
+        cands.push(c);
+    }
+    let total: usize = cands.iter().map(|c| c.len().max(1)).product();
+    if cands.iter().any(|c| c.is_empty()) || total > MAX_CANDIDATES {
+        return Ok(None);
+    }
+    if k == 0 {
+        return Ok(Some(
+            full_point(solved, &[])
+                .map(|_| Vec::new())
+                .into_iter()
+                .collect(),
+        ));
+    }
+    // Depth-first over the coordinates, checking each equation as soon as
+    // its unknowns are all assigned (most combinations die early).
+    let checks_at: Vec<Vec<&crate::algebra::QPoly>> = {
+        let mut at: Vec<Vec<&crate::algebra::QPoly>> = vec![Vec::new(); k];
+        for e in &sys.equations {
+            let last = (0..n).rev().find(|&v| e.uses_var(v));
+            if let Some(v) = last.filter(|&v| v < k) {
+                at[v].push(e);
+            }
+        }
+        at
+    };
+    let mut found: Vec<Vec<Q>> = Vec::new();
+    let mut point = vec![Q::zero(); n];
+    let mut idx = vec![0usize; k];
+    let mut depth = 0usize;
+    loop {
+        budget.check()?;
+        if idx[depth] == cands[depth].len() {
+            // Exhausted this coordinate: back up.
+            idx[depth] = 0;
+            point[depth] = Q::zero();
+            if depth == 0 {
+                break;
+            }
+            depth -= 1;
+            idx[depth] += 1;
+            continue;
+        }
+        point[depth] = cands[depth][idx[depth]].clone();
+        let fits = checks_at[depth].iter().all(|e| e.vanishes_at(&point));
+        if !fits {
+            idx[depth] += 1;
+        } else if depth + 1 < k {
+            depth += 1;
+        } else {
+            if full_point(solved, &point[..k]).is_some() {
+                found.push(point[..k].to_vec());
+            }
+            idx[depth] += 1;
+        }
+    }
+    Ok(Some(found))
+}
+
+/// Every solution of the zero-dimensional system, when all of them are
+/// recognisable (see `recognisable_solutions`): as many distinct points as
+/// the quotient's dimension means each is simple and none is missed. Each
+/// point is given in the full solve ring (non-zero witnesses included).
+pub fn all_solutions_exact(
+    solved: &Solved,
+    qv: &[Q],
+    budget: &Budget,
+) -> Result<Option<Vec<Vec<Q>>>, Exceeded> {
+    if let Some(points) = solved.points.get() {
+        return Ok(points.clone());
+    }
+    let Some(quotient) = &solved.quotient else {
+        return Ok(None);
+    };
+    let points = match recognisable_solutions(solved, qv, budget)? {
+        Some(found) if found.len() == quotient.vdim() => {
+            found.iter().map(|p| full_point(solved, p)).collect()
+        }
+        _ => None,
+    };
+    Ok(solved.points.get_or_init(|| points).clone())
+}
+
+/// `p` (values of the unknowns) extended by the non-zero witnesses
+/// `z = 1/a(p)`, when it satisfies the system's equations.
+fn full_point(solved: &Solved, p: &[Q]) -> Option<Vec<Q>> {
     let sys = &solved.system;
     let mut point = p.to_vec();
     for a in &sys.nonzero {
@@ -102,12 +193,27 @@ fn is_solution(solved: &Solved, p: &[Q]) -> bool {
         full.resize(sys.nvars(), Q::zero());
         let v = a.eval(&full);
         if v.is_zero() {
-            return false;
+            return None;
         }
         point.push(Q::from_integer(1.into()) / v);
     }
-    sys.equations.iter().all(|e| e.eval(&point).is_zero())
-        && sys.positive.iter().all(|e| e.eval(&point).is_positive())
+    sys.equations
+        .iter()
+        .all(|e| e.vanishes_at(&point))
+        .then_some(point)
+}
+
+/// Whether a solution (unknowns only, or the full point) satisfies the
+/// sign assumptions.
+pub fn satisfies_signs(solved: &Solved, p: &[Q]) -> bool {
+    match full_point(solved, &p[..solved.system.nunknowns()]) {
+        Some(point) => solved
+            .system
+            .positive
+            .iter()
+            .all(|e| e.eval(&point).is_positive()),
+        None => false,
+    }
 }
 
 fn image(names: &[String], qv: &[Q], r: usize, value: &Q) -> String {
