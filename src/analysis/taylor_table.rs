@@ -184,26 +184,24 @@ pub fn taylor_table(
     let u0 = input_values(state, &decision.u_star);
     let target = (solved.dim, solved.count_real(budget)?);
     let top = m0 + EXTRA_ORDERS;
-    let coeffs = taylor_coefficients_within(model, state, form, top, budget)?;
-    let mut valued: Vec<(&Coefficient, Q)> = Vec::new();
-    for c in &coeffs {
-        match at_point(state, &c.value, q, &u0) {
-            Some(v) => valued.push((c, v)),
-            None => {
-                notes.push("a Taylor coefficient is undefined at the generic point".into());
-                return Ok((table, notes));
-            }
-        }
-    }
+    // Order by order: the coefficients of higher orders cost the most and
+    // are rarely needed, so they are only computed when m0 does not decide.
     let mut decided = None;
+    let mut coeffs = Vec::new();
     for m in m0..=top {
         budget.check()?;
-        let upto: Vec<(&Coefficient, Q)> = valued
-            .iter()
-            .filter(|(c, _)| c.index.iter().sum::<u32>() <= m)
-            .map(|(c, v)| (*c, v.clone()))
-            .collect();
-        let cs = coefficient_system(state, &upto, sys, &u0, true);
+        coeffs = taylor_coefficients_within(model, state, form, m, budget)?;
+        let mut valued: Vec<(&Coefficient, Q)> = Vec::new();
+        for c in &coeffs {
+            match at_point(state, &c.value, q, &u0) {
+                Some(v) => valued.push((c, v)),
+                None => {
+                    notes.push("a Taylor coefficient is undefined at the generic point".into());
+                    return Ok((table, notes));
+                }
+            }
+        }
+        let cs = coefficient_system(state, &valued, sys, &u0, true);
         let s = Solved::solve(cs, budget)?;
         if (s.dim, s.count_real(budget)?) == target {
             decided = Some(m);
