@@ -94,18 +94,11 @@ impl Cache {
 
     /// The report of `model`, from the cache where possible.
     pub fn analyze(&self, model: &Model, options: &Options) -> FileReport {
-        let states = model
-            .states
-            .iter()
-            .map(|s| self.state(model, s, options))
-            .collect();
-        let mut pairs = Vec::new();
-        for i in 0..model.states.len() {
-            for j in i + 1..model.states.len() {
-                pairs.push(self.pair(model, &model.states[i], &model.states[j], options));
-            }
-        }
-        FileReport { states, pairs }
+        super::analyze_with(
+            model,
+            |s| self.state(model, s, options),
+            |a, b| self.pair(model, a, b, options),
+        )
     }
 }
 

@@ -64,23 +64,83 @@ pub fn fresh_budget(b: &Budget) -> Budget {
 
 /// Analyses every state and every pair of states of a model.
 pub fn analyze(model: &Model, options: &Options) -> FileReport {
-    let states = model
-        .states
-        .iter()
-        .map(|s| identifiability::state_report(model, s, options))
-        .collect();
-    let mut pairs = Vec::new();
-    for i in 0..model.states.len() {
-        for j in i + 1..model.states.len() {
-            pairs.push(distinguish::pair_report(
-                model,
-                &model.states[i],
-                &model.states[j],
-                options,
-            ));
+    analyze_with(
+        model,
+        |s| identifiability::state_report(model, s, options),
+        |a, b| distinguish::pair_report(model, a, b, options),
+    )
+}
+
+/// One task of a file's analysis.
+enum Task {
+    State(usize),
+    Pair(usize, usize),
+}
+
+/// Every state and every pair through `state` and `pair`, which are
+/// independent (each draws its own generic points from its own seed), so
+/// they run on all cores; the report keeps the file's order.
+pub(crate) fn analyze_with(
+    model: &Model,
+    state: impl Fn(&crate::model::StateModel) -> StateReport + Sync,
+    pair: impl Fn(&crate::model::StateModel, &crate::model::StateModel) -> PairReport + Sync,
+) -> FileReport {
+    let n = model.states.len();
+    let mut tasks: Vec<Task> = (0..n).map(Task::State).collect();
+    for i in 0..n {
+        for j in i + 1..n {
+            tasks.push(Task::Pair(i, j));
         }
     }
-    FileReport { states, pairs }
+    enum Done {
+        State(StateReport),
+        Pair(PairReport),
+    }
+    let results = in_parallel(tasks.len(), |t| match tasks[t] {
+        Task::State(i) => Done::State(state(&model.states[i])),
+        Task::Pair(i, j) => Done::Pair(pair(&model.states[i], &model.states[j])),
+    });
+    let mut report = FileReport {
+        states: Vec::with_capacity(n),
+        pairs: Vec::new(),
+    };
+    for r in results {
+        match r {
+            Done::State(s) => report.states.push(s),
+            Done::Pair(p) => report.pairs.push(p),
+        }
+    }
+    report
+}
+
+/// `task(0..n)` on up to as many threads as there are cores, results in
+/// task order.
+fn in_parallel<T: Send>(n: usize, task: impl Fn(usize) -> T + Sync) -> Vec<T> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |c| c.get())
+        .min(n);
+    if threads <= 1 {
+        return (0..n).map(task).collect();
+    }
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let mut slots: Vec<Option<T>> = (0..n).map(|_| None).collect();
+    let done = std::sync::Mutex::new(&mut slots);
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|| loop {
+                let t = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                if t >= n {
+                    break;
+                }
+                let r = task(t);
+                done.lock().unwrap()[t] = Some(r);
+            });
+        }
+    });
+    slots
+        .into_iter()
+        .map(|r| r.expect("every task ran"))
+        .collect()
 }
 
 /// As `analyze`, reusing and filling `cache`: only states whose lowered
