@@ -1,7 +1,10 @@
 //! Time to analyse each example file, and two 3-D models at user scale,
 //! next to Singular's time for the exported identifiability ideals.
-//! Prints `BENCH <name> engine_ms=.. singular_ms=..` (singular_ms=NA when
-//! Singular is not installed). Run with `cargo bench --bench analysis`.
+//! Prints `BENCH <name> engine_ms=.. cli_process_ms=.. singular_std_ms=..
+//! singular_process_ms=..` (NA when Singular is not installed): the whole
+//! file's analysis in process and as a `contact-lint analyze` process,
+//! Singular's `std` time summed over the file's ideals, and the fastest
+//! `Singular -q` process for one of them. Run with `cargo bench --bench analysis`.
 
 use contact_lint::analysis::export::{export, ExportTarget};
 use contact_lint::analysis::{analyze, Options};
@@ -16,10 +19,18 @@ fn load(path: &str) -> Model {
     contact_lint::model::check(&parsed.file).model
 }
 
-/// Singular's own time (rtimer, ms) for `std` of each state's ideal.
-fn singular_ms(model: &Model, options: &Options) -> Option<f64> {
+/// Singular's figures for the exported identifiability ideals of a model:
+/// its own time (rtimer, ms) for `std`, summed over the states, and the
+/// wall time of the fastest whole `Singular -q` process (one per ideal).
+struct SingularTimes {
+    std_ms: f64,
+    process_ms: f64,
+}
+
+fn singular_times(model: &Model, options: &Options) -> Option<SingularTimes> {
     Command::new("Singular").arg("--version").output().ok()?;
-    let mut total = 0.0;
+    let mut std_ms = 0.0;
+    let mut process_ms = f64::INFINITY;
     for s in &model.states {
         let Ok(script) = export(model, s, ExportTarget::Singular, options) else {
             continue;
@@ -28,6 +39,7 @@ fn singular_ms(model: &Model, options: &Options) -> Option<f64> {
             "ideal J = std(I);",
             "system(\"--ticks-per-sec\", 1000);\nint t0 = rtimer;\nideal J = std(I);\nint t1 = rtimer;\n\"TIME\";\nt1 - t0;",
         );
+        let start = Instant::now();
         let mut child = Command::new("Singular")
             .arg("-q")
             .stdin(Stdio::piped())
@@ -39,11 +51,26 @@ fn singular_ms(model: &Model, options: &Options) -> Option<f64> {
         stdin.write_all(b"quit;\n").ok()?;
         drop(stdin);
         let out = String::from_utf8(child.wait_with_output().ok()?.stdout).ok()?;
+        process_ms = process_ms.min(start.elapsed().as_secs_f64() * 1000.0);
         let mut lines = out.lines().skip_while(|l| l.trim() != "TIME");
         lines.next();
-        total += lines.next()?.trim().parse::<f64>().ok()?;
+        std_ms += lines.next()?.trim().parse::<f64>().ok()?;
     }
-    Some(total)
+    Some(SingularTimes { std_ms, process_ms })
+}
+
+/// Wall time of `contact-lint analyze FILE` as a process (ms, median).
+fn cli_ms(path: &str) -> f64 {
+    median_ms(
+        || {
+            let out = Command::new(env!("CARGO_BIN_EXE_contact-lint"))
+                .args(["analyze", "--format", "json", path])
+                .output()
+                .expect("the binary runs");
+            assert!(!out.stdout.is_empty());
+        },
+        5,
+    )
 }
 
 /// Median of `runs` runs; a single run when the first takes over a second.
@@ -101,8 +128,13 @@ fn main() {
             },
             3,
         );
-        let singular =
-            singular_ms(&model, &options).map_or("NA".to_string(), |ms| format!("{ms:.0}"));
-        println!("BENCH {name} engine_ms={engine:.1} singular_ms={singular} verdicts={verdicts}");
+        let cli = cli_ms(&path);
+        let (std_ms, process_ms) = match singular_times(&model, &options) {
+            Some(t) => (format!("{:.0}", t.std_ms), format!("{:.0}", t.process_ms)),
+            None => ("NA".to_string(), "NA".to_string()),
+        };
+        println!(
+            "BENCH {name} engine_ms={engine:.1} cli_process_ms={cli:.0} singular_std_ms={std_ms} singular_process_ms={process_ms} verdicts={verdicts}"
+        );
     }
 }
