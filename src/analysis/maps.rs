@@ -5,7 +5,7 @@
 
 use super::identifiability::Solved;
 use super::report::StateReport;
-use super::zero_dim::eval_uni;
+use super::zero_dim::vanishes_uni;
 use crate::algebra::{Budget, Exceeded};
 use crate::model::{StateModel, VarKind};
 use num_rational::BigRational;
@@ -99,7 +99,7 @@ pub fn recognisable_solutions(
         if !c.contains(&Q::zero()) {
             c.push(Q::zero());
         }
-        c.retain(|v| eval_uni(&mu, v).is_zero());
+        c.retain(|v| vanishes_uni(&mu, v));
         cands.push(c);
     }
     let total: usize = cands.iter().map(|c| c.len().max(1)).product();

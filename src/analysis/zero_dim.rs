@@ -437,6 +437,25 @@ fn trim(mut p: Vec<Q>) -> Vec<Q> {
     p
 }
 
+/// Whether the univariate `p` (coefficients from degree 0 up) vanishes at
+/// `x = a/b`: Horner on the integers sum c_i L a^i b^(d-i), with L the lcm
+/// of the denominators, so no fraction is normalised on the way.
+pub fn vanishes_uni(p: &[Q], x: &Q) -> bool {
+    use num_integer::Integer;
+    let l = p
+        .iter()
+        .fold(num_bigint::BigInt::from(1), |l, c| l.lcm(c.denom()));
+    let (a, b) = (x.numer(), x.denom());
+    let mut acc = num_bigint::BigInt::from(0);
+    let mut bpow = num_bigint::BigInt::from(1);
+    // Horner from the top: acc = acc*a + c_i L b^(d-i), accumulating b's powers.
+    for c in p.iter().rev() {
+        acc = acc * a + c.numer() * (&l / c.denom()) * &bpow;
+        bpow *= b;
+    }
+    acc.is_zero()
+}
+
 pub fn eval_uni(p: &[Q], x: &Q) -> Q {
     let mut acc = Q::zero();
     for c in p.iter().rev() {
@@ -572,7 +591,7 @@ pub fn isolate_real_roots(p: &[Q], budget: &Budget) -> Result<Vec<RealValue>, Ex
             1 => out.push(RealValue::Interval(a, b)),
             _ => {
                 let mid = (&a + &b) / Q::from_integer(2.into());
-                if eval_uni(&p, &mid).is_zero() {
+                if vanishes_uni(&p, &mid) {
                     out.push(RealValue::Exact(mid.clone()));
                     let g = tiny_gap(&p, &mid);
                     stack.push((&mid + &g, b));
@@ -614,9 +633,9 @@ fn tiny_gap(p: &[Q], v: &Q) -> Q {
     loop {
         let lo = v - &g;
         let hi = v + &g;
-        if !eval_uni(p, &lo).is_zero() && !eval_uni(p, &hi).is_zero() {
+        if !vanishes_uni(p, &lo) && !vanishes_uni(p, &hi) {
             let n = sign_changes(&chain, &lo) - sign_changes(&chain, &hi);
-            let vroot = usize::from(eval_uni(p, v).is_zero());
+            let vroot = usize::from(vanishes_uni(p, v));
             if n <= vroot {
                 return g;
             }
