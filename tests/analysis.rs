@@ -127,6 +127,25 @@ fn paper_states_are_distinguished_by_a21() {
     assert_eq!(f.pairs[0].witness.as_deref(), Some("a21 = b21"));
 }
 
+/// Indistinguishable and nested pairs name the parameter correspondence
+/// that makes one state reproduce the other (derived by hand in the
+/// example files' comments).
+#[test]
+fn reproducing_pairs_name_their_parameter_map() {
+    let f = analyze(&load("normal_or_angle.contact"), &options());
+    assert_eq!(f.pairs[0].verdict, PairVerdict::Indistinguishable);
+    assert_eq!(
+        f.pairs[0].witness.as_deref(),
+        Some("angle reproduces unit_normal with d = d, cos(phi) = n1, sin(phi) = n2")
+    );
+    let f = analyze(&load("floor_and_slope.contact"), &options());
+    assert!(matches!(f.pairs[0].verdict, PairVerdict::Nested { .. }));
+    assert_eq!(
+        f.pairs[0].witness.as_deref(),
+        Some("on_slope reproduces on_floor with a = 0, b = h")
+    );
+}
+
 fn parse_model(text: &str) -> contact_lint::model::Model {
     let parsed = contact_lint::syntax::parse(text);
     let checked = contact_lint::model::check(&parsed.file);

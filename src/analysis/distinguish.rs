@@ -3,7 +3,7 @@
 //! Existence is proven by an exact real solution; non-existence by the
 //! unit ideal or a real-root count of zero; anything else is inconclusive.
 
-use super::generic::{find_point, input_point, param_point, Conditions, Rng};
+use super::generic::{find_point, input_point, is_param_side, param_point, Conditions, Rng};
 use super::identifiability::Solved;
 use super::identity::{explicit_outputs, identity_system, IdentitySystem, Side};
 use super::report::{PairReport, PairVerdict};
@@ -19,8 +19,12 @@ type Q = BigRational;
 /// Whether some real parameter point of the unknown state satisfies the
 /// identity system: `Some(true)` proven, `Some(false)` proven impossible,
 /// `None` undecided. On success, the point found (solve-ring values).
+///
+/// For a zero-dimensional system, the point returned is a real solution
+/// whose coordinates are all ±v for values v of `known` (or 0), if any.
 pub fn exists_real(
     system: &IdentitySystem,
+    known: &[Q],
     rng: &mut Rng,
     budget: &Budget,
 ) -> Result<(Option<bool>, Option<Vec<Q>>), Exceeded> {
@@ -29,7 +33,15 @@ pub fn exists_real(
         None => Ok((Some(false), None)),
         Some(0) => {
             let k = solved.count_real(budget)?.unwrap_or(0);
-            Ok((Some(k > 0), None))
+            let point = match k {
+                0 => None,
+                _ => super::maps::solutions_among(&solved, known, budget)?.and_then(|found| {
+                    found
+                        .into_iter()
+                        .find(|p| super::maps::satisfies_signs(&solved, p))
+                }),
+            };
+            Ok((Some(k > 0), point))
         }
         Some(_) => {
             let k = system.nunknowns();
@@ -80,6 +92,7 @@ fn reproduces(
     options: &Options,
     budget: &Budget,
     notes: &mut Vec<String>,
+    correspondence: &mut Option<String>,
 ) -> Result<Option<bool>, Exceeded> {
     let (Some(gs), Some(gg)) = (
         explicit_outputs(model, special),
@@ -110,7 +123,16 @@ fn reproduces(
         },
         &u_g,
     );
-    let (found, _) = exists_real(&sys, &mut rng, budget)?;
+    let known: Vec<Q> = (0..special.nvars())
+        .filter(|&v| is_param_side(special, v))
+        .map(|v| p[v].clone())
+        .collect();
+    let (found, point) = exists_real(&sys, &known, &mut rng, budget)?;
+    if found == Some(true) {
+        if let Some(point) = point {
+            *correspondence = describe_correspondence(special, &p, &sys, &point);
+        }
+    }
     if found.is_none() {
         notes.push(format!(
             "could not decide whether {} reproduces {}: the system is positive-dimensional and no real point was found",
@@ -120,21 +142,69 @@ fn reproduces(
     Ok(found)
 }
 
+/// How `general`'s parameters at `point` (the identity system's unknowns)
+/// are written in `special`'s at its generic point `p`, e.g.
+/// `cos(phi) = n1, sin(phi) = n2, d = d`; `None` unless every coordinate is
+/// recognised as ± one of `special`'s values (or 0).
+fn describe_correspondence(
+    special: &StateModel,
+    p: &[Q],
+    sys: &IdentitySystem,
+    point: &[Q],
+) -> Option<String> {
+    use num_traits::Zero;
+    let side: Vec<usize> = (0..special.nvars())
+        .filter(|&v| is_param_side(special, v))
+        .collect();
+    let mut parts = Vec::new();
+    for (r, value) in point.iter().enumerate().take(sys.nunknowns()) {
+        let rhs = if value.is_zero() {
+            "0".to_string()
+        } else {
+            // Prefer a variable of the same name (the same offset `d`).
+            let same = side.iter().find(|&&w| {
+                special.vars[w].name == sys.names[r] && (&p[w] == value || p[w] == -value.clone())
+            });
+            let w = same.or_else(|| {
+                side.iter()
+                    .find(|&&w| &p[w] == value || p[w] == -value.clone())
+            })?;
+            let name = &special.vars[*w].name;
+            if &p[*w] == value {
+                name.clone()
+            } else {
+                format!("-{name}")
+            }
+        };
+        parts.push(format!("{} = {rhs}", sys.names[r]));
+    }
+    Some(parts.join(", "))
+}
+
 /// The verdict for a pair of states.
 pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
     let budget = fresh_budget(&options.budget);
     let mut notes = Vec::new();
+    // How b's parameters write a's generic point, and conversely.
+    let (mut b_from_a, mut a_from_b) = (None, None);
     let result = (|| -> Result<(Option<bool>, Option<bool>), Exceeded> {
-        let ab = reproduces(model, a, b, options, &budget, &mut notes)?;
-        let ba = reproduces(model, b, a, options, &budget, &mut notes)?;
+        let ab = reproduces(model, a, b, options, &budget, &mut notes, &mut b_from_a)?;
+        let ba = reproduces(model, b, a, options, &budget, &mut notes, &mut a_from_b)?;
         Ok((ab, ba))
     })();
+    let via = |general: &StateModel, special: &StateModel, map: &Option<String>| {
+        map.as_ref()
+            .map(|m| format!("{} reproduces {} with {m}", general.name, special.name))
+    };
     let (verdict, witness) = match result {
         Err(e) => {
             notes.push(format!("analysis stopped: {e}"));
             (PairVerdict::Inconclusive, None)
         }
-        Ok((Some(true), Some(true))) => (PairVerdict::Indistinguishable, None),
+        Ok((Some(true), Some(true))) => (
+            PairVerdict::Indistinguishable,
+            via(b, a, &b_from_a).or_else(|| via(a, b, &a_from_b)),
+        ),
         Ok((Some(false), Some(false))) => (
             PairVerdict::Distinguishable,
             super::witness::distinguishing_coefficient(model, a, b, options, &budget),
@@ -145,14 +215,14 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
                 special: a.name.clone(),
                 general: b.name.clone(),
             },
-            None,
+            via(b, a, &b_from_a),
         ),
         Ok((Some(false), Some(true))) => (
             PairVerdict::Nested {
                 special: b.name.clone(),
                 general: a.name.clone(),
             },
-            None,
+            via(a, b, &a_from_b),
         ),
         Ok(_) => (PairVerdict::Inconclusive, None),
     };

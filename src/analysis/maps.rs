@@ -79,6 +79,21 @@ pub fn recognisable_solutions(
     qv: &[Q],
     budget: &Budget,
 ) -> Result<Option<Vec<Vec<Q>>>, Exceeded> {
+    let k = solved.system.nunknowns();
+    if qv.len() != k {
+        return Ok(None);
+    }
+    solutions_among(solved, qv, budget)
+}
+
+/// The solutions (unknowns only, sign conditions not applied) whose every
+/// coordinate is ±v for a value v of `values`, or 0.
+pub fn solutions_among(
+    solved: &Solved,
+    values: &[Q],
+    budget: &Budget,
+) -> Result<Option<Vec<Vec<Q>>>, Exceeded> {
+    let qv = values;
     let sys = &solved.system;
     let Some(quotient) = &solved.quotient else {
         return Ok(None);
@@ -88,7 +103,7 @@ pub fn recognisable_solutions(
     let mut cands: Vec<Vec<Q>> = Vec::with_capacity(k);
     for r in 0..k {
         let mu = quotient.value_polynomial(&crate::algebra::QPoly::q_var(n, r), budget)?;
-        let mut c: Vec<Q> = vec![qv[r].clone()];
+        let mut c: Vec<Q> = Vec::new();
         for qw in qv {
             for v in [qw.clone(), -qw.clone()] {
                 if !c.contains(&v) {
