@@ -294,7 +294,8 @@ fn decide_implicit(
     options: &Options,
     budget: &Budget,
 ) -> Result<Decision, Exceeded> {
-    use super::implicit::{implicit_system, min_order, surface_point};
+    use super::implicit::{implicit_system, surface_point};
+    use super::taylor::min_order;
     let np = state.params.len();
     let mut rng = Rng::for_task(options.seed, &format!("implicit|{}", state.name));
     let Some(point) = surface_point(model, state, &mut rng) else {

@@ -20,27 +20,6 @@ use std::collections::HashMap;
 
 type Q = BigRational;
 
-/// The minimum order of the paper's eq. (11) and (14): the smallest m with
-/// n_o * C(m + n_i, n_i) >= n - β.
-pub fn min_order(n_outputs: usize, n_inputs: usize, n_params: usize, beta: usize) -> u32 {
-    let needed = n_params.saturating_sub(beta) as u128;
-    if needed == 0 || n_outputs == 0 || n_inputs == 0 {
-        return 0;
-    }
-    let count = |m: u32| {
-        let mut c: u128 = 1;
-        for k in 1..=n_inputs as u128 {
-            c = c.saturating_mul(m as u128 + k) / k;
-        }
-        c.saturating_mul(n_outputs as u128)
-    };
-    let mut m = 0;
-    while count(m) < needed {
-        m += 1;
-    }
-    m
-}
-
 /// The jet ring: the state's variables, then y_{o,α} for 1 <= |α| <= order.
 struct Jets {
     n: usize,

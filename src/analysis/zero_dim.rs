@@ -18,15 +18,8 @@ type Q = BigRational;
 /// the largest set of variables containing the support of no leading
 /// monomial. `None` for the unit ideal.
 pub fn dimension(gb: &[QPoly], order: &MonomialOrder, nvars: usize) -> Option<usize> {
-    let leads: Vec<Vec<usize>> = gb
-        .iter()
-        .filter_map(|p| p.leading_term(order))
-        .map(|(m, _)| (0..nvars).filter(|&v| m.0[v] > 0).collect())
-        .collect();
-    if leads.iter().any(|s: &Vec<usize>| s.is_empty()) {
-        return None;
-    }
-    Some(max_independent(&leads, nvars).len())
+    let (d, _) = crate::algebra::ideal::dimension(gb, nvars, order);
+    usize::try_from(d).ok()
 }
 
 /// A largest independent set of variables modulo the leading monomials.
