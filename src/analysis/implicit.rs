@@ -112,17 +112,49 @@ impl Jets {
     }
 }
 
-/// Builds the identity system of order `order` for an implicit state.
-/// `q` holds the parameter-side values, `point` the values of the inputs,
-/// their trig and the outputs at (u0, y0). `None` when a derivative cannot
-/// be solved for (singular ∂F/∂y at the point).
-pub fn implicit_system(
-    model: &Model,
-    state: &StateModel,
-    q: &[Q],
-    point: &[Q],
-    order: u32,
-) -> Option<IdentitySystem> {
+/// Names a sensor-side variable independently of the state's indexing:
+/// an input or output (`Plain`), or the cos / sin of one.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum SensorKey {
+    Plain(VarKind),
+    Cos(VarKind),
+    Sin(VarKind),
+}
+
+/// The key of variable `v` when it is an input, an output or their trig.
+pub fn sensor_key(state: &StateModel, v: usize) -> Option<SensorKey> {
+    let plain = |w: usize| match state.vars[w].kind {
+        VarKind::Input(_) | VarKind::Output(_) => Some(state.vars[w].kind.clone()),
+        _ => None,
+    };
+    match state.vars[v].kind {
+        VarKind::Input(_) | VarKind::Output(_) => {
+            Some(SensorKey::Plain(state.vars[v].kind.clone()))
+        }
+        VarKind::Cos(w) => plain(w).map(SensorKey::Cos),
+        VarKind::Sin(w) => plain(w).map(SensorKey::Sin),
+        VarKind::Param(_) => None,
+    }
+}
+
+/// A state's output near a point (u0, y0): the sensor values there and the
+/// derivatives y_{j,α} (1 <= |α| <= order) of every output j, keyed by the
+/// model's names, so that another state can be asked to match them.
+#[derive(Clone, Debug)]
+pub struct JetPoint {
+    pub sensors: HashMap<SensorKey, Q>,
+    pub jets: HashMap<(usize, Vec<u32>), Q>,
+}
+
+/// The equations D^α F for every |α| <= order, in the jet ring.
+struct Derived {
+    jets: Jets,
+    outs: Vec<usize>,
+    fs: Vec<QPoly>,
+    derived: HashMap<Vec<u32>, Vec<QPoly>>,
+}
+
+fn derive_all(model: &Model, state: &StateModel, order: u32) -> Option<Derived> {
     let n = state.nvars();
     let ni = model.inputs.len();
     let outs: Vec<usize> = (0..model.outputs.len())
@@ -160,7 +192,52 @@ pub fn implicit_system(
         };
         derived.insert(a.clone(), polys);
     }
-    // The q side: jets of q's output at (u0, y0), order by order.
+    Some(Derived {
+        jets,
+        outs,
+        fs,
+        derived,
+    })
+}
+
+/// The jets of the output of the state at parameter values `q` (its
+/// parameter-side entries) through (u0, y0) (the other entries of `point`),
+/// solved order by order from J y_α = -(lower terms). `None` when ∂F/∂y is
+/// singular there.
+pub fn jet_point(
+    model: &Model,
+    state: &StateModel,
+    q: &[Q],
+    point: &[Q],
+    order: u32,
+) -> Option<JetPoint> {
+    let d = derive_all(model, state, order)?;
+    let values = jet_values(state, &d, q, point)?;
+    let n = state.nvars();
+    let mut sensors = HashMap::new();
+    for (v, x) in values.iter().enumerate().take(n) {
+        if let (Some(key), Some(x)) = (sensor_key(state, v), x) {
+            sensors.insert(key, x.clone());
+        }
+    }
+    let mut jets = HashMap::new();
+    for (j, &y) in d.outs.iter().enumerate() {
+        for a in &d.jets.alphas {
+            if a.iter().any(|&x| x > 0) {
+                jets.insert(
+                    (j, a.clone()),
+                    values[d.jets.index[&(y, a.clone())]].clone()?,
+                );
+            }
+        }
+    }
+    Some(JetPoint { sensors, jets })
+}
+
+fn jet_values(state: &StateModel, d: &Derived, q: &[Q], point: &[Q]) -> Option<Vec<Option<Q>>> {
+    let n = state.nvars();
+    let (jets, outs, derived) = (&d.jets, &d.outs, &d.derived);
+    let total = jets.total;
     let mut values: Vec<Option<Q>> = vec![None; total];
     for v in 0..n {
         values[v] = Some(if is_param_side(state, v) {
@@ -206,7 +283,60 @@ pub fn implicit_system(
             values[*u] = Some(s);
         }
     }
-    // The p side: every D^α F with the point and q's jets substituted.
+    Some(values)
+}
+
+/// Builds the identity system of order `order` for an implicit state.
+/// `q` holds the parameter-side values, `point` the values of the inputs,
+/// their trig and the outputs at (u0, y0). `None` when a derivative cannot
+/// be solved for (singular ∂F/∂y at the point).
+pub fn implicit_system(
+    model: &Model,
+    state: &StateModel,
+    q: &[Q],
+    point: &[Q],
+    order: u32,
+) -> Option<IdentitySystem> {
+    let d = derive_all(model, state, order)?;
+    let values = jet_values(state, &d, q, point)?;
+    system_for(state, &d, &values)
+}
+
+/// The system for `state`'s parameters to reproduce the output jets of
+/// `target` (another state's, or its own at another point) through order
+/// `order`. `None` when `target` lacks a value this state needs.
+pub fn jet_system(
+    model: &Model,
+    state: &StateModel,
+    target: &JetPoint,
+    order: u32,
+) -> Option<IdentitySystem> {
+    let d = derive_all(model, state, order)?;
+    let n = state.nvars();
+    let mut values: Vec<Option<Q>> = vec![None; d.jets.total];
+    for (v, slot) in values.iter_mut().enumerate().take(n) {
+        if let Some(key) = sensor_key(state, v) {
+            *slot = Some(target.sensors.get(&key)?.clone());
+        }
+    }
+    for (j, &y) in d.outs.iter().enumerate() {
+        for a in &d.jets.alphas {
+            if a.iter().any(|&x| x > 0) {
+                values[d.jets.index[&(y, a.clone())]] =
+                    Some(target.jets.get(&(j, a.clone()))?.clone());
+            }
+        }
+    }
+    system_for(state, &d, &values)
+}
+
+/// Every D^α F with the sensor values and jets substituted: equations in
+/// the state's unknown parameters.
+fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<IdentitySystem> {
+    let n = state.nvars();
+    let total = d.jets.total;
+    let (jets, outs, fs, derived) = (&d.jets, &d.outs, &d.fs, &d.derived);
+    let lift = |p: &QPoly| p.rename_vars(&(0..n).collect::<Vec<_>>(), total);
     let unknowns = unknown_vars(state);
     let k = unknowns.len();
     let subst = |f: &QPoly| -> QPoly {
@@ -258,6 +388,12 @@ pub fn implicit_system(
                     p
                 };
                 if !p.is_constant() {
+                    // Positive is also non-zero: saturating by it removes
+                    // complex components on its zero set (a degenerate conic
+                    // with r = 0, say) that no real answer can use.
+                    if !nonzero.contains(&p) {
+                        nonzero.push(p.clone());
+                    }
                     positive.push(p);
                 }
             }
