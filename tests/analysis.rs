@@ -146,6 +146,43 @@ fn reproducing_pairs_name_their_parameter_map() {
     );
 }
 
+/// Pairs whose output enters non-linearly are compared through the output
+/// jets at a generic point: a mismatch is a proof (exact), a match through
+/// finitely many orders is order-limited (`exact: false`).
+#[test]
+fn pairs_with_non_linear_outputs_compare_jets() {
+    let f = analyze(&load("arc_ellipse_line.contact"), &options());
+    let pair = |a: &str, b: &str| {
+        f.pairs
+            .iter()
+            .find(|p| p.states == [a.to_string(), b.to_string()])
+            .unwrap()
+    };
+    let nested = pair("arc", "ellipse");
+    assert_eq!(
+        nested.verdict,
+        PairVerdict::Nested {
+            special: "arc".into(),
+            general: "ellipse".into()
+        }
+    );
+    assert!(!nested.exact);
+    assert_eq!(
+        nested.witness.as_deref(),
+        Some("ellipse reproduces arc with a = a, b = b, c = 1, r = r")
+    );
+    for (a, b) in [("arc", "line"), ("ellipse", "line")] {
+        let p = pair(a, b);
+        assert_eq!(p.verdict, PairVerdict::Distinguishable, "{a}/{b}");
+        assert!(p.exact);
+        assert!(
+            p.witness.as_deref().unwrap().contains("through order 2"),
+            "{:?}",
+            p.witness
+        );
+    }
+}
+
 fn parse_model(text: &str) -> contact_lint::model::Model {
     let parsed = contact_lint::syntax::parse(text);
     let checked = contact_lint::model::check(&parsed.file);

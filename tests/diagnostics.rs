@@ -176,6 +176,7 @@ fn report() -> FileReport {
     FileReport {
         states: vec![first, second],
         pairs: vec![PairReport {
+            exact: true,
             states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
             verdict: PairVerdict::Indistinguishable,
             witness: None,
@@ -319,6 +320,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
         general: "vertex_on_edge".into(),
     };
     r.pairs.push(PairReport {
+        exact: true,
         states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
         verdict: PairVerdict::Inconclusive,
         witness: None,

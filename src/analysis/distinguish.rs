@@ -92,16 +92,13 @@ fn reproduces(
     options: &Options,
     budget: &Budget,
     notes: &mut Vec<String>,
-    correspondence: &mut Option<String>,
+    evidence: &mut Evidence,
 ) -> Result<Option<bool>, Exceeded> {
     let (Some(gs), Some(gg)) = (
         explicit_outputs(model, special),
         explicit_outputs(model, general),
     ) else {
-        notes.push(
-            "an output enters non-linearly; only explicit outputs are compared exactly".into(),
-        );
-        return Ok(None);
+        return reproduces_jets(model, special, general, options, budget, notes, evidence);
     };
     let mut rng = Rng::for_task(options.seed, &format!("{}|{}", special.name, general.name));
     let u_s = input_point(special, &mut rng);
@@ -130,7 +127,7 @@ fn reproduces(
     let (found, point) = exists_real(&sys, &known, &mut rng, budget)?;
     if found == Some(true) {
         if let Some(point) = point {
-            *correspondence = describe_correspondence(special, &p, &sys, &point);
+            evidence.map = describe_correspondence(special, &p, &sys, &point);
         }
     }
     if found.is_none() {
@@ -140,6 +137,96 @@ fn reproduces(
         ));
     }
     Ok(found)
+}
+
+/// What one direction of a pair found besides its answer.
+#[derive(Default)]
+struct Evidence {
+    /// How the general state's parameters write the special one's point.
+    map: Option<String>,
+    /// The answer rests on Taylor coefficients through this order only.
+    order_limited: Option<u32>,
+    /// No parameters matched the coefficients through this order.
+    failed_at: Option<u32>,
+}
+
+/// How many orders past the minimum the jets of a non-linear output are
+/// compared before "reproduces" is accepted (each must still be matched).
+const JET_ORDERS: u32 = 2;
+
+/// `reproduces` when an output enters non-linearly: the general state's
+/// parameters must match the special state's output jets at a generic point
+/// (u0, y0) of its output surface. A mismatch at some order is a proof
+/// (matching every coefficient is necessary); a match at every order
+/// through the minimum order + JET_ORDERS is accepted as order-limited.
+#[allow(clippy::too_many_arguments)]
+fn reproduces_jets(
+    model: &Model,
+    special: &StateModel,
+    general: &StateModel,
+    options: &Options,
+    budget: &Budget,
+    notes: &mut Vec<String>,
+    evidence: &mut Evidence,
+) -> Result<Option<bool>, Exceeded> {
+    use super::implicit::{jet_point, jet_system, surface_point};
+    let mut rng = Rng::for_task(
+        options.seed,
+        &format!("jets|{}|{}", special.name, general.name),
+    );
+    let Some(point) = surface_point(model, special, &mut rng) else {
+        notes.push(format!(
+            "no rational point on the output surface of {} was found",
+            special.name
+        ));
+        return Ok(None);
+    };
+    let k = super::identity::unknown_vars(general).len();
+    let beta = super::generic::param_equations(general).len();
+    let m0 = super::taylor::min_order(model.outputs.len(), model.inputs.len(), k, beta);
+    let known: Vec<Q> = (0..special.nvars())
+        .filter(|&v| is_param_side(special, v))
+        .map(|v| point[v].clone())
+        .collect();
+    // Lower orders are cheap and may already prove a mismatch; the answer
+    // "reproduces" comes from the top order (its equations include all
+    // lower ones).
+    let top = m0 + JET_ORDERS;
+    for m in 0..=top {
+        budget.check()?;
+        let Some(jets) = jet_point(model, special, &point, &point, m) else {
+            notes.push(format!(
+                "the output of {} is singular at the generic point",
+                special.name
+            ));
+            return Ok(None);
+        };
+        let Some(sys) = jet_system(model, general, &jets, m) else {
+            return Ok(None);
+        };
+        let (found, found_point) = exists_real(&sys, &known, &mut rng, budget)?;
+        match found {
+            Some(false) => {
+                evidence.failed_at = Some(m);
+                return Ok(Some(false));
+            }
+            None if m == top => {
+                notes.push(format!(
+                    "could not decide whether {} matches the Taylor coefficients of {} through order {m}",
+                    general.name, special.name
+                ));
+                return Ok(None);
+            }
+            Some(true) if m == top => {
+                if let Some(p) = found_point {
+                    evidence.map = describe_correspondence(special, &point, &sys, &p);
+                }
+            }
+            _ => {}
+        }
+    }
+    evidence.order_limited = Some(m0 + JET_ORDERS);
+    Ok(Some(true))
 }
 
 /// How `general`'s parameters at `point` (the identity system's unknowns)
@@ -152,14 +239,14 @@ fn describe_correspondence(
     sys: &IdentitySystem,
     point: &[Q],
 ) -> Option<String> {
-    use num_traits::Zero;
+    use num_traits::{Signed, Zero};
     let side: Vec<usize> = (0..special.nvars())
         .filter(|&v| is_param_side(special, v))
         .collect();
     let mut parts = Vec::new();
     for (r, value) in point.iter().enumerate().take(sys.nunknowns()) {
-        let rhs = if value.is_zero() {
-            "0".to_string()
+        let rhs = if value.is_zero() || value.abs() == Q::from_integer(1.into()) {
+            value.to_string()
         } else {
             // Prefer a variable of the same name (the same offset `d`).
             let same = side.iter().find(|&&w| {
@@ -186,16 +273,25 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
     let budget = fresh_budget(&options.budget);
     let mut notes = Vec::new();
     // How b's parameters write a's generic point, and conversely.
-    let (mut b_from_a, mut a_from_b) = (None, None);
+    let (mut ev_ab, mut ev_ba) = (Evidence::default(), Evidence::default());
     let result = (|| -> Result<(Option<bool>, Option<bool>), Exceeded> {
-        let ab = reproduces(model, a, b, options, &budget, &mut notes, &mut b_from_a)?;
-        let ba = reproduces(model, b, a, options, &budget, &mut notes, &mut a_from_b)?;
+        let ab = reproduces(model, a, b, options, &budget, &mut notes, &mut ev_ab)?;
+        let ba = reproduces(model, b, a, options, &budget, &mut notes, &mut ev_ba)?;
         Ok((ab, ba))
     })();
+    let (b_from_a, a_from_b) = (ev_ab.map.clone(), ev_ba.map.clone());
     let via = |general: &StateModel, special: &StateModel, map: &Option<String>| {
         map.as_ref()
             .map(|m| format!("{} reproduces {} with {m}", general.name, special.name))
     };
+    // A "reproduces" found from finitely many coefficients is order-limited.
+    let limited: Vec<(u32, &str, &str)> = [(&ev_ab, a, b), (&ev_ba, b, a)]
+        .iter()
+        .filter_map(|(e, s, g)| {
+            e.order_limited
+                .map(|m| (m, s.name.as_str(), g.name.as_str()))
+        })
+        .collect();
     let (verdict, witness) = match result {
         Err(e) => {
             notes.push(format!("analysis stopped: {e}"));
@@ -207,7 +303,14 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         ),
         Ok((Some(false), Some(false))) => (
             PairVerdict::Distinguishable,
-            super::witness::distinguishing_coefficient(model, a, b, options, &budget),
+            super::witness::distinguishing_coefficient(model, a, b, options, &budget).or_else(|| {
+                ev_ab.failed_at.zip(ev_ba.failed_at).map(|(m1, m2)| {
+                    format!(
+                        "no parameters of {} match the Taylor coefficients of {} through order {m1}, nor of {} those of {} through order {m2}",
+                        b.name, a.name, a.name, b.name
+                    )
+                })
+            }),
         ),
         // `b` reproduces `a`'s outputs: `a` is the special case.
         Ok((Some(true), Some(false))) => (
@@ -226,10 +329,24 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         ),
         Ok(_) => (PairVerdict::Inconclusive, None),
     };
+    // Only a verdict that used a "reproduces" rests on finitely many orders.
+    let uses_limited = match &verdict {
+        PairVerdict::Indistinguishable => !limited.is_empty(),
+        PairVerdict::Nested { special, .. } => limited.iter().any(|(_, s, _)| s == special),
+        _ => false,
+    };
+    if uses_limited {
+        for (m, s, g) in &limited {
+            notes.push(format!(
+                "order-limited: an output enters non-linearly; {g} matches the Taylor coefficients of {s} through order {m}"
+            ));
+        }
+    }
     PairReport {
         states: [a.name.clone(), b.name.clone()],
         verdict,
         witness,
+        exact: !uses_limited,
         notes,
     }
 }

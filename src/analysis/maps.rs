@@ -9,7 +9,7 @@ use super::zero_dim::vanishes_uni;
 use crate::algebra::{Budget, Exceeded};
 use crate::model::{StateModel, VarKind};
 use num_rational::BigRational;
-use num_traits::{Signed, Zero};
+use num_traits::{One, Signed, Zero};
 
 type Q = BigRational;
 
@@ -111,8 +111,12 @@ pub fn solutions_among(
                 }
             }
         }
-        if !c.contains(&Q::zero()) {
-            c.push(Q::zero());
+        // 0 and ±1 as well: a parameter fixed by the other state's form
+        // (c = 1 for a circle seen as an ellipse).
+        for v in [Q::zero(), Q::one(), -Q::one()] {
+            if !c.contains(&v) {
+                c.push(v);
+            }
         }
         c.retain(|v| vanishes_uni(&mu, v));
         cands.push(c);

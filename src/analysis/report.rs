@@ -122,6 +122,10 @@ pub struct PairReport {
     pub verdict: PairVerdict,
     /// The first coefficient that cannot match, or the parameter map.
     pub witness: Option<String>,
+    /// False when the verdict rests on Taylor coefficients through a finite
+    /// order only (an output enters non-linearly and a state reproduced
+    /// the other's jets as far as they were compared).
+    pub exact: bool,
     pub notes: Vec<String>,
 }
 

@@ -71,6 +71,7 @@ fn file_json(f: &Linted) -> Value {
                 "states": p.states,
                 "verdict": p.verdict.as_str(),
                 "witness": p.witness,
+                "exact": p.exact,
                 "notes": p.notes,
             });
             if let PairVerdict::Nested { special, general } = &p.verdict {

@@ -44,7 +44,17 @@ pub fn from_report(
         let (Some(sa), Some(sb)) = (find_state(model, a), find_state(model, b)) else {
             continue;
         };
-        let witness = pr.witness.as_ref().map(|w| format!("witness: {w}"));
+        let mut help: Vec<String> = pr.witness.iter().map(|w| format!("witness: {w}")).collect();
+        if !pr.exact {
+            // The verdict rests on finitely many Taylor orders: say so.
+            help.extend(
+                pr.notes
+                    .iter()
+                    .filter(|n| n.starts_with("order-limited"))
+                    .cloned(),
+            );
+        }
+        let witness = (!help.is_empty()).then(|| help.join("\n"));
         match &pr.verdict {
             PairVerdict::Distinguishable => {}
             PairVerdict::Indistinguishable => {
