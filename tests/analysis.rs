@@ -190,6 +190,49 @@ fn parse_model(text: &str) -> contact_lint::model::Model {
     checked.model
 }
 
+/// Every fix the tool offers, written into the file (after the state's
+/// last `param` line) and analysed afresh, makes the state global: the
+/// suggestion's check and a full re-analysis at another point agree.
+#[test]
+fn every_offered_sign_fix_makes_its_state_global() {
+    let dir = format!("{}/examples", env!("CARGO_MANIFEST_DIR"));
+    let mut offered = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().and_then(|e| e.to_str()) != Some("contact") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let m = parse_model(&text);
+        let report = analyze(&m, &options());
+        for (state, r) in m.states.iter().zip(&report.states) {
+            let Some(fix) = &r.suggestion else { continue };
+            offered += 1;
+            // Insert the assumption as the state's first member.
+            let open = text[state.name_span.end..].find('{').unwrap() + state.name_span.end + 1;
+            let fixed = format!("{}\n    {}\n{}", &text[..open], fix.text, &text[open..]);
+            let m2 = parse_model(&fixed);
+            let again = contact_lint::analysis::analyze(
+                &m2,
+                &Options {
+                    seed: 7,
+                    ..options()
+                },
+            );
+            let r2 = &again.states[m.states.iter().position(|s| s.name == state.name).unwrap()];
+            assert_eq!(
+                r2.identifiability,
+                Identifiability::Global,
+                "{}: {} with `{}`",
+                path.display(),
+                state.name,
+                fix.text
+            );
+        }
+    }
+    assert!(offered >= 3, "fixes offered: {offered}");
+}
+
 #[test]
 fn states_without_a_real_point_are_inconsistent() {
     let m = parse_model(

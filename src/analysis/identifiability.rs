@@ -593,12 +593,14 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         }
     }
     if d.verdict == Identifiability::Local {
+        let known = d.solved.as_ref().zip(d.q.as_deref());
         report.suggestion = suggest_sign(
             model,
             state,
             options,
             &report.params,
             report.solutions.unwrap_or(0),
+            known,
         );
     }
     report
@@ -612,6 +614,7 @@ fn suggest_sign(
     options: &Options,
     params: &[ParamReport],
     solutions: u64,
+    known: Option<(&Solved, &[Q])>,
 ) -> Option<SuggestedAssumption> {
     // Every non-trivial solution must be recognised and send this
     // parameter to its negative: then its sign separates q from all of them
@@ -630,6 +633,13 @@ fn suggest_sign(
             continue;
         }
         for rel in [Relation::Positive, Relation::Negative] {
+            if let Some(global) = known.and_then(|(solved, q)| global_with_sign(solved, q, v, rel))
+            {
+                if global {
+                    return Some(suggestion(params, p, rel));
+                }
+                continue;
+            }
             let mut s = state.clone();
             s.assumptions.push(Assumption {
                 poly: QPoly::q_var(state.nvars(), v),
@@ -639,19 +649,46 @@ fn suggest_sign(
             });
             let d = decide(model, &s, options);
             if d.verdict == Identifiability::Global {
-                let fixes = params
-                    .iter()
-                    .filter(|p| p.identifiability == Identifiability::Local)
-                    .map(|p| p.name.clone())
-                    .collect();
-                return Some(SuggestedAssumption {
-                    text: format!("assume {} {} 0", p.name, rel.symbol()),
-                    fixes,
-                });
+                return Some(suggestion(params, p, rel));
             }
         }
     }
     None
+}
+
+fn suggestion(params: &[ParamReport], p: &ParamReport, rel: Relation) -> SuggestedAssumption {
+    let fixes = params
+        .iter()
+        .filter(|p| p.identifiability == Identifiability::Local)
+        .map(|p| p.name.clone())
+        .collect();
+    SuggestedAssumption {
+        text: format!("assume {} {} 0", p.name, rel.symbol()),
+        fixes,
+    }
+}
+
+/// The decision with `assume x > 0` (or `< 0`) added, for parameter
+/// variable `v`, without recomputing: when the generic point q already has
+/// that sign it is a generic point of the restricted state too (the
+/// assumption is an open condition), and its S(q) is the known exact
+/// solutions that keep the sign. `None` when that shortcut does not apply.
+fn global_with_sign(solved: &Solved, q: &[Q], v: usize, rel: Relation) -> Option<bool> {
+    let r = solved.system.ring_index(v)?;
+    let sign_ok = |x: &Q| match rel {
+        Relation::Positive => x.is_positive(),
+        Relation::Negative => x.is_negative(),
+        _ => false,
+    };
+    if !sign_ok(q.get(v)?) {
+        return None;
+    }
+    let points = solved.points.get()?.as_ref()?;
+    let kept = points
+        .iter()
+        .filter(|p| super::maps::satisfies_signs(solved, p) && sign_ok(&p[r]))
+        .count();
+    Some(kept == 1)
 }
 
 /// Identifiable combinations of the unidentifiable parameters: the
