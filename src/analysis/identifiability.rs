@@ -766,7 +766,7 @@ pub fn input_coefficients(state: &StateModel, p: &QPoly) -> Vec<QPoly> {
             _ => None,
         })
         .collect();
-    let p = super::identity::reduce_trig(p, &pairs);
+    let p = super::trig_form::reduce_sin_squares(p, &pairs);
     let mut groups: std::collections::BTreeMap<Vec<u32>, Vec<(crate::algebra::Monomial, Q)>> =
         Default::default();
     for (m, c) in p.terms() {

@@ -277,7 +277,7 @@ pub fn identity_system(
         let nf = map_state(fixed.state, fixed.point, nf);
         let df = map_state(fixed.state, fixed.point, df);
         let e = nt.mul(&df).sub(&nf.mul(&dt));
-        let e = reduce_trig(&e, &pairs);
+        let e = super::trig_form::reduce_sin_squares(&e, &pairs);
         let mut by_input: BTreeMap<Vec<u32>, Vec<(Monomial, Q)>> = BTreeMap::new();
         for (m, c) in e.terms() {
             let mut key = vec![o as u32];
@@ -399,34 +399,6 @@ pub fn identity_system(
         notes,
         coefficient_count,
     }
-}
-
-/// Replaces every sin^2 by 1 - cos^2 for the given (cos, sin) variable
-/// pairs, so the result is a unique representative modulo the identities.
-pub fn reduce_trig(p: &QPoly, pairs: &[(usize, usize)]) -> QPoly {
-    let n = p.nvars();
-    let mut acc = p.clone();
-    for &(c, s) in pairs {
-        if acc.degree_in(s) < 2 {
-            continue;
-        }
-        let one = QPoly::from_i64(n, 1);
-        let one_minus_c2 = one.sub(&QPoly::q_var(n, c).pow(2));
-        let mut out = QPoly::zero(n);
-        for (m, coef) in acc.terms() {
-            let e = m.0[s];
-            if e < 2 {
-                out = out.add(&QPoly::monomial(m.clone(), coef.clone()));
-                continue;
-            }
-            let mut rest = m.0.clone();
-            rest[s] = e % 2;
-            let t = QPoly::monomial(Monomial(rest), coef.clone()).mul(&one_minus_c2.pow(e / 2));
-            out = out.add(&t);
-        }
-        acc = out;
-    }
-    acc
 }
 
 /// Whether variable `v` of the unknown state is an input-side variable

@@ -64,39 +64,8 @@ impl TrigPairs {
 
     /// The normal form of `p`: no `sin(x)^2` left.
     pub fn normal_form(&self, p: &QPoly) -> QPoly {
-        let needs = p
-            .terms()
-            .iter()
-            .any(|(m, _)| self.pairs.iter().any(|&(_, s, _)| m.0[s] >= 2));
-        if !needs {
-            return p.clone();
-        }
-        let n = p.nvars();
-        // (1 - cos^2)^k, cached per pair and k.
-        let mut powers: HashMap<(usize, u32), QPoly> = HashMap::new();
-        let mut out = QPoly::zero(n);
-        for (m, c) in p.terms() {
-            let mut e = m.0.clone();
-            let mut t = QPoly::monomial(Monomial::one(n), c.clone());
-            for (i, &(cv, sv, _)) in self.pairs.iter().enumerate() {
-                let k = e[sv] / 2;
-                if k == 0 {
-                    continue;
-                }
-                e[sv] %= 2;
-                let f = powers
-                    .entry((i, k))
-                    .or_insert_with(|| {
-                        QPoly::from_i64(n, 1)
-                            .sub(&QPoly::q_var(n, cv).pow(2))
-                            .pow(k)
-                    })
-                    .clone();
-                t = t.mul(&f);
-            }
-            out = out.add(&t.mul_term(&Monomial(e), &num_traits::One::one()));
-        }
-        out
+        let cs: Vec<(usize, usize)> = self.pairs.iter().map(|&(c, s, _)| (c, s)).collect();
+        reduce_sin_squares(p, &cs)
     }
 
     /// Whether `p ≡ 0` modulo the identities.
@@ -123,6 +92,44 @@ impl TrigPairs {
     pub fn equiv(&self, a: &RatFunc, b: &RatFunc) -> bool {
         self.is_zero(&a.num().mul(b.den()).sub(&b.num().mul(a.den())))
     }
+}
+
+/// The normal form of `p` modulo cos^2 + sin^2 = 1 for each `(cos var,
+/// sin var)` pair: every sin^2 replaced by 1 - cos^2, so no sin^2 is left.
+pub fn reduce_sin_squares(p: &QPoly, pairs: &[(usize, usize)]) -> QPoly {
+    let needs = p
+        .terms()
+        .iter()
+        .any(|(m, _)| pairs.iter().any(|&(_, s)| m.0[s] >= 2));
+    if !needs {
+        return p.clone();
+    }
+    let n = p.nvars();
+    // (1 - cos^2)^k, cached per pair and k.
+    let mut powers: HashMap<(usize, u32), QPoly> = HashMap::new();
+    let mut out = QPoly::zero(n);
+    for (m, c) in p.terms() {
+        let mut e = m.0.clone();
+        let mut t = QPoly::monomial(Monomial::one(n), c.clone());
+        for (i, &(cv, sv)) in pairs.iter().enumerate() {
+            let k = e[sv] / 2;
+            if k == 0 {
+                continue;
+            }
+            e[sv] %= 2;
+            let f = powers
+                .entry((i, k))
+                .or_insert_with(|| {
+                    QPoly::from_i64(n, 1)
+                        .sub(&QPoly::q_var(n, cv).pow(2))
+                        .pow(k)
+                })
+                .clone();
+            t = t.mul(&f);
+        }
+        out = out.add(&t.mul_term(&Monomial(e), &num_traits::One::one()));
+    }
+    out
 }
 
 #[cfg(test)]
