@@ -11,7 +11,7 @@
 
 use super::generic::{is_input_side, is_param_side, param_equations};
 use crate::algebra::{Monomial, QPoly};
-use crate::model::{EquationKind, Model, StateModel, VarKind};
+use crate::model::{Model, StateModel, VarKind};
 use crate::syntax::ast::Relation;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -43,100 +43,15 @@ pub fn input_key(state: &StateModel, v: usize) -> Option<InputKey> {
 }
 
 /// The outputs as fractions `num / den` in the state's ring, when every
-/// output enters the sensor equations linearly. Uses the input-output
-/// form when it is available, else solves the linear system itself
-/// (Cramer's rule).
+/// output enters the sensor equations linearly (the explicit input-output
+/// form, see `io_form`).
 pub fn explicit_outputs(model: &Model, state: &StateModel) -> Option<Vec<(QPoly, QPoly)>> {
-    if let Ok(form) = super::io_form::input_output_form(model, state) {
-        return form.explicit.map(|g| {
-            g.iter()
-                .map(|r| (r.num().clone(), r.den().clone()))
-                .collect()
-        });
-    }
-    linear_outputs(model, state)
-}
-
-/// Solves the sensor equations for the outputs when they enter linearly.
-pub fn linear_outputs(model: &Model, state: &StateModel) -> Option<Vec<(QPoly, QPoly)>> {
-    let n = state.nvars();
-    let m = model.outputs.len();
-    let outs: Vec<usize> = (0..m)
-        .map(|j| state.var_index(&VarKind::Output(j)))
-        .collect::<Option<_>>()?;
-    // Trig of an output makes it non-linear.
-    if state.vars.iter().any(|v| match v.kind {
-        VarKind::Cos(j) | VarKind::Sin(j) => outs.contains(&j),
-        _ => false,
-    }) {
-        return None;
-    }
-    let eqs: Vec<&QPoly> = state
-        .equations
-        .iter()
-        .filter(|e| e.kind == EquationKind::Sensor)
-        .map(|e| &e.poly)
-        .collect();
-    if eqs.len() != m {
-        return None;
-    }
-    // F_k = Σ_j A_kj y_j + B_k.
-    let mut a = vec![vec![QPoly::zero(n); m]; m];
-    let mut b = vec![QPoly::zero(n); m];
-    for (k, f) in eqs.iter().enumerate() {
-        for (mono, c) in f.terms() {
-            let ys: Vec<usize> = (0..m).filter(|&j| mono.0[outs[j]] > 0).collect();
-            match ys.as_slice() {
-                [] => b[k] = b[k].add(&QPoly::monomial(mono.clone(), c.clone())),
-                [j] if mono.0[outs[*j]] == 1 => {
-                    let mut e = mono.0.clone();
-                    e[outs[*j]] = 0;
-                    a[k][*j] = a[k][*j].add(&QPoly::monomial(Monomial(e), c.clone()));
-                }
-                _ => return None,
-            }
-        }
-    }
-    let det = determinant(&a);
-    if det.is_zero() {
-        return None;
-    }
-    let mut out = Vec::with_capacity(m);
-    for j in 0..m {
-        let mut aj = a.clone();
-        for k in 0..m {
-            aj[k][j] = b[k].neg();
-        }
-        out.push((determinant(&aj), det.clone()));
-    }
-    Some(out)
-}
-
-fn determinant(a: &[Vec<QPoly>]) -> QPoly {
-    let m = a.len();
-    if m == 1 {
-        return a[0][0].clone();
-    }
-    let n = a[0][0].nvars();
-    let mut acc = QPoly::zero(n);
-    for j in 0..m {
-        if a[0][j].is_zero() {
-            continue;
-        }
-        let minor: Vec<Vec<QPoly>> = a[1..]
-            .iter()
-            .map(|row| {
-                row.iter()
-                    .enumerate()
-                    .filter(|(c, _)| *c != j)
-                    .map(|(_, p)| p.clone())
-                    .collect()
-            })
-            .collect();
-        let t = a[0][j].mul(&determinant(&minor));
-        acc = if j % 2 == 0 { acc.add(&t) } else { acc.sub(&t) };
-    }
-    acc
+    let form = super::io_form::input_output_form(model, state).ok()?;
+    form.explicit.map(|g| {
+        g.iter()
+            .map(|r| (r.num().clone(), r.den().clone()))
+            .collect()
+    })
 }
 
 /// The unknowns of a state: its parameter-side variables, leaving out the
