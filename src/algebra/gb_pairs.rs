@@ -4,40 +4,9 @@
 use super::monomial::MonomialOrder;
 use std::cmp::Ordering;
 
-/// Compares exponent vectors in `order` (the same result as
-/// `MonomialOrder::cmp`, without building `Monomial`s).
+/// Compares exponent vectors in `order` (see `MonomialOrder::cmp_exponents`).
 pub fn cmp_exps(order: &MonomialOrder, a: &[u32], b: &[u32]) -> Ordering {
-    match order {
-        MonomialOrder::Lex => a.cmp(b),
-        MonomialOrder::Grevlex => grevlex(a, b),
-        MonomialOrder::Blocks(sizes) => {
-            let mut start = 0;
-            for &s in sizes {
-                let end = (start + s).min(a.len());
-                let o = grevlex(&a[start..end], &b[start..end]);
-                if o != Ordering::Equal {
-                    return o;
-                }
-                start = end;
-            }
-            Ordering::Equal
-        }
-    }
-}
-
-fn grevlex(a: &[u32], b: &[u32]) -> Ordering {
-    let da: u64 = a.iter().map(|&e| e as u64).sum();
-    let db: u64 = b.iter().map(|&e| e as u64).sum();
-    match da.cmp(&db) {
-        Ordering::Equal => {}
-        o => return o,
-    }
-    for (x, y) in a.iter().zip(b).rev() {
-        if x != y {
-            return y.cmp(x);
-        }
-    }
-    Ordering::Equal
+    order.cmp_exponents(a, b)
 }
 
 pub fn divides(a: &[u32], b: &[u32]) -> bool {

@@ -85,14 +85,20 @@ impl MonomialOrder {
     }
 
     pub fn cmp(&self, a: &Monomial, b: &Monomial) -> Ordering {
+        self.cmp_exponents(&a.0, &b.0)
+    }
+
+    /// The same comparison on raw exponent vectors (the Gröbner engines'
+    /// inner loops keep exponents as slices).
+    pub fn cmp_exponents(&self, a: &[u32], b: &[u32]) -> Ordering {
         match self {
-            MonomialOrder::Lex => a.0.cmp(&b.0),
-            MonomialOrder::Grevlex => grevlex(&a.0, &b.0),
+            MonomialOrder::Lex => a.cmp(b),
+            MonomialOrder::Grevlex => grevlex(a, b),
             MonomialOrder::Blocks(sizes) => {
                 let mut start = 0;
                 for &s in sizes {
-                    let end = (start + s).min(a.0.len());
-                    let o = grevlex(&a.0[start..end], &b.0[start..end]);
+                    let end = (start + s).min(a.len());
+                    let o = grevlex(&a[start..end], &b[start..end]);
                     if o != Ordering::Equal {
                         return o;
                     }

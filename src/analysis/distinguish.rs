@@ -83,22 +83,43 @@ pub fn exists_real(
     }
 }
 
+/// One direction of a pair: can `general` reproduce `special`?
+#[derive(Clone, Copy)]
+struct Direction<'a> {
+    model: &'a Model,
+    special: &'a StateModel,
+    general: &'a StateModel,
+    options: &'a Options,
+    budget: &'a Budget,
+}
+
+/// The values of a state's parameter-side variables at a point.
+fn param_side_values(state: &StateModel, point: &[Q]) -> Vec<Q> {
+    (0..state.nvars())
+        .filter(|&v| is_param_side(state, v))
+        .map(|v| point[v].clone())
+        .collect()
+}
+
 /// Can state `general` reproduce the output of `special` at a generic
 /// point of `special`?
 fn reproduces(
-    model: &Model,
-    special: &StateModel,
-    general: &StateModel,
-    options: &Options,
-    budget: &Budget,
+    d: &Direction,
     notes: &mut Vec<String>,
     evidence: &mut Evidence,
 ) -> Result<Option<bool>, Exceeded> {
+    let Direction {
+        model,
+        special,
+        general,
+        options,
+        budget,
+    } = *d;
     let (Some(gs), Some(gg)) = (
         explicit_outputs(model, special),
         explicit_outputs(model, general),
     ) else {
-        return reproduces_jets(model, special, general, options, budget, notes, evidence);
+        return reproduces_jets(d, notes, evidence);
     };
     let mut rng = Rng::for_task(options.seed, &format!("{}|{}", special.name, general.name));
     let u_s = input_point(special, &mut rng);
@@ -120,10 +141,7 @@ fn reproduces(
         },
         &u_g,
     );
-    let known: Vec<Q> = (0..special.nvars())
-        .filter(|&v| is_param_side(special, v))
-        .map(|v| p[v].clone())
-        .collect();
+    let known = param_side_values(special, &p);
     let (found, point) = exists_real(&sys, &known, &mut rng, budget)?;
     if found == Some(true) {
         if let Some(point) = point {
@@ -159,16 +177,13 @@ const JET_ORDERS: u32 = 2;
 /// (u0, y0) of its output surface. A mismatch at some order is a proof
 /// (matching every coefficient is necessary); a match at every order
 /// through the minimum order + JET_ORDERS is accepted as order-limited.
-#[allow(clippy::too_many_arguments)]
 fn reproduces_jets(
-    model: &Model,
-    special: &StateModel,
-    general: &StateModel,
-    options: &Options,
-    budget: &Budget,
+    d: &Direction,
     notes: &mut Vec<String>,
     evidence: &mut Evidence,
 ) -> Result<Option<bool>, Exceeded> {
+    let (model, special, general) = (d.model, d.special, d.general);
+    let (options, budget) = (d.options, d.budget);
     use super::implicit::{jet_point, jet_system, surface_point};
     let mut rng = Rng::for_task(
         options.seed,
@@ -184,10 +199,7 @@ fn reproduces_jets(
     let k = super::identity::unknown_vars(general).len();
     let beta = super::generic::param_equations(general).len();
     let m0 = super::taylor::min_order(model.outputs.len(), model.inputs.len(), k, beta);
-    let known: Vec<Q> = (0..special.nvars())
-        .filter(|&v| is_param_side(special, v))
-        .map(|v| point[v].clone())
-        .collect();
+    let known = param_side_values(special, &point);
     // Lower orders are cheap and may already prove a mismatch; the answer
     // "reproduces" comes from the top order (its equations include all
     // lower ones).
@@ -275,8 +287,15 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
     // How b's parameters write a's generic point, and conversely.
     let (mut ev_ab, mut ev_ba) = (Evidence::default(), Evidence::default());
     let result = (|| -> Result<(Option<bool>, Option<bool>), Exceeded> {
-        let ab = reproduces(model, a, b, options, &budget, &mut notes, &mut ev_ab)?;
-        let ba = reproduces(model, b, a, options, &budget, &mut notes, &mut ev_ba)?;
+        let direction = |special, general| Direction {
+            model,
+            special,
+            general,
+            options,
+            budget: &budget,
+        };
+        let ab = reproduces(&direction(a, b), &mut notes, &mut ev_ab)?;
+        let ba = reproduces(&direction(b, a), &mut notes, &mut ev_ba)?;
         Ok((ab, ba))
     })();
     let (b_from_a, a_from_b) = (ev_ab.map.clone(), ev_ba.map.clone());
