@@ -86,12 +86,15 @@ pub(crate) fn analyze_with(
     pair: impl Fn(&crate::model::StateModel, &crate::model::StateModel) -> PairReport + Sync,
 ) -> FileReport {
     let n = model.states.len();
-    let mut tasks: Vec<Task> = (0..n).map(Task::State).collect();
+    // Pairs first: each compares two states, so it usually takes longest,
+    // and starting it early shortens the critical path.
+    let mut tasks: Vec<Task> = Vec::new();
     for i in 0..n {
         for j in i + 1..n {
             tasks.push(Task::Pair(i, j));
         }
     }
+    tasks.extend((0..n).map(Task::State));
     enum Done {
         State(StateReport),
         Pair(PairReport),
