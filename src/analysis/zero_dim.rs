@@ -7,6 +7,8 @@
 //! over Q, so every count is exact.
 
 use crate::algebra::groebner::reduce;
+use crate::algebra::real_roots::real_roots;
+use crate::algebra::univariate::UPoly;
 use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly};
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
@@ -249,14 +251,14 @@ impl Quotient {
             .collect::<Result<_, _>>()?;
         let one = QPoly::from_i64(self.nvars, 1);
         let mut out = Vec::new();
-        for r in roots {
+        for r in roots.iter().cloned() {
             budget.check()?;
             let attained = match &r {
                 RealValue::Exact(v) => {
                     // Points where f = v: f - v vanishes, so count points
                     // where (f - v)^2 is not positive... use the interval
                     // trick with a tiny interval instead.
-                    let eps = tiny_gap(&mu, v);
+                    let eps = gap_around(&roots, v);
                     let lo = v - &eps;
                     let hi = v + &eps;
                     self.attained_in(f, &lo, &hi, &one, &mut mats, budget)?
@@ -421,14 +423,8 @@ pub fn char_poly(m: &Matrix, budget: &Budget) -> Result<Vec<Q>, Exceeded> {
     Ok(c)
 }
 
-// ---- univariate polynomials, coefficients from degree 0 up ----
-
-fn trim(mut p: Vec<Q>) -> Vec<Q> {
-    while p.last().is_some_and(|c| c.is_zero()) {
-        p.pop();
-    }
-    p
-}
+// ---- univariate polynomials (coefficients from degree 0 up), through
+// algebra::univariate and algebra::real_roots ----
 
 /// Whether the univariate `p` (coefficients from degree 0 up) vanishes at
 /// `x = a/b`: Horner on the integers sum c_i L a^i b^(d-i), with L the lcm
@@ -449,192 +445,50 @@ pub fn vanishes_uni(p: &[Q], x: &Q) -> bool {
     acc.is_zero()
 }
 
-pub fn eval_uni(p: &[Q], x: &Q) -> Q {
-    let mut acc = Q::zero();
-    for c in p.iter().rev() {
-        acc = acc * x + c;
-    }
-    acc
-}
-
-fn derivative_uni(p: &[Q]) -> Vec<Q> {
-    trim(
-        p.iter()
-            .enumerate()
-            .skip(1)
-            .map(|(i, c)| c * Q::from_integer((i as i64).into()))
-            .collect(),
-    )
-}
-
-fn rem_uni(a: &[Q], b: &[Q]) -> Vec<Q> {
-    let mut r = trim(a.to_vec());
-    let b = trim(b.to_vec());
-    let db = b.len() - 1;
-    let lb = b[db].clone();
-    while r.len() > db && !r.is_empty() {
-        let dr = r.len() - 1;
-        let f = &r[dr] / &lb;
-        for i in 0..=db {
-            let t = &f * &b[i];
-            r[dr - db + i] -= t;
-        }
-        r = trim(r);
-    }
-    r
-}
-
-fn div_uni(a: &[Q], b: &[Q]) -> Vec<Q> {
-    let mut r = trim(a.to_vec());
-    let b = trim(b.to_vec());
-    let db = b.len() - 1;
-    if r.len() <= db {
-        return vec![];
-    }
-    let mut q = vec![Q::zero(); r.len() - db];
-    while r.len() > db {
-        let dr = r.len() - 1;
-        let f = &r[dr] / &b[db];
-        for i in 0..=db {
-            let t = &f * &b[i];
-            r[dr - db + i] -= t;
-        }
-        q[dr - db] = f;
-        r.pop();
-        r = trim(r);
-    }
-    q
-}
-
-fn gcd_uni(a: &[Q], b: &[Q]) -> Vec<Q> {
-    let mut a = trim(a.to_vec());
-    let mut b = trim(b.to_vec());
-    while !b.is_empty() {
-        let r = rem_uni(&a, &b);
-        a = b;
-        b = r;
-    }
-    if let Some(l) = a.last().cloned() {
-        a.iter_mut().for_each(|c| *c = &*c / &l);
-    }
-    a
-}
-
 /// The square-free part (monic).
 pub fn squarefree(p: &[Q]) -> Vec<Q> {
-    let p = trim(p.to_vec());
-    if p.len() <= 2 {
-        return p;
-    }
-    let g = gcd_uni(&p, &derivative_uni(&p));
-    let s = div_uni(&p, &g);
-    let l = s.last().cloned().unwrap_or_else(Q::one);
-    s.iter().map(|c| c / &l).collect()
+    UPoly::from_coeffs(p.to_vec())
+        .squarefree_part()
+        .coeffs()
+        .to_vec()
 }
 
-fn sturm_chain(p: &[Q]) -> Vec<Vec<Q>> {
-    let mut chain = vec![trim(p.to_vec()), derivative_uni(p)];
-    loop {
-        let n = chain.len();
-        if chain[n - 1].is_empty() {
-            chain.pop();
-            break;
-        }
-        let r = rem_uni(&chain[n - 2], &chain[n - 1]);
-        if r.is_empty() {
-            break;
-        }
-        chain.push(r.into_iter().map(|c| -c).collect());
-    }
-    chain
-}
-
-fn sign_changes(chain: &[Vec<Q>], x: &Q) -> usize {
-    let signs: Vec<bool> = chain
-        .iter()
-        .map(|p| eval_uni(p, x))
-        .filter(|v| !v.is_zero())
-        .map(|v| v.is_positive())
-        .collect();
-    signs.windows(2).filter(|w| w[0] != w[1]).count()
-}
-
-/// Isolates the real roots of a square-free polynomial: exact rationals
-/// where a bisection point hits a root, otherwise open intervals with
-/// non-root endpoints, each holding exactly one root; ascending.
+/// The real roots of `p`, ascending: exact rationals where known, otherwise
+/// open intervals each holding exactly one root.
 pub fn isolate_real_roots(p: &[Q], budget: &Budget) -> Result<Vec<RealValue>, Exceeded> {
-    let p = trim(p.to_vec());
-    if p.len() <= 1 {
-        return Ok(vec![]);
+    let mut roots = real_roots(&UPoly::from_coeffs(p.to_vec()), budget)?;
+    let mut out = Vec::with_capacity(roots.len());
+    for r in &mut roots {
+        // Rational roots exactly: nicer to print and to compare.
+        out.push(match r.settle_rational(budget)? {
+            true => RealValue::Exact(r.as_rational().expect("settled").clone()),
+            false => RealValue::Interval(r.interval().lo.clone(), r.interval().hi.clone()),
+        });
     }
-    let lead = p.last().unwrap().abs();
-    let bound = Q::one()
-        + p.iter()
-            .map(|c| c.abs() / &lead)
-            .fold(Q::zero(), |a, b| a.max(b));
-    let chain = sturm_chain(&p);
-    let mut out = Vec::new();
-    let mut stack = vec![(-bound.clone(), bound)];
-    while let Some((a, b)) = stack.pop() {
-        budget.check()?;
-        // Roots in (a, b]; endpoints are never roots here.
-        let n = sign_changes(&chain, &a) - sign_changes(&chain, &b);
-        match n {
-            0 => {}
-            1 => out.push(RealValue::Interval(a, b)),
-            _ => {
-                let mid = (&a + &b) / Q::from_integer(2.into());
-                if vanishes_uni(&p, &mid) {
-                    out.push(RealValue::Exact(mid.clone()));
-                    let g = tiny_gap(&p, &mid);
-                    stack.push((&mid + &g, b));
-                    stack.push((a, &mid - &g));
-                } else {
-                    stack.push((mid.clone(), b));
-                    stack.push((a, mid));
-                }
-            }
-        }
-    }
-    // Exact roots for linear factors give nicer output.
-    let mut out: Vec<RealValue> = out
-        .into_iter()
-        .map(|r| match r {
-            RealValue::Interval(a, b) if p.len() == 2 => {
-                let _ = (a, b);
-                RealValue::Exact(-&p[0] / &p[1])
-            }
-            r => r,
-        })
-        .collect();
-    out.sort_by(|x, y| lower(x).cmp(lower(y)));
     Ok(out)
 }
 
-fn lower(r: &RealValue) -> &Q {
-    match r {
-        RealValue::Exact(v) => v,
-        RealValue::Interval(a, _) => a,
-    }
-}
-
-/// A positive gap g such that (v - g, v + g) holds no root of p other than
-/// v and neither endpoint is a root.
-fn tiny_gap(p: &[Q], v: &Q) -> Q {
-    let mut g = Q::one();
-    let chain = sturm_chain(p);
-    loop {
-        let lo = v - &g;
-        let hi = v + &g;
-        if !vanishes_uni(p, &lo) && !vanishes_uni(p, &hi) {
-            let n = sign_changes(&chain, &lo) - sign_changes(&chain, &hi);
-            let vroot = usize::from(vanishes_uni(p, v));
-            if n <= vroot {
-                return g;
+/// A positive gap g such that (v - g, v + g) holds no root of `roots` other
+/// than the exact root v (half the distance to the nearest other root's
+/// isolating interval).
+fn gap_around(roots: &[RealValue], v: &Q) -> Q {
+    let two = Q::from_integer(2.into());
+    roots
+        .iter()
+        .filter(|r| **r != RealValue::Exact(v.clone()))
+        .map(|r| {
+            let (lo, hi) = match r {
+                RealValue::Exact(x) => (x, x),
+                RealValue::Interval(lo, hi) => (lo, hi),
+            };
+            if hi < v {
+                v - hi
+            } else {
+                lo - v
             }
-        }
-        g /= Q::from_integer(2.into());
-    }
+        })
+        .min()
+        .map_or_else(Q::one, |d| d / &two)
 }
 
 #[cfg(test)]
