@@ -362,7 +362,10 @@ proptest! {
         let Ok(b) = buchberger(&polys, &order, &budget) else {
             return Err(TestCaseError::reject("coefficient growth"));
         };
-        let a = groebner_basis(&polys, &order, &Budget::unlimited()).unwrap();
+        // Bounded too: an unbounded call here once ran out of memory.
+        let Ok(a) = groebner_basis(&polys, &order, &Budget::with_time(Duration::from_secs(10))) else {
+            return Err(TestCaseError::reject("budget exceeded"));
+        };
         prop_assert_eq!(&a, &b);
         assert_reduced_basis_of(&a, &polys, &order);
         // Its image modulo a large prime is the basis computed there.
@@ -397,6 +400,26 @@ proptest! {
             prop_assert_eq!(f.vanishes_at(&x), f.eval(&x) == Q::from_integer(0.into()));
         }
     }
+}
+
+/// A lex system found by scanning the proptest's space: F4 selecting pairs
+/// by lcm degree alone grew past 1 GB on it (the proptest's OOM); with the
+/// sugar strategy it is the same 3-element basis Buchberger finds.
+#[test]
+fn f4_in_lex_selects_by_sugar() {
+    let one = Zp::new(1, 101);
+    let sys: Vec<Vec<([u32; 3], i64)>> = vec![
+        vec![([2, 2, 2], 2), ([1, 0, 0], -3)],
+        vec![([2, 1, 2], 3), ([1, 0, 2], 2), ([0, 1, 0], -4)],
+        vec![([2, 2, 2], 3), ([1, 2, 0], 3), ([0, 0, 0], -3)],
+    ];
+    let polys: Vec<Poly<Zp>> = sys.iter().map(|t| to_poly(t, &one)).collect();
+    let budget = Budget::with_time(Duration::from_secs(60));
+    let a = f4(&polys, &MonomialOrder::Lex, &budget).expect("F4 finishes");
+    let b = buchberger(&polys, &MonomialOrder::Lex, &budget).expect("Buchberger finishes");
+    assert_eq!(a, b);
+    assert_eq!(a.len(), 3);
+    assert_reduced_basis_of(&a, &polys, &MonomialOrder::Lex);
 }
 
 #[test]

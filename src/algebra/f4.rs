@@ -219,6 +219,11 @@ struct Engine<'a, 't> {
     budget: &'a Budget,
     mons: MonTable,
     basis: Vec<Row>,
+    /// The sugar of each basis element (Giovini et al.): in lex the
+    /// leading monomial's degree says little, and selecting pairs by lcm
+    /// degree alone made some lex bases explode (> 1 GB where Buchberger
+    /// with sugar needs half a second).
+    sugars: Vec<u64>,
     set: PairSet,
     buf: Vec<u32>,
 }
@@ -492,10 +497,25 @@ impl Engine<'_, '_> {
         Ok(out)
     }
 
-    fn insert(&mut self, row: Row) {
+    /// Adds a basis element whose sugar is at least `sugar` (its own total
+    /// degree counts too).
+    fn insert(&mut self, row: Row, sugar: u64) {
         let lead = self.mons.exps(row.mons[0]).to_vec();
-        self.set.insert(lead, |_, l| degree(l));
+        let own = row
+            .mons
+            .iter()
+            .map(|&m| self.mons.deg[m as usize] as u64)
+            .max()
+            .unwrap_or(0);
+        let sugar = sugar.max(own);
+        let (sugars, basis, mons) = (&self.sugars, &self.basis, &self.mons);
+        let lead_deg = degree(&lead);
+        self.set.insert(lead.clone(), |g, l| {
+            let dg = mons.deg[basis[g].mons[0] as usize] as u64;
+            (sugars[g] + degree(l) - dg).max(sugar + degree(l) - lead_deg)
+        });
         self.basis.push(row);
+        self.sugars.push(sugar);
     }
 
     fn run(&mut self) -> Result<(), Exceeded> {
@@ -558,7 +578,7 @@ impl Engine<'_, '_> {
                     self.set = PairSet::new();
                     return Ok(());
                 }
-                self.insert(r);
+                self.insert(r, sel[0].sugar);
             }
         }
         Ok(())
@@ -641,6 +661,7 @@ pub fn f4_traced(
         budget,
         mons: MonTable::new(nvars),
         basis: Vec::new(),
+        sugars: Vec::new(),
         set: PairSet::new(),
         buf: Vec::new(),
     };
@@ -668,7 +689,7 @@ pub fn f4_traced(
         if engine.mons.deg[r.mons[0] as usize] == 0 {
             return Ok(vec![Poly::constant(nvars, Zp::new(1, p))]);
         }
-        engine.insert(r);
+        engine.insert(r, 0);
     }
     engine.run()?;
     let rows = engine.reduced()?;
