@@ -1,11 +1,17 @@
 //! Greatest common divisors of multivariate polynomials over Q.
 //!
-//! The gcd is computed recursively: split off the monomial factors, certify
-//! coprimality cheaply by a modular image when possible, and otherwise run a
-//! primitive pseudo-remainder sequence in a main variable, with contents
-//! (gcds of coefficients in the other variables) computed recursively.
+//! The fast path is Brown's modular algorithm (`modular_gcd`), whose
+//! answer is proven by exact division. The reference algorithm, kept as
+//! its fallback and for cross-checks, is recursive: split off the monomial
+//! factors, certify coprimality cheaply by a modular image when possible,
+//! and otherwise run a primitive pseudo-remainder sequence in a main
+//! variable, with contents (gcds of coefficients in the other variables)
+//! computed recursively. Its coefficients swell, so it is slow on medium
+//! inputs.
 
+use super::budget::{Budget, Exceeded};
 use super::field::{Field, Zp, Q};
+use super::modular_gcd::gcd_modular;
 use super::monomial::Monomial;
 use super::poly::QPoly;
 use num_traits::One;
@@ -13,17 +19,43 @@ use num_traits::One;
 /// The gcd of `a` and `b` over Q, normalised to an integer primitive
 /// polynomial with positive leading lex coefficient; `gcd(0, 0) = 0`.
 pub fn gcd(a: &QPoly, b: &QPoly) -> QPoly {
+    gcd_within(a, b, &Budget::unlimited()).expect("an unlimited budget")
+}
+
+/// `gcd` within a budget: the modular algorithm, falling back to the
+/// pseudo-remainder sequence if it gives up.
+pub fn gcd_within(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<QPoly, Exceeded> {
+    with_monomials_split(a, b, budget, |a, b, budget| match gcd_modular(a, b, budget)? {
+        Some(g) => Ok(g),
+        None => gcd_rec(a, b, budget),
+    })
+}
+
+/// The reference algorithm alone (pseudo-remainder sequences), within a
+/// budget; same normalisation as `gcd`.
+pub fn gcd_prs_within(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<QPoly, Exceeded> {
+    with_monomials_split(a, b, budget, gcd_rec)
+}
+
+/// Handles zeros and the monomial factors, which both algorithms would
+/// otherwise carry through every step.
+fn with_monomials_split(
+    a: &QPoly,
+    b: &QPoly,
+    budget: &Budget,
+    rest: impl Fn(&QPoly, &QPoly, &Budget) -> Result<QPoly, Exceeded>,
+) -> Result<QPoly, Exceeded> {
     if a.is_zero() {
-        return b.primitive();
+        return Ok(b.primitive());
     }
     if b.is_zero() {
-        return a.primitive();
+        return Ok(a.primitive());
     }
     let (ma, a1) = split_monomial(a);
     let (mb, b1) = split_monomial(b);
     let m = ma.gcd(&mb);
-    let g = gcd_rec(&a1, &b1);
-    g.mul_term(&m, &Q::one()).primitive()
+    let g = rest(&a1, &b1, budget)?;
+    Ok(g.mul_term(&m, &Q::one()).primitive())
 }
 
 /// The gcd of several polynomials (zero for none).
@@ -40,18 +72,34 @@ pub fn gcd_all<'a>(nvars: usize, polys: impl IntoIterator<Item = &'a QPoly>) -> 
 
 /// `a / d` if `d` divides `a` exactly (`None` otherwise or if `d` is zero).
 pub fn exact_division(a: &QPoly, d: &QPoly) -> Option<QPoly> {
-    let (dm, dc) = d.terms().first()?;
-    let dc_inv = dc.inv()?;
+    exact_division_within(a, d, &Budget::unlimited()).expect("an unlimited budget")
+}
+
+fn exact_division_within(a: &QPoly, d: &QPoly, budget: &Budget) -> Result<Option<QPoly>, Exceeded> {
+    let Some((dm, dc)) = d.terms().first() else {
+        return Ok(None);
+    };
+    let Some(dc_inv) = dc.inv() else {
+        return Ok(None);
+    };
     let mut r = a.clone();
     let mut quot = QPoly::zero(a.nvars());
     // Terms are sorted by descending lex, so the first is the lex leader.
     while let Some((m, c)) = r.terms().first() {
-        let qm = m.div(dm)?;
+        budget.check()?;
+        let Some(qm) = m.div(dm) else {
+            return Ok(None);
+        };
         let qc = c * &dc_inv;
         r = r.sub(&d.mul_term(&qm, &qc));
         quot = quot.add(&QPoly::monomial(qm, qc));
     }
-    Some(quot)
+    Ok(Some(quot))
+}
+
+/// A division the algorithm knows to be exact.
+fn divide_known(a: &QPoly, d: &QPoly, budget: &Budget) -> Result<QPoly, Exceeded> {
+    Ok(exact_division_within(a, d, budget)?.expect("divides"))
 }
 
 /// Whether `d` divides `a` (every polynomial divides zero; zero divides only zero).
@@ -88,39 +136,40 @@ fn one(n: usize) -> QPoly {
     QPoly::from_i64(n, 1)
 }
 
-fn gcd_rec(a: &QPoly, b: &QPoly) -> QPoly {
+fn gcd_rec(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<QPoly, Exceeded> {
+    budget.check()?;
     let n = a.nvars();
     if a.is_zero() {
-        return b.primitive();
+        return Ok(b.primitive());
     }
     if b.is_zero() {
-        return a.primitive();
+        return Ok(a.primitive());
     }
     if a.is_constant() || b.is_constant() {
-        return one(n);
+        return Ok(one(n));
     }
     let va = a.vars();
     let vb = b.vars();
     let common: Vec<usize> = va.iter().copied().filter(|v| vb.contains(v)).collect();
     if common.is_empty() {
         // A common factor could only use variables both use.
-        return one(n);
+        return Ok(one(n));
     }
     if modular_coprime(a, b, &common) {
-        return one(n);
+        return Ok(one(n));
     }
     // The main variable: a common one of least degree keeps the PRS short.
     let v = *common
         .iter()
         .min_by_key(|&&v| a.degree_in(v).max(b.degree_in(v)))
         .expect("non-empty");
-    let ca = content_in(a, v);
-    let cb = content_in(b, v);
-    let c = gcd_rec(&ca, &cb);
-    let pa = exact_division(a, &ca).expect("content divides");
-    let pb = exact_division(b, &cb).expect("content divides");
-    let g = prs_gcd(&pa, &pb, v);
-    c.mul(&g).primitive()
+    let ca = content_in(a, v, budget)?;
+    let cb = content_in(b, v, budget)?;
+    let c = gcd_rec(&ca, &cb, budget)?;
+    let pa = divide_known(a, &ca, budget)?;
+    let pb = divide_known(b, &cb, budget)?;
+    let g = prs_gcd(&pa, &pb, v, budget)?;
+    Ok(c.mul(&g).primitive())
 }
 
 /// The coefficients of `p` as a polynomial in `v`: entry `k` is the
@@ -153,28 +202,29 @@ fn lead_coeff_in(p: &QPoly, v: usize) -> QPoly {
 }
 
 /// The gcd of the coefficients of `p` in `v`.
-fn content_in(p: &QPoly, v: usize) -> QPoly {
+fn content_in(p: &QPoly, v: usize, budget: &Budget) -> Result<QPoly, Exceeded> {
     let mut coeffs = coeffs_in(p, v);
     coeffs.retain(|c| !c.is_zero());
     // Small coefficients first: the gcd often becomes 1 quickly.
     coeffs.sort_by_key(|c| c.len());
     let mut g = QPoly::zero(p.nvars());
     for c in &coeffs {
-        g = gcd_rec(&g, c);
+        g = gcd_rec(&g, c, budget)?;
         if g.is_constant() {
-            return one(p.nvars());
+            return Ok(one(p.nvars()));
         }
     }
-    g
+    Ok(g)
 }
 
 /// The pseudo-remainder of `f` by `g` in `v`.
-fn prem(f: &QPoly, g: &QPoly, v: usize) -> QPoly {
+fn prem(f: &QPoly, g: &QPoly, v: usize, budget: &Budget) -> Result<QPoly, Exceeded> {
     let n = f.nvars();
     let dg = g.degree_in(v);
     let lg = lead_coeff_in(g, v);
     let mut r = f.clone();
     while !r.is_zero() && r.degree_in(v) >= dg {
+        budget.check()?;
         let dr = r.degree_in(v);
         let lr = lead_coeff_in(&r, v);
         let shift = Monomial::var(n, v);
@@ -182,12 +232,12 @@ fn prem(f: &QPoly, g: &QPoly, v: usize) -> QPoly {
         e.0[v] = dr - dg;
         r = lg.mul(&r).sub(&lr.mul(&g.mul_term(&e, &Q::one())));
     }
-    r
+    Ok(r)
 }
 
 /// The gcd of two polynomials primitive in `v` (both of positive degree in
 /// `v`), by the primitive pseudo-remainder sequence.
-fn prs_gcd(a: &QPoly, b: &QPoly, v: usize) -> QPoly {
+fn prs_gcd(a: &QPoly, b: &QPoly, v: usize, budget: &Budget) -> Result<QPoly, Exceeded> {
     let n = a.nvars();
     let (mut f, mut g) = if a.degree_in(v) >= b.degree_in(v) {
         (a.clone(), b.clone())
@@ -195,15 +245,16 @@ fn prs_gcd(a: &QPoly, b: &QPoly, v: usize) -> QPoly {
         (b.clone(), a.clone())
     };
     loop {
-        let r = prem(&f, &g, v);
+        budget.check()?;
+        let r = prem(&f, &g, v, budget)?;
         if r.is_zero() {
-            return g.primitive();
+            return Ok(g.primitive());
         }
         if r.degree_in(v) == 0 {
-            return one(n);
+            return Ok(one(n));
         }
-        let c = content_in(&r, v);
-        let r = exact_division(&r, &c).expect("content divides").primitive();
+        let c = content_in(&r, v, budget)?;
+        let r = divide_known(&r, &c, budget)?.primitive();
         f = g;
         g = r;
     }

@@ -20,6 +20,7 @@ pub mod reader;
 // elimination) and solving (real solutions, sign conditions).
 pub mod gcd;
 pub mod ideal;
+pub mod modular_gcd;
 pub mod quotient;
 pub mod ratfunc;
 pub mod real_roots;

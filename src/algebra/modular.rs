@@ -62,7 +62,7 @@ impl Iterator for Primes {
 
 /// Miller–Rabin with bases 2, 7 and 61, exact for every `u32` (trial
 /// division up to 2^15.5 cost a quarter of a small analysis).
-fn is_prime(n: u32) -> bool {
+pub(crate) fn is_prime(n: u32) -> bool {
     if n < 2 {
         return false;
     }

@@ -1,0 +1,633 @@
+//! Brown's dense modular gcd of multivariate polynomials over Q.
+//!
+//! The inputs are scaled to primitive integer polynomials. Modulo each
+//! prime p (just below 2^31) the gcd is computed recursively: the last
+//! variable is evaluated at points of Z/p, the gcds of the images (one
+//! variable fewer) are normalised to the image of a known multiple of the
+//! true leading coefficient and interpolated back; the base case is the
+//! univariate Euclidean algorithm. Images modulo several primes are
+//! combined by the Chinese remainder theorem into integer coefficients in
+//! the symmetric range.
+//!
+//! Unlucky primes and points are told apart by degrees: as long as the
+//! normalising leading coefficient does not vanish, an image gcd is a
+//! multiple of the image of the true gcd, so its leading lex monomial is
+//! never smaller than the true one, and strictly larger exactly when the
+//! image is unlucky. Images with a larger leading monomial are dropped and
+//! a smaller one restarts the collection. A constant image proves
+//! coprimality; any other candidate is accepted only once it divides both
+//! inputs exactly over Z (a common divisor whose leading monomial is a
+//! lower bound for the gcd's is the gcd). `None` means the algorithm gave
+//! up (never seen in practice); the caller then uses the reference
+//! algorithm.
+
+use super::budget::{Budget, Exceeded};
+use super::field::Q;
+use super::modular::is_prime;
+use super::monomial::Monomial;
+use super::poly::QPoly;
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::cmp::Ordering;
+use std::collections::btree_map::Entry;
+use std::collections::BTreeMap;
+
+/// An exponent vector over the variables that occur (compacted).
+type Exps = Vec<u32>;
+
+/// A sparse polynomial over Z/p: terms in descending lex order of their
+/// exponents, no zero coefficients.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct ModPoly {
+    terms: Vec<(Exps, u64)>,
+}
+
+/// A polynomial viewed in its last variable: for each exponent prefix (the
+/// other variables, descending lex) its coefficient, a dense univariate
+/// polynomial in the last variable (index = degree, no trailing zeros).
+type Grouped = Vec<(Exps, Vec<u64>)>;
+
+/// Arithmetic modulo a prime below 2^31 (products fit in a u64).
+#[derive(Clone, Copy)]
+struct Fp {
+    p: u64,
+}
+
+impl Fp {
+    fn add(self, a: u64, b: u64) -> u64 {
+        let s = a + b;
+        if s >= self.p {
+            s - self.p
+        } else {
+            s
+        }
+    }
+    fn sub(self, a: u64, b: u64) -> u64 {
+        if a >= b {
+            a - b
+        } else {
+            a + self.p - b
+        }
+    }
+    fn mul(self, a: u64, b: u64) -> u64 {
+        a * b % self.p
+    }
+    /// The inverse of a non-zero element (extended Euclid).
+    fn inv(self, a: u64) -> u64 {
+        debug_assert!(a != 0);
+        let (mut r0, mut r1) = (a as i64, self.p as i64);
+        let (mut s0, mut s1) = (1i64, 0i64);
+        while r1 != 0 {
+            let q = r0 / r1;
+            (r0, r1) = (r1, r0 - q * r1);
+            (s0, s1) = (s1, s0 - q * s1);
+        }
+        s0.rem_euclid(self.p as i64) as u64
+    }
+    fn reduce(self, c: &BigInt) -> u64 {
+        c.mod_floor(&BigInt::from(self.p))
+            .to_u64()
+            .expect("reduced below p")
+    }
+}
+
+/// A xorshift generator for evaluation points: deterministic, so results
+/// and timings are reproducible.
+struct Rng(u64);
+
+impl Rng {
+    fn below(&mut self, n: u64) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0 % n
+    }
+}
+
+// ------------------------------------------------ dense univariates mod p
+
+fn trim(v: &mut Vec<u64>) {
+    while v.last() == Some(&0) {
+        v.pop();
+    }
+}
+
+fn ueval(f: Fp, u: &[u64], x: u64) -> u64 {
+    u.iter().rev().fold(0, |acc, &c| f.add(f.mul(acc, x), c))
+}
+
+fn umonic(f: Fp, mut u: Vec<u64>) -> Vec<u64> {
+    if let Some(&l) = u.last() {
+        if l != 1 {
+            let i = f.inv(l);
+            for c in &mut u {
+                *c = f.mul(*c, i);
+            }
+        }
+    }
+    u
+}
+
+/// `a` reduced modulo `b` (non-zero) in place; returns the quotient.
+fn udivrem(f: Fp, a: &mut Vec<u64>, b: &[u64]) -> Vec<u64> {
+    let db = b.len() - 1;
+    let inv = f.inv(b[db]);
+    if a.len() <= db {
+        return Vec::new();
+    }
+    let mut quot = vec![0; a.len() - db];
+    while a.len() > db {
+        let k = a.len() - 1;
+        let c = f.mul(a[k], inv);
+        quot[k - db] = c;
+        if c != 0 {
+            for (j, &bj) in b.iter().enumerate() {
+                a[k - db + j] = f.sub(a[k - db + j], f.mul(c, bj));
+            }
+        }
+        a.pop();
+    }
+    trim(a);
+    quot
+}
+
+/// The monic gcd (zero only if both are zero).
+fn ugcd(f: Fp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    let (mut a, mut b) = (a.to_vec(), b.to_vec());
+    while !b.is_empty() {
+        udivrem(f, &mut a, &b);
+        std::mem::swap(&mut a, &mut b);
+    }
+    umonic(f, a)
+}
+
+fn umul(f: Fp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let mut out = vec![0; a.len() + b.len() - 1];
+    for (i, &x) in a.iter().enumerate() {
+        for (j, &y) in b.iter().enumerate() {
+            out[i + j] = f.add(out[i + j], f.mul(x, y));
+        }
+    }
+    out
+}
+
+// ------------------------------------------- polynomials by last variable
+
+fn split_last(p: &ModPoly) -> Grouped {
+    let mut out: Grouped = Vec::new();
+    for (e, c) in &p.terms {
+        let (prefix, last) = e.split_at(e.len() - 1);
+        let d = last[0] as usize;
+        match out.last_mut() {
+            Some((q, u)) if q.as_slice() == prefix => u[d] = *c,
+            _ => {
+                // The first term of a group has the largest last exponent.
+                let mut u = vec![0; d + 1];
+                u[d] = *c;
+                out.push((prefix.to_vec(), u));
+            }
+        }
+    }
+    out
+}
+
+fn join_last(g: &Grouped) -> ModPoly {
+    let mut terms = Vec::new();
+    for (prefix, u) in g {
+        for (d, &c) in u.iter().enumerate().rev() {
+            if c != 0 {
+                let mut e = prefix.clone();
+                e.push(d as u32);
+                terms.push((e, c));
+            }
+        }
+    }
+    ModPoly { terms }
+}
+
+/// The gcd of the coefficients in the last variable.
+fn content(f: Fp, g: &Grouped) -> Vec<u64> {
+    let mut c: Vec<u64> = Vec::new();
+    for (_, u) in g {
+        c = ugcd(f, &c, u);
+        if c.len() == 1 {
+            break;
+        }
+    }
+    c
+}
+
+fn div_content(f: Fp, g: Grouped, c: &[u64]) -> Grouped {
+    if c.len() == 1 {
+        return g;
+    }
+    g.into_iter()
+        .map(|(e, mut u)| {
+            let q = udivrem(f, &mut u, c);
+            debug_assert!(u.is_empty(), "the content divides");
+            (e, q)
+        })
+        .collect()
+}
+
+fn eval_last(f: Fp, g: &Grouped, x: u64) -> ModPoly {
+    ModPoly {
+        terms: g
+            .iter()
+            .filter_map(|(e, u)| {
+                let v = ueval(f, u, x);
+                (v != 0).then(|| (e.clone(), v))
+            })
+            .collect(),
+    }
+}
+
+fn constant_poly(k: usize, c: &[u64]) -> ModPoly {
+    join_last(&vec![(vec![0; k - 1], c.to_vec())])
+}
+
+fn is_constant(p: &ModPoly) -> bool {
+    p.terms.len() == 1 && p.terms[0].0.iter().all(|&e| e == 0)
+}
+
+/// Degree of the gcd in the last variable of the two polynomials with the
+/// other variables evaluated at a random point, when that point keeps both
+/// degrees (then it bounds the true gcd's degree from above).
+fn last_degree_bound(f: Fp, a: &Grouped, b: &Grouped, k: usize, rng: &mut Rng) -> Option<usize> {
+    let point: Vec<u64> = (0..k - 1).map(|_| rng.below(f.p)).collect();
+    let image = |g: &Grouped| {
+        let deg = g.iter().map(|(_, u)| u.len()).max().unwrap_or(0);
+        let mut out = vec![0; deg];
+        for (e, u) in g {
+            let mut w = 1;
+            for (&x, &d) in point.iter().zip(e) {
+                for _ in 0..d {
+                    w = f.mul(w, x);
+                }
+            }
+            for (o, &c) in out.iter_mut().zip(u) {
+                *o = f.add(*o, f.mul(w, c));
+            }
+        }
+        let kept = out.last().is_some_and(|&c| c != 0);
+        kept.then_some(out)
+    };
+    let (ia, ib) = (image(a)?, image(b)?);
+    Some(ugcd(f, &ia, &ib).len() - 1)
+}
+
+/// Interpolates images (polynomials in the first k-1 variables, at the
+/// given distinct points) into a polynomial in k variables by Newton's
+/// method, coefficient by coefficient.
+fn interpolate(f: Fp, points: &[u64], images: &[ModPoly]) -> Grouped {
+    let n = points.len();
+    // inv[j][i] = 1 / (x_i - x_{i-j}), shared by every coefficient.
+    let inv: Vec<Vec<u64>> = (0..n)
+        .map(|j| {
+            (0..n)
+                .map(|i| {
+                    if j == 0 || i < j {
+                        0
+                    } else {
+                        f.inv(f.sub(points[i], points[i - j]))
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let mut values: BTreeMap<&Exps, Vec<u64>> = BTreeMap::new();
+    for (i, img) in images.iter().enumerate() {
+        for (e, c) in &img.terms {
+            values.entry(e).or_insert_with(|| vec![0; n])[i] = *c;
+        }
+    }
+    let mut out = Grouped::new();
+    for (e, mut c) in values.into_iter().rev() {
+        for j in 1..n {
+            for i in (j..n).rev() {
+                c[i] = f.mul(f.sub(c[i], c[i - 1]), inv[j][i]);
+            }
+        }
+        // Newton form to coefficients: u = c_{n-1}; u = u (x - x_i) + c_i.
+        let mut u = vec![c[n - 1]];
+        for i in (0..n - 1).rev() {
+            let mut next = vec![0; u.len() + 1];
+            for (t, &ut) in u.iter().enumerate() {
+                next[t + 1] = f.add(next[t + 1], ut);
+                next[t] = f.sub(next[t], f.mul(points[i], ut));
+            }
+            next[0] = f.add(next[0], c[i]);
+            u = next;
+        }
+        trim(&mut u);
+        if !u.is_empty() {
+            out.push((e.clone(), u));
+        }
+    }
+    out
+}
+
+/// The gcd over Z/p of two non-zero polynomials in `k` variables, up to a
+/// unit; `None` if no good set of points was found.
+fn gcd_mod_p(
+    f: Fp,
+    a: &ModPoly,
+    b: &ModPoly,
+    k: usize,
+    rng: &mut Rng,
+    budget: &Budget,
+) -> Result<Option<ModPoly>, Exceeded> {
+    budget.check()?;
+    if a.terms.is_empty() || b.terms.is_empty() {
+        return Ok(None);
+    }
+    let (ga, gb) = (split_last(a), split_last(b));
+    if k == 1 {
+        return Ok(Some(constant_poly(1, &ugcd(f, &ga[0].1, &gb[0].1))));
+    }
+    let (ca, cb) = (content(f, &ga), content(f, &gb));
+    let c = ugcd(f, &ca, &cb);
+    let (pa, pb) = (div_content(f, ga, &ca), div_content(f, gb, &cb));
+    // A primitive part free of the other variables is a unit.
+    let unit = |g: &Grouped| g.len() == 1 && g[0].0.iter().all(|&e| e == 0);
+    if unit(&pa) || unit(&pb) {
+        return Ok(Some(constant_poly(k, &c)));
+    }
+    // The gcd's leading coefficient (in the other variables) divides lg.
+    let lg = ugcd(f, &pa[0].1, &pb[0].1);
+    let deg = |g: &Grouped| g.iter().map(|(_, u)| u.len() - 1).max().unwrap_or(0);
+    let mut bound = deg(&pa).min(deg(&pb));
+    for _ in 0..2 {
+        if let Some(d) = last_degree_bound(f, &pa, &pb, k, rng) {
+            bound = bound.min(d);
+            break;
+        }
+    }
+    // Degree in the last variable of lg / lc(gcd) * gcd, plus one.
+    let needed = lg.len() + bound;
+    let mut points: Vec<u64> = Vec::with_capacity(needed);
+    let mut images: Vec<ModPoly> = Vec::with_capacity(needed);
+    let mut tries = 0;
+    while tries < 4 * needed + 32 {
+        budget.check()?;
+        tries += 1;
+        let x = rng.below(f.p);
+        let lx = ueval(f, &lg, x);
+        if lx == 0 || points.contains(&x) {
+            continue;
+        }
+        let (ea, eb) = (eval_last(f, &pa, x), eval_last(f, &pb, x));
+        let Some(mut g) = gcd_mod_p(f, &ea, &eb, k - 1, rng, budget)? else {
+            return Ok(None);
+        };
+        if is_constant(&g) {
+            // The primitive parts are coprime.
+            return Ok(Some(constant_poly(k, &c)));
+        }
+        let s = f.mul(lx, f.inv(g.terms[0].1));
+        for t in &mut g.terms {
+            t.1 = f.mul(t.1, s);
+        }
+        if let Some(first) = images.first() {
+            match g.terms[0].0.cmp(&first.terms[0].0) {
+                Ordering::Greater => continue, // an unlucky point
+                Ordering::Less => {
+                    // Every earlier point was unlucky.
+                    points.clear();
+                    images.clear();
+                }
+                Ordering::Equal => {}
+            }
+        }
+        points.push(x);
+        images.push(g);
+        if points.len() == needed {
+            let h = interpolate(f, &points, &images);
+            let ch = content(f, &h);
+            let h = div_content(f, h, &ch);
+            let h: Grouped = h.into_iter().map(|(e, u)| (e, umul(f, &u, &c))).collect();
+            return Ok(Some(join_last(&h)));
+        }
+    }
+    Ok(None)
+}
+
+// ------------------------------------------------------ integers and Q
+
+/// A sparse integer polynomial, terms in descending lex order.
+type ZPoly = Vec<(Exps, BigInt)>;
+
+/// Whether `d` divides `a` over Z; `d` non-zero. Quotient monomials are
+/// kept within the degree bounds an exact quotient must satisfy, so a
+/// failing division stops early.
+fn divides_z(d: &ZPoly, a: &ZPoly, budget: &Budget) -> Result<bool, Exceeded> {
+    let nv = d[0].0.len();
+    let max_deg = |p: &ZPoly, v: usize| p.iter().map(|(e, _)| e[v]).max().unwrap_or(0);
+    let room: Vec<i64> = (0..nv)
+        .map(|v| max_deg(a, v) as i64 - max_deg(d, v) as i64)
+        .collect();
+    if room.iter().any(|&r| r < 0) {
+        return Ok(false);
+    }
+    let (dm, dc) = &d[0];
+    let mut rem: BTreeMap<Exps, BigInt> = a.iter().cloned().collect();
+    while let Some((m, c)) = rem.pop_last() {
+        budget.check()?;
+        let mut qm = Vec::with_capacity(nv);
+        for v in 0..nv {
+            if m[v] < dm[v] || (m[v] - dm[v]) as i64 > room[v] {
+                return Ok(false);
+            }
+            qm.push(m[v] - dm[v]);
+        }
+        let (qc, r) = c.div_rem(dc);
+        if !r.is_zero() {
+            return Ok(false);
+        }
+        for (e, k) in &d[1..] {
+            let key: Exps = e.iter().zip(&qm).map(|(x, y)| x + y).collect();
+            match rem.entry(key) {
+                Entry::Occupied(mut o) => {
+                    *o.get_mut() -= &qc * k;
+                    if o.get().is_zero() {
+                        o.remove();
+                    }
+                }
+                Entry::Vacant(v) => {
+                    v.insert(-(&qc * k));
+                }
+            }
+        }
+    }
+    Ok(true)
+}
+
+/// Primes below 2^31, largest first.
+fn primes() -> impl Iterator<Item = u64> {
+    (3..(1u32 << 31)).rev().step_by(2).filter(|&n| is_prime(n)).map(u64::from)
+}
+
+/// Primes tried before giving up (each adds about 31 bits of coefficient).
+const MAX_PRIMES: usize = 2000;
+
+/// The gcd of two non-zero polynomials over Q, normalised like
+/// `QPoly::primitive`, by Brown's algorithm; `Ok(None)` if it gave up.
+pub fn gcd_modular(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<Option<QPoly>, Exceeded> {
+    let n = a.nvars();
+    let one = || Ok(Some(QPoly::from_i64(n, 1)));
+    if a.is_zero() || b.is_zero() {
+        return Ok(None);
+    }
+    if a.is_constant() || b.is_constant() {
+        return one();
+    }
+    let (va, vb) = (a.vars(), b.vars());
+    if !va.iter().any(|v| vb.contains(v)) {
+        return one();
+    }
+    // Compact to the variables that occur: that keeps lex order.
+    let used: Vec<usize> = (0..n).filter(|v| va.contains(v) || vb.contains(v)).collect();
+    let to_z = |p: &QPoly| -> ZPoly {
+        p.primitive()
+            .terms()
+            .iter()
+            .map(|(m, c)| {
+                (
+                    used.iter().map(|&v| m.0[v]).collect(),
+                    c.numer().clone(),
+                )
+            })
+            .collect()
+    };
+    let (za, zb) = (to_z(a), to_z(b));
+    let k = used.len();
+    // The gcd's leading coefficient divides gamma.
+    let gamma = za[0].1.gcd(&zb[0].1);
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    // The lift so far: leading monomial, symmetric residues, modulus.
+    let mut lift: Option<(Exps, BTreeMap<Exps, BigInt>, BigInt)> = None;
+    let mut failures = 0;
+    for p in primes().take(MAX_PRIMES) {
+        budget.check()?;
+        let f = Fp { p };
+        let gp = f.reduce(&gamma);
+        if gp == 0 {
+            continue;
+        }
+        let image = |z: &ZPoly| ModPoly {
+            terms: z
+                .iter()
+                .filter_map(|(e, c)| {
+                    let r = f.reduce(c);
+                    (r != 0).then(|| (e.clone(), r))
+                })
+                .collect(),
+        };
+        let Some(mut g) = gcd_mod_p(f, &image(&za), &image(&zb), k, &mut rng, budget)? else {
+            failures += 1;
+            if failures > 3 {
+                return Ok(None);
+            }
+            continue;
+        };
+        if is_constant(&g) {
+            return one();
+        }
+        let s = f.mul(gp, f.inv(g.terms[0].1));
+        for t in &mut g.terms {
+            t.1 = f.mul(t.1, s);
+        }
+        let lm = g.terms[0].0.clone();
+        let stable = match &mut lift {
+            Some((l, residues, modulus)) if *l == lm => combine(f, residues, modulus, &g),
+            Some((l, _, _)) if *l < lm => continue, // an unlucky prime
+            _ => {
+                let residues = g
+                    .terms
+                    .iter()
+                    .map(|(e, c)| {
+                        let half = p / 2;
+                        let v = if *c > half {
+                            BigInt::from(*c) - BigInt::from(p)
+                        } else {
+                            BigInt::from(*c)
+                        };
+                        (e.clone(), v)
+                    })
+                    .collect();
+                lift = Some((lm, residues, BigInt::from(p)));
+                false
+            }
+        };
+        if !stable {
+            continue;
+        }
+        let (_, residues, _) = lift.as_ref().expect("a lift");
+        let candidate = primitive_z(residues);
+        if divides_z(&candidate, &za, budget)? && divides_z(&candidate, &zb, budget)? {
+            let terms = candidate.into_iter().map(|(e, c)| {
+                let mut m = vec![0; n];
+                for (&v, x) in used.iter().zip(e) {
+                    m[v] = x;
+                }
+                (Monomial(m), Q::from_integer(c))
+            });
+            return Ok(Some(QPoly::from_terms(n, terms).primitive()));
+        }
+    }
+    Ok(None)
+}
+
+/// Adds the image `g` modulo `f.p` to the symmetric residues modulo
+/// `modulus` (updated to the product); whether no residue changed.
+fn combine(f: Fp, residues: &mut BTreeMap<Exps, BigInt>, modulus: &mut BigInt, g: &ModPoly) -> bool {
+    let p = BigInt::from(f.p);
+    let m_inv = f.inv(f.reduce(modulus));
+    let new_modulus = &*modulus * &p;
+    let half = &new_modulus / 2;
+    let image: BTreeMap<&Exps, u64> = g.terms.iter().map(|(e, c)| (e, *c)).collect();
+    let mut keys: Vec<Exps> = residues.keys().cloned().collect();
+    keys.extend(g.terms.iter().map(|(e, _)| e.clone()));
+    keys.sort();
+    keys.dedup();
+    let mut stable = true;
+    for e in keys {
+        let s = image.get(&e).copied().unwrap_or(0);
+        let r = residues.entry(e).or_insert_with(BigInt::zero);
+        let t = f.mul(f.sub(s, f.reduce(r)), m_inv);
+        if t != 0 {
+            stable = false;
+            *r += &*modulus * BigInt::from(t);
+            if *r > half {
+                *r -= &new_modulus;
+            }
+        }
+    }
+    residues.retain(|_, c| !c.is_zero());
+    *modulus = new_modulus;
+    stable
+}
+
+/// The residues as a primitive integer polynomial, descending lex.
+fn primitive_z(residues: &BTreeMap<Exps, BigInt>) -> ZPoly {
+    let mut c = BigInt::zero();
+    for v in residues.values() {
+        c = c.gcd(v);
+    }
+    let lead_negative = residues.values().next_back().is_some_and(|v| v.is_negative());
+    if lead_negative {
+        c = -c;
+    }
+    if c.is_zero() {
+        c = BigInt::one();
+    }
+    residues
+        .iter()
+        .rev()
+        .map(|(e, v)| (e.clone(), v / &c))
+        .collect()
+}
