@@ -29,7 +29,7 @@ fn big(n: usize, digits: &str) -> QPoly {
 }
 
 /// A deterministic pseudo-random polynomial: `terms` terms in `n`
-/// variables, total degree at most `deg`, coefficients in [-k, k].
+/// variables, total degree at most `deg`, non-zero coefficients in [-k, k].
 fn random_poly(n: usize, terms: usize, deg: u32, k: i64, seed: &mut u64) -> QPoly {
     let mut next = || {
         *seed ^= *seed << 13;
@@ -37,8 +37,9 @@ fn random_poly(n: usize, terms: usize, deg: u32, k: i64, seed: &mut u64) -> QPol
         *seed ^= *seed << 17;
         *seed
     };
-    let mut out = Vec::new();
-    for _ in 0..terms {
+    let mut out = std::collections::BTreeMap::new();
+    // Distinct monomials with non-zero coefficients, so the size is exact.
+    while out.len() < terms {
         let mut left = deg as u64;
         let mut e = vec![0u32; n];
         for x in e.iter_mut() {
@@ -48,10 +49,11 @@ fn random_poly(n: usize, terms: usize, deg: u32, k: i64, seed: &mut u64) -> QPol
         }
         // Rotate so no variable is favoured by the budget order.
         e.rotate_left((next() % n as u64) as usize);
-        let c = (next() % (2 * k as u64 + 1)) as i64 - k;
-        out.push((Monomial(e), q(c)));
+        let c = (next() % (2 * k as u64) + 1) as i64 - k;
+        let c = if c <= 0 { c - 1 } else { c };
+        out.insert(e, q(c));
     }
-    QPoly::from_terms(n, out)
+    QPoly::from_terms(n, out.into_iter().map(|(e, c)| (Monomial(e), c)))
 }
 
 #[test]
@@ -84,9 +86,12 @@ fn big_coefficients_and_rational_scaling() {
     let c1 = big(n, "123456789012345678901234567890123");
     let c2 = big(n, "-98765432109876543210987654321");
     // f has coefficients far beyond one prime: several primes are combined.
-    let f = &(&x.mul(&c1) + &y.pow(2).mul(&c2)) + &z.mul(&y).mul(&big(n, "31415926535897932384626"));
+    let f =
+        &(&x.mul(&c1) + &y.pow(2).mul(&c2)) + &z.mul(&y).mul(&big(n, "31415926535897932384626"));
     let a = f.mul(&(&x + &y.pow(3))).scale(&Q::new(3.into(), 7.into()));
-    let b = f.mul(&(&z.pow(2) - &x)).scale(&Q::new((-5).into(), 11.into()));
+    let b = f
+        .mul(&(&z.pow(2) - &x))
+        .scale(&Q::new((-5).into(), 11.into()));
     assert_eq!(gcd(&a, &b), f.primitive());
     // Big coefficients in the cofactors only.
     let f = &x - &y.mul(&z);
@@ -122,7 +127,10 @@ fn monomial_factors_and_constants() {
     assert_eq!(gcd(&x.pow(3).mul(&z), &x.mul(&z.pow(4))), x.mul(&z));
     // One input constant: the gcd is 1, whatever the other.
     assert_eq!(gcd(&ints(n, 6), &a), ints(n, 1));
-    assert_eq!(gcd(&a, &QPoly::constant(n, Q::new(2.into(), 3.into()))), ints(n, 1));
+    assert_eq!(
+        gcd(&a, &QPoly::constant(n, Q::new(2.into(), 3.into()))),
+        ints(n, 1)
+    );
     // Zero: the other input, normalised.
     let neg = a.scale(&q(-4));
     assert_eq!(gcd(&QPoly::zero(n), &neg), a.primitive());
@@ -193,11 +201,8 @@ fn budgets_stop_the_computation() {
 }
 
 fn arb_poly(n: usize) -> impl Strategy<Value = QPoly> {
-    prop::collection::vec(
-        (prop::collection::vec(0u32..3, n), -6i64..7),
-        1..5,
-    )
-    .prop_map(move |ts| QPoly::from_terms(n, ts.into_iter().map(|(e, c)| (Monomial(e), q(c)))))
+    prop::collection::vec((prop::collection::vec(0u32..3, n), -6i64..7), 1..5)
+        .prop_map(move |ts| QPoly::from_terms(n, ts.into_iter().map(|(e, c)| (Monomial(e), q(c)))))
 }
 
 proptest! {
@@ -248,7 +253,11 @@ fn medium_gcds_agree_with_singular() {
             show(&b)
         );
         let out = singular::run(&script).expect("Singular ran");
-        let body: Vec<&str> = out.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
+        let body: Vec<&str> = out
+            .lines()
+            .map(str::trim)
+            .filter(|l| !l.is_empty())
+            .collect();
         let theirs = parse_system(&format!("vars {}\n{}", names.join(", "), body.join(" ")))
             .expect("Singular's answer reads back")
             .polys[0]

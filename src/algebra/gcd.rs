@@ -25,9 +25,11 @@ pub fn gcd(a: &QPoly, b: &QPoly) -> QPoly {
 /// `gcd` within a budget: the modular algorithm, falling back to the
 /// pseudo-remainder sequence if it gives up.
 pub fn gcd_within(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<QPoly, Exceeded> {
-    with_monomials_split(a, b, budget, |a, b, budget| match gcd_modular(a, b, budget)? {
-        Some(g) => Ok(g),
-        None => gcd_rec(a, b, budget),
+    with_monomials_split(a, b, budget, |a, b, budget| {
+        match gcd_modular(a, b, budget)? {
+            Some(g) => Ok(g),
+            None => gcd_rec(a, b, budget),
+        }
     })
 }
 

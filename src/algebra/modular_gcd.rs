@@ -280,55 +280,68 @@ fn last_degree_bound(f: Fp, a: &Grouped, b: &Grouped, k: usize, rng: &mut Rng) -
     Some(ugcd(f, &ia, &ib).len() - 1)
 }
 
-/// Interpolates images (polynomials in the first k-1 variables, at the
-/// given distinct points) into a polynomial in k variables by Newton's
-/// method, coefficient by coefficient.
-fn interpolate(f: Fp, points: &[u64], images: &[ModPoly]) -> Grouped {
-    let n = points.len();
-    // inv[j][i] = 1 / (x_i - x_{i-j}), shared by every coefficient.
-    let inv: Vec<Vec<u64>> = (0..n)
-        .map(|j| {
-            (0..n)
-                .map(|i| {
-                    if j == 0 || i < j {
-                        0
-                    } else {
-                        f.inv(f.sub(points[i], points[i - j]))
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    let mut values: BTreeMap<&Exps, Vec<u64>> = BTreeMap::new();
-    for (i, img) in images.iter().enumerate() {
-        for (e, c) in &img.terms {
-            values.entry(e).or_insert_with(|| vec![0; n])[i] = *c;
-        }
-    }
-    let mut out = Grouped::new();
-    for (e, mut c) in values.into_iter().rev() {
-        for j in 1..n {
-            for i in (j..n).rev() {
-                c[i] = f.mul(f.sub(c[i], c[i - 1]), inv[j][i]);
+/// Newton interpolation, one point at a time. `h` interpolates the images
+/// at the points so far and `q` is the product of `(y - x_i)` over them;
+/// adds `image` (a polynomial in the first k-1 variables) at the new point
+/// `x`. Returns whether `h` changed: if not, it already agreed at `x`.
+fn newton_step(f: Fp, h: &mut Grouped, q: &mut Vec<u64>, x: u64, image: &ModPoly) -> bool {
+    let q_inv = f.inv(ueval(f, q, x));
+    let old = std::mem::take(h);
+    let mut old = old.into_iter().peekable();
+    let mut new = image.terms.iter().peekable();
+    let mut changed = false;
+    loop {
+        // Merge by descending prefix: (prefix, coefficient so far, value at x).
+        let (e, mut u, value) = match (old.peek(), new.peek()) {
+            (None, None) => break,
+            (Some(_), None) => {
+                let (e, u) = old.next().expect("peeked");
+                (e, u, 0)
             }
-        }
-        // Newton form to coefficients: u = c_{n-1}; u = u (x - x_i) + c_i.
-        let mut u = vec![c[n - 1]];
-        for i in (0..n - 1).rev() {
-            let mut next = vec![0; u.len() + 1];
-            for (t, &ut) in u.iter().enumerate() {
-                next[t + 1] = f.add(next[t + 1], ut);
-                next[t] = f.sub(next[t], f.mul(points[i], ut));
+            (None, Some(_)) => {
+                let (e, c) = new.next().expect("peeked");
+                (e.clone(), Vec::new(), *c)
             }
-            next[0] = f.add(next[0], c[i]);
-            u = next;
+            (Some((eo, _)), Some((en, _))) => match eo.cmp(en) {
+                Ordering::Greater => {
+                    let (e, u) = old.next().expect("peeked");
+                    (e, u, 0)
+                }
+                Ordering::Less => {
+                    let (e, c) = new.next().expect("peeked");
+                    (e.clone(), Vec::new(), *c)
+                }
+                Ordering::Equal => {
+                    let (e, u) = old.next().expect("peeked");
+                    let (_, c) = new.next().expect("peeked");
+                    (e, u, *c)
+                }
+            },
+        };
+        let d = f.sub(value, ueval(f, &u, x));
+        if d != 0 {
+            changed = true;
+            let s = f.mul(d, q_inv);
+            if u.len() < q.len() {
+                u.resize(q.len(), 0);
+            }
+            for (ui, &qi) in u.iter_mut().zip(q.iter()) {
+                *ui = f.add(*ui, f.mul(s, qi));
+            }
+            trim(&mut u);
         }
-        trim(&mut u);
         if !u.is_empty() {
-            out.push((e.clone(), u));
+            h.push((e, u));
         }
     }
-    out
+    // q *= (y - x)
+    let mut next = vec![0; q.len() + 1];
+    for (t, &qt) in q.iter().enumerate() {
+        next[t + 1] = f.add(next[t + 1], qt);
+        next[t] = f.sub(next[t], f.mul(x, qt));
+    }
+    *q = next;
+    changed
 }
 
 /// The gcd over Z/p of two non-zero polynomials in `k` variables, up to a
@@ -370,7 +383,8 @@ fn gcd_mod_p(
     // Degree in the last variable of lg / lc(gcd) * gcd, plus one.
     let needed = lg.len() + bound;
     let mut points: Vec<u64> = Vec::with_capacity(needed);
-    let mut images: Vec<ModPoly> = Vec::with_capacity(needed);
+    let mut lead: Option<Exps> = None;
+    let (mut h, mut q) = (Grouped::new(), vec![1]);
     let mut tries = 0;
     while tries < 4 * needed + 32 {
         budget.check()?;
@@ -392,21 +406,23 @@ fn gcd_mod_p(
         for t in &mut g.terms {
             t.1 = f.mul(t.1, s);
         }
-        if let Some(first) = images.first() {
-            match g.terms[0].0.cmp(&first.terms[0].0) {
-                Ordering::Greater => continue, // an unlucky point
-                Ordering::Less => {
-                    // Every earlier point was unlucky.
-                    points.clear();
-                    images.clear();
-                }
-                Ordering::Equal => {}
+        let lm = &g.terms[0].0;
+        match lead.as_ref().map(|l| lm.cmp(l)) {
+            Some(Ordering::Greater) => continue, // an unlucky point
+            Some(Ordering::Equal) => {}
+            // The first point, or every earlier one was unlucky.
+            _ => {
+                points.clear();
+                (h, q) = (Grouped::new(), vec![1]);
+                lead = Some(lm.clone());
             }
         }
         points.push(x);
-        images.push(g);
-        if points.len() == needed {
-            let h = interpolate(f, &points, &images);
+        let changed = newton_step(f, &mut h, &mut q, x, &g);
+        // Early termination: a point that the interpolant already fits
+        // means it is (all but certainly) complete; the exact division at
+        // the end over Z is what proves the result.
+        if !changed || points.len() == needed {
             let ch = content(f, &h);
             let h = div_content(f, h, &ch);
             let h: Grouped = h.into_iter().map(|(e, u)| (e, umul(f, &u, &c))).collect();
@@ -468,7 +484,11 @@ fn divides_z(d: &ZPoly, a: &ZPoly, budget: &Budget) -> Result<bool, Exceeded> {
 
 /// Primes below 2^31, largest first.
 fn primes() -> impl Iterator<Item = u64> {
-    (3..(1u32 << 31)).rev().step_by(2).filter(|&n| is_prime(n)).map(u64::from)
+    (3..(1u32 << 31))
+        .rev()
+        .step_by(2)
+        .filter(|&n| is_prime(n))
+        .map(u64::from)
 }
 
 /// Primes tried before giving up (each adds about 31 bits of coefficient).
@@ -490,23 +510,31 @@ pub fn gcd_modular(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<Option<QPoly
         return one();
     }
     // Compact to the variables that occur: that keeps lex order.
-    let used: Vec<usize> = (0..n).filter(|v| va.contains(v) || vb.contains(v)).collect();
+    let used: Vec<usize> = (0..n)
+        .filter(|v| va.contains(v) || vb.contains(v))
+        .collect();
     let to_z = |p: &QPoly| -> ZPoly {
         p.primitive()
             .terms()
             .iter()
-            .map(|(m, c)| {
-                (
-                    used.iter().map(|&v| m.0[v]).collect(),
-                    c.numer().clone(),
-                )
-            })
+            .map(|(m, c)| (used.iter().map(|&v| m.0[v]).collect(), c.numer().clone()))
             .collect()
     };
     let (za, zb) = (to_z(a), to_z(b));
     let k = used.len();
     // The gcd's leading coefficient divides gamma.
     let gamma = za[0].1.gcd(&zb[0].1);
+    // Beyond this modulus a lift of correct images is the gcd times
+    // gamma / lc (a generous bound on factor coefficients: 3^(sum of partial
+    // degrees) * 1-norm), so a failing lift holds a bad image: restart it.
+    let factor_bound = |z: &ZPoly| {
+        let degrees: u32 = (0..k)
+            .map(|v| z.iter().map(|(e, _)| e[v]).max().unwrap_or(0))
+            .sum();
+        let norm: BigInt = z.iter().map(|(_, c)| c.abs()).sum();
+        norm * num_traits::pow(BigInt::from(3), degrees as usize)
+    };
+    let restart_beyond = BigInt::from(2) * &gamma * factor_bound(&za).min(factor_bound(&zb));
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
     // The lift so far: leading monomial, symmetric residues, modulus.
     let mut lift: Option<(Exps, BTreeMap<Exps, BigInt>, BigInt)> = None;
@@ -563,7 +591,10 @@ pub fn gcd_modular(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<Option<QPoly
                 false
             }
         };
-        if !stable {
+        // A candidate is tested as soon as it is new: with small
+        // coefficients the first prime already gives the gcd, and a wrong
+        // candidate usually fails within a few division steps.
+        if stable {
             continue;
         }
         let (_, residues, _) = lift.as_ref().expect("a lift");
@@ -578,13 +609,22 @@ pub fn gcd_modular(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<Option<QPoly
             });
             return Ok(Some(QPoly::from_terms(n, terms).primitive()));
         }
+        if lift.as_ref().is_some_and(|(_, _, m)| *m > restart_beyond) {
+            lift = None;
+        }
     }
     Ok(None)
 }
 
 /// Adds the image `g` modulo `f.p` to the symmetric residues modulo
-/// `modulus` (updated to the product); whether no residue changed.
-fn combine(f: Fp, residues: &mut BTreeMap<Exps, BigInt>, modulus: &mut BigInt, g: &ModPoly) -> bool {
+/// `modulus` (updated to the product); whether no residue changed (the
+/// candidate was already tested).
+fn combine(
+    f: Fp,
+    residues: &mut BTreeMap<Exps, BigInt>,
+    modulus: &mut BigInt,
+    g: &ModPoly,
+) -> bool {
     let p = BigInt::from(f.p);
     let m_inv = f.inv(f.reduce(modulus));
     let new_modulus = &*modulus * &p;
@@ -618,7 +658,10 @@ fn primitive_z(residues: &BTreeMap<Exps, BigInt>) -> ZPoly {
     for v in residues.values() {
         c = c.gcd(v);
     }
-    let lead_negative = residues.values().next_back().is_some_and(|v| v.is_negative());
+    let lead_negative = residues
+        .values()
+        .next_back()
+        .is_some_and(|v| v.is_negative());
     if lead_negative {
         c = -c;
     }
