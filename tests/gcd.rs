@@ -140,6 +140,26 @@ fn monomial_factors_and_constants() {
 }
 
 #[test]
+fn unlucky_primes_are_detected() {
+    // The modular algorithm's first prime is 2^31 - 1.
+    let n = 2;
+    let (x, y) = (var(n, 0), var(n, 1));
+    let p = ints(n, 2_147_483_647);
+    // Modulo p the cofactors x + p and x + 2p both become x: that image's
+    // gcd has a larger leading monomial and must be discarded.
+    let a = (&x + &y).mul(&(&x + &p));
+    let b = (&x + &y).mul(&(&x + &p.scale(&q(2))));
+    assert_eq!(gcd(&a, &b), &x + &y);
+    // Coprime over Q, not modulo p.
+    assert_eq!(gcd(&(&x + &p), &(&x + &p.scale(&q(3)))), ints(n, 1));
+    // p divides both leading coefficients: the prime is skipped.
+    let f = &x.mul(&p) + &ints(n, 1);
+    let a = f.mul(&(&x + &y));
+    let b = f.mul(&(&y + &ints(n, 3)));
+    assert_eq!(gcd(&a, &b), f);
+}
+
+#[test]
 fn modular_and_reference_agree_on_a_known_case() {
     let n = 3;
     let (x, y, z) = (var(n, 0), var(n, 1), var(n, 2));

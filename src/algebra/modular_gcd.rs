@@ -674,3 +674,87 @@ fn primitive_z(residues: &BTreeMap<Exps, BigInt>) -> ZPoly {
         .map(|(e, v)| (e.clone(), v / &c))
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const P: u64 = 2_147_483_647;
+
+    #[test]
+    fn univariate_gcd_mod_p() {
+        let f = Fp { p: 101 };
+        // (y + 1)(y + 2) and (y + 1)(y + 3): the monic gcd y + 1.
+        assert_eq!(ugcd(f, &[2, 3, 1], &[3, 4, 1]), vec![1, 1]);
+        assert_eq!(ugcd(f, &[1, 1], &[2, 1]), vec![1]);
+        assert_eq!(ugcd(f, &[], &[4, 2]), vec![2, 1]);
+    }
+
+    #[test]
+    fn newton_steps_rebuild_a_bivariate_polynomial() {
+        let f = Fp { p: P };
+        // h = 3 x y^2 + 5 x + (P - 1) y, in x (prefix) and y (last).
+        let value = |x_exp: u32, y: u64| match x_exp {
+            1 => f.add(f.mul(3, f.mul(y, y)), 5),
+            _ => f.sub(0, y),
+        };
+        let (mut h, mut q) = (Grouped::new(), vec![1]);
+        let mut changed = Vec::new();
+        for y in [7u64, 11, 13, 17] {
+            let terms: Vec<(Exps, u64)> = [1u32, 0]
+                .iter()
+                .map(|&e| (vec![e], value(e, y)))
+                .filter(|(_, c)| *c != 0)
+                .collect();
+            changed.push(newton_step(f, &mut h, &mut q, y, &ModPoly { terms }));
+        }
+        // Degree 2 needs three points; the fourth already fits.
+        assert_eq!(changed, vec![true, true, true, false]);
+        assert_eq!(h, vec![(vec![1], vec![5, 0, 3]), (vec![0], vec![0, P - 1])]);
+    }
+
+    #[test]
+    fn chinese_remainders_in_the_symmetric_range() {
+        let (p1, p2) = (2_147_483_647u64, 2_147_483_629u64);
+        let target: i128 = -123_456_789_012_345_678;
+        let image = |p: u64| ModPoly {
+            terms: vec![(vec![1], target.rem_euclid(p as i128) as u64)],
+        };
+        let first = image(p1).terms[0].1;
+        let mut residues: BTreeMap<Exps, BigInt> =
+            [(vec![1], BigInt::from(first) - BigInt::from(p1))].into();
+        let mut modulus = BigInt::from(p1);
+        assert!(!combine(
+            Fp { p: p2 },
+            &mut residues,
+            &mut modulus,
+            &image(p2)
+        ));
+        assert_eq!(residues[&vec![1]], BigInt::from(target));
+        // A third prime agrees: stable.
+        let p3 = 2_147_483_587u64;
+        assert!(combine(
+            Fp { p: p3 },
+            &mut residues,
+            &mut modulus,
+            &image(p3)
+        ));
+    }
+
+    #[test]
+    fn integer_trial_division() {
+        let b = Budget::unlimited();
+        let z = |t: &[(&[u32], i64)]| -> ZPoly {
+            t.iter()
+                .map(|(e, c)| (e.to_vec(), BigInt::from(*c)))
+                .collect()
+        };
+        // (x + 2y)(3x - y) = 3x^2 + 5xy - 2y^2
+        let a = z(&[(&[2, 0], 3), (&[1, 1], 5), (&[0, 2], -2)]);
+        assert!(divides_z(&z(&[(&[1, 0], 1), (&[0, 1], 2)]), &a, &b).unwrap());
+        assert!(divides_z(&z(&[(&[1, 0], 3), (&[0, 1], -1)]), &a, &b).unwrap());
+        assert!(!divides_z(&z(&[(&[1, 0], 1), (&[0, 1], 1)]), &a, &b).unwrap());
+        // Not over Z: 2x + 4y divides only over Q.
+        assert!(!divides_z(&z(&[(&[1, 0], 2), (&[0, 1], 4)]), &a, &b).unwrap());
+    }
+}
