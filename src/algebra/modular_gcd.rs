@@ -9,16 +9,22 @@
 //! combined by the Chinese remainder theorem into integer coefficients in
 //! the symmetric range.
 //!
+//! Interpolation stops early once a further point fits the interpolant,
+//! and each new integer lift is tried as a candidate at once, so inputs
+//! with small gcds and coefficients cost one prime and few points.
+//!
 //! Unlucky primes and points are told apart by degrees: as long as the
 //! normalising leading coefficient does not vanish, an image gcd is a
 //! multiple of the image of the true gcd, so its leading lex monomial is
 //! never smaller than the true one, and strictly larger exactly when the
 //! image is unlucky. Images with a larger leading monomial are dropped and
 //! a smaller one restarts the collection. A constant image proves
-//! coprimality; any other candidate is accepted only once it divides both
-//! inputs exactly over Z (a common divisor whose leading monomial is a
-//! lower bound for the gcd's is the gcd). `None` means the algorithm gave
-//! up (never seen in practice); the caller then uses the reference
+//! coprimality. Any other candidate is accepted only once it divides both
+//! inputs exactly over Z and its degree in every variable reaches a proven
+//! upper bound for the gcd's (from univariate images): a common divisor
+//! of full degree is the gcd. So early termination and the degree
+//! heuristics can cost time, never correctness. `None` means the algorithm
+//! gave up (never seen in practice); the caller then uses the reference
 //! algorithm.
 
 use super::budget::{Budget, Exceeded};
@@ -84,6 +90,17 @@ impl Fp {
             (s0, s1) = (s1, s0 - q * s1);
         }
         s0.rem_euclid(self.p as i64) as u64
+    }
+    fn pow(self, mut b: u64, mut e: u32) -> u64 {
+        let mut acc = 1;
+        while e > 0 {
+            if e & 1 == 1 {
+                acc = self.mul(acc, b);
+            }
+            b = self.mul(b, b);
+            e >>= 1;
+        }
+        acc
     }
     fn reduce(self, c: &BigInt) -> u64 {
         c.mod_floor(&BigInt::from(self.p))
@@ -536,6 +553,13 @@ pub fn gcd_modular(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<Option<QPoly
     };
     let restart_beyond = BigInt::from(2) * &gamma * factor_bound(&za).min(factor_bound(&zb));
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    // Proven upper bounds on the gcd's degree in each variable, tightened
+    // by univariate images before the first candidate is judged.
+    let max_deg = |z: &ZPoly, v: usize| z.iter().map(|(e, _)| e[v]).max().unwrap_or(0);
+    let mut upper: Vec<u32> = (0..k)
+        .map(|v| max_deg(&za, v).min(max_deg(&zb, v)))
+        .collect();
+    let mut refinements = 0;
     // The lift so far: leading monomial, symmetric residues, modulus.
     let mut lift: Option<(Exps, BTreeMap<Exps, BigInt>, BigInt)> = None;
     let mut failures = 0;
@@ -599,7 +623,27 @@ pub fn gcd_modular(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<Option<QPoly
         }
         let (_, residues, _) = lift.as_ref().expect("a lift");
         let candidate = primitive_z(residues);
+        if refinements == 0 {
+            refine_degree_bounds(f, &za, &zb, &mut upper, &mut rng);
+            refinements += 1;
+        }
+        // A common divisor C of A and B divides their gcd G; if also
+        // deg_v C >= upper_v >= deg_v G in every variable, G / C is a
+        // constant. Short degrees mean a loose bound or a proper divisor
+        // (a bad image): tighten the bounds a few times, then move on.
+        let short = |upper: &[u32]| (0..k).any(|v| max_deg(&candidate, v) < upper[v]);
+        let mut proven = false;
         if divides_z(&candidate, &za, budget)? && divides_z(&candidate, &zb, budget)? {
+            for _ in 0..3 {
+                if !short(&upper) {
+                    proven = true;
+                    break;
+                }
+                refine_degree_bounds(f, &za, &zb, &mut upper, &mut rng);
+                refinements += 1;
+            }
+        }
+        if proven {
             let terms = candidate.into_iter().map(|(e, c)| {
                 let mut m = vec![0; n];
                 for (&v, x) in used.iter().zip(e) {
@@ -614,6 +658,43 @@ pub fn gcd_modular(a: &QPoly, b: &QPoly, budget: &Budget) -> Result<Option<QPoly
         }
     }
     Ok(None)
+}
+
+/// Tightens `upper[v]`, an upper bound on the degree in `x_v` of the gcd
+/// G of `a` and `b`, by the degree of the gcd of their univariate images
+/// in `x_v` (other variables at a random point mod p). Valid only for
+/// images that keep both degrees in `x_v`: then lc_v(G), a factor of
+/// lc_v(a), does not vanish either, so G's image keeps its degree and
+/// divides the image gcd.
+fn refine_degree_bounds(f: Fp, a: &ZPoly, b: &ZPoly, upper: &mut [u32], rng: &mut Rng) {
+    let k = upper.len();
+    let reduce = |z: &ZPoly| -> Vec<(Exps, u64)> {
+        z.iter().map(|(e, c)| (e.clone(), f.reduce(c))).collect()
+    };
+    let (ra, rb) = (reduce(a), reduce(b));
+    for v in 0..k {
+        if upper[v] == 0 {
+            continue;
+        }
+        let point: Vec<u64> = (0..k).map(|_| rng.below(f.p)).collect();
+        let image = |z: &[(Exps, u64)]| -> Option<Vec<u64>> {
+            let deg = z.iter().map(|(e, _)| e[v]).max().unwrap_or(0) as usize;
+            let mut out = vec![0; deg + 1];
+            for (e, c) in z {
+                let mut t = *c;
+                for (i, (&x, &d)) in point.iter().zip(e).enumerate() {
+                    if i != v && d > 0 {
+                        t = f.mul(t, f.pow(x, d));
+                    }
+                }
+                out[e[v] as usize] = f.add(out[e[v] as usize], t);
+            }
+            (out[deg] != 0).then_some(out)
+        };
+        if let (Some(ia), Some(ib)) = (image(&ra), image(&rb)) {
+            upper[v] = upper[v].min(ugcd(f, &ia, &ib).len() as u32 - 1);
+        }
+    }
 }
 
 /// Adds the image `g` modulo `f.p` to the symmetric residues modulo
@@ -739,6 +820,22 @@ mod tests {
             &mut modulus,
             &image(p3)
         ));
+    }
+
+    #[test]
+    fn degree_bounds_from_univariate_images() {
+        let z = |t: &[(&[u32], i64)]| -> ZPoly {
+            t.iter()
+                .map(|(e, c)| (e.to_vec(), BigInt::from(*c)))
+                .collect()
+        };
+        // a = (x + y^2) x^3 y, b = (x + y^2)(y + 1): the gcd x + y^2 has
+        // degrees (1, 2), below the trivial bounds min(deg a, deg b).
+        let a = z(&[(&[4, 1], 1), (&[3, 3], 1)]);
+        let b = z(&[(&[1, 1], 1), (&[1, 0], 1), (&[0, 3], 1), (&[0, 2], 1)]);
+        let mut upper = vec![1, 3];
+        refine_degree_bounds(Fp { p: P }, &a, &b, &mut upper, &mut Rng(1));
+        assert_eq!(upper, vec![1, 2]);
     }
 
     #[test]
