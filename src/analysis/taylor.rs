@@ -159,6 +159,29 @@ pub fn taylor_coefficients_within(
     order: u32,
     budget: &Budget,
 ) -> Result<Vec<Coefficient>, Exceeded> {
+    coefficients(model, state, form, order, budget, true)
+}
+
+/// As `taylor_coefficients_within`, without printing each value (`text`
+/// left empty): for callers that only compute with the values.
+pub fn taylor_values_within(
+    model: &Model,
+    state: &StateModel,
+    form: &IoForm,
+    order: u32,
+    budget: &Budget,
+) -> Result<Vec<Coefficient>, Exceeded> {
+    coefficients(model, state, form, order, budget, false)
+}
+
+fn coefficients(
+    model: &Model,
+    state: &StateModel,
+    form: &IoForm,
+    order: u32,
+    budget: &Budget,
+    with_text: bool,
+) -> Result<Vec<Coefficient>, Exceeded> {
     // A form from `input_output_form` has paired trig variables.
     let trig = TrigPairs::of(state).unwrap_or_default();
     let n = state.nvars();
@@ -185,10 +208,14 @@ pub fn taylor_coefficients_within(
             };
             budget.check_terms(value.num().len() as u64)?;
             let rat = value.to_ratfunc(&trig);
-            let mut hints: Vec<QPoly> =
-                value.den_factors().iter().map(|(f, _)| f.clone()).collect();
-            hints.extend(denominator_hints(form));
-            let text = ratfunc_text(&rat, &names, &hints);
+            let text = if with_text {
+                let mut hints: Vec<QPoly> =
+                    value.den_factors().iter().map(|(f, _)| f.clone()).collect();
+                hints.extend(denominator_hints(form));
+                ratfunc_text(&rat, &names, &hints)
+            } else {
+                String::new()
+            };
             out.push(Coefficient {
                 output: k,
                 index: alpha.clone(),

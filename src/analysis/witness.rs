@@ -7,7 +7,7 @@ use super::generic::{param_point, Rng};
 use super::identifiability::Solved;
 use super::identity::{identity_system, InputKey, Side};
 use super::io_form::input_output_form;
-use super::taylor::{min_order, taylor_coefficients_within, Coefficient};
+use super::taylor::{min_order, taylor_values_within, Coefficient};
 use super::taylor_table::{at_point, coefficient_name, coefficient_system};
 use super::Options;
 use crate::algebra::modular::groebner_mod_prime;
@@ -150,11 +150,21 @@ fn one_way(
         beta(unknown),
     )) + 1;
     // Order by order, lowest first (the paper's argument stops at the first
-    // coefficient that cannot match), so higher orders are only expanded
-    // when the lower ones all match.
+    // coefficient that cannot match). The coefficients are expanded once
+    // through the minimum order, and through `top` only when those all
+    // match.
+    let first = top - 1;
+    let mut expanded: Option<(u32, Vec<Coefficient>, Vec<Coefficient>)> = None;
     for m in 0..=top {
-        let cf = taylor_coefficients_within(model, fixed, &ff, m, budget)?;
-        let cu = taylor_coefficients_within(model, unknown, &fu, m, budget)?;
+        if expanded.as_ref().is_none_or(|(upto, _, _)| *upto < m) {
+            let upto = if m <= first { first } else { top };
+            expanded = Some((
+                upto,
+                taylor_values_within(model, fixed, &ff, upto, budget)?,
+                taylor_values_within(model, unknown, &fu, upto, budget)?,
+            ));
+        }
+        let (_, cf, cu) = expanded.as_ref().expect("expanded above");
         let by_index: HashMap<(usize, Vec<u32>), &Coefficient> = cu
             .iter()
             .map(|c| ((c.output, c.index.clone()), c))
