@@ -5,8 +5,11 @@
 //! modular_ms=.. prs_ms=.. singular_ms=..` (modular: median of 5 runs;
 //! Singular timed by its own `rtimer`, so its start-up is not counted).
 
+#[path = "../tests/common/random_poly.rs"]
+mod random;
 #[path = "../tests/common/singular.rs"]
 mod singular;
+use random::random_poly;
 
 use contact_lint::algebra::field::q;
 use contact_lint::algebra::gcd::{gcd_prs_within, gcd_within};
@@ -22,33 +25,6 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 fn poly(n: usize, t: &[(&[u32], i64)]) -> QPoly {
     QPoly::from_terms(n, t.iter().map(|(m, c)| (Monomial(m.to_vec()), q(*c))))
-}
-
-/// A deterministic pseudo-random polynomial: `terms` terms in `n`
-/// variables of total degree at most `deg`, non-zero coefficients in [-k, k].
-fn random_poly(n: usize, terms: usize, deg: u32, k: i64, seed: &mut u64) -> QPoly {
-    let mut next = || {
-        *seed ^= *seed << 13;
-        *seed ^= *seed >> 7;
-        *seed ^= *seed << 17;
-        *seed
-    };
-    let mut out = std::collections::BTreeMap::new();
-    // Distinct monomials with non-zero coefficients, so the size is exact.
-    while out.len() < terms {
-        let mut left = deg as u64;
-        let mut e = vec![0u32; n];
-        for x in e.iter_mut() {
-            let d = next() % (left + 1);
-            *x = d as u32;
-            left -= d;
-        }
-        e.rotate_left((next() % n as u64) as usize);
-        let c = (next() % (2 * k as u64) + 1) as i64 - k;
-        let c = if c <= 0 { c - 1 } else { c };
-        out.insert(e, q(c));
-    }
-    QPoly::from_terms(n, out.into_iter().map(|(e, c)| (Monomial(e), c)))
 }
 
 /// The whole-result gcd of the rational-function sum in
