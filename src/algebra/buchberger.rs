@@ -63,13 +63,17 @@ fn sub_mul<F: Field>(
     m: &[u32],
     g: &[(Vec<u32>, F)],
     order: &MonomialOrder,
-) -> Vec<(Vec<u32>, F)> {
+    budget: &Budget,
+) -> Result<Vec<(Vec<u32>, F)>, Exceeded> {
     let mut out = Vec::with_capacity(p.len() + g.len());
     let (mut i, mut j) = (0, 0);
     let shifted =
         |t: &(Vec<u32>, F)| -> Vec<u32> { t.0.iter().zip(m).map(|(a, b)| a + b).collect() };
     let mut gj: Option<Vec<u32>> = g.first().map(shifted);
     while i < p.len() || j < g.len() {
+        // Every term: over Q one coefficient product can take a good part
+        // of a second once coefficients have grown to huge sizes.
+        budget.check()?;
         let ord = match (&gj, i < p.len()) {
             (None, _) => Ordering::Greater,
             (Some(_), false) => Ordering::Less,
@@ -96,7 +100,7 @@ fn sub_mul<F: Field>(
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// Divisors available for reduction: monic polynomials with their masks.
@@ -134,8 +138,10 @@ fn normal_form<F: Field>(
     let mut i = 0;
     while i < p.len() {
         steps += 1;
+        // Every step: over Q one step can cost seconds once coefficients
+        // have grown (a lex draw overran a 3 s budget by minutes).
+        budget.check()?;
         if steps.is_multiple_of(64) {
-            budget.check()?;
             budget.check_terms((p.len() - i + done.len()) as u64)?;
         }
         match reducers.find(&p[i].0) {
@@ -143,7 +149,7 @@ fn normal_form<F: Field>(
                 let m: Vec<u32> = p[i].0.iter().zip(g.lead()).map(|(a, b)| a - b).collect();
                 let c = p[i].1.clone();
                 // The leading terms cancel exactly; skip them.
-                p = sub_mul(&p[i + 1..], &c, &m, &g.terms[1..], order);
+                p = sub_mul(&p[i + 1..], &c, &m, &g.terms[1..], order, budget)?;
                 i = 0;
             }
             None => {
@@ -161,13 +167,14 @@ fn s_poly<F: Field>(
     g: &SortedPoly<F>,
     lcm: &[u32],
     order: &MonomialOrder,
-) -> Vec<(Vec<u32>, F)> {
+    budget: &Budget,
+) -> Result<Vec<(Vec<u32>, F)>, Exceeded> {
     let mf: Vec<u32> = lcm.iter().zip(f.lead()).map(|(a, b)| a - b).collect();
     let mg: Vec<u32> = lcm.iter().zip(g.lead()).map(|(a, b)| a - b).collect();
     let one = f.terms[0].1.one_like();
     // x^mf * f (monic) minus x^mg * g (monic), without their equal leads.
-    let a = sub_mul(&[], &one.neg(), &mf, &f.terms[1..], order);
-    sub_mul(&a, &one, &mg, &g.terms[1..], order)
+    let a = sub_mul(&[], &one.neg(), &mf, &f.terms[1..], order, budget)?;
+    sub_mul(&a, &one, &mg, &g.terms[1..], order, budget)
 }
 
 fn sugar_of<F: Field>(p: &[(Vec<u32>, F)]) -> u64 {
@@ -230,7 +237,7 @@ pub fn buchberger<F: Field>(
             processed += 1;
             budget.check_pairs(processed)?;
             budget.check_degree(degree(&pair.lcm))?;
-            let s = s_poly(&basis[pair.i], &basis[pair.j], &pair.lcm, order);
+            let s = s_poly(&basis[pair.i], &basis[pair.j], &pair.lcm, order, budget)?;
             (s, pair.sugar)
         };
         budget.check()?;
@@ -313,23 +320,7 @@ pub fn reduce_basis<F: Field>(
 /// The remainder of `f` on division by `g` (any polynomials, not
 /// necessarily monic or a Gröbner basis).
 pub fn remainder<F: Field>(f: &Poly<F>, g: &[Poly<F>], order: &MonomialOrder) -> Poly<F> {
-    let mut monic: Vec<SortedPoly<F>> = g
-        .iter()
-        .filter(|p| !p.is_zero())
-        .map(|p| SortedPoly::from_poly(p, order))
-        .collect();
-    for p in &mut monic {
-        p.make_monic();
-    }
-    let reducers = Reducers::new(monic.iter().collect());
-    let r = normal_form(
-        SortedPoly::from_poly(f, order).terms,
-        &reducers,
-        order,
-        &Budget::unlimited(),
-    )
-    .expect("an unlimited budget");
-    SortedPoly { terms: r }.to_poly(f.nvars())
+    remainder_within(f, g, order, &Budget::unlimited()).expect("an unlimited budget")
 }
 
 /// `remainder` within a budget.
@@ -393,7 +384,7 @@ pub fn is_groebner_basis_of<F: Field>(
     }
     for pair in std::mem::take(&mut set.pairs) {
         budget.check()?;
-        let s = s_poly(&basis[pair.i], &basis[pair.j], &pair.lcm, order);
+        let s = s_poly(&basis[pair.i], &basis[pair.j], &pair.lcm, order, budget)?;
         if !normal_form(s, &reducers, order, budget)?.is_empty() {
             return Ok(false);
         }
