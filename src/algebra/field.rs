@@ -48,13 +48,13 @@ impl Field for BigRational {
         BigRational::one()
     }
     fn add(&self, other: &Self) -> Self {
-        self + other
+        super::rational::add(self, other)
     }
     fn sub(&self, other: &Self) -> Self {
-        self - other
+        super::rational::sub(self, other)
     }
     fn mul(&self, other: &Self) -> Self {
-        self * other
+        super::rational::mul(self, other)
     }
     fn neg(&self) -> Self {
         -self

@@ -5,6 +5,7 @@ pub mod budget;
 pub mod field;
 pub mod monomial;
 pub mod poly;
+pub mod rational;
 
 // Gröbner bases: the entry point, the engines, multi-modular lifting and a
 // plain-text reader of polynomial systems.

@@ -8,7 +8,6 @@
 use super::field::{Field, Q};
 use super::monomial::{Monomial, MonomialOrder};
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 use std::collections::HashMap;
@@ -415,17 +414,23 @@ impl Poly<BigRational> {
         if self.is_zero() {
             return BigRational::zero();
         }
-        let mut num = BigInt::zero();
+        let (num, den) = self.integer_content();
+        let content = BigRational::new_raw(num, den);
+        if self.terms[0].1.is_negative() {
+            -content
+        } else {
+            content
+        }
+    }
+
+    /// gcd of the numerators and lcm of the denominators.
+    fn integer_content(&self) -> (BigInt, BigInt) {
+        let num = super::rational::gcd_all(self.terms.iter().map(|(_, c)| c.numer()));
         let mut den = BigInt::one();
         for (_, c) in &self.terms {
-            num = num.gcd(c.numer());
-            den = den.lcm(c.denom());
+            den = super::rational::lcm(&den, c.denom());
         }
-        let mut content = BigRational::new(num, den);
-        if self.terms[0].1.is_negative() {
-            content = -content;
-        }
-        content
+        (num, den)
     }
 
     /// The primitive integer polynomial with positive leading lex coefficient.
@@ -433,22 +438,59 @@ impl Poly<BigRational> {
         if self.is_zero() {
             return self.clone();
         }
-        self.scale(&self.content().recip())
+        // Integer arithmetic throughout: each coefficient times den/num is
+        // an integer, built without normalising a fraction.
+        let (num, den) = self.integer_content();
+        let negate = self.terms[0].1.is_negative();
+        let terms = self
+            .terms
+            .iter()
+            .map(|(m, c)| {
+                let mut k = c.numer() * (&den / c.denom());
+                if !num.is_one() {
+                    k /= &num;
+                }
+                if negate {
+                    k = -k;
+                }
+                (m.clone(), BigRational::new_raw(k, BigInt::one()))
+            })
+            .collect();
+        Poly {
+            nvars: self.nvars,
+            terms,
+        }
     }
 
     /// Whether the polynomial vanishes at a rational point, in integer
-    /// arithmetic: with x_v = a_v/b_v, the value times lcm(coefficient
-    /// denominators) * prod b_v^(deg_v) is a sum of integer terms, so no
-    /// fraction is normalised on the way (much faster than `eval`).
+    /// arithmetic (much faster than `eval`).
     pub fn vanishes_at(&self, point: &[BigRational]) -> bool {
+        self.scaled_value(point).0.is_zero()
+    }
+
+    /// Evaluates at a rational point (one value per variable).
+    pub fn eval(&self, point: &[BigRational]) -> BigRational {
+        let (num, den) = self.scaled_value(point);
+        super::rational::fraction(num, den)
+    }
+
+    /// The value at a rational point as an unreduced fraction: with
+    /// x_v = a_v/b_v, the value times lcm(coefficient denominators) *
+    /// prod b_v^(deg_v) is a sum of integer terms, so no fraction is
+    /// normalised on the way.
+    fn scaled_value(&self, point: &[BigRational]) -> (BigInt, BigInt) {
         let nvars = point.len().min(self.nvars);
+        debug_assert!(self
+            .terms
+            .iter()
+            .all(|(m, _)| m.0[nvars..].iter().all(|&e| e == 0)));
         let mut degs = vec![0u32; nvars];
         let mut l = BigInt::one();
         for (m, c) in &self.terms {
             for (d, &e) in degs.iter_mut().zip(&m.0) {
                 *d = (*d).max(e);
             }
-            l = l.lcm(c.denom());
+            l = super::rational::lcm(&l, c.denom());
         }
         let powers = |x: &BigInt, top: u32| {
             let mut v = Vec::with_capacity(top as usize + 1);
@@ -467,32 +509,31 @@ impl Poly<BigRational> {
             .collect();
         let mut acc = BigInt::zero();
         for (m, c) in &self.terms {
-            let mut t = c.numer() * (&l / c.denom());
+            let mut t = if c.denom().is_one() && l.is_one() {
+                c.numer().clone()
+            } else {
+                c.numer() * (&l / c.denom())
+            };
             for v in 0..nvars {
                 let e = m.0[v];
                 if degs[v] > 0 {
-                    t *= &nums[v][e as usize];
-                    t *= &dens[v][(degs[v] - e) as usize];
+                    if e > 0 {
+                        t *= &nums[v][e as usize];
+                    }
+                    if degs[v] > e {
+                        t *= &dens[v][(degs[v] - e) as usize];
+                    }
                 }
             }
             acc += t;
         }
-        acc.is_zero()
-    }
-
-    /// Evaluates at a rational point (one value per variable).
-    pub fn eval(&self, point: &[BigRational]) -> BigRational {
-        let mut acc = BigRational::zero();
-        for (m, c) in &self.terms {
-            let mut t = c.clone();
-            for (v, &e) in m.0.iter().enumerate() {
-                if e > 0 {
-                    t *= num_traits::pow(point[v].clone(), e as usize);
-                }
+        let mut den = l;
+        for v in 0..nvars {
+            if degs[v] > 0 {
+                den *= &dens[v][degs[v] as usize];
             }
-            acc += t;
         }
-        acc
+        (acc, den)
     }
 
     pub fn from_i64(nvars: usize, c: i64) -> Self {
