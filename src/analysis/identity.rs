@@ -234,15 +234,6 @@ pub fn identity_system(
         }
         p.substitute(&values, &keep, k)
     };
-    let push_nonzero = |p: QPoly, nonzero: &mut Vec<QPoly>| {
-        if p.is_constant() {
-            return;
-        }
-        let p = p.primitive();
-        if !nonzero.contains(&p) {
-            nonzero.push(p);
-        }
-    };
     let names_t = t.var_names();
     for a in &t.assumptions {
         let text = a
@@ -250,7 +241,7 @@ pub fn identity_system(
             .display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
         let small = to_small(&a.poly, &mut notes, &text);
         match a.relation {
-            Relation::NonZero => push_nonzero(small, &mut nonzero),
+            Relation::NonZero => push_nonzero(&mut nonzero, small),
             Relation::Positive | Relation::Negative => {
                 let small = if a.relation == Relation::Negative {
                     small.neg()
@@ -264,7 +255,7 @@ pub fn identity_system(
                 } else {
                     // A sign condition that depends on the inputs: kept
                     // only as non-vanishing.
-                    push_nonzero(small, &mut nonzero);
+                    push_nonzero(&mut nonzero, small);
                 }
             }
         }
@@ -272,7 +263,7 @@ pub fn identity_system(
     for (_, dt) in unknown.outputs.iter() {
         let text = dt.display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
         let small = to_small(dt, &mut notes, &format!("the denominator {text}"));
-        push_nonzero(small, &mut nonzero);
+        push_nonzero(&mut nonzero, small);
     }
     notes.dedup();
     let nz = nonzero.len();
@@ -325,4 +316,26 @@ pub fn is_input(state: &StateModel, v: usize) -> bool {
 /// `1` as a rational.
 pub fn one() -> Q {
     Q::one()
+}
+
+/// Adds the condition `p != 0` to `nonzero`, without the factors already
+/// there: `d^2 != 0` says no more than `d != 0`, and each listed condition
+/// costs the solver a variable.
+pub fn push_nonzero(nonzero: &mut Vec<QPoly>, p: QPoly) {
+    let mut p = p;
+    for d in nonzero.iter() {
+        while !p.is_constant() {
+            match crate::algebra::gcd::exact_division(&p, d) {
+                Some(quotient) => p = quotient,
+                None => break,
+            }
+        }
+    }
+    if p.is_constant() {
+        return;
+    }
+    let p = p.primitive();
+    if !nonzero.contains(&p) {
+        nonzero.push(p);
+    }
 }

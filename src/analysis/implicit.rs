@@ -10,7 +10,7 @@
 //! passes through the same point with the same derivatives.
 
 use super::generic::{find_point, is_input_side, is_param_side, param_equations, Conditions, Rng};
-use super::identity::{unknown_vars, IdentitySystem};
+use super::identity::{push_nonzero, unknown_vars, IdentitySystem};
 use crate::algebra::QPoly;
 use crate::model::{EquationKind, Model, StateModel, VarKind};
 use crate::syntax::ast::Relation;
@@ -391,17 +391,11 @@ fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<I
                     // Positive is also non-zero: saturating by it removes
                     // complex components on its zero set (a degenerate conic
                     // with r = 0, say) that no real answer can use.
-                    if !nonzero.contains(&p) {
-                        nonzero.push(p.clone());
-                    }
+                    push_nonzero(&mut nonzero, p.clone());
                     positive.push(p);
                 }
             }
-            _ => {
-                if !p.is_constant() && !nonzero.contains(&p) {
-                    nonzero.push(p);
-                }
-            }
+            _ => push_nonzero(&mut nonzero, p),
         }
     }
     // ∂F/∂y at p must not vanish (the output is determined there too).
@@ -409,10 +403,7 @@ fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<I
         .iter()
         .map(|f| outs.iter().map(|&y| subst(&f.derivative(y))).collect())
         .collect();
-    let det = determinant(&jac, k);
-    if !det.is_constant() {
-        nonzero.push(det.primitive());
-    }
+    push_nonzero(&mut nonzero, determinant(&jac, k));
     let nz = nonzero.len();
     let nn = k + nz;
     let up = |p: &QPoly| p.rename_vars(&(0..k).collect::<Vec<_>>(), nn);

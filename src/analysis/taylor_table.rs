@@ -6,7 +6,7 @@
 
 use super::generic::is_param_side;
 use super::identifiability::{Decision, Solved};
-use super::identity::{input_key, IdentitySystem, InputKey};
+use super::identity::{input_key, push_nonzero, IdentitySystem, InputKey};
 use super::io_form::IoForm;
 use super::report::{TaylorCoefficient, TaylorTable};
 use super::taylor::{min_order, taylor_coefficients_within, Coefficient};
@@ -104,12 +104,7 @@ pub fn coefficient_system(
                 equations.push(e);
             }
         }
-        if !den.is_constant() {
-            let d = den.primitive();
-            if !nonzero.contains(&d) {
-                nonzero.push(d);
-            }
-        }
+        push_nonzero(&mut nonzero, den);
     }
     let coefficient_count = equations.len();
     if with_h {
