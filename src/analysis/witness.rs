@@ -5,15 +5,18 @@
 
 use super::generic::{param_point, Rng};
 use super::identifiability::Solved;
-use super::identity::{identity_system, InputKey, Side};
+use super::identity::{identity_system, IdentitySystem, InputKey, Side};
 use super::io_form::input_output_form;
 use super::taylor::{min_order, taylor_values_within, Coefficient};
 use super::taylor_table::{at_point, coefficient_name, coefficient_system};
 use super::Options;
 use crate::algebra::modular::groebner_mod_prime;
-use crate::algebra::{Budget, Exceeded, MonomialOrder};
+use crate::algebra::real_roots::count_real_roots;
+use crate::algebra::univariate::UPoly;
+use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::model::{Model, StateModel, VarKind};
 use num_rational::BigRational;
+use num_traits::Zero;
 use std::collections::HashMap;
 
 type Q = BigRational;
@@ -58,6 +61,49 @@ fn positive_dimensional_mod_p(
         return Ok(false);
     }
     Ok(!super::zero_dim::max_independent(&leads, n).is_empty())
+}
+
+/// Whether `sys` (at most one coefficient equation, with H and the
+/// conditions) has a real solution on an axis line through `q`, a point
+/// satisfying H and the conditions: found exactly, it proves the equation
+/// can be matched, so the coefficient is no witness. Only lines along an
+/// unknown that H and the conditions do not use are tried; a `false` says
+/// nothing.
+fn real_solution_on_a_line(sys: &IdentitySystem, q: &[Q]) -> bool {
+    let k = sys.nunknowns();
+    let (coefficient, rest) = sys
+        .equations
+        .split_at(sys.coefficient_count.min(sys.equations.len()));
+    let at_q = |p: &QPoly| p.eval(&q[..k.min(p.nvars())]);
+    let holds_at_q = rest.iter().all(|h| at_q(h).is_zero())
+        && sys.nonzero.iter().all(|d| !at_q(d).is_zero())
+        && sys.positive.iter().all(|d| at_q(d) > Q::zero());
+    if q.len() < k || !holds_at_q {
+        return false;
+    }
+    let [e] = coefficient else {
+        // No coefficient equation left: q itself is a solution.
+        return coefficient.is_empty();
+    };
+    (0..k).any(|x| {
+        let free = rest
+            .iter()
+            .chain(&sys.nonzero)
+            .chain(&sys.positive)
+            .all(|p| !p.uses_var(x));
+        if !free {
+            return false;
+        }
+        // e on the line q + t * e_x, as a polynomial in t.
+        let n = e.nvars();
+        let values: Vec<Option<QPoly>> = (0..n)
+            .map(|v| (v != x).then(|| QPoly::constant(1, q.get(v).cloned().unwrap_or_default())))
+            .collect();
+        let keep: Vec<Option<usize>> = (0..n).map(|v| (v == x).then_some(0)).collect();
+        let line = e.substitute(&values, &keep, 1);
+        UPoly::from_qpoly(&line, 0)
+            .is_some_and(|u| !u.is_constant() && (u.deg() % 2 == 1 || count_real_roots(&u) > 0))
+    })
 }
 
 /// E.g. `a21 = b21`, where `a` is the first state's coefficient.
@@ -130,6 +176,8 @@ fn one_way(
         },
         &state_values(unknown, &u0),
     );
+    // q in the order of the solve ring's unknowns.
+    let q_unknowns: Vec<Q> = base.unknowns.iter().map(|&v| q[v].clone()).collect();
     let beta = |s: &StateModel| super::generic::param_equations(s).len();
     let count = |s: &StateModel| {
         s.vars
@@ -178,6 +226,9 @@ fn one_way(
                 continue;
             };
             let sys = coefficient_system(unknown, &[(other, value)], &base, &u0, true);
+            if real_solution_on_a_line(&sys, &q_unknowns) {
+                continue;
+            }
             if positive_dimensional_mod_p(&sys, budget)? {
                 // Solvable for all but finitely many primes' worth of bad
                 // luck: not a witness, and not worth an exact computation.
@@ -199,4 +250,51 @@ fn one_way(
         }
     }
     Ok(None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::field::q;
+
+    fn x(n: usize, i: usize) -> QPoly {
+        QPoly::q_var(n, i)
+    }
+
+    /// Unknowns (c, s, d) on the unit circle c^2 + s^2 = 1, with `e` the
+    /// coefficient equation and `c != 0`.
+    fn system(e: QPoly) -> IdentitySystem {
+        let n = 3;
+        let h = &(&x(n, 0).pow(2) + &x(n, 1).pow(2)) - &QPoly::from_i64(n, 1);
+        IdentitySystem {
+            unknowns: vec![0, 1, 2],
+            names: vec!["c".into(), "s".into(), "d".into()],
+            equations: vec![e, h],
+            nonzero: vec![x(n, 0)],
+            positive: Vec::new(),
+            notes: Vec::new(),
+            coefficient_count: 1,
+        }
+    }
+
+    #[test]
+    fn a_real_point_on_a_free_line_is_found_exactly() {
+        let at = [q(3) / q(5), q(4) / q(5), q(7)];
+        // d appears in nothing else: c*d - 5 = 0 has d = 25/3 on the line.
+        let e = &x(3, 0).mul(&x(3, 2)) - &QPoly::from_i64(3, 5);
+        assert!(real_solution_on_a_line(&system(e), &at));
+        // d^2 + 1 = 0 has no real point on any line along d.
+        let e = &x(3, 2).pow(2) + &QPoly::from_i64(3, 1);
+        assert!(!real_solution_on_a_line(&system(e), &at));
+        // d^2 - c = 0: even degree, two real roots (c = 3/5 > 0).
+        let e = &x(3, 2).pow(2) - &x(3, 0);
+        assert!(real_solution_on_a_line(&system(e), &at));
+        // Only c and s, which H uses: nothing is claimed.
+        let e = &x(3, 0) - &x(3, 1);
+        assert!(!real_solution_on_a_line(&system(e), &at));
+        // A point off the circle proves nothing.
+        let off = [q(1), q(1), q(7)];
+        let e = &x(3, 0).mul(&x(3, 2)) - &QPoly::from_i64(3, 5);
+        assert!(!real_solution_on_a_line(&system(e), &off));
+    }
 }
