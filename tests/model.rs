@@ -699,3 +699,74 @@ fn long_chains_do_not_overflow_the_stack() {
         ["Sensor: p*theta + 1999*p - y = 0"]
     );
 }
+
+/// Half the 2 MiB stack of a spawned (or tokio) thread: a margin of two.
+const STACK_UNDER_TEST: usize = 1 << 20;
+
+#[test]
+fn files_checked_on_the_callers_thread_fit_a_default_stack() {
+    // Up to model::SMALL_FILE bytes, `check` runs on the calling thread:
+    // the most deeply nested such files must fit well inside the stack of
+    // any thread it may run on. (An overflow aborts the test binary.)
+    let head = "sensor x, y\ninput x\noutput y\nstate s { param p\n constraint y = ";
+    let tail = " * x }";
+    let room = model::SMALL_FILE - head.len() - tail.len();
+    // Brackets nest at most 256 deep (a syntax error beyond); chains of
+    // binary operators make trees as deep as they are long.
+    let wrapped = |open: &str, close: &str| {
+        let n = ((room - 1) / (open.len() + close.len())).min(255);
+        format!("{}p{}", open.repeat(n), close.repeat(n))
+    };
+    let chain = |op: &str| format!("p{}", format!("{op}p").repeat((room - 1) / (op.len() + 1)));
+    let mut shapes = vec![
+        wrapped("(", ")"),
+        wrapped("-", ""),
+        wrapped("cos(x)*(", ")"),
+        wrapped("2*(", ")"),
+        wrapped("1/(2+", ")"),
+        chain("+"),
+        chain("-"),
+        chain("*"),
+        chain("/"),
+        format!("{}p{}", "(p+".repeat(255), ")".repeat(255)),
+    ];
+    // Lets nested through each other, each as short as the syntax allows.
+    let mut lets = String::from("sensor x, y\ninput x\noutput y\nlet a0 = x\n");
+    let mut i = 1;
+    loop {
+        let next = format!("let a{i} = -a{}\n", i - 1);
+        if lets.len() + next.len() + 60 > model::SMALL_FILE {
+            break;
+        }
+        lets.push_str(&next);
+        i += 1;
+    }
+    lets.push_str(&format!(
+        "state s {{ param p\n constraint y = p*a{} }}",
+        i - 1
+    ));
+    assert!(lets.len() <= model::SMALL_FILE);
+    let texts: Vec<String> = shapes
+        .drain(..)
+        .map(|e| format!("{head}{e}{tail}"))
+        .chain([lets])
+        .collect();
+    for text in texts {
+        assert!(text.len() <= model::SMALL_FILE, "{}", text.len());
+        let parse = contact_lint::syntax::parse(&text);
+        assert_eq!(parse.errors, [], "{:.60}...", text);
+        let checked = std::thread::Builder::new()
+            .stack_size(STACK_UNDER_TEST)
+            .spawn(move || model::check(&parse.file).issues)
+            .unwrap()
+            .join();
+        // The file is checked in full: only lints of unused names remain.
+        let issues = checked.unwrap_or_else(|_| panic!("check failed on {:.60}...", text));
+        assert!(
+            issues.iter().all(|i| i.rule.starts_with("unused")),
+            "{:?} in {:.200}...",
+            issues.iter().map(|i| i.rule).collect::<Vec<_>>(),
+            text
+        );
+    }
+}

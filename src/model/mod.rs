@@ -30,7 +30,12 @@ pub struct Checked {
 pub fn check(file: &ast::File) -> Checked {
     // The passes recurse over expression trees (the parser allows 5000
     // operators in a chain) and through lets; a thread with a large stack
-    // keeps that safe whatever thread the caller runs on.
+    // keeps that safe whatever thread the caller runs on. Every level of
+    // nesting, through lets too, takes at least one byte of text, so a small
+    // file is checked here: the thread costs more than checking it.
+    if text_end(file) <= SMALL_FILE {
+        return check_on_this_thread(file);
+    }
     std::thread::scope(|scope| {
         std::thread::Builder::new()
             .name("contact-lint-model".into())
@@ -43,6 +48,25 @@ pub fn check(file: &ast::File) -> Checked {
 }
 
 const STACK_SIZE: usize = 64 << 20;
+
+/// Files up to this many bytes nest shallowly enough for any thread with
+/// the default 2 MiB stack: tests/model.rs checks the deepest such files in
+/// half of that.
+pub const SMALL_FILE: usize = 2048;
+
+/// Where the file's last item or comment ends.
+fn text_end(file: &ast::File) -> usize {
+    let items = file.items.iter().map(|i| match i {
+        ast::Item::Names(n) => n.span.end,
+        ast::Item::Const(c) => c.span.end,
+        ast::Item::Let(l) => l.span.end,
+        ast::Item::State(s) => s.span.end,
+    });
+    items
+        .chain(file.comments.iter().map(|c| c.span.end))
+        .max()
+        .unwrap_or(0)
+}
 
 fn check_on_this_thread(file: &ast::File) -> Checked {
     let mut issues = Vec::new();
