@@ -5,6 +5,7 @@ use contact_lint::algebra::f4::f4;
 use contact_lint::algebra::field::{Field, Zp, Q};
 use contact_lint::algebra::gb_pairs::{cmp_exps, divides};
 use contact_lint::algebra::groebner::{groebner_basis, reduce};
+use contact_lint::algebra::modular::groebner_q_multimodular;
 use contact_lint::algebra::reader::{cyclic, katsura, parse_system, System};
 use contact_lint::algebra::{Budget, Limit, Monomial, MonomialOrder, Poly, QPoly};
 use proptest::prelude::*;
@@ -363,7 +364,8 @@ proptest! {
             return Err(TestCaseError::reject("coefficient growth"));
         };
         // Bounded too: an unbounded call here once ran out of memory.
-        let Ok(a) = groebner_basis(&polys, &order, &Budget::with_time(Duration::from_secs(10))) else {
+        // (groebner_basis would answer small draws by Buchberger itself.)
+        let Ok(a) = groebner_q_multimodular(&polys, &order, &Budget::with_time(Duration::from_secs(10))) else {
             return Err(TestCaseError::reject("budget exceeded"));
         };
         prop_assert_eq!(&a, &b);

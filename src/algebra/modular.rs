@@ -298,9 +298,44 @@ pub fn groebner_mod_prime(
     Ok(None)
 }
 
-/// The reduced Gröbner basis over Q (see the module comment for how the
-/// result is checked).
+/// Inputs of at most this many terms in all first try Buchberger's
+/// algorithm over Q, within `DIRECT_TIME` and `DIRECT_PAIRS`.
+const DIRECT_TERMS: usize = 200;
+const DIRECT_TIME: std::time::Duration = std::time::Duration::from_millis(2);
+const DIRECT_PAIRS: u64 = 500;
+
+/// The reduced Gröbner basis over Q. Small systems (the models' identity
+/// and Taylor systems) usually need less time by Buchberger's algorithm
+/// over Q than it takes to compute and verify three modular images, and
+/// its result is exact outright; where it does not finish quickly, the
+/// multi-modular computation takes over. Both give the one reduced basis,
+/// so which one answered never shows.
 pub fn groebner_q(
+    polys: &[Poly<Q>],
+    order: &MonomialOrder,
+    budget: &Budget,
+) -> Result<Vec<Poly<Q>>, Exceeded> {
+    let terms: usize = polys.iter().map(|p| p.len()).sum();
+    if terms <= DIRECT_TERMS {
+        let cap = std::time::Instant::now() + DIRECT_TIME;
+        let direct = Budget {
+            deadline: Some(budget.deadline.map_or(cap, |d| d.min(cap))),
+            max_pairs: budget.max_pairs.min(DIRECT_PAIRS),
+            ..budget.clone()
+        };
+        match super::buchberger::buchberger(polys, order, &direct) {
+            Ok(basis) => return Ok(basis),
+            // The caller's own limits end the computation; ours only
+            // hand it on.
+            Err(_) => budget.check()?,
+        }
+    }
+    groebner_q_multimodular(polys, order, budget)
+}
+
+/// The reduced Gröbner basis over Q by modular images (see the module
+/// comment for how the result is checked).
+pub fn groebner_q_multimodular(
     polys: &[Poly<Q>],
     order: &MonomialOrder,
     budget: &Budget,
