@@ -1,7 +1,11 @@
 //! The Gröbner engines against known answers and against each other.
 
+#[path = "common/singular.rs"]
+mod singular;
+
 use contact_lint::algebra::buchberger::{buchberger, is_groebner_basis_of};
 use contact_lint::algebra::f4::f4;
+use contact_lint::algebra::fglm::fglm;
 use contact_lint::algebra::field::{Field, Zp, Q};
 use contact_lint::algebra::gb_pairs::{cmp_exps, divides};
 use contact_lint::algebra::groebner::{groebner_basis, reduce};
@@ -65,6 +69,20 @@ fn standard_monomials<F: Field>(g: &[Poly<F>], order: &MonomialOrder, cap: usize
 
 /// Checks every property of a reduced Gröbner basis of `inputs`.
 fn assert_reduced_basis_of<F: Field>(g: &[Poly<F>], inputs: &[Poly<F>], order: &MonomialOrder) {
+    let again = buchberger(inputs, order, &Budget::unlimited()).unwrap();
+    assert_reduced_basis_against(g, inputs, order, &again, order);
+}
+
+/// `assert_reduced_basis_of`, with `reference` a Gröbner basis of the
+/// ideal for `reference_order` (any order: a grevlex basis checks a lex one
+/// where Buchberger in lex would take seconds).
+fn assert_reduced_basis_against<F: Field>(
+    g: &[Poly<F>],
+    inputs: &[Poly<F>],
+    order: &MonomialOrder,
+    reference: &[Poly<F>],
+    reference_order: &MonomialOrder,
+) {
     assert!(is_groebner_basis_of(g, inputs, order, &Budget::unlimited()).unwrap());
     let leads: Vec<Vec<u32>> = g.iter().map(|p| lead(p, order)).collect();
     for (k, p) in g.iter().enumerate() {
@@ -89,10 +107,9 @@ fn assert_reduced_basis_of<F: Field>(g: &[Poly<F>], inputs: &[Poly<F>], order: &
     }
     // And every generator of the basis is in the ideal only if the ideal is
     // the same: the basis reduces every input to zero (checked above), and
-    // every basis element reduces to zero by the basis computed afresh.
-    let again = buchberger(inputs, order, &Budget::unlimited()).unwrap();
+    // every basis element reduces to zero by the reference basis.
     for p in g {
-        assert!(reduce(p, &again, order).is_zero());
+        assert!(reduce(p, reference, reference_order).is_zero());
     }
 }
 
@@ -446,4 +463,154 @@ fn a_trace_learnt_on_one_prime_gives_the_basis_on_another() {
     )
     .unwrap();
     assert_eq!(followed, gb_p(&s, q));
+}
+
+/// A zero-dimensional system (19 solutions with multiplicity) whose lex
+/// basis took F4 1.4 s and Buchberger over 8 s directly; through grevlex
+/// and FGLM it is milliseconds.
+const NINETEEN_SOLUTIONS: &str = "vars x, y, z\nfield 101\norder lex\n\
+    x^2*y*z^2 + x^2*z^2 + 4*z + 3,\n\
+    2*x*y^2*z^2 + 3*x*z + 98*z^2,\n\
+    97*x^2*z^2 + 100*x*y + y^2*z^2 + 5*z";
+
+#[test]
+fn fglm_gives_the_lex_basis_of_a_nineteen_solution_system() {
+    let s = read(NINETEEN_SOLUTIONS);
+    let polys = s.polys_mod_p(101).unwrap();
+    let lex = groebner_basis(&polys, &MonomialOrder::Lex, &Budget::unlimited()).unwrap();
+    let grevlex = groebner_basis(&polys, &MonomialOrder::Grevlex, &Budget::unlimited()).unwrap();
+    assert_eq!(
+        standard_monomials(&grevlex, &MonomialOrder::Grevlex, 1000),
+        Some(19)
+    );
+    // Shape position: z^19 + ..., y - (z^18 ...), x - (z^18 ...).
+    let leads: Vec<Vec<u32>> = lex.iter().map(|p| lead(p, &MonomialOrder::Lex)).collect();
+    assert_eq!(leads, vec![vec![0, 0, 19], vec![0, 1, 0], vec![1, 0, 0]]);
+    assert_reduced_basis_against(
+        &lex,
+        &polys,
+        &MonomialOrder::Lex,
+        &grevlex,
+        &MonomialOrder::Grevlex,
+    );
+    match singular::reduced_basis(&s, "101") {
+        Some(theirs) => {
+            let theirs: Vec<Poly<Zp>> = theirs
+                .iter()
+                .map(|f| f.map_coeffs(|c| Zp::from_rational(c, 101)).unwrap())
+                .collect();
+            assert_eq!(lex, theirs);
+        }
+        None => eprintln!("Singular not found: FGLM's lex basis checked without it"),
+    }
+    // Over Q the same system has its own lex basis, and FGLM finds it too.
+    let q_lex = groebner_basis(&s.polys, &MonomialOrder::Lex, &Budget::unlimited()).unwrap();
+    let q_grevlex =
+        groebner_basis(&s.polys, &MonomialOrder::Grevlex, &Budget::unlimited()).unwrap();
+    assert_reduced_basis_against(
+        &q_lex,
+        &s.polys,
+        &MonomialOrder::Lex,
+        &q_grevlex,
+        &MonomialOrder::Grevlex,
+    );
+}
+
+#[test]
+fn fglm_stops_on_its_budget() {
+    let s = read(NINETEEN_SOLUTIONS);
+    let polys = s.polys_mod_p(101).unwrap();
+    let grevlex = groebner_basis(&polys, &MonomialOrder::Grevlex, &Budget::unlimited()).unwrap();
+    let expired = Budget::with_time(Duration::from_millis(1));
+    std::thread::sleep(Duration::from_millis(2));
+    let r = fglm(&grevlex, &MonomialOrder::Grevlex, &MonomialOrder::Lex, &expired);
+    assert!(matches!(r, Err(e) if matches!(e.limit, Limit::Time(_))));
+    let flag = Arc::new(AtomicBool::new(true));
+    let cancelled = Budget::unlimited().cancelled_by(flag);
+    assert!(
+        matches!(groebner_basis(&polys, &MonomialOrder::Lex, &cancelled), Err(e) if e.limit == Limit::Cancelled)
+    );
+    // The D x D matrices count as terms.
+    let terms = Budget {
+        max_terms: 100,
+        ..Budget::unlimited()
+    };
+    assert!(
+        matches!(fglm(&grevlex, &MonomialOrder::Grevlex, &MonomialOrder::Lex, &terms), Err(e) if e.limit == Limit::Terms(100))
+    );
+}
+
+/// Three polynomials in 3 variables, the i-th with a pure power of
+/// variable i (degree 1-3) among up to 3 terms of degree ≤ 2 in each
+/// variable: mostly zero-dimensional (the rest are rejected).
+fn zero_dimensional_system() -> impl Strategy<Value = Vec<Vec<([u32; 3], i64)>>> {
+    let term = (prop::array::uniform3(0u32..=2), -5i64..=5);
+    let poly = |v: usize| {
+        (
+            1u32..=3,
+            prop_oneof![-5i64..=-1, 1i64..=5],
+            prop::collection::vec(term.clone(), 1..=3),
+        )
+            .prop_map(move |(d, c, mut rest)| {
+                let mut e = [0u32; 3];
+                e[v] = d;
+                rest.push((e, c));
+                rest
+            })
+    };
+    (poly(0), poly(1), poly(2)).prop_map(|(a, b, c)| vec![a, b, c])
+}
+
+/// FGLM from the grevlex basis against Buchberger in the target order;
+/// `Err` rejects a draw that is not zero-dimensional or exceeds a budget.
+fn fglm_agrees_with_buchberger<F: Field>(
+    polys: &[Poly<F>],
+    order: &MonomialOrder,
+) -> Result<(), TestCaseError> {
+    let budget = Budget {
+        max_terms: 20_000,
+        ..Budget::with_time(Duration::from_secs(2))
+    };
+    let grevlex = groebner_basis(polys, &MonomialOrder::Grevlex, &budget)
+        .map_err(|_| TestCaseError::reject("budget exceeded"))?;
+    if standard_monomials(&grevlex, &MonomialOrder::Grevlex, 200).is_none() {
+        return Err(TestCaseError::reject("not zero-dimensional"));
+    }
+    let Ok(b) = buchberger(polys, order, &budget) else {
+        return Err(TestCaseError::reject("budget exceeded"));
+    };
+    let a = fglm(&grevlex, &MonomialOrder::Grevlex, order, &budget)
+        .map_err(|_| TestCaseError::reject("budget exceeded"))?;
+    prop_assert_eq!(a.as_ref(), Some(&b));
+    // The entry point takes the same route.
+    let c = groebner_basis(polys, order, &budget)
+        .map_err(|_| TestCaseError::reject("budget exceeded"))?;
+    prop_assert_eq!(&c, &b);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    #[test]
+    fn fglm_equals_buchberger_mod_101(
+        sys in zero_dimensional_system(),
+        lex in proptest::bool::ANY,
+    ) {
+        let one = Zp::new(1, 101);
+        let polys: Vec<Poly<Zp>> = sys.iter().map(|t| to_poly(t, &one)).collect();
+        let order = if lex { MonomialOrder::Lex } else { MonomialOrder::Blocks(vec![1, 2]) };
+        fglm_agrees_with_buchberger(&polys, &order)?;
+    }
+
+    #[test]
+    fn fglm_equals_buchberger_over_q(
+        sys in zero_dimensional_system(),
+        lex in proptest::bool::ANY,
+    ) {
+        let one = Q::from_integer(1.into());
+        let polys: Vec<QPoly> = sys.iter().map(|t| to_poly(t, &one)).collect();
+        let order = if lex { MonomialOrder::Lex } else { MonomialOrder::Blocks(vec![1, 2]) };
+        fglm_agrees_with_buchberger(&polys, &order)?;
+    }
 }

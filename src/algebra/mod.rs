@@ -7,10 +7,11 @@ pub mod monomial;
 pub mod poly;
 pub mod rational;
 
-// Gröbner bases: the entry point, the engines, multi-modular lifting and a
-// plain-text reader of polynomial systems.
+// Gröbner bases: the entry point, the engines, multi-modular lifting, the
+// FGLM change of order and a plain-text reader of polynomial systems.
 pub mod buchberger;
 pub mod f4;
+pub mod fglm;
 pub mod gb_pairs;
 pub mod groebner;
 pub mod modular;

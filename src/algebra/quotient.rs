@@ -7,7 +7,7 @@ use super::budget::{Budget, Exceeded};
 use super::field::Q;
 use super::groebner::reduce;
 use super::monomial::{Monomial, MonomialOrder};
-use super::poly::QPoly;
+use super::poly::{Poly, QPoly};
 use super::univariate::UPoly;
 use num_traits::{One, Zero};
 use std::collections::HashMap;
@@ -204,7 +204,12 @@ impl Krylov {
 
 /// The smallest `k` with `x_i^k` a leading monomial, for each variable;
 /// `None` if some variable has none (the ideal is not zero-dimensional).
-pub fn pure_power_bounds(gb: &[QPoly], nvars: usize, order: &MonomialOrder) -> Option<Vec<u32>> {
+/// Any field: FGLM (`fglm.rs`) reads the staircase of Z/p bases too.
+pub fn pure_power_bounds<F: super::field::Field>(
+    gb: &[Poly<F>],
+    nvars: usize,
+    order: &MonomialOrder,
+) -> Option<Vec<u32>> {
     let mut bounds: Vec<Option<u32>> = vec![None; nvars];
     for g in gb {
         let Some((lm, _)) = g.leading_term(order) else {
@@ -224,8 +229,8 @@ pub fn pure_power_bounds(gb: &[QPoly], nvars: usize, order: &MonomialOrder) -> O
 
 /// The standard monomials (those no leading monomial divides) of a
 /// zero-dimensional ideal, ascending lex; `None` if not zero-dimensional.
-pub fn standard_monomials(
-    gb: &[QPoly],
+pub fn standard_monomials<F: super::field::Field>(
+    gb: &[Poly<F>],
     nvars: usize,
     order: &MonomialOrder,
     budget: &Budget,
