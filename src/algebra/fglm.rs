@@ -101,8 +101,11 @@ impl<F: Field> Multiplication<F> {
         }
         let mut border_mons: Vec<Monomial> = border_set.into_iter().collect();
         border_mons.sort_by(|a, b| from.cmp(a, b));
-        let border_index: HashMap<&Monomial, usize> =
-            border_mons.iter().enumerate().map(|(i, m)| (m, i)).collect();
+        let border_index: HashMap<&Monomial, usize> = border_mons
+            .iter()
+            .enumerate()
+            .map(|(i, m)| (m, i))
+            .collect();
         let images: Vec<Vec<Image>> = (0..nvars)
             .map(|v| {
                 staircase
@@ -246,9 +249,8 @@ fn convert<F: Field>(
                     for v in 0..nvars {
                         let c = times_var(&m, v);
                         if seen.insert(c.clone()) {
-                            let at = candidates.partition_point(|(d, _, _)| {
-                                to.cmp(d, &c) == Ordering::Greater
-                            });
+                            let at = candidates
+                                .partition_point(|(d, _, _)| to.cmp(d, &c) == Ordering::Greater);
                             candidates.insert(at, (c, v, parent));
                         }
                     }
