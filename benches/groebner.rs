@@ -1,15 +1,17 @@
 //! `cargo bench --bench groebner`: our engine against Singular's `std` and
-//! `slimgb` on katsura-6/7 and cyclic-6/7 modulo 32003 and katsura-6/7
-//! over Q. Prints `BENCH <system> engine_ms=.. singular_std_ms=..
-//! singular_slimgb_ms=..` (medians; Singular timed by its own `rtimer`, so
-//! its start-up is not counted).
+//! `slimgb` on katsura-6/7 and cyclic-6/7 modulo 32003, katsura-6/7 over
+//! Q, and a 19-solution system in lex modulo 101 and over Q (grevlex +
+//! FGLM; `direct_ms` is F4 / the multi-modular engine in lex itself, the
+//! path before FGLM, timed once). Prints `BENCH <system> engine_ms=..
+//! singular_std_ms=.. singular_slimgb_ms=..` (medians; Singular timed by
+//! its own `rtimer`, so its start-up is not counted).
 
 #[path = "../tests/common/singular.rs"]
 mod singular;
 
-use contact_lint::algebra::groebner::groebner_basis;
-use contact_lint::algebra::reader::{cyclic, katsura, parse_system};
-use contact_lint::algebra::Budget;
+use contact_lint::algebra::groebner::{groebner_basis, groebner_basis_direct};
+use contact_lint::algebra::reader::{cyclic, katsura, parse_system, System, SystemField};
+use contact_lint::algebra::{Budget, Field, MonomialOrder, Poly};
 use std::time::Instant;
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -17,12 +19,45 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-fn singular_ms(
-    sys: &contact_lint::algebra::reader::System,
-    characteristic: &str,
-    runs: usize,
-) -> Option<(f64, f64)> {
-    let mut script = String::from("system(\"--ticks-per-sec\", 1000);\n");
+/// A zero-dimensional system (19 solutions) whose lex basis F4 took
+/// 1.4 s to compute directly.
+const NINETEEN_SOLUTIONS: &str = "vars x, y, z\nfield 101\norder lex\n\
+    x^2*y*z^2 + x^2*z^2 + 4*z + 3,\n\
+    2*x*y^2*z^2 + 3*x*z + 98*z^2,\n\
+    97*x^2*z^2 + 100*x*y + y^2*z^2 + 5*z";
+
+/// The direct engine gets this long before it is reported as `>`.
+const DIRECT_LIMIT: std::time::Duration = std::time::Duration::from_secs(60);
+
+/// The basis size, by `groebner_basis` or by the direct engine in the
+/// system's own order; `None` past the budget.
+fn basis_len(sys: &System, over_q: bool, direct: bool, budget: &Budget) -> Option<usize> {
+    fn run<F: Field>(
+        polys: &[Poly<F>],
+        order: &MonomialOrder,
+        direct: bool,
+        budget: &Budget,
+    ) -> Option<usize> {
+        let basis = if direct {
+            groebner_basis_direct(polys, order, budget)
+        } else {
+            groebner_basis(polys, order, budget)
+        };
+        basis.ok().map(|g| g.len())
+    }
+    if over_q {
+        run(&sys.polys, &sys.order, direct, budget)
+    } else {
+        let p = match sys.field {
+            SystemField::Prime(p) => p,
+            SystemField::Rationals => 32003,
+        };
+        run(&sys.polys_mod_p(p).unwrap(), &sys.order, direct, budget)
+    }
+}
+
+fn singular_ms(sys: &System, characteristic: &str, runs: usize) -> Option<(f64, f64)> {
+    let mut script = String::from("system(\"--ticks-per-sec\", 1000000);\n");
     script += &singular::ring(sys, characteristic);
     script += "option(redSB);\n";
     script += &singular::ideal(sys);
@@ -36,7 +71,9 @@ fn singular_ms(
     let grab = |tag: &str| -> Vec<f64> {
         out.lines()
             .filter_map(|l| l.trim().strip_prefix(tag))
-            .filter_map(|v| v.trim().parse().ok())
+            .filter_map(|v| v.trim().parse::<f64>().ok())
+            // Microsecond ticks, reported in milliseconds.
+            .map(|us| us / 1000.0)
             .collect()
     };
     let (s, l) = (grab("STD "), grab("SLIM "));
@@ -52,6 +89,8 @@ fn main() {
         ("cyclic-7".into(), cyclic(7), false),
         ("katsura-6-Q".into(), katsura(6), true),
         ("katsura-7-Q".into(), katsura(7), true),
+        ("lex-19".into(), NINETEEN_SOLUTIONS.into(), false),
+        ("lex-19-Q".into(), NINETEEN_SOLUTIONS.into(), true),
     ];
     let have_singular = singular::available();
     if !have_singular {
@@ -71,20 +110,24 @@ fn main() {
         let mut size = 0;
         for _ in 0..runs {
             let t = Instant::now();
-            size = if over_q {
-                groebner_basis(&sys.polys, &sys.order, &Budget::unlimited())
-                    .unwrap()
-                    .len()
-            } else {
-                let polys = sys.polys_mod_p(32003).unwrap();
-                groebner_basis(&polys, &sys.order, &Budget::unlimited())
-                    .unwrap()
-                    .len()
-            };
+            size = basis_len(&sys, over_q, false, &Budget::unlimited()).unwrap();
             times.push(t.elapsed().as_secs_f64() * 1000.0);
         }
         let engine = median(times);
-        let characteristic = if over_q { "0" } else { "32003" };
+        let direct = (sys.order != MonomialOrder::Grevlex).then(|| {
+            let t = Instant::now();
+            match basis_len(&sys, over_q, true, &Budget::with_time(DIRECT_LIMIT)) {
+                Some(_) => format!(" direct_ms={:.1}", t.elapsed().as_secs_f64() * 1000.0),
+                None => format!(" direct_ms=>{}", DIRECT_LIMIT.as_millis()),
+            }
+        });
+        let direct = direct.unwrap_or_default();
+        let characteristic = match (over_q, &sys.field) {
+            (true, _) => "0".to_string(),
+            (false, SystemField::Prime(p)) => p.to_string(),
+            (false, SystemField::Rationals) => "32003".to_string(),
+        };
+        let characteristic = characteristic.as_str();
         let sing = if have_singular {
             singular_ms(&sys, characteristic, 3)
         } else {
@@ -92,9 +135,9 @@ fn main() {
         };
         match sing {
             Some((s, l)) => println!(
-                "BENCH {name} engine_ms={engine:.1} singular_std_ms={s:.0} singular_slimgb_ms={l:.0} (basis size {size})"
+                "BENCH {name} engine_ms={engine:.1}{direct} singular_std_ms={s:.1} singular_slimgb_ms={l:.1} (basis size {size})"
             ),
-            None => println!("BENCH {name} engine_ms={engine:.1} singular_std_ms=NA singular_slimgb_ms=NA (basis size {size})"),
+            None => println!("BENCH {name} engine_ms={engine:.1}{direct} singular_std_ms=NA singular_slimgb_ms=NA (basis size {size})"),
         }
     }
 }
