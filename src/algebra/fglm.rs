@@ -18,10 +18,15 @@
 //! budget is checked inside every loop that grows with D.
 
 use super::budget::{Budget, Exceeded};
-use super::field::Field;
+use super::field::{Field, Zp, Q};
+use super::modular::{is_prime, rational_reconstruction};
 use super::monomial::{Monomial, MonomialOrder};
 use super::poly::Poly;
 use super::quotient::standard_monomials;
+use super::rational::{gcd, gcd_all, lcm};
+use num_bigint::BigInt;
+use num_traits::{One, ToPrimitive, Zero};
+use std::any::Any;
 use std::cmp::Ordering;
 use std::collections::{HashMap, HashSet};
 
@@ -50,7 +55,41 @@ pub fn fglm<F: Field>(
     let Some(mult) = Multiplication::new(gb, nvars, from, staircase, &one, budget)? else {
         return Ok(None);
     };
-    convert(&mult, to, &one, budget).map(Some)
+    if let Some(mult_q) = (&mult as &dyn Any).downcast_ref::<Multiplication<Q>>() {
+        let basis: Box<dyn Any> = Box::new(convert_q(mult_q, to, budget)?);
+        return Ok(Some(
+            *basis
+                .downcast::<Vec<Poly<F>>>()
+                .expect("checked by downcast"),
+        ));
+    }
+    Ok(Some(convert(&mult, to, &one, budget)?.to_polys(&one)))
+}
+
+/// The result of the walk: the new staircase in increasing target order,
+/// and each new basis element as its leading monomial and its normal form
+/// over the staircase (`lead ≡ Σ coords_j staircase_j`).
+struct Converted<F: Field> {
+    staircase: Vec<Monomial>,
+    elements: Vec<(Monomial, Vec<F>)>,
+}
+
+impl<F: Field> Converted<F> {
+    fn to_polys(&self, one: &F) -> Vec<Poly<F>> {
+        let nvars = self.staircase[0].nvars();
+        self.elements
+            .iter()
+            .map(|(lead, coords)| {
+                let tail = coords
+                    .iter()
+                    .zip(&self.staircase)
+                    .filter(|(c, _)| !c.is_zero())
+                    .map(|(c, s)| (s.clone(), c.neg()));
+                let terms = std::iter::once((lead.clone(), one.clone())).chain(tail);
+                Poly::from_terms(nvars, terms)
+            })
+            .collect()
+    }
 }
 
 /// Where `x_i * b` lands for a staircase monomial `b`.
@@ -199,6 +238,121 @@ impl<F: Field> Multiplication<F> {
     }
 }
 
+impl Multiplication<Q> {
+    /// The image modulo `p`; `None` if `p` divides a denominator.
+    fn modulo(&self, p: u32) -> Option<Multiplication<Zp>> {
+        let border = self
+            .border
+            .iter()
+            .map(|v| {
+                v.iter()
+                    .map(|c| Zp::from_rational(c, p))
+                    .collect::<Option<Vec<_>>>()
+            })
+            .collect::<Option<Vec<_>>>()?;
+        Some(Multiplication {
+            nvars: self.nvars,
+            staircase: self.staircase.clone(),
+            images: self.images.clone(),
+            border,
+            zero: Zp::new(0, p),
+        })
+    }
+
+    /// Normal forms of `monomials` (each 1 or a variable times an earlier
+    /// one, as a staircase in increasing order is) by the chain of
+    /// products from 1, in integers: each as a primitive-over-its-
+    /// denominator `IntVector` (rational entries cost a gcd per operation,
+    /// and these vectors reach thousands of digits).
+    fn integer_normal_forms(
+        &self,
+        monomials: &[&Monomial],
+        budget: &Budget,
+    ) -> Result<Option<Vec<IntVector>>, Exceeded> {
+        // The border matrix over one common denominator.
+        let mut common = BigInt::one();
+        for c in self.border.iter().flatten() {
+            common = lcm(&common, c.denom());
+        }
+        let border: Vec<Vec<BigInt>> = self
+            .border
+            .iter()
+            .map(|v| {
+                v.iter()
+                    .map(|c| c.numer() * (&common / c.denom()))
+                    .collect()
+            })
+            .collect();
+        let dim = self.dim();
+        let mut at: HashMap<&Monomial, usize> = HashMap::new();
+        let mut out: Vec<IntVector> = Vec::with_capacity(monomials.len());
+        for (k, m) in monomials.iter().enumerate() {
+            budget.check()?;
+            let nf = if m.is_one() {
+                let Some(i) = self.staircase.iter().position(|s| s == *m) else {
+                    return Ok(None);
+                };
+                let mut num = vec![BigInt::zero(); dim];
+                num[i] = BigInt::one();
+                IntVector {
+                    num,
+                    den: BigInt::one(),
+                }
+            } else {
+                let Some((var, parent)) = (0..self.nvars).find_map(|v| {
+                    let d = divide_var(m, v)?;
+                    at.get(&d).map(|&i| (v, i))
+                }) else {
+                    return Ok(None);
+                };
+                let v = &out[parent];
+                let mut num = vec![BigInt::zero(); dim];
+                for (b, c) in v.num.iter().enumerate() {
+                    if c.is_zero() {
+                        continue;
+                    }
+                    if b % 64 == 63 {
+                        budget.check()?;
+                    }
+                    match self.images[var][b] {
+                        Image::Standard(i) => num[i] += c * &common,
+                        Image::Border(t) => {
+                            for (x, r) in num.iter_mut().zip(&border[t]) {
+                                if !r.is_zero() {
+                                    *x += c * r;
+                                }
+                            }
+                        }
+                    }
+                }
+                IntVector::new(num, &v.den * &common)
+            };
+            at.insert(m, k);
+            out.push(nf);
+        }
+        Ok(Some(out))
+    }
+}
+
+/// A rational vector `num / den`, with `den > 0` and no common factor.
+struct IntVector {
+    num: Vec<BigInt>,
+    den: BigInt,
+}
+
+impl IntVector {
+    fn new(mut num: Vec<BigInt>, mut den: BigInt) -> Self {
+        let g = gcd(&gcd_all(num.iter()), &den);
+        if !g.is_one() && !g.is_zero() {
+            for x in num.iter_mut() {
+                *x /= &g;
+            }
+            den /= &g;
+        }
+        IntVector { num, den }
+    }
+}
+
 /// The FGLM walk proper: monomials in increasing `to` order, from 1 up
 /// through the multiples of the new staircase by one variable.
 fn convert<F: Field>(
@@ -206,7 +360,7 @@ fn convert<F: Field>(
     to: &MonomialOrder,
     one: &F,
     budget: &Budget,
-) -> Result<Vec<Poly<F>>, Exceeded> {
+) -> Result<Converted<F>, Exceeded> {
     let nvars = mult.nvars;
     let unit = Monomial::one(nvars);
     let mut nf_one = vec![mult.zero.clone(); mult.dim()];
@@ -217,7 +371,7 @@ fn convert<F: Field>(
         .expect("1 is on the staircase of a proper ideal");
     nf_one[at] = one.clone();
 
-    let mut basis: Vec<Poly<F>> = Vec::new();
+    let mut elements: Vec<(Monomial, Vec<F>)> = Vec::new();
     let mut leads: Vec<Monomial> = Vec::new();
     let mut staircase: Vec<Monomial> = Vec::new();
     let mut staircase_nf: Vec<Vec<F>> = Vec::new();
@@ -235,14 +389,8 @@ fn convert<F: Field>(
                 Some(combo) => {
                     // m ≡ Σ combo_j staircase_j: a new basis element, monic,
                     // with a tail of smaller staircase monomials only.
-                    let tail = combo
-                        .into_iter()
-                        .zip(&staircase)
-                        .filter(|(c, _)| !c.is_zero())
-                        .map(|(c, s)| (s.clone(), c.neg()));
-                    let terms = std::iter::once((m.clone(), one.clone())).chain(tail);
-                    basis.push(Poly::from_terms(nvars, terms));
-                    leads.push(m);
+                    leads.push(m.clone());
+                    elements.push((m, combo));
                 }
                 None => {
                     let parent = staircase.len();
@@ -270,7 +418,199 @@ fn convert<F: Field>(
             .expect("every border normal form is built");
         next = Some((m, nf));
     }
-    Ok(basis)
+    let dim = staircase.len();
+    for (_, coords) in &mut elements {
+        coords.resize(dim, mult.zero.clone());
+    }
+    Ok(Converted {
+        staircase,
+        elements,
+    })
+}
+
+/// Over Q the walk's elimination is where the rationals grow (a 19-point
+/// system: 0.3 s of 0.35 s). So the walk runs modulo primes below 2^31,
+/// its coordinates are lifted by the Chinese remainder theorem and
+/// rational reconstruction, and the lift is accepted when two successive
+/// reconstructions agree and it checks exactly: every element's normal
+/// form over Q (by the chain of products, no elimination) vanishes, so
+/// G ⊆ I, and the staircase of G's leads has D monomials, so ⟨LT(G)⟩ =
+/// LT(I) and G is the reduced basis of I. Any doubt (differing leads,
+/// a failed check, `MAX_PRIMES` used up) falls back to the walk over Q.
+fn convert_q(
+    mult: &Multiplication<Q>,
+    to: &MonomialOrder,
+    budget: &Budget,
+) -> Result<Vec<Poly<Q>>, Exceeded> {
+    let one = Q::from_integer(BigInt::from(1));
+    match lift(mult, to, &one, budget)? {
+        Some(basis) => Ok(basis),
+        None => Ok(convert(mult, to, &one, budget)?.to_polys(&one)),
+    }
+}
+
+/// Primes tried by `lift` before the walk over Q takes over.
+const MAX_PRIMES: usize = 64;
+
+fn lift(
+    mult: &Multiplication<Q>,
+    to: &MonomialOrder,
+    one: &Q,
+    budget: &Budget,
+) -> Result<Option<Vec<Poly<Q>>>, Exceeded> {
+    let mut shape: Option<(Vec<Monomial>, Vec<Monomial>)> = None;
+    let mut lifted: Vec<Vec<Coefficient>> = Vec::new();
+    let mut modulus = BigInt::one();
+    let primes = ((1u32 << 30)..(1u32 << 31))
+        .rev()
+        .step_by(2)
+        .filter(|&n| is_prime(n))
+        .take(MAX_PRIMES);
+    for p in primes {
+        budget.check()?;
+        let Some(image) = mult.modulo(p) else {
+            continue;
+        };
+        let walked = convert(&image, to, &Zp::new(1, p), budget)?;
+        let leads: Vec<Monomial> = walked.elements.iter().map(|e| e.0.clone()).collect();
+        match &shape {
+            None => {
+                shape = Some((walked.staircase.clone(), leads));
+                lifted = walked
+                    .elements
+                    .iter()
+                    .map(|(_, c)| c.iter().map(|_| Coefficient::default()).collect())
+                    .collect();
+            }
+            Some((staircase, known)) => {
+                if *staircase != walked.staircase || *known != leads {
+                    return Ok(None);
+                }
+            }
+        }
+        // x' = x + M * ((v - x) * M^{-1} mod p); a reconstruction stands
+        // while every later prime agrees with it.
+        let pb = BigInt::from(p);
+        let m_mod_p = (&modulus % &pb).to_i64().expect("below p");
+        let m_inv = Zp::new(m_mod_p, p).inv().expect("distinct primes");
+        for (acc, (_, coords)) in lifted.iter_mut().zip(&walked.elements) {
+            for (x, v) in acc.iter_mut().zip(coords) {
+                if let Some(r) = &x.rational {
+                    x.confirmed = Zp::from_rational(r, p) == Some(*v);
+                    if !x.confirmed {
+                        x.rational = None;
+                    }
+                }
+                let xm = (&x.residue % &pb).to_i64().expect("below p");
+                let t = v.sub(&Zp::new(xm, p)).mul(&m_inv);
+                if t.value != 0 {
+                    x.residue += &modulus * BigInt::from(t.value);
+                }
+            }
+        }
+        modulus *= &pb;
+        // Reconstruct what is missing, stopping at the first failure (it
+        // needs more primes anyway).
+        let bound = (&modulus / BigInt::from(2)).sqrt();
+        let complete = lifted.iter_mut().flatten().all(|x| {
+            if x.rational.is_none() {
+                x.rational = if x.residue.is_zero() {
+                    Some(Q::zero())
+                } else {
+                    rational_reconstruction(&x.residue, &modulus, &bound)
+                };
+            }
+            x.rational.is_some()
+        });
+        if !complete || !lifted.iter().flatten().all(|x| x.confirmed) {
+            continue;
+        }
+        let (staircase, leads) = shape.as_ref().expect("set by the first prime");
+        let elements = leads
+            .iter()
+            .cloned()
+            .zip(lifted.iter().map(|acc| {
+                acc.iter()
+                    .map(|x| x.rational.clone().expect("complete"))
+                    .collect()
+            }))
+            .collect();
+        let candidate = Converted {
+            staircase: staircase.clone(),
+            elements,
+        };
+        return verified(mult, candidate, to, one, budget);
+    }
+    Ok(None)
+}
+
+/// A coordinate being lifted: its residue modulo the primes so far, its
+/// reconstruction, and whether a prime after that one agreed with it.
+#[derive(Default)]
+struct Coefficient {
+    residue: BigInt,
+    rational: Option<Q>,
+    confirmed: bool,
+}
+
+/// The lifted basis if it checks exactly (see `convert_q`).
+fn verified(
+    mult: &Multiplication<Q>,
+    candidate: Converted<Q>,
+    to: &MonomialOrder,
+    one: &Q,
+    budget: &Budget,
+) -> Result<Option<Vec<Poly<Q>>>, Exceeded> {
+    if candidate.staircase.len() != mult.dim() {
+        return Ok(None);
+    }
+    // Staircase and leads together, in increasing order: each is 1 or a
+    // variable times an earlier one.
+    let mut monomials: Vec<&Monomial> = candidate
+        .staircase
+        .iter()
+        .chain(candidate.elements.iter().map(|e| &e.0))
+        .collect();
+    monomials.sort_by(|a, b| to.cmp(a, b));
+    let Some(nfs) = mult.integer_normal_forms(&monomials, budget)? else {
+        return Ok(None);
+    };
+    let nf_of: HashMap<&Monomial, &IntVector> = monomials.iter().copied().zip(&nfs).collect();
+    for (lead, coords) in &candidate.elements {
+        budget.check()?;
+        // NF(lead) = Σ c_j NF(s_j), times the common denominator of all
+        // its terms: an identity between integer vectors.
+        let terms: Vec<(&Q, &IntVector)> = coords
+            .iter()
+            .zip(&candidate.staircase)
+            .filter(|(c, _)| !Field::is_zero(*c))
+            .map(|(c, s)| (c, nf_of[s]))
+            .collect();
+        let lead_nf = nf_of[lead];
+        let mut common = lead_nf.den.clone();
+        for (c, v) in &terms {
+            common = lcm(&common, &(c.denom() * &v.den));
+        }
+        let scale = &common / &lead_nf.den;
+        let mut residual: Vec<BigInt> = lead_nf.num.iter().map(|x| x * &scale).collect();
+        for (c, v) in &terms {
+            let factor = c.numer() * (&common / (c.denom() * &v.den));
+            for (x, w) in residual.iter_mut().zip(&v.num) {
+                if !w.is_zero() {
+                    *x -= &factor * w;
+                }
+            }
+        }
+        if residual.iter().any(|x| !x.is_zero()) {
+            return Ok(None);
+        }
+    }
+    let basis = candidate.to_polys(one);
+    let nvars = mult.nvars;
+    match standard_monomials(&basis, nvars, to, budget)? {
+        Some(s) if s.len() == mult.dim() => Ok(Some(basis)),
+        _ => Ok(None),
+    }
 }
 
 /// Incremental Gaussian elimination on normal forms, each row kept with
