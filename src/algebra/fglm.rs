@@ -733,6 +733,47 @@ mod tests {
         assert_eq!(back, grevlex);
     }
 
+    /// The lifted basis, the exact walk over Q and the check agree, and
+    /// the check turns down a basis with one coefficient changed.
+    #[test]
+    fn the_lift_over_q_is_the_exact_walk_and_is_checked() {
+        let x = QPoly::q_var(2, 0);
+        let y = QPoly::q_var(2, 1);
+        let c = |n: i64| QPoly::from_i64(2, n);
+        // 3x^2 + 2xy - 7, 5y^2 - x/3 + 1: 4 solutions, no rational shape.
+        let polys = vec![
+            &(&x.pow(2).scale(&Q::from_integer(3.into()))
+                + &(&x * &y).scale(&Q::from_integer(2.into())))
+                - &c(7),
+            &(&y.pow(2).scale(&Q::from_integer(5.into())) - &x.scale(&Q::new(1.into(), 3.into())))
+                + &c(1),
+        ];
+        let b = Budget::unlimited();
+        let grevlex = buchberger(&polys, &MonomialOrder::Grevlex, &b).unwrap();
+        let staircase = standard_monomials(&grevlex, 2, &MonomialOrder::Grevlex, &b)
+            .unwrap()
+            .unwrap();
+        let one = Q::from_integer(1.into());
+        let mult = Multiplication::new(&grevlex, 2, &MonomialOrder::Grevlex, staircase, &one, &b)
+            .unwrap()
+            .unwrap();
+        let exact = convert(&mult, &MonomialOrder::Lex, &one, &b).unwrap();
+        let lifted = lift(&mult, &MonomialOrder::Lex, &one, &b).unwrap().unwrap();
+        assert_eq!(lifted, exact.to_polys(&one));
+        assert_eq!(lifted, buchberger(&polys, &MonomialOrder::Lex, &b).unwrap());
+        let mut wrong = exact;
+        let k = wrong.elements[0]
+            .1
+            .iter()
+            .position(|c| !Field::is_zero(c))
+            .unwrap();
+        wrong.elements[0].1[k] = wrong.elements[0].1[k].add(&one);
+        assert_eq!(
+            verified(&mult, wrong, &MonomialOrder::Lex, &one, &b).unwrap(),
+            None
+        );
+    }
+
     #[test]
     fn unit_and_positive_dimensional_ideals() {
         let b = Budget::unlimited();
