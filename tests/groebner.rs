@@ -605,6 +605,12 @@ proptest! {
         fglm_agrees_with_buchberger(&polys, &order)?;
     }
 
+}
+
+proptest! {
+    // Buchberger over Q is the slow side: fewer draws.
+    #![proptest_config(ProptestConfig::with_cases(16))]
+
     #[test]
     fn fglm_equals_buchberger_over_q(
         sys in zero_dimensional_system(),

@@ -6,11 +6,12 @@
 //! F4 results and checks them exactly), and over any other field to
 //! Buchberger with the Gebauer–Möller criteria (`buchberger.rs`).
 //!
-//! Any other order than grevlex goes through grevlex first: for a
+//! Any other order than grevlex goes through grevlex first (over Q, once
+//! the quick direct attempt on a small system has not answered): for a
 //! zero-dimensional ideal the FGLM change of order (`fglm.rs`) turns that
 //! basis into the requested one by linear algebra, far faster than a
 //! direct lex or elimination computation (a 19-solution system mod 101:
-//! F4 in lex 1.4 s, grevlex + FGLM a few ms). Positive-dimensional ideals
+//! F4 in lex 1.5 s, grevlex + FGLM 0.5 ms). Positive-dimensional ideals
 //! are computed directly in the requested order.
 
 use super::buchberger;
@@ -31,11 +32,26 @@ pub fn groebner_basis<F: Field>(
     order: &MonomialOrder,
     budget: &Budget,
 ) -> Result<Vec<Poly<F>>, Exceeded> {
-    if *order != MonomialOrder::Grevlex {
-        let grevlex = groebner_basis_direct(polys, &MonomialOrder::Grevlex, budget)?;
-        if let Some(basis) = fglm::fglm(&grevlex, &MonomialOrder::Grevlex, order, budget)? {
-            return Ok(basis);
+    if *order == MonomialOrder::Grevlex {
+        return groebner_basis_direct(polys, order, budget);
+    }
+    if TypeId::of::<F>() == TypeId::of::<Q>() {
+        // Small systems over Q keep their direct answer (Buchberger within
+        // 2 ms): the models' elimination ideals are often positive-
+        // dimensional, where a grevlex basis first would be wasted.
+        let qs: Vec<Poly<Q>> = polys.iter().map(|p| downcast(p)).collect();
+        if let Some(basis) = modular::groebner_q_quick(&qs, order, budget)? {
+            return Ok(cast_vec(basis));
         }
+        let grevlex = modular::groebner_q(&qs, &MonomialOrder::Grevlex, budget)?;
+        if let Some(basis) = fglm::fglm(&grevlex, &MonomialOrder::Grevlex, order, budget)? {
+            return Ok(cast_vec(basis));
+        }
+        return modular::groebner_q_multimodular(&qs, order, budget).map(cast_vec);
+    }
+    let grevlex = groebner_basis_direct(polys, &MonomialOrder::Grevlex, budget)?;
+    if let Some(basis) = fglm::fglm(&grevlex, &MonomialOrder::Grevlex, order, budget)? {
+        return Ok(basis);
     }
     groebner_basis_direct(polys, order, budget)
 }

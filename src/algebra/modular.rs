@@ -315,22 +315,35 @@ pub fn groebner_q(
     order: &MonomialOrder,
     budget: &Budget,
 ) -> Result<Vec<Poly<Q>>, Exceeded> {
-    let terms: usize = polys.iter().map(|p| p.len()).sum();
-    if terms <= DIRECT_TERMS {
-        let cap = std::time::Instant::now() + DIRECT_TIME;
-        let direct = Budget {
-            deadline: Some(budget.deadline.map_or(cap, |d| d.min(cap))),
-            max_pairs: budget.max_pairs.min(DIRECT_PAIRS),
-            ..budget.clone()
-        };
-        match super::buchberger::buchberger(polys, order, &direct) {
-            Ok(basis) => return Ok(basis),
-            // The caller's own limits end the computation; ours only
-            // hand it on.
-            Err(_) => budget.check()?,
-        }
+    match groebner_q_quick(polys, order, budget)? {
+        Some(basis) => Ok(basis),
+        None => groebner_q_multimodular(polys, order, budget),
     }
-    groebner_q_multimodular(polys, order, budget)
+}
+
+/// The first step of `groebner_q`: Buchberger's algorithm over Q for a
+/// small system, within `DIRECT_TIME` and `DIRECT_PAIRS`; `None` if the
+/// system is larger or the step did not finish.
+pub fn groebner_q_quick(
+    polys: &[Poly<Q>],
+    order: &MonomialOrder,
+    budget: &Budget,
+) -> Result<Option<Vec<Poly<Q>>>, Exceeded> {
+    let terms: usize = polys.iter().map(|p| p.len()).sum();
+    if terms > DIRECT_TERMS {
+        return Ok(None);
+    }
+    let cap = std::time::Instant::now() + DIRECT_TIME;
+    let direct = Budget {
+        deadline: Some(budget.deadline.map_or(cap, |d| d.min(cap))),
+        max_pairs: budget.max_pairs.min(DIRECT_PAIRS),
+        ..budget.clone()
+    };
+    match super::buchberger::buchberger(polys, order, &direct) {
+        Ok(basis) => Ok(Some(basis)),
+        // The caller's own limits end the computation; ours only hand it on.
+        Err(_) => budget.check().map(|()| None),
+    }
 }
 
 /// The reduced Gröbner basis over Q by modular images (see the module
