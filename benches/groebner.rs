@@ -27,7 +27,7 @@ const NINETEEN_SOLUTIONS: &str = "vars x, y, z\nfield 101\norder lex\n\
     97*x^2*z^2 + 100*x*y + y^2*z^2 + 5*z";
 
 /// The direct engine gets this long before it is reported as `>`.
-const DIRECT_LIMIT: std::time::Duration = std::time::Duration::from_secs(60);
+const DIRECT_LIMIT: std::time::Duration = std::time::Duration::from_secs(10);
 
 /// The basis size, by `groebner_basis` or by the direct engine in the
 /// system's own order; `None` past the budget.

@@ -16,6 +16,10 @@
 //! (no polynomial division at all). Everything is exact in the field; the
 //! elimination is incremental, one row per staircase monomial, and the
 //! budget is checked inside every loop that grows with D.
+//!
+//! Over Q the walk runs modulo primes and its result is lifted and then
+//! checked exactly in integers (`convert_q`); the exact walk over Q is the
+//! fallback.
 
 use super::budget::{Budget, Exceeded};
 use super::field::{Field, Zp, Q};
@@ -429,10 +433,12 @@ fn convert<F: Field>(
 }
 
 /// Over Q the walk's elimination is where the rationals grow (a 19-point
-/// system: 0.3 s of 0.35 s). So the walk runs modulo primes below 2^31,
+/// system: the walk over Q took 220 ms, this route 20 ms, Singular's `std`
+/// in `lp` 280 ms). So the walk runs modulo primes below 2^31,
 /// its coordinates are lifted by the Chinese remainder theorem and
-/// rational reconstruction, and the lift is accepted when two successive
-/// reconstructions agree and it checks exactly: every element's normal
+/// rational reconstruction, and the lift is accepted when a later prime
+/// has confirmed every reconstructed coordinate and it checks exactly:
+/// every element's normal
 /// form over Q (by the chain of products, no elimination) vanishes, so
 /// G ⊆ I, and the staircase of G's leads has D monomials, so ⟨LT(G)⟩ =
 /// LT(I) and G is the reduced basis of I. Any doubt (differing leads,
@@ -450,7 +456,7 @@ fn convert_q(
 }
 
 /// Primes tried by `lift` before the walk over Q takes over.
-const MAX_PRIMES: usize = 64;
+const MAX_PRIMES: usize = 1024;
 
 fn lift(
     mult: &Multiplication<Q>,
