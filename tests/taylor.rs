@@ -884,3 +884,26 @@ fn spring_file_coefficients() {
     let form = input_output_form(&m, s).unwrap();
     assert_eq!(render(&m, s, &form), vec!["f = -k*x0 + f0 + k*x"]);
 }
+
+#[test]
+fn an_exhausted_budget_stops_the_gcds_of_the_io_form_and_the_coefficients() {
+    // Both states need gcds: eq. 19's fraction, and every coefficient's
+    // reduction. With the deadline already past, they stop with the limit
+    // named instead of running on.
+    use contact_lint::algebra::{Budget, Limit};
+    use contact_lint::analysis::io_form::input_output_form_within;
+    let spent = Budget::with_time(std::time::Duration::ZERO);
+    let m = paper_model();
+    let (_, s) = state2();
+    match input_output_form_within(&m, &s, &spent) {
+        Err(IoFormError::Exceeded(e)) => assert!(matches!(e.limit, Limit::Time(_)), "{e}"),
+        other => panic!("expected the budget to stop the gcd, got {other:?}"),
+    }
+    let form = input_output_form(&m, &s).unwrap();
+    let err = contact_lint::analysis::taylor::taylor_coefficients_within(&m, &s, &form, 2, &spent)
+        .expect_err("the budget is spent");
+    assert!(matches!(err.limit, Limit::Time(_)), "{err}");
+    // With room, the same calls succeed.
+    let room = Budget::with_time(std::time::Duration::from_secs(60));
+    assert!(input_output_form_within(&m, &s, &room).is_ok());
+}

@@ -3,8 +3,9 @@
 //! Every value is kept reduced, so sums and products only need gcds of
 //! their parts (Henrici's algorithms), not of the whole result.
 
+use super::budget::{Budget, Exceeded};
 use super::field::Field;
-use super::gcd::gcd;
+use super::gcd::{gcd, gcd_within};
 use super::poly::QPoly;
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -16,15 +17,19 @@ pub struct RatFunc {
 impl RatFunc {
     /// `num / den`, reduced by their gcd. Panics if `den` is zero.
     pub fn new(num: QPoly, den: QPoly) -> Self {
+        Self::new_within(num, den, &Budget::unlimited()).expect("an unlimited budget")
+    }
+    /// `new` within a budget (the gcd is the only costly step).
+    pub fn new_within(num: QPoly, den: QPoly, budget: &Budget) -> Result<Self, Exceeded> {
         assert!(!den.is_zero(), "zero denominator");
         if num.is_zero() {
             let n = den.nvars();
-            return RatFunc {
+            return Ok(RatFunc {
                 num,
                 den: QPoly::from_i64(n, 1),
-            };
+            });
         }
-        let g = gcd(&num, &den);
+        let g = gcd_within(&num, &den, budget)?;
         let (num, den) = if g.is_constant() {
             (num, den)
         } else {
@@ -33,10 +38,10 @@ impl RatFunc {
         // Normalise: integer-primitive denominator with positive leading term.
         let c = den.content();
         let inv = c.inv().expect("non-zero content");
-        RatFunc {
+        Ok(RatFunc {
             num: num.scale(&inv),
             den: den.scale(&inv),
-        }
+        })
     }
     /// `num / den` for coprime `num` and `den` (the caller knows they are):
     /// only the denominator's content and sign are normalised, no gcd is

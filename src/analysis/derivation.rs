@@ -9,9 +9,10 @@
 //! exponentially, even without a multivariate gcd.
 
 use super::trig_form::TrigPairs;
-use crate::algebra::gcd::gcd;
+use crate::algebra::gcd::gcd_within;
 use crate::algebra::poly::QPoly;
 use crate::algebra::ratfunc::{try_div, RatFunc};
+use crate::algebra::{Budget, Exceeded};
 
 /// `num / ∏ f_i^{k_i}`, each `f_i` primitive, non-constant and distinct.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -157,16 +158,26 @@ impl Frac {
     /// by its gcd with the numerator, so only gcds with the (small)
     /// factors are computed, never one with the whole denominator.
     pub fn to_ratfunc(&self, trig: &TrigPairs) -> RatFunc {
+        self.to_ratfunc_within(trig, &Budget::unlimited())
+            .expect("an unlimited budget")
+    }
+
+    /// `to_ratfunc` within a budget (the gcds are the costly steps).
+    pub fn to_ratfunc_within(
+        &self,
+        trig: &TrigPairs,
+        budget: &Budget,
+    ) -> Result<RatFunc, Exceeded> {
         let f = self.normalize(trig);
         let nvars = f.num.nvars();
         if f.num.is_zero() {
-            return RatFunc::zero(nvars);
+            return Ok(RatFunc::zero(nvars));
         }
         let mut num = f.num;
         let mut work = f.den;
         let mut done: Vec<(QPoly, u32)> = Vec::new();
         while let Some((fi, k)) = work.pop() {
-            let g = gcd(&num, &fi).primitive();
+            let g = gcd_within(&num, &fi, budget)?.primitive();
             if g.is_constant() {
                 done.push((fi, k));
                 continue;
@@ -195,7 +206,7 @@ impl Frac {
         let den = done
             .iter()
             .fold(QPoly::from_i64(nvars, 1), |acc, (f, k)| acc.mul(&f.pow(*k)));
-        RatFunc::from_coprime(num, den)
+        Ok(RatFunc::from_coprime(num, den))
     }
 }
 

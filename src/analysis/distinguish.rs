@@ -116,8 +116,8 @@ fn reproduces(
         budget,
     } = *d;
     let (Some(gs), Some(gg)) = (
-        explicit_outputs(model, special),
-        explicit_outputs(model, general),
+        explicit_outputs(model, special, budget)?,
+        explicit_outputs(model, general, budget)?,
     ) else {
         return reproduces_jets(d, notes, evidence);
     };

@@ -155,7 +155,7 @@ fn decide_within(
     let Some(q) = param_point(state, &u_star, &mut rng) else {
         return consistency_without_point(state, budget);
     };
-    let Some(outputs) = explicit_outputs(model, state) else {
+    let Some(outputs) = explicit_outputs(model, state, budget)? else {
         return decide_implicit(model, state, options, budget);
     };
     let side_u = Side {
@@ -543,7 +543,13 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         notes: d.notes.clone(),
     };
     let budget = fresh_budget(&options.budget);
-    if let Ok(form) = super::io_form::input_output_form(model, state) {
+    let form = super::io_form::input_output_form_within(model, state, &budget);
+    if let Err(super::io_form::IoFormError::Exceeded(e)) = &form {
+        report
+            .notes
+            .push(format!("input-output form not computed: {e}"));
+    }
+    if let Ok(form) = form {
         let texts = super::io_form::render(model, state, &form);
         let explicit = form.explicit.is_some();
         for (j, text) in texts.into_iter().enumerate() {

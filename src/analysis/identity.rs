@@ -10,7 +10,8 @@
 //! equations z*a - 1, and the sign assumptions as conditions for counting.
 
 use super::generic::{is_input_side, is_param_side, param_equations};
-use crate::algebra::{Monomial, QPoly};
+use super::io_form::IoFormError;
+use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
 use crate::model::{Model, StateModel, VarKind};
 use crate::syntax::ast::Relation;
 use num_rational::BigRational;
@@ -44,14 +45,22 @@ pub fn input_key(state: &StateModel, v: usize) -> Option<InputKey> {
 
 /// The outputs as fractions `num / den` in the state's ring, when every
 /// output enters the sensor equations linearly (the explicit input-output
-/// form, see `io_form`).
-pub fn explicit_outputs(model: &Model, state: &StateModel) -> Option<Vec<(QPoly, QPoly)>> {
-    let form = super::io_form::input_output_form(model, state).ok()?;
-    form.explicit.map(|g| {
+/// form, see `io_form`); `None` when some output does not.
+pub fn explicit_outputs(
+    model: &Model,
+    state: &StateModel,
+    budget: &Budget,
+) -> Result<Option<Vec<(QPoly, QPoly)>>, Exceeded> {
+    let form = match super::io_form::input_output_form_within(model, state, budget) {
+        Ok(form) => form,
+        Err(IoFormError::Exceeded(e)) => return Err(e),
+        Err(_) => return Ok(None),
+    };
+    Ok(form.explicit.map(|g| {
         g.iter()
             .map(|r| (r.num().clone(), r.den().clone()))
             .collect()
-    })
+    }))
 }
 
 /// The unknowns of a state: its parameter-side variables, leaving out the

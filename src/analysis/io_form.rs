@@ -5,7 +5,7 @@
 use super::expr_text::{poly_text, ratfunc_text, Names};
 use super::poly_matrix::{det, rank_mod_trig};
 use super::trig_form::TrigPairs;
-use crate::algebra::{ratfunc::RatFunc, QPoly};
+use crate::algebra::{ratfunc::RatFunc, Budget, Exceeded, QPoly};
 use crate::model::{EquationKind, Model, StateModel, VarKind};
 
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -40,6 +40,8 @@ pub enum IoFormError {
     /// A `cos(x)` without `sin(x)` (or the reverse) among the state's
     /// variables (index into `StateModel::vars`): a malformed lowering.
     UnpairedTrig { var: usize },
+    /// The budget ran out (in a gcd of an output's fraction).
+    Exceeded(Exceeded),
 }
 
 /// ∂p/∂x_v "through trig": the derivative of `p` with respect to the
@@ -102,6 +104,15 @@ fn first_subset<T>(n: usize, k: usize, mut f: impl FnMut(&[usize]) -> Option<T>)
 
 /// Computes the input-output form of `state`.
 pub fn input_output_form(model: &Model, state: &StateModel) -> Result<IoForm, IoFormError> {
+    input_output_form_within(model, state, &Budget::unlimited())
+}
+
+/// `input_output_form` within a budget.
+pub fn input_output_form_within(
+    model: &Model,
+    state: &StateModel,
+    budget: &Budget,
+) -> Result<IoForm, IoFormError> {
     let trig = TrigPairs::of(state).map_err(|e| IoFormError::UnpairedTrig { var: e.var })?;
     let n = state.nvars();
     let n_out = model.outputs.len();
@@ -157,7 +168,7 @@ pub fn input_output_form(model: &Model, state: &StateModel) -> Result<IoForm, Io
     let linear = equations
         .iter()
         .all(|f| linear_in_outputs(f, &output_vars, &trig));
-    let explicit = linear.then(|| {
+    let explicit = linear.then(|| -> Result<Vec<RatFunc>, Exceeded> {
         // F = A y - b with A = jac (constant in y) and -b = F at y = 0.
         let values: Vec<Option<QPoly>> = (0..n)
             .map(|v| output_vars.contains(&v).then(|| QPoly::zero(n)))
@@ -181,10 +192,11 @@ pub fn input_output_form(model: &Model, state: &StateModel) -> Result<IoForm, Io
                     })
                     .collect();
                 let num = trig.normal_form(&det(&mk, n));
-                RatFunc::new(num, jacobian_det.clone())
+                RatFunc::new_within(num, jacobian_det.clone(), budget)
             })
             .collect()
     });
+    let explicit = explicit.transpose().map_err(IoFormError::Exceeded)?;
     Ok(IoForm {
         explicit,
         equations,

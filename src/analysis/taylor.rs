@@ -207,7 +207,7 @@ fn coefficients(
                 }
             };
             budget.check_terms(value.num().len() as u64)?;
-            let rat = value.to_ratfunc(&trig);
+            let rat = value.to_ratfunc_within(&trig, budget)?;
             let text = if with_text {
                 let mut hints: Vec<QPoly> =
                     value.den_factors().iter().map(|(f, _)| f.clone()).collect();

@@ -73,16 +73,6 @@ impl TrigPairs {
         self.normal_form(p).is_zero()
     }
 
-    /// Numerator and denominator in normal form, then reduced by their gcd.
-    /// `None` if the denominator is ≡ 0.
-    pub fn reduce(&self, r: &RatFunc) -> Option<RatFunc> {
-        let den = self.normal_form(r.den());
-        if den.is_zero() {
-            return None;
-        }
-        Some(RatFunc::new(self.normal_form(r.num()), den))
-    }
-
     /// Whether `r ≡ 0` (its numerator is).
     pub fn is_zero_rat(&self, r: &RatFunc) -> bool {
         self.is_zero(r.num())

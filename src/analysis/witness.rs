@@ -6,7 +6,7 @@
 use super::generic::{param_point, Rng};
 use super::identifiability::Solved;
 use super::identity::{identity_system, IdentitySystem, InputKey, Side};
-use super::io_form::input_output_form;
+use super::io_form::{input_output_form_within, IoFormError};
 use super::taylor::{min_order, taylor_values_within, Coefficient};
 use super::taylor_table::{at_point, coefficient_name, coefficient_system};
 use super::Options;
@@ -135,10 +135,14 @@ fn one_way(
     options: &Options,
     budget: &Budget,
 ) -> Result<Option<String>, Exceeded> {
-    let (Ok(ff), Ok(fu)) = (
-        input_output_form(model, fixed),
-        input_output_form(model, unknown),
-    ) else {
+    let forms = (
+        input_output_form_within(model, fixed, budget),
+        input_output_form_within(model, unknown, budget),
+    );
+    let (Ok(ff), Ok(fu)) = forms else {
+        if let (Err(IoFormError::Exceeded(e)), _) | (_, Err(IoFormError::Exceeded(e))) = forms {
+            return Err(e);
+        }
         return Ok(None);
     };
     let (Some(gf), Some(gu)) = (&ff.explicit, &fu.explicit) else {

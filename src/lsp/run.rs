@@ -48,7 +48,7 @@ pub fn pairs(model: &Model, options: &Options, cache: &Cache) -> Vec<PairReport>
 pub fn taylor_table(model: &Model, i: usize, budget: &Budget) -> Option<analysis::TaylorTable> {
     use crate::analysis::{io_form, taylor};
     let state = model.states.get(i)?;
-    let form = io_form::input_output_form(model, state).ok()?;
+    let form = io_form::input_output_form_within(model, state, budget).ok()?;
     let beta = state
         .equations
         .iter()
