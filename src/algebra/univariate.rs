@@ -6,7 +6,7 @@
 use super::field::Q;
 use super::monomial::Monomial;
 use super::poly::QPoly;
-use num_bigint::BigInt;
+use num_bigint::{BigInt, Sign};
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 use std::fmt;
@@ -225,16 +225,52 @@ impl UPoly {
 
     /// Value at a rational point (Horner).
     pub fn eval(&self, x: &Q) -> Q {
-        let mut acc = Q::zero();
-        for c in self.coeffs.iter().rev() {
-            acc = acc * x + c;
-        }
-        acc
+        let (num, den) = self.scaled_value(x);
+        super::rational::fraction(num, den)
+    }
+
+    /// Whether `x` is a root.
+    pub fn vanishes_at(&self, x: &Q) -> bool {
+        self.scaled_value(x).0.is_zero()
     }
 
     /// Sign of the value at `x`: -1, 0 or 1.
     pub fn sign_at(&self, x: &Q) -> i8 {
-        sign_q(&self.eval(x))
+        // The scale is positive, so the integer has the value's sign.
+        match self.scaled_value(x).0.sign() {
+            Sign::Minus => -1,
+            Sign::NoSign => 0,
+            Sign::Plus => 1,
+        }
+    }
+
+    /// The value at `x = a/b` times `L b^d` (L the lcm of the coefficients'
+    /// denominators, d the degree), and that positive scale: Horner on the
+    /// integers sum c_i L a^i b^(d-i), so no fraction is normalised on the
+    /// way.
+    fn scaled_value(&self, x: &Q) -> (BigInt, BigInt) {
+        if self.coeffs.is_empty() {
+            return (BigInt::zero(), BigInt::one());
+        }
+        let l = self
+            .coeffs
+            .iter()
+            .fold(BigInt::one(), |l, c| super::rational::lcm(&l, c.denom()));
+        let (a, b) = (x.numer(), x.denom());
+        let mut acc = BigInt::zero();
+        let mut bpow = BigInt::one();
+        for c in self.coeffs.iter().rev() {
+            let term = if c.denom().is_one() && l.is_one() {
+                c.numer() * &bpow
+            } else {
+                c.numer() * (&l / c.denom()) * &bpow
+            };
+            acc = acc * a + term;
+            bpow *= b;
+        }
+        // bpow ended as b^(d+1): the scale is L b^d.
+        let scale = if b.is_one() { l } else { l * (bpow / b) };
+        (acc, scale)
     }
 
     /// `self(g(x))`.
