@@ -5,7 +5,6 @@
 
 use super::identifiability::Solved;
 use super::report::StateReport;
-use super::zero_dim::vanishes_uni;
 use crate::algebra::{Budget, Exceeded};
 use crate::model::{StateModel, VarKind};
 use num_rational::BigRational;
@@ -118,7 +117,7 @@ pub fn solutions_among(
                 c.push(v);
             }
         }
-        c.retain(|v| vanishes_uni(&mu, v));
+        c.retain(|v| mu.vanishes_at(v));
         cands.push(c);
     }
     let total: usize = cands.iter().map(|c| c.len().max(1)).product();

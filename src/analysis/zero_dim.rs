@@ -6,13 +6,11 @@
 //! from any reduced Gröbner basis (grevlex) and uses only linear algebra
 //! over Q, so every count is exact.
 
-use crate::algebra::groebner::reduce;
 use crate::algebra::real_roots::real_roots;
 use crate::algebra::univariate::UPoly;
-use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly};
+use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
-use std::collections::HashMap;
 
 type Q = BigRational;
 
@@ -55,14 +53,11 @@ pub fn max_independent(leads: &[Vec<usize>], nvars: usize) -> Vec<usize> {
     best
 }
 
-/// The quotient algebra Q[x]/I of a zero-dimensional ideal.
+/// The quotient algebra Q[x]/I of a zero-dimensional ideal, with what
+/// Hermite's forms need: the products and traces of its basis.
 pub struct Quotient {
-    gb: Vec<QPoly>,
-    order: MonomialOrder,
+    algebra: crate::algebra::quotient::Quotient,
     nvars: usize,
-    /// The standard monomials, a basis of the quotient.
-    basis: Vec<Monomial>,
-    index: HashMap<Monomial, usize>,
     /// Coordinates of NF(b_i * b_j), row-major (i, j).
     products: Vec<Vec<Q>>,
     /// Tr(multiplication by b_m) for each basis element.
@@ -81,40 +76,18 @@ impl Quotient {
         if dimension(gb, order, nvars) != Some(0) {
             return Ok(None);
         }
-        let leads: Vec<Monomial> = gb
-            .iter()
-            .filter_map(|p| p.leading_term(order).map(|(m, _)| m.clone()))
-            .collect();
-        // Enumerate standard monomials by a breadth-first walk.
-        let mut basis = vec![Monomial::one(nvars)];
-        let mut index = HashMap::new();
-        index.insert(Monomial::one(nvars), 0usize);
-        let mut k = 0;
-        while k < basis.len() {
-            budget.check()?;
-            let m = basis[k].clone();
-            for v in 0..nvars {
-                let mut e = m.0.clone();
-                e[v] += 1;
-                let t = Monomial(e);
-                if index.contains_key(&t) || leads.iter().any(|l| l.divides(&t)) {
-                    continue;
-                }
-                index.insert(t.clone(), basis.len());
-                basis.push(t);
-            }
-            k += 1;
-        }
+        let Some(algebra) = crate::algebra::quotient::Quotient::new(gb, nvars, order, budget)?
+        else {
+            return Ok(None);
+        };
         let mut q = Quotient {
-            gb: gb.to_vec(),
-            order: order.clone(),
+            algebra,
             nvars,
-            basis,
-            index,
             products: Vec::new(),
             traces: Vec::new(),
         };
-        let d = q.basis.len();
+        let basis = q.algebra.basis();
+        let d = basis.len();
         let mut products: Vec<Vec<Q>> = Vec::with_capacity(d * d);
         for i in 0..d {
             for j in 0..d {
@@ -124,9 +97,8 @@ impl Quotient {
                     products.push(c);
                     continue;
                 }
-                let m = q.basis[i].mul(&q.basis[j]);
-                let p = QPoly::monomial(m, Q::one());
-                products.push(q.coords(&p));
+                let m = basis[i].mul(&basis[j]);
+                products.push(q.coords(&QPoly::monomial(m, Q::one())));
             }
         }
         let traces = (0..d)
@@ -140,25 +112,19 @@ impl Quotient {
     /// The number of complex solutions counted with multiplicity (Singular's
     /// `vdim`).
     pub fn vdim(&self) -> usize {
-        self.basis.len()
+        self.algebra.dim()
     }
 
     /// Coordinates of the normal form of `f` in the standard basis.
     pub fn coords(&self, f: &QPoly) -> Vec<Q> {
-        let r = reduce(f, &self.gb, &self.order);
-        let mut v = vec![Q::zero(); self.basis.len()];
-        for (m, c) in r.terms() {
-            let i = self.index[m];
-            v[i] = c.clone();
-        }
-        v
+        self.algebra.vector(&self.algebra.normal_form(f))
     }
 
     /// The matrix of multiplication by `f`: column k is NF(f * b_k).
     pub fn mult_matrix(&self, f: &QPoly, budget: &Budget) -> Result<Matrix, Exceeded> {
-        let d = self.basis.len();
+        let d = self.vdim();
         let mut cols = Vec::with_capacity(d);
-        for b in &self.basis {
+        for b in self.algebra.basis() {
             budget.check()?;
             cols.push(self.coords(&f.mul_term(b, &Q::one())));
         }
@@ -175,7 +141,7 @@ impl Quotient {
     /// signature of the Hermite form Tr(g b_i b_j). `mg` is the
     /// multiplication matrix of g.
     pub fn tarski(&self, mg: &Matrix, budget: &Budget) -> Result<i64, Exceeded> {
-        let d = self.basis.len();
+        let d = self.vdim();
         // w = M_g^T * traces: the trace functional composed with g.
         let w: Vec<Q> = (0..d)
             .map(|k| (0..d).map(|i| &mg.a[i][k] * &self.traces[i]).sum())
@@ -209,7 +175,7 @@ impl Quotient {
         // (sign g + sign g^2)/2 is 1 where g > 0 and 0 elsewhere.
         let k = mats.len();
         let squares: Vec<Matrix> = mats.iter().map(|m| m.mul(m)).collect();
-        let d = self.basis.len();
+        let d = self.vdim();
         let mut total: i64 = 0;
         for mask in 0..(1u64 << k) {
             budget.check()?;
@@ -227,12 +193,13 @@ impl Quotient {
         Ok((total >> k) as u64)
     }
 
-    /// The characteristic polynomial of multiplication by `f`, made
-    /// square-free: its roots are the values of `f` at the complex points.
-    pub fn value_polynomial(&self, f: &QPoly, budget: &Budget) -> Result<Vec<Q>, Exceeded> {
-        let m = self.mult_matrix(f, budget)?;
-        let chi = char_poly(&m, budget)?;
-        Ok(squarefree(&chi))
+    /// The minimal polynomial of multiplication by `f`, made square-free:
+    /// its roots are the values of `f` at the complex points.
+    pub fn value_polynomial(&self, f: &QPoly, budget: &Budget) -> Result<UPoly, Exceeded> {
+        Ok(self
+            .algebra
+            .minimal_polynomial(f, budget)?
+            .squarefree_part())
     }
 
     /// The distinct real values `f` takes at the real points satisfying
@@ -401,62 +368,12 @@ fn signature(mut h: Matrix, budget: &Budget) -> Result<i64, Exceeded> {
     Ok(sig)
 }
 
-/// Characteristic polynomial det(T I - M), coefficients from degree 0 up
-/// (Faddeev–LeVerrier).
-pub fn char_poly(m: &Matrix, budget: &Budget) -> Result<Vec<Q>, Exceeded> {
-    let n = m.a.len();
-    let mut c = vec![Q::zero(); n + 1];
-    c[n] = Q::one();
-    let mut mk = Matrix::zero(n);
-    for k in 1..=n {
-        budget.check()?;
-        // M_k = M * M_{k-1} + c_{n-k+1} I
-        let mut next = m.mul(&mk);
-        for i in 0..n {
-            next.a[i][i] += &c[n - k + 1];
-        }
-        let am = m.mul(&next);
-        let tr: Q = (0..n).map(|i| am.a[i][i].clone()).sum();
-        c[n - k] = -tr / Q::from_integer((k as i64).into());
-        mk = next;
-    }
-    Ok(c)
-}
-
-// ---- univariate polynomials (coefficients from degree 0 up), through
-// algebra::univariate and algebra::real_roots ----
-
-/// Whether the univariate `p` (coefficients from degree 0 up) vanishes at
-/// `x = a/b`: Horner on the integers sum c_i L a^i b^(d-i), with L the lcm
-/// of the denominators, so no fraction is normalised on the way.
-pub fn vanishes_uni(p: &[Q], x: &Q) -> bool {
-    use num_integer::Integer;
-    let l = p
-        .iter()
-        .fold(num_bigint::BigInt::from(1), |l, c| l.lcm(c.denom()));
-    let (a, b) = (x.numer(), x.denom());
-    let mut acc = num_bigint::BigInt::from(0);
-    let mut bpow = num_bigint::BigInt::from(1);
-    // Horner from the top: acc = acc*a + c_i L b^(d-i), accumulating b's powers.
-    for c in p.iter().rev() {
-        acc = acc * a + c.numer() * (&l / c.denom()) * &bpow;
-        bpow *= b;
-    }
-    acc.is_zero()
-}
-
-/// The square-free part (monic).
-pub fn squarefree(p: &[Q]) -> Vec<Q> {
-    UPoly::from_coeffs(p.to_vec())
-        .squarefree_part()
-        .coeffs()
-        .to_vec()
-}
+// ---- univariate polynomials, through algebra::real_roots ----
 
 /// The real roots of `p`, ascending: exact rationals where known, otherwise
 /// open intervals each holding exactly one root.
-pub fn isolate_real_roots(p: &[Q], budget: &Budget) -> Result<Vec<RealValue>, Exceeded> {
-    let mut roots = real_roots(&UPoly::from_coeffs(p.to_vec()), budget)?;
+pub fn isolate_real_roots(p: &UPoly, budget: &Budget) -> Result<Vec<RealValue>, Exceeded> {
+    let mut roots = real_roots(p, budget)?;
     let mut out = Vec::with_capacity(roots.len());
     for r in &mut roots {
         // Rational roots exactly: nicer to print and to compare.
@@ -494,7 +411,7 @@ fn gap_around(roots: &[RealValue], v: &Q) -> Q {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::algebra::field::{q, qq};
+    use crate::algebra::field::q;
     use crate::algebra::groebner::groebner_basis;
 
     fn x(n: usize, i: usize) -> QPoly {
@@ -537,9 +454,21 @@ mod tests {
         assert_eq!(qt.vdim(), 4);
         assert_eq!(qt.count_real(&[], &b).unwrap(), 2);
         assert_eq!(qt.count_real(&[x(1, 0)], &b).unwrap(), 1);
-        let r = isolate_real_roots(&squarefree(&[q(-2), q(3), q(0), q(-1)]), &b).unwrap();
+        let r = isolate_real_roots(
+            &UPoly::from_coeffs(vec![q(-2), q(3), q(0), q(-1)]).squarefree_part(),
+            &b,
+        )
+        .unwrap();
         assert_eq!(r.len(), 2);
-        let _ = qq(1, 2);
+        // x takes the values -2 and 1, each once.
+        let mu = qt.value_polynomial(&x(1, 0), &b).unwrap();
+        assert_eq!(mu, UPoly::from_coeffs(vec![q(-2), q(1), q(1)]));
+        let vals = qt.real_values(&x(1, 0), &[], &b).unwrap();
+        assert_eq!(vals, vec![RealValue::Exact(q(-2)), RealValue::Exact(q(1))]);
+        assert_eq!(
+            qt.real_values(&x(1, 0), &[x(1, 0)], &b).unwrap(),
+            vec![RealValue::Exact(q(1))]
+        );
     }
 
     #[test]
