@@ -169,6 +169,13 @@ fn positive_dimensional_ideals() {
     assert_eq!(show(&g[..1], &blocks), vec!["y^3 - z^2"]);
     assert_reduced_basis_of(&g, &blocks.polys, &blocks.order);
     assert_eq!(gb_q(&read("vars x, y\n0")), Vec::<QPoly>::new());
+    // Mod p the grevlex basis comes first; FGLM declines, F4 in lex answers.
+    let zp = lex.polys_mod_p(101).unwrap();
+    assert_eq!(
+        gb_p(&lex, 101),
+        buchberger(&zp, &lex.order, &Budget::unlimited()).unwrap()
+    );
+    assert_eq!(gb_p(&lex, 101).len(), 4);
 }
 
 #[test]
@@ -531,6 +538,13 @@ fn fglm_stops_on_its_budget() {
     let cancelled = Budget::unlimited().cancelled_by(flag);
     assert!(
         matches!(groebner_basis(&polys, &MonomialOrder::Lex, &cancelled), Err(e) if e.limit == Limit::Cancelled)
+    );
+    // The whole request, over Z/p and over Q (the lift's primes check it).
+    assert!(
+        matches!(groebner_basis(&polys, &MonomialOrder::Lex, &expired), Err(e) if matches!(e.limit, Limit::Time(_)))
+    );
+    assert!(
+        matches!(groebner_basis(&s.polys, &MonomialOrder::Lex, &expired), Err(e) if matches!(e.limit, Limit::Time(_)))
     );
     // The D x D matrices count as terms.
     let terms = Budget {
