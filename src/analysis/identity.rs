@@ -100,6 +100,10 @@ pub struct IdentitySystem {
     pub notes: Vec<String>,
     /// The coefficient equations keyed by input monomial (for display).
     pub coefficient_count: usize,
+    /// Trailing ring variables for the fixed side's parameters when it is
+    /// kept symbolic (`parametric_identity_system`), after the z's; 0 when
+    /// the fixed side is a point.
+    pub parameters: usize,
 }
 
 impl IdentitySystem {
@@ -145,9 +149,45 @@ pub fn identity_system(
     fixed: &Side<'_>,
     u_star: &[Option<Q>],
 ) -> IdentitySystem {
+    build(unknown, fixed, u_star, None)
+}
+
+/// The same system with the fixed side's parameters left as variables
+/// (the ring's last `parameters` variables, after the z's) and its
+/// constraints H(q) added: the family of which `identity_system` at a
+/// point q is the fibre. Substituting q for them gives the point's
+/// generators, up to scalar factors.
+pub fn parametric_identity_system(
+    unknown: &Side<'_>,
+    fixed: &Side<'_>,
+    u_star: &[Option<Q>],
+) -> IdentitySystem {
+    let fixed_vars = unknown_vars(fixed.state);
+    build(unknown, fixed, u_star, Some(&fixed_vars))
+}
+
+/// The values, at a point of the fixed state, of the parameters of
+/// `parametric_identity_system`.
+pub fn parameter_values(fixed: &StateModel, point: &[Q]) -> Vec<Q> {
+    unknown_vars(fixed)
+        .iter()
+        .map(|&v| point[v].clone())
+        .collect()
+}
+
+fn build(
+    unknown: &Side<'_>,
+    fixed: &Side<'_>,
+    u_star: &[Option<Q>],
+    symbolic: Option<&[usize]>,
+) -> IdentitySystem {
     let t = unknown.state;
     let unknowns = unknown_vars(t);
     let k = unknowns.len();
+    // Symbolic fixed parameters sit after the unknowns while the
+    // coefficients are collected.
+    let kq = symbolic.map_or(0, |f| f.len());
+    let kc = k + kq;
     // Common ring for the identity: unknowns, then every input key.
     let mut keys: Vec<InputKey> = Vec::new();
     for st in [t, fixed.state] {
@@ -160,17 +200,23 @@ pub fn identity_system(
         }
     }
     keys.sort();
-    let big = k + keys.len();
-    let map_state = |st: &StateModel, point: Option<&[Q]>, p: &QPoly| -> QPoly {
+    let big = kc + keys.len();
+    // `fixed_side`: the state at `fixed.point`, or symbolic.
+    let map_state = |st: &StateModel, fixed_side: bool, p: &QPoly| -> QPoly {
         let mut values: Vec<Option<QPoly>> = vec![None; st.nvars()];
         let mut keep: Vec<Option<usize>> = vec![None; st.nvars()];
         for v in 0..st.nvars() {
             if let Some(key) = input_key(st, v) {
-                keep[v] = Some(k + keys.iter().position(|x| *x == key).unwrap());
+                keep[v] = Some(kc + keys.iter().position(|x| *x == key).unwrap());
             } else if is_param_side(st, v) {
-                match point {
-                    Some(q) => values[v] = Some(QPoly::constant(big, q[v].clone())),
-                    None => match unknowns.iter().position(|&w| w == v) {
+                match (fixed_side, symbolic, fixed.point) {
+                    (true, Some(fv), _) => match fv.iter().position(|&w| w == v) {
+                        Some(i) => keep[v] = Some(k + i),
+                        None => values[v] = Some(QPoly::zero(big)),
+                    },
+                    (true, None, Some(q)) => values[v] = Some(QPoly::constant(big, q[v].clone())),
+                    (true, None, None) => unreachable!("a fixed side has a point or is symbolic"),
+                    (false, ..) => match unknowns.iter().position(|&w| w == v) {
                         Some(i) => keep[v] = Some(i),
                         // A plain angle variable that occurs nowhere.
                         None => values[v] = Some(QPoly::zero(big)),
@@ -189,25 +235,25 @@ pub fn identity_system(
             InputKey::Cos(i) => keys
                 .iter()
                 .position(|x| *x == InputKey::Sin(*i))
-                .map(|si| (k + ci, k + si)),
+                .map(|si| (kc + ci, kc + si)),
             _ => None,
         })
         .collect();
     let mut coeffs: BTreeMap<Vec<u32>, Vec<QPoly>> = BTreeMap::new();
     for (o, (nt, dt)) in unknown.outputs.iter().enumerate() {
         let (nf, df) = &fixed.outputs[o];
-        let nt = map_state(t, None, nt);
-        let dt = map_state(t, None, dt);
-        let nf = map_state(fixed.state, fixed.point, nf);
-        let df = map_state(fixed.state, fixed.point, df);
+        let nt = map_state(t, false, nt);
+        let dt = map_state(t, false, dt);
+        let nf = map_state(fixed.state, true, nf);
+        let df = map_state(fixed.state, true, df);
         let e = nt.mul(&df).sub(&nf.mul(&dt));
         let e = super::trig_form::reduce_sin_squares(&e, &pairs);
         let mut by_input: BTreeMap<Vec<u32>, Vec<(Monomial, Q)>> = BTreeMap::new();
         for (m, c) in e.terms() {
             let mut key = vec![o as u32];
-            key.extend_from_slice(&m.0[k..]);
-            let mut pm = m.0[..k].to_vec();
-            pm.resize(k, 0);
+            key.extend_from_slice(&m.0[kc..]);
+            let mut pm = m.0[..kc].to_vec();
+            pm.resize(kc, 0);
             by_input
                 .entry(key)
                 .or_default()
@@ -217,7 +263,7 @@ pub fn identity_system(
             coeffs
                 .entry(key)
                 .or_default()
-                .push(QPoly::from_terms(k, terms));
+                .push(QPoly::from_terms(kc, terms));
         }
     }
     // Nonzero conditions, in the unknowns only.
@@ -276,17 +322,19 @@ pub fn identity_system(
     }
     notes.dedup();
     let nz = nonzero.len();
-    let n = k + nz;
+    let n = k + nz + kq;
     let lift = |p: &QPoly| -> QPoly {
         let map: Vec<usize> = (0..k).collect();
         p.rename_vars(&map, n)
     };
+    // Unknowns stay first; symbolic parameters go after the z's.
+    let coefficient_map: Vec<usize> = (0..kc).map(|i| if i < k { i } else { i + nz }).collect();
     let mut equations: Vec<QPoly> = Vec::new();
     let mut coefficient_count = 0;
     for (_, polys) in coeffs {
         for p in polys {
             if !p.is_zero() {
-                let p = lift(&p).primitive();
+                let p = p.rename_vars(&coefficient_map, n).primitive();
                 if !equations.contains(&p) {
                     equations.push(p);
                     coefficient_count += 1;
@@ -305,6 +353,25 @@ pub fn identity_system(
     for i in 0..nz {
         names.push(format!("z{}", i + 1));
     }
+    if let Some(fv) = symbolic {
+        // H(q) and the trig identities of the fixed side's angles.
+        let fs = fixed.state;
+        let mut keep: Vec<Option<usize>> = vec![None; fs.nvars()];
+        let mut values: Vec<Option<QPoly>> = vec![None; fs.nvars()];
+        for v in 0..fs.nvars() {
+            match fv.iter().position(|&w| w == v) {
+                Some(j) => keep[v] = Some(k + nz + j),
+                None => values[v] = Some(QPoly::zero(n)),
+            }
+        }
+        for h in param_equations(fs) {
+            let p = h.substitute(&values, &keep, n).primitive();
+            if !p.is_zero() && !equations.contains(&p) {
+                equations.push(p);
+            }
+        }
+        names.extend(fv.iter().map(|&v| format!("{}_q", fs.vars[v].name)));
+    }
     IdentitySystem {
         unknowns,
         names,
@@ -313,6 +380,7 @@ pub fn identity_system(
         positive: positive.iter().map(&lift).collect(),
         notes,
         coefficient_count,
+        parameters: kq,
     }
 }
 

@@ -422,6 +422,7 @@ fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<I
         positive: positive.iter().map(up).collect(),
         notes: Vec::new(),
         coefficient_count,
+        parameters: 0,
     })
 }
 

@@ -130,6 +130,7 @@ pub fn coefficient_system(
             .collect(),
         notes: Vec::new(),
         coefficient_count,
+        parameters: 0,
     }
 }
 

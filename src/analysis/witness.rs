@@ -278,6 +278,7 @@ mod tests {
             positive: Vec::new(),
             notes: Vec::new(),
             coefficient_count: 1,
+            parameters: 0,
         }
     }
 

@@ -141,6 +141,28 @@ impl Quotient {
     /// signature of the Hermite form Tr(g b_i b_j). `mg` is the
     /// multiplication matrix of g.
     pub fn tarski(&self, mg: &Matrix, budget: &Budget) -> Result<i64, Exceeded> {
+        let (pos, neg) = inertia(self.hermite(mg, budget)?, budget)?;
+        Ok(pos as i64 - neg as i64)
+    }
+
+    /// The number of distinct complex solutions where `g` does not vanish
+    /// (all of them for `None`): the rank of the Hermite form of g.
+    pub fn distinct_where_nonzero(
+        &self,
+        g: Option<&QPoly>,
+        budget: &Budget,
+    ) -> Result<usize, Exceeded> {
+        let mg = match g {
+            Some(g) => self.mult_matrix(g, budget)?,
+            None => Matrix::identity(self.vdim()),
+        };
+        let (pos, neg) = inertia(self.hermite(&mg, budget)?, budget)?;
+        Ok(pos + neg)
+    }
+
+    /// The Hermite form Tr(g b_i b_j); `mg` is the multiplication matrix
+    /// of g.
+    fn hermite(&self, mg: &Matrix, budget: &Budget) -> Result<Matrix, Exceeded> {
         let d = self.vdim();
         // w = M_g^T * traces: the trace functional composed with g.
         let w: Vec<Q> = (0..d)
@@ -156,7 +178,7 @@ impl Quotient {
                 h.a[j][i] = v;
             }
         }
-        signature(h, budget)
+        Ok(h)
     }
 
     /// Real points of the ideal where every polynomial of `positive` is
@@ -316,11 +338,11 @@ impl Matrix {
     }
 }
 
-/// Signature (positive minus negative eigenvalues) of a symmetric matrix,
-/// by symmetric Gaussian elimination (Sylvester's law of inertia).
-fn signature(mut h: Matrix, budget: &Budget) -> Result<i64, Exceeded> {
+/// Inertia (numbers of positive and negative eigenvalues) of a symmetric
+/// matrix, by symmetric Gaussian elimination (Sylvester's law of inertia).
+fn inertia(mut h: Matrix, budget: &Budget) -> Result<(usize, usize), Exceeded> {
     let mut d = h.a.len();
-    let mut sig = 0i64;
+    let (mut pos, mut neg) = (0usize, 0usize);
     // Work on the trailing block; remove one or two rows per step.
     let mut active: Vec<usize> = (0..d).collect();
     while !active.is_empty() {
@@ -333,7 +355,11 @@ fn signature(mut h: Matrix, budget: &Budget) -> Result<i64, Exceeded> {
         }
         if let Some(&p) = active.iter().find(|&&i| !h.a[i][i].is_zero()) {
             let piv = h.a[p][p].clone();
-            sig += if piv.is_positive() { 1 } else { -1 };
+            if piv.is_positive() {
+                pos += 1;
+            } else {
+                neg += 1;
+            }
             let rest: Vec<usize> = active.iter().copied().filter(|&i| i != p).collect();
             for &i in &rest {
                 let f = &h.a[i][p] / &piv;
@@ -365,7 +391,7 @@ fn signature(mut h: Matrix, budget: &Budget) -> Result<i64, Exceeded> {
         }
         d = h.a.len();
     }
-    Ok(sig)
+    Ok((pos, neg))
 }
 
 // ---- univariate polynomials, through algebra::real_roots ----
