@@ -378,3 +378,62 @@ fn unidentifiable_states_report_combinations() {
     assert!(!r.exact);
     assert_eq!(r.taylor.order_used, 2);
 }
+
+#[test]
+fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
+    let mut unverified = Vec::new();
+    for f in common::EXAMPLES {
+        let m = load(f);
+        let r = analyze(&m, &options());
+        for s in &r.states {
+            let note = s.notes.iter().find(|n| n.starts_with("generic point q"));
+            match (s.exact, s.generic_point_verified) {
+                (true, Some(true)) => {
+                    let note = note.expect("a verified point is named in a note");
+                    assert!(note.contains("verified generic"), "{f} {}: {note}", s.name);
+                }
+                // Order-limited verdicts come from Taylor coefficients at a
+                // point of the output surface, not from this check.
+                (false, None) => {}
+                other => unverified.push(format!("{f} {}: {other:?} {note:?}", s.name)),
+            }
+        }
+        for p in &r.pairs {
+            let name = format!("{f} {:?}", p.states);
+            match p.generic_point_verified {
+                Some(true) => {}
+                // Only the jet comparison (outputs entering non-linearly)
+                // has no such check.
+                None if !p.exact || f.contains("arc_ellipse") => {}
+                // preloaded_spring reproduces spring on a positive-dimensional
+                // set whose real point is not a map from p.
+                Some(false) if name.contains("preloaded_spring") => {
+                    assert!(p
+                        .notes
+                        .iter()
+                        .any(|n| n.contains("real points were found at p only")));
+                }
+                other => unverified.push(format!("{name}: {other:?} {:?}", p.notes)),
+            }
+        }
+    }
+    assert!(unverified.is_empty(), "{}", unverified.join("\n"));
+}
+
+#[test]
+fn other_seeds_are_verified_too() {
+    let m = load("peg_in_hole.contact");
+    for seed in [1, 2, 3, 99, 2026] {
+        let o = Options { seed, ..options() };
+        for s in &m.states {
+            let r = state_report(&m, s, &o);
+            assert_eq!(
+                r.generic_point_verified,
+                Some(true),
+                "seed {seed}: {:?}",
+                r.notes
+            );
+            assert_eq!(r.solutions, Some(2));
+        }
+    }
+}

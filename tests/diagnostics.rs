@@ -139,6 +139,7 @@ fn state_report(name: &str, class: Identifiability, params: Vec<ParamReport>) ->
         solutions: None,
         params,
         exact: true,
+        generic_point_verified: Some(true),
         taylor: TaylorTable::default(),
         forms: vec![],
         solution_maps: vec![],
@@ -177,6 +178,7 @@ fn report() -> FileReport {
         states: vec![first, second],
         pairs: vec![PairReport {
             exact: true,
+            generic_point_verified: Some(true),
             states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
             verdict: PairVerdict::Indistinguishable,
             witness: None,
@@ -321,6 +323,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
     };
     r.pairs.push(PairReport {
         exact: true,
+        generic_point_verified: None,
         states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
         verdict: PairVerdict::Inconclusive,
         witness: None,

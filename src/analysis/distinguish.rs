@@ -4,8 +4,12 @@
 //! unit ideal or a real-root count of zero; anything else is inconclusive.
 
 use super::generic::{find_point, input_point, is_param_side, param_point, Conditions, Rng};
+use super::genericity::{self, Check, Outcome};
 use super::identifiability::Solved;
-use super::identity::{explicit_outputs, identity_system, IdentitySystem, Side};
+use super::identity::{
+    explicit_outputs, identity_system, parameter_values, parametric_identity_system,
+    IdentitySystem, Side,
+};
 use super::report::{PairReport, PairVerdict};
 use super::zero_dim::{max_independent, Quotient};
 use super::{fresh_budget, Options};
@@ -23,22 +27,22 @@ type Q = BigRational;
 /// For a zero-dimensional system, the point returned is a real solution
 /// whose coordinates are all ±v for values v of `known` (or 0), if any.
 pub fn exists_real(
-    system: &IdentitySystem,
+    solved: &Solved,
     known: &[Q],
     rng: &mut Rng,
     budget: &Budget,
 ) -> Result<(Option<bool>, Option<Vec<Q>>), Exceeded> {
-    let solved = Solved::solve(system.clone(), budget)?;
+    let system = &solved.system;
     match solved.dim {
         None => Ok((Some(false), None)),
         Some(0) => {
             let k = solved.count_real(budget)?.unwrap_or(0);
             let point = match k {
                 0 => None,
-                _ => super::maps::solutions_among(&solved, known, budget)?.and_then(|found| {
+                _ => super::maps::solutions_among(solved, known, budget)?.and_then(|found| {
                     found
                         .into_iter()
-                        .find(|p| super::maps::satisfies_signs(&solved, p))
+                        .find(|p| super::maps::satisfies_signs(solved, p))
                 }),
             };
             Ok((Some(k > 0), point))
@@ -123,38 +127,97 @@ fn reproduces(
     };
     let mut rng = Rng::for_task(options.seed, &format!("{}|{}", special.name, general.name));
     let u_s = input_point(special, &mut rng);
-    let Some(p) = param_point(special, &u_s, &mut rng) else {
+    let Some(mut p) = param_point(special, &u_s, &mut rng) else {
         notes.push(format!("no generic point found for {}", special.name));
         return Ok(None);
     };
     let u_g = input_point(general, &mut rng);
-    let sys = identity_system(
-        &Side {
+    // A point found special (see `genericity`) is replaced by a new draw.
+    const DRAWS: usize = 3;
+    for draw in 1..=DRAWS {
+        let unknown = Side {
             state: general,
             outputs: &gg,
             point: None,
-        },
-        &Side {
+        };
+        let fixed = Side {
             state: special,
             outputs: &gs,
             point: Some(&p),
-        },
-        &u_g,
-    );
-    let known = param_side_values(special, &p);
-    let (found, point) = exists_real(&sys, &known, &mut rng, budget)?;
-    if found == Some(true) {
-        if let Some(point) = point {
-            evidence.map = describe_correspondence(special, &p, &sys, &point);
+        };
+        let sys = identity_system(&unknown, &fixed, &u_g);
+        let solved = Solved::solve(sys, budget)?;
+        let known = param_side_values(special, &p);
+        let (found, point) = exists_real(&solved, &known, &mut rng, budget)?;
+        if found.is_none() {
+            notes.push(format!(
+                "could not decide whether {} reproduces {}: the system is positive-dimensional and no real point was found",
+                general.name, special.name
+            ));
+            return Ok(found);
         }
-    }
-    if found.is_none() {
+        let family = parametric_identity_system(&unknown, &fixed, &u_g);
+        let values = parameter_values(special, &p);
+        let mut check = genericity::check(&family, &values, &solved, "p", budget)?;
+        if check.outcome == Outcome::Special && draw < DRAWS {
+            if let Some(next) = param_point(special, &u_s, &mut rng) {
+                notes.push(format!(
+                    "the point p of {} drawn for {} was special ({}); drawn again",
+                    special.name, general.name, check.note
+                ));
+                p = next;
+                continue;
+            }
+        }
+        if found == Some(true) && solved.dim != Some(0) && check.outcome == Outcome::Verified {
+            // The dimension is generic; the real point must persist too.
+            let persists = match &point {
+                Some(x) => genericity::map_persists(&family, x, &values, budget)?,
+                None => false,
+            };
+            check = if persists {
+                Check {
+                    outcome: Outcome::Verified,
+                    note: format!("{}; the real solution found is a map from p that solves the system for every p' near p", check.note),
+                }
+            } else {
+                Check {
+                    outcome: Outcome::Unverified,
+                    note: format!("{}; real points were found at p only", check.note),
+                }
+            };
+        }
+        let what = if found == Some(true) {
+            "reproduces"
+        } else {
+            "cannot reproduce"
+        };
         notes.push(format!(
-            "could not decide whether {} reproduces {}: the system is positive-dimensional and no real point was found",
-            general.name, special.name
+            "{} {what} {} at p = ({}) of seed {}; {}",
+            general.name,
+            special.name,
+            describe_values(special, &p),
+            options.seed,
+            check.note
         ));
+        evidence.verified = Some(check.outcome == Outcome::Verified);
+        if found == Some(true) {
+            if let Some(point) = point {
+                evidence.map = describe_correspondence(special, &p, &solved.system, &point);
+            }
+        }
+        return Ok(found);
     }
-    Ok(found)
+    unreachable!("the last draw returns")
+}
+
+/// `name = value` for each parameter-side unknown of a state at a point.
+fn describe_values(state: &StateModel, point: &[Q]) -> String {
+    super::identity::unknown_vars(state)
+        .iter()
+        .map(|&v| format!("{} = {}", state.vars[v].name, point[v]))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// What one direction of a pair found besides its answer.
@@ -166,6 +229,8 @@ struct Evidence {
     order_limited: Option<u32>,
     /// No parameters matched the coefficients through this order.
     failed_at: Option<u32>,
+    /// Whether the point of the special state was verified generic.
+    verified: Option<bool>,
 }
 
 /// How many orders past the minimum the jets of a non-linear output are
@@ -216,7 +281,8 @@ fn reproduces_jets(
         let Some(sys) = jet_system(model, general, &jets, m) else {
             return Ok(None);
         };
-        let (found, found_point) = exists_real(&sys, &known, &mut rng, budget)?;
+        let solved = Solved::solve(sys.clone(), budget)?;
+        let (found, found_point) = exists_real(&solved, &known, &mut rng, budget)?;
         match found {
             Some(false) => {
                 evidence.failed_at = Some(m);
@@ -361,11 +427,17 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
             ));
         }
     }
+    // Both directions decided the verdict, so both points must be generic.
+    let generic_point_verified = match (ev_ab.verified, ev_ba.verified) {
+        (Some(x), Some(y)) if verdict != PairVerdict::Inconclusive => Some(x && y),
+        _ => None,
+    };
     PairReport {
         states: [a.name.clone(), b.name.clone()],
         verdict,
         witness,
         exact: !uses_limited,
+        generic_point_verified,
         notes,
     }
 }

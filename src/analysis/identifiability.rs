@@ -2,7 +2,11 @@
 //! give the same output function as a generic point q, counted exactly.
 
 use super::generic::{input_point, param_point, Rng};
-use super::identity::{explicit_outputs, identity_system, unknown_vars, IdentitySystem, Side};
+use super::genericity::{Check, Outcome};
+use super::identity::{
+    explicit_outputs, identity_system, parameter_values, parametric_identity_system, unknown_vars,
+    IdentitySystem, Side,
+};
 use super::render::{render_fraction, render_poly_ascending};
 use super::report::{Identifiability, ParamReport, StateReport, SuggestedAssumption, TaylorTable};
 use super::zero_dim::{dimension, Quotient};
@@ -64,6 +68,8 @@ pub struct Decision {
     pub params: Vec<(Identifiability, Option<u64>)>,
     pub notes: Vec<String>,
     pub exact: bool,
+    /// Whether the generic point was verified (`None`: no point decided).
+    pub verified: Option<bool>,
     pub solved: Option<Solved>,
     /// The generic point (values of the state's parameter-side variables).
     pub q: Option<Vec<Q>>,
@@ -81,6 +87,7 @@ impl Decision {
             params: vec![(verdict, None); nparams],
             notes: vec![note],
             exact: verdict != Identifiability::Inconclusive,
+            verified: None,
             solved: None,
             q: None,
             u_star: Vec::new(),
@@ -152,43 +159,90 @@ fn decide_within(
 ) -> Result<Decision, Exceeded> {
     let mut rng = Rng::for_task(options.seed, &state.name);
     let u_star = input_point(state, &mut rng);
-    let Some(q) = param_point(state, &u_star, &mut rng) else {
+    let Some(mut q) = param_point(state, &u_star, &mut rng) else {
         return consistency_without_point(state, budget);
     };
     let Some(outputs) = explicit_outputs(model, state, budget)? else {
         return decide_implicit(model, state, options, budget);
     };
+    // A point found special (see `genericity`) is replaced by a new draw.
+    const DRAWS: usize = 3;
+    let mut redrawn: Vec<String> = Vec::new();
+    for draw in 1..=DRAWS {
+        let side_u = Side {
+            state,
+            outputs: &outputs,
+            point: None,
+        };
+        let side_q = Side {
+            state,
+            outputs: &outputs,
+            point: Some(&q),
+        };
+        let system = identity_system(&side_u, &side_q, &u_star);
+        let system_notes = system.notes.clone();
+        let mut notes = system.notes.clone();
+        notes.append(&mut redrawn);
+        let solved = Solved::solve(system, budget)?;
+        let (verdict, solutions, params) = classify(state, &solved, &q, budget, &mut notes)?;
+        let check = verify_point(state, &outputs, &u_star, &q, &solved, budget)?;
+        let seed_note = format!(
+            "generic point q = ({}) drawn with seed {}",
+            describe_point(state, &q),
+            options.seed
+        );
+        if check.outcome == Outcome::Special && draw < DRAWS {
+            if let Some(next) = param_point(state, &u_star, &mut rng) {
+                redrawn = system_notes;
+                redrawn.push(format!(
+                    "{seed_note} was special ({}); drawn again",
+                    check.note
+                ));
+                q = next;
+                continue;
+            }
+        }
+        notes.push(format!("{seed_note}; {}", check.note));
+        return Ok(Decision {
+            verdict,
+            solutions,
+            params,
+            notes,
+            exact: true,
+            verified: Some(check.outcome == Outcome::Verified),
+            solved: Some(solved),
+            q: Some(q),
+            u_star,
+            outputs: Some(outputs),
+            order_used: None,
+        });
+    }
+    unreachable!("the last draw returns")
+}
+
+/// Checks that q is generic for the verdict drawn from it (see
+/// `genericity`).
+fn verify_point(
+    state: &StateModel,
+    outputs: &[(QPoly, QPoly)],
+    u_star: &[Option<Q>],
+    q: &[Q],
+    solved: &Solved,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
     let side_u = Side {
         state,
-        outputs: &outputs,
+        outputs,
         point: None,
     };
     let side_q = Side {
         state,
-        outputs: &outputs,
-        point: Some(&q),
+        outputs,
+        point: Some(q),
     };
-    let system = identity_system(&side_u, &side_q, &u_star);
-    let mut notes = system.notes.clone();
-    notes.push(format!(
-        "generic point q = ({}) drawn with seed {}; a random point misleads only on a proper algebraic subset of parameter space",
-        describe_point(state, &q),
-        options.seed
-    ));
-    let solved = Solved::solve(system, budget)?;
-    let (verdict, solutions, params) = classify(state, &solved, &q, budget, &mut notes)?;
-    Ok(Decision {
-        verdict,
-        solutions,
-        params,
-        notes,
-        exact: true,
-        solved: Some(solved),
-        q: Some(q),
-        u_star,
-        outputs: Some(outputs),
-        order_used: None,
-    })
+    let family = parametric_identity_system(&side_u, &side_q, u_star);
+    let values = parameter_values(state, q);
+    super::genericity::check(&family, &values, solved, "q", budget)
 }
 
 /// The verdict, solution count and parameter classes of a solved system.
@@ -340,6 +394,7 @@ fn decide_implicit(
                 params,
                 notes,
                 exact: false,
+                verified: None,
                 solved: Some(solved),
                 q: Some(point),
                 u_star: Vec::new(),
@@ -531,6 +586,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             })
             .collect(),
         exact: d.exact,
+        generic_point_verified: d.verified,
         taylor: TaylorTable {
             inputs: model.inputs.clone(),
             outputs: model.outputs.clone(),

@@ -20,6 +20,7 @@ pub mod cache;
 pub mod distinguish;
 pub mod export;
 pub mod generic;
+pub mod genericity;
 pub mod identifiability;
 pub mod identity;
 pub mod implicit;

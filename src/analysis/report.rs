@@ -84,6 +84,9 @@ pub struct StateReport {
     pub params: Vec<ParamReport>,
     /// True when the verdict does not depend on a truncation order.
     pub exact: bool,
+    /// Whether the random point q was verified to give the generic answer
+    /// (see `genericity`); `None` where no point decided the verdict.
+    pub generic_point_verified: Option<bool>,
     pub taylor: TaylorTable,
     pub forms: Vec<OutputForm>,
     /// For each non-trivial solution, the map from q, e.g.
@@ -126,6 +129,10 @@ pub struct PairReport {
     /// order only (an output enters non-linearly and a state reproduced
     /// the other's jets as far as they were compared).
     pub exact: bool,
+    /// Whether the random points of both directions were verified to give
+    /// the generic answer (see `genericity`); `None` where no such point
+    /// decided the verdict.
+    pub generic_point_verified: Option<bool>,
     pub notes: Vec<String>,
 }
 

@@ -72,6 +72,7 @@ fn file_json(f: &Linted) -> Value {
                 "verdict": p.verdict.as_str(),
                 "witness": p.witness,
                 "exact": p.exact,
+                "generic_point_verified": p.generic_point_verified,
                 "notes": p.notes,
             });
             if let PairVerdict::Nested { special, general } = &p.verdict {
@@ -115,6 +116,7 @@ fn state_json(s: &StateReport) -> Value {
         "solutions": s.solutions,
         "params": s.params.iter().map(param_json).collect::<Vec<_>>(),
         "exact": s.exact,
+        "generic_point_verified": s.generic_point_verified,
         "taylor": taylor_json(&s.taylor),
         "forms": s.forms.iter().map(|f| json!({"output": f.output, "text": f.text, "explicit": f.explicit})).collect::<Vec<_>>(),
         "solution_maps": s.solution_maps,

@@ -1,0 +1,452 @@
+//! Whether the random point told the truth (SPEC §3: "state the
+//! probability that a random point misled the verdict, or verify it").
+//!
+//! The identity system at a point q is the fibre over q of the family in
+//! which q is left symbolic (`identity::parametric_identity_system`). Let G
+//! be a Gröbner basis of the family in a block order (p, z) > q. By
+//! Kalkbrener's specialisation theorem (J. Symb. Comp. 24, 1997), for q in
+//! V(I ∩ Q[q]) the elements of G whose leading coefficient (a polynomial
+//! in q) does not vanish at q specialise to a Gröbner basis of the fibre.
+//! When their leading monomials generate those of all of G, the fibre at q
+//! has G's staircase, and so does the fibre at every q' of V(I ∩ Q[q]) where
+//! the same leading coefficients do not vanish: the same dimension and the
+//! same number of complex solutions, counted with multiplicity. The points
+//! where one vanishes form a proper algebraic subset of each component
+//! through q, so q is verified to be generic rather than assumed to be.
+
+use super::identifiability::Solved;
+use super::identity::IdentitySystem;
+use super::zero_dim::Quotient;
+use crate::algebra::groebner::groebner_basis;
+use crate::algebra::{Budget, Exceeded, Limit, MonomialOrder, QPoly};
+use num_rational::BigRational;
+use num_traits::Zero;
+use std::time::{Duration, Instant};
+
+type Q = BigRational;
+
+/// The longest a verification may take, on top of the analysis's own
+/// deadline: it explains a verdict, so it must not hold one up for long.
+pub const TIME_CAP: Duration = Duration::from_secs(1);
+
+/// The most critical pairs a verification's Gröbner basis may take: a
+/// limit in work, not time, so that whether a verdict is verified does not
+/// depend on the machine. The example files need at most a few hundred.
+pub const MAX_PAIRS: u64 = 1000;
+
+/// What the family says about the fibre at q.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Fibre {
+    /// q is off the exceptional set: the fibre's leading monomials (in the
+    /// first block, minimal generators, sorted) are the generic ones.
+    Generic { leading: Vec<Vec<u32>> },
+    /// An element of I ∩ Q[q] is non-zero at q: every fibre where it does
+    /// not vanish is empty. The element is given.
+    Empty { witness: QPoly },
+    /// A needed leading coefficient vanishes at q: q is special, and the
+    /// verdict drawn at q may differ from the generic one.
+    Special,
+}
+
+/// The budget of a verification: the analysis's, cut to `TIME_CAP` and
+/// `MAX_PAIRS`.
+pub fn capped(budget: &Budget) -> Budget {
+    let mut b = budget.clone();
+    let cap = Instant::now() + TIME_CAP;
+    if b.deadline.is_none_or(|d| d > cap) {
+        b.deadline = Some(cap);
+        b.time_limit = Some(TIME_CAP);
+    }
+    b.max_pairs = b.max_pairs.min(MAX_PAIRS);
+    b
+}
+
+/// Whether a failed verification must stop the analysis (it was
+/// cancelled) rather than only go unverified.
+pub fn must_stop(e: &Exceeded) -> bool {
+    e.limit == Limit::Cancelled
+}
+
+/// The fibre at `q` (values of the system's trailing `parameters`
+/// variables) of a parametric system.
+pub fn fibre(system: &IdentitySystem, q: &[Q], budget: &Budget) -> Result<Fibre, Exceeded> {
+    let n = system.nvars();
+    let m = n - system.parameters;
+    assert_eq!(q.len(), system.parameters, "a value for each parameter");
+    let order = MonomialOrder::Blocks(vec![m, system.parameters]);
+    let gb = groebner_basis(&system.generators(), &order, budget)?;
+    let mut at_q: Vec<Q> = vec![Q::zero(); m];
+    at_q.extend_from_slice(q);
+    let mut all: Vec<Vec<u32>> = Vec::new();
+    let mut good: Vec<Vec<u32>> = Vec::new();
+    for g in &gb {
+        budget.check()?;
+        let Some((lm, _)) = g.leading_term(&order) else {
+            continue;
+        };
+        let main = lm.0[..m].to_vec();
+        if main.iter().all(|&e| e == 0) {
+            // g ∈ I ∩ Q[q].
+            if !g.eval(&at_q).is_zero() {
+                return Ok(Fibre::Empty { witness: g.clone() });
+            }
+            continue;
+        }
+        // The coefficient of the main block's leading monomial, in Q[q].
+        let lc = QPoly::from_terms(
+            n,
+            g.terms()
+                .iter()
+                .filter(|(t, _)| t.0[..m] == main[..])
+                .map(|(t, c)| {
+                    let mut e = t.0.clone();
+                    e[..m].fill(0);
+                    (crate::algebra::Monomial(e), c.clone())
+                }),
+        );
+        if !lc.eval(&at_q).is_zero() {
+            good.push(main.clone());
+        }
+        all.push(main);
+    }
+    let divides = |a: &[u32], b: &[u32]| a.iter().zip(b).all(|(x, y)| x <= y);
+    if !all.iter().all(|a| good.iter().any(|g| divides(g, a))) {
+        return Ok(Fibre::Special);
+    }
+    Ok(Fibre::Generic {
+        leading: minimal(good),
+    })
+}
+
+/// The minimal generators of the monomial ideal of `monomials`, sorted.
+pub fn minimal(mut monomials: Vec<Vec<u32>>) -> Vec<Vec<u32>> {
+    monomials.sort();
+    monomials.dedup();
+    let divides = |a: &[u32], b: &[u32]| a.iter().zip(b).all(|(x, y)| x <= y);
+    let keep: Vec<Vec<u32>> = monomials
+        .iter()
+        .filter(|b| !monomials.iter().any(|a| a != *b && divides(a, b)))
+        .cloned()
+        .collect();
+    keep
+}
+
+/// The minimal leading monomials of a grevlex basis in `n` variables.
+pub fn leading_of(gb: &[QPoly], n: usize) -> Vec<Vec<u32>> {
+    minimal(
+        gb.iter()
+            .filter_map(|g| g.leading_term(&MonomialOrder::Grevlex))
+            .map(|(lm, _)| {
+                let mut e = lm.0.clone();
+                e.resize(n, 0);
+                e
+            })
+            .collect(),
+    )
+}
+
+/// Whether the real solutions satisfying `positive` are as many at every
+/// point near q as at q, given that the fibres near q have q's number of
+/// complex solutions (a `Fibre::Generic`). True when every solution at q is
+/// simple and no sign condition vanishes at any: the solutions then move
+/// continuously, a simple real one stays real (its conjugate is itself),
+/// a non-real one stays non-real, and strict signs persist.
+pub fn real_count_is_stable(
+    quotient: &Quotient,
+    positive: &[QPoly],
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    let d = quotient.vdim();
+    if quotient.distinct_where_nonzero(None, budget)? != d {
+        return Ok(false);
+    }
+    for g in positive {
+        if quotient.distinct_where_nonzero(Some(g), budget)? != d {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+/// What the check of a random point found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// The verdict drawn at the point holds for every point off a proper
+    /// algebraic subset (complex counts) and near it (real counts).
+    Verified,
+    /// The check did not finish, or its last step does not apply.
+    Unverified,
+    /// The point lies on the exceptional set: its verdict may be wrong.
+    Special,
+}
+
+/// A check and what to tell the user about it.
+#[derive(Clone, Debug)]
+pub struct Check {
+    pub outcome: Outcome,
+    pub note: String,
+}
+
+impl Check {
+    fn unverified(note: String) -> Self {
+        Check {
+            outcome: Outcome::Unverified,
+            note,
+        }
+    }
+}
+
+/// Checks the point `values` of the family `family` (whose fibre there
+/// is `solved`) for the verdict drawn from it. `point` names the point in
+/// the notes ("q").
+pub fn check(
+    family: &IdentitySystem,
+    values: &[Q],
+    solved: &Solved,
+    point: &str,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    let budget = capped(budget);
+    let found = match fibre(family, values, &budget) {
+        Ok(f) => f,
+        Err(e) if must_stop(&e) => return Err(e),
+        Err(e) => {
+            return Ok(Check::unverified(format!(
+                "not verified to be generic: the Gröbner basis with {point} symbolic stopped ({e})"
+            )))
+        }
+    };
+    let generic = format!(
+        "verified generic: in the Gröbner basis with {point} symbolic, block order (p, z) > {point}, no leading coefficient vanishes at {point}, so by Kalkbrener's specialisation theorem every {point}' satisfying the constraints off a proper algebraic subset"
+    );
+    let leading = match (found, solved.dim) {
+        (Fibre::Special, _) => {
+            return Ok(Check {
+                outcome: Outcome::Special,
+                note: format!(
+                    "a leading coefficient of the Gröbner basis with {point} symbolic vanishes at {point}"
+                ),
+            })
+        }
+        (Fibre::Empty { witness }, None) => {
+            let note = if witness.is_constant() {
+                format!("verified generic: the system has no solution for any {point}")
+            } else {
+                format!(
+                    "verified generic: the system with {point} symbolic implies a polynomial in {point} alone, of degree {}, that does not vanish at {point}; every {point}' off its zero set gives no solution either",
+                    witness.total_degree()
+                )
+            };
+            return Ok(Check {
+                outcome: Outcome::Verified,
+                note,
+            });
+        }
+        (Fibre::Generic { leading }, Some(_)) => leading,
+        _ => {
+            return Ok(Check::unverified(format!(
+                "not verified: internal error: the family and the system at {point} disagree"
+            )))
+        }
+    };
+    if leading != leading_of(&solved.gb, solved.system.nvars()) {
+        return Ok(Check::unverified(format!(
+            "not verified: internal error: the fibre at {point} disagrees with the family's basis"
+        )));
+    }
+    let note = match (&solved.quotient, solved.dim) {
+        (Some(quotient), _) => {
+            let d = quotient.vdim();
+            let stable = match real_count_is_stable(quotient, &solved.system.positive, &budget) {
+                Ok(s) => s,
+                Err(e) if must_stop(&e) => return Err(e),
+                Err(e) => return Ok(Check::unverified(format!("not verified: {e}"))),
+            };
+            let solutions = if d == 1 {
+                "1 complex solution".to_string()
+            } else {
+                format!("{d} complex solutions")
+            };
+            if !stable {
+                return Ok(Check::unverified(format!(
+                    "{generic} has {solutions}, as {point} has; the real count is {point}'s only (a solution is multiple or on a sign boundary)"
+                )));
+            }
+            format!(
+                "{generic} has {solutions}, as {point} has; they are simple and no sign condition vanishes on them, so every {point}' near {point} has as many real ones"
+            )
+        }
+        (None, Some(dim)) => {
+            format!("{generic} gives a solution set of dimension {dim}, as {point} does")
+        }
+        (None, None) => unreachable!("matched above"),
+    };
+    Ok(Check {
+        outcome: Outcome::Verified,
+        note,
+    })
+}
+
+/// Whether a real solution found at the point (`solution`: values of the
+/// unknowns) is the value at `values` of a map σ whose every coordinate is
+/// ±(a parameter), a constant ±1 or 0, with σ(q') a solution for every q'
+/// satisfying the constraints: each equation of the family vanishes at
+/// (σ(q), q) modulo the constraints' ideal, and each non-zero condition and
+/// sign condition holds strictly at q, hence near q. Then real solutions
+/// exist at every q' near q, not only at q.
+pub fn map_persists(
+    family: &IdentitySystem,
+    solution: &[Q],
+    values: &[Q],
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    use num_traits::{One, Signed};
+    let n = family.nvars();
+    let k = family.nunknowns();
+    let first = n - family.parameters;
+    let one = Q::one();
+    let mut sigma: Vec<Option<QPoly>> = vec![None; n];
+    let mut keep: Vec<Option<usize>> = (0..n).map(Some).collect();
+    for (r, v) in solution.iter().enumerate().take(k) {
+        let image = if v.is_zero() {
+            QPoly::zero(n)
+        } else if let Some(j) = values.iter().position(|w| w == v) {
+            QPoly::q_var(n, first + j)
+        } else if let Some(j) = values.iter().position(|w| w == &-v.clone()) {
+            QPoly::q_var(n, first + j).neg()
+        } else if v.abs() == one {
+            QPoly::constant(n, v.clone())
+        } else {
+            return Ok(false);
+        };
+        sigma[r] = Some(image);
+        keep[r] = None;
+    }
+    // The constraints on q alone: the family's equations in its last block.
+    let on_q: Vec<QPoly> = family
+        .equations
+        .iter()
+        .filter(|e| e.vars().iter().all(|&v| v >= first))
+        .cloned()
+        .collect();
+    let gb = groebner_basis(&on_q, &MonomialOrder::Grevlex, &capped(budget))?;
+    let mut at_q: Vec<Q> = vec![Q::zero(); first];
+    at_q.extend_from_slice(values);
+    for e in &family.equations {
+        budget.check()?;
+        let image = e.substitute(&sigma, &keep, n);
+        if !crate::algebra::groebner::reduce(&image, &gb, &MonomialOrder::Grevlex).is_zero() {
+            return Ok(false);
+        }
+    }
+    let holds = |p: &QPoly, strict_positive: bool| {
+        let v = p.substitute(&sigma, &keep, n).eval(&at_q);
+        if strict_positive {
+            v.is_positive()
+        } else {
+            !v.is_zero()
+        }
+    };
+    Ok(family.nonzero.iter().all(|a| holds(a, false))
+        && family.positive.iter().all(|g| holds(g, true)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A family in one unknown p and one parameter q.
+    fn family(equations: Vec<QPoly>) -> IdentitySystem {
+        IdentitySystem {
+            unknowns: vec![0],
+            names: vec!["p".into(), "q".into()],
+            equations,
+            nonzero: vec![],
+            positive: vec![],
+            notes: vec![],
+            coefficient_count: 0,
+            parameters: 1,
+        }
+    }
+
+    fn poly(terms: &[(i64, u32, u32)]) -> QPoly {
+        QPoly::from_terms(
+            2,
+            terms.iter().map(|&(c, ep, eq)| {
+                (
+                    crate::algebra::Monomial(vec![ep, eq]),
+                    Q::from_integer(c.into()),
+                )
+            }),
+        )
+    }
+
+    fn q(v: i64) -> Vec<Q> {
+        vec![Q::from_integer(v.into())]
+    }
+
+    #[test]
+    fn a_point_off_the_leading_coefficients_has_the_generic_staircase() {
+        // q p - q: p = 1 for every q but 0, where every p solves it.
+        let f = family(vec![poly(&[(1, 1, 1), (-1, 0, 1)])]);
+        let b = Budget::unlimited();
+        assert_eq!(
+            fibre(&f, &q(2), &b).unwrap(),
+            Fibre::Generic {
+                leading: vec![vec![1]]
+            }
+        );
+        assert_eq!(fibre(&f, &q(0), &b).unwrap(), Fibre::Special);
+    }
+
+    #[test]
+    fn an_elimination_ideal_element_non_zero_at_the_point_proves_it_empty() {
+        // p q - 1 and q - 2: only q = 2 has a solution.
+        let f = family(vec![
+            poly(&[(1, 1, 1), (-1, 0, 0)]),
+            poly(&[(1, 0, 1), (-2, 0, 0)]),
+        ]);
+        let b = Budget::unlimited();
+        match fibre(&f, &q(5), &b).unwrap() {
+            Fibre::Empty { witness } => assert_eq!(witness, poly(&[(1, 0, 1), (-2, 0, 0)])),
+            other => panic!("expected an empty fibre, got {other:?}"),
+        }
+        assert_eq!(
+            fibre(&f, &q(2), &b).unwrap(),
+            Fibre::Generic {
+                leading: vec![vec![1]]
+            }
+        );
+    }
+
+    #[test]
+    fn a_map_persists_only_when_it_solves_the_family() {
+        let b = Budget::unlimited();
+        // p^2 - q^2: p = -q everywhere.
+        let f = family(vec![poly(&[(1, 2, 0), (-1, 0, 2)])]);
+        assert!(map_persists(&f, &q(-3), &q(3), &b).unwrap());
+        // (p - q)(p - q^2 + 12) = p^2 - p q^2 + 12 p - p q + q^3 - 12 q:
+        // p = -3 at q = 3 looks like p = -q, but is p = q^2 - 12.
+        let f = family(vec![poly(&[
+            (1, 2, 0),
+            (-1, 1, 2),
+            (12, 1, 0),
+            (-1, 1, 1),
+            (1, 0, 3),
+            (-12, 0, 1),
+        ])]);
+        assert!(f.equations[0]
+            .eval(&[Q::from_integer((-3).into()), Q::from_integer(3.into())])
+            .is_zero());
+        assert!(!map_persists(&f, &q(-3), &q(3), &b).unwrap());
+        assert!(map_persists(&f, &q(3), &q(3), &b).unwrap());
+    }
+
+    #[test]
+    fn minimal_generators_drop_multiples() {
+        assert_eq!(
+            minimal(vec![vec![2, 0], vec![1, 0], vec![0, 3], vec![1, 3]]),
+            vec![vec![0, 3], vec![1, 0]]
+        );
+    }
+}
