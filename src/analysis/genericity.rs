@@ -31,8 +31,8 @@ pub const TIME_CAP: Duration = Duration::from_secs(1);
 
 /// The most critical pairs a verification's Gröbner basis may take: a
 /// limit in work, not time, so that whether a verdict is verified does not
-/// depend on the machine. The example files need at most a few hundred.
-pub const MAX_PAIRS: u64 = 1000;
+/// depend on the machine. Every example file verifies within it.
+pub const MAX_PAIRS: u64 = 300;
 
 /// What the family says about the fibre at q.
 #[derive(Clone, Debug, PartialEq)]
