@@ -87,8 +87,6 @@ pub(crate) fn analyze_with(
     pair: impl Fn(&crate::model::StateModel, &crate::model::StateModel) -> PairReport + Sync,
 ) -> FileReport {
     let n = model.states.len();
-    // Pairs first: each compares two states, so it usually takes longest,
-    // and starting it early shortens the critical path.
     let mut tasks: Vec<Task> = Vec::new();
     for i in 0..n {
         for j in i + 1..n {
@@ -96,14 +94,32 @@ pub(crate) fn analyze_with(
         }
     }
     tasks.extend((0..n).map(Task::State));
+    // Longest first shortens the critical path on few cores. A state's
+    // size stands in for its cost; a pair costs about both its states.
+    let size: Vec<usize> = model.states.iter().map(estimated_cost).collect();
+    let cost = |t: &Task| match *t {
+        Task::State(i) => size[i],
+        Task::Pair(i, j) => size[i] + size[j],
+    };
+    let mut order: Vec<usize> = (0..tasks.len()).collect();
+    order.sort_by_key(|&t| std::cmp::Reverse(cost(&tasks[t])));
     enum Done {
         State(StateReport),
         Pair(PairReport),
     }
-    let results = in_parallel(tasks.len(), |t| match tasks[t] {
+    let mut results: Vec<Option<Done>> = in_parallel(tasks.len(), |k| match tasks[order[k]] {
         Task::State(i) => Done::State(state(&model.states[i])),
         Task::Pair(i, j) => Done::Pair(pair(&model.states[i], &model.states[j])),
-    });
+    })
+    .into_iter()
+    .map(Some)
+    .collect();
+    // Back to the file's order: pairs, then states.
+    let mut by_task: Vec<Option<Done>> = (0..tasks.len()).map(|_| None).collect();
+    for (k, &t) in order.iter().enumerate() {
+        by_task[t] = results[k].take();
+    }
+    let results = by_task.into_iter().map(|r| r.expect("every task ran"));
     let mut report = FileReport {
         states: Vec::with_capacity(n),
         pairs: Vec::new(),
@@ -115,6 +131,17 @@ pub(crate) fn analyze_with(
         }
     }
     report
+}
+
+/// A rough measure of the work a state's analysis takes: the terms of its
+/// equations and assumptions, each weighted by its number of variables.
+fn estimated_cost(state: &crate::model::StateModel) -> usize {
+    let polys = state
+        .equations
+        .iter()
+        .map(|e| &e.poly)
+        .chain(state.assumptions.iter().map(|a| &a.poly));
+    polys.map(|p| p.len() * p.vars().len().max(1)).sum()
 }
 
 /// `task(0..n)` on up to as many threads as there are cores, results in
