@@ -391,6 +391,15 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
                 (true, Some(true)) => {
                     let note = note.expect("a verified point is named in a note");
                     assert!(note.contains("verified generic"), "{f} {}: {note}", s.name);
+                    // Conditions imposed at the random input point are
+                    // checked too (peg_in_hole's edge_on_vertex has one).
+                    for n in s.notes.iter().filter(|n| n.contains("random input point")) {
+                        assert!(
+                            n.ends_with(contact_lint::analysis::identity::CHECKED_AT_INPUT_POINT),
+                            "{f} {}: {n}",
+                            s.name
+                        );
+                    }
                 }
                 // Order-limited verdicts come from Taylor coefficients at a
                 // point of the output surface, not from this check.
@@ -418,6 +427,12 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
         }
     }
     assert!(unverified.is_empty(), "{}", unverified.join("\n"));
+    let m = load("peg_in_hole.contact");
+    let r = state_report(&m, &m.states[1], &options());
+    assert!(r
+        .notes
+        .iter()
+        .any(|n| n.contains("random input point") && n.contains("verified: no solution")));
 }
 
 #[test]

@@ -187,6 +187,9 @@ fn reproduces(
                 }
             };
         }
+        if check.outcome == Outcome::Verified {
+            check = genericity::with_input_conditions(check, &solved.system, notes, budget)?;
+        }
         let what = if found == Some(true) {
             "reproduces"
         } else {

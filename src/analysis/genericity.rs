@@ -30,9 +30,11 @@ type Q = BigRational;
 pub const TIME_CAP: Duration = Duration::from_secs(1);
 
 /// The most critical pairs a verification's Gröbner basis may take: a
-/// limit in work, not time, so that whether a verdict is verified does not
-/// depend on the machine. Every example file verifies within it.
-pub const MAX_PAIRS: u64 = 300;
+/// limit in work, not time. The example files need at most about 550 when
+/// Buchberger over Q gives way to the modular path (as it does on a busy
+/// machine), so this leaves room for either path and the outcome does not
+/// depend on the machine's speed.
+pub const MAX_PAIRS: u64 = 1500;
 
 /// What the family says about the fibre at q.
 #[derive(Clone, Debug, PartialEq)]
@@ -351,6 +353,84 @@ pub fn map_persists(
         && family.positive.iter().all(|g| holds(g, true)))
 }
 
+/// Whether imposing each condition `c(p, u) ≢ 0` only at the random
+/// input point u* (as `c(p, u*) != 0`) lost no solution: a lost one would
+/// satisfy the equations, the plain `!=` conditions and c(p, u*) = 0 while
+/// some coefficient c_α of c in the inputs is non-zero. Each such system
+/// (one per condition and coefficient, with z c_α - 1) must be the unit
+/// ideal; the first without one coefficient proves it for all.
+pub fn input_point_conditions_hold(
+    system: &IdentitySystem,
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    if system.input_conditions.is_empty() {
+        return Ok(true);
+    }
+    let budget = capped(budget);
+    let k = system.nunknowns();
+    let m = system.plain_nonzero.len();
+    let n = k + m + 1;
+    let first = system.nvars() - system.parameters;
+    // Into [unknowns, one z per plain condition, w]; the system's z's and
+    // parameters do not occur in what is mapped.
+    let map: Vec<usize> = (0..system.nvars()).map(|v| v.min(n - 1)).collect();
+    let down = |p: &QPoly| p.rename_vars(&map, n);
+    let mut base: Vec<QPoly> = system
+        .equations
+        .iter()
+        .filter(|e| e.vars().iter().all(|&v| v < first))
+        .map(down)
+        .collect();
+    for (j, a) in system.plain_nonzero.iter().enumerate() {
+        base.push(&QPoly::q_var(n, k + j).mul(&down(a)) - &QPoly::from_i64(n, 1));
+    }
+    let unit = |gens: Vec<QPoly>| -> Result<bool, Exceeded> {
+        let gb = groebner_basis(&gens, &MonomialOrder::Grevlex, &budget)?;
+        Ok(crate::algebra::ideal::is_unit(&gb))
+    };
+    for c in &system.input_conditions {
+        let mut gens = base.clone();
+        gens.push(down(&c.at_point));
+        if unit(gens.clone())? {
+            continue;
+        }
+        let w = QPoly::q_var(n, n - 1);
+        for a in &c.coefficients {
+            let mut with = gens.clone();
+            with.push(&w.mul(&down(a)) - &QPoly::from_i64(n, 1));
+            if !unit(with)? {
+                return Ok(false);
+            }
+        }
+    }
+    Ok(true)
+}
+
+/// A verified check, kept verified only if the conditions imposed at the
+/// input point lost nothing; their notes in `notes` say which.
+pub fn with_input_conditions(
+    check: Check,
+    system: &IdentitySystem,
+    notes: &mut [String],
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    match input_point_conditions_hold(system, budget) {
+        Ok(true) => {
+            super::identity::mark_input_conditions_checked(notes);
+            Ok(check)
+        }
+        Ok(false) => Ok(Check::unverified(format!(
+            "{}; but a condition required at the random input point may exclude solutions",
+            check.note
+        ))),
+        Err(e) if must_stop(&e) => Err(e),
+        Err(e) => Ok(Check::unverified(format!(
+            "{}; the conditions at the random input point were not checked ({e})",
+            check.note
+        ))),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -365,6 +445,8 @@ mod tests {
             positive: vec![],
             notes: vec![],
             coefficient_count: 0,
+            input_conditions: vec![],
+            plain_nonzero: vec![],
             parameters: 1,
         }
     }
@@ -440,6 +522,53 @@ mod tests {
             .is_zero());
         assert!(!map_persists(&f, &q(-3), &q(3), &b).unwrap());
         assert!(map_persists(&f, &q(3), &q(3), &b).unwrap());
+    }
+
+    /// The system in one unknown p (no parameters) with one condition
+    /// imposed at the input point.
+    fn with_condition(
+        equations: Vec<QPoly>,
+        at_point: QPoly,
+        coefficients: Vec<QPoly>,
+    ) -> IdentitySystem {
+        let one = |p: QPoly| p.rename_vars(&[0, 0], 1);
+        IdentitySystem {
+            unknowns: vec![0],
+            names: vec!["p".into()],
+            equations: equations.into_iter().map(one).collect(),
+            nonzero: vec![],
+            positive: vec![],
+            notes: vec![],
+            coefficient_count: 0,
+            input_conditions: vec![super::super::identity::InputCondition {
+                what: "c".into(),
+                at_point: one(at_point),
+                coefficients: coefficients.into_iter().map(one).collect(),
+            }],
+            plain_nonzero: vec![],
+            parameters: 0,
+        }
+    }
+
+    #[test]
+    fn a_condition_at_the_input_point_may_lose_solutions() {
+        let b = Budget::unlimited();
+        // Every p solves; c = p - u is required non-zero at u* = 2, which
+        // loses p = 2, where c is not identically zero.
+        let lost = with_condition(
+            vec![],
+            poly(&[(1, 1, 0), (-2, 0, 0)]),
+            vec![poly(&[(1, 1, 0)]), poly(&[(-1, 0, 0)])],
+        );
+        assert!(!input_point_conditions_hold(&lost, &b).unwrap());
+        // p = 1 only, and c = (1 - p) u vanishes there identically: the
+        // condition at u* = 2 excludes exactly what c != 0 excludes.
+        let kept = with_condition(
+            vec![poly(&[(1, 1, 0), (-1, 0, 0)])],
+            poly(&[(2, 0, 0), (-2, 1, 0)]),
+            vec![poly(&[(1, 0, 0), (-1, 1, 0)])],
+        );
+        assert!(input_point_conditions_hold(&kept, &b).unwrap());
     }
 
     #[test]

@@ -185,7 +185,15 @@ fn decide_within(
         notes.append(&mut redrawn);
         let solved = Solved::solve(system, budget)?;
         let (verdict, solutions, params) = classify(state, &solved, &q, budget, &mut notes)?;
-        let check = verify_point(state, &outputs, &u_star, &q, &solved, budget)?;
+        let mut check = verify_point(state, &outputs, &u_star, &q, &solved, budget)?;
+        if check.outcome == Outcome::Verified {
+            check = super::genericity::with_input_conditions(
+                check,
+                &solved.system,
+                &mut notes,
+                budget,
+            )?;
+        }
         let seed_note = format!(
             "generic point q = ({}) drawn with seed {}",
             describe_point(state, &q),

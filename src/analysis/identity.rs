@@ -20,6 +20,23 @@ use std::collections::BTreeMap;
 
 type Q = BigRational;
 
+/// How a note on a condition imposed at the random input point ends until
+/// `genericity::input_point_conditions_hold` checks it...
+pub const UNCHECKED_AT_INPUT_POINT: &str =
+    "; it could vanish there only on a proper algebraic subset of parameters";
+/// ... and after it has.
+pub const CHECKED_AT_INPUT_POINT: &str =
+    "; verified: no solution of the identity is lost by requiring it there only";
+
+/// Marks the notes of conditions at the input point as checked.
+pub fn mark_input_conditions_checked(notes: &mut [String]) {
+    for n in notes.iter_mut() {
+        if let Some(head) = n.strip_suffix(UNCHECKED_AT_INPUT_POINT) {
+            *n = format!("{head}{CHECKED_AT_INPUT_POINT}");
+        }
+    }
+}
+
 /// An input-side variable, the same in every state of a file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum InputKey {
@@ -100,6 +117,11 @@ pub struct IdentitySystem {
     pub notes: Vec<String>,
     /// The coefficient equations keyed by input monomial (for display).
     pub coefficient_count: usize,
+    /// The non-zero conditions that involve inputs, which the system only
+    /// imposes at the random input point u*.
+    pub input_conditions: Vec<InputCondition>,
+    /// The `!=` conditions that involve no input (in the solve ring).
+    pub plain_nonzero: Vec<QPoly>,
     /// Trailing ring variables for the fixed side's parameters when it is
     /// kept symbolic (`parametric_identity_system`), after the z's; 0 when
     /// the fixed side is a point.
@@ -128,6 +150,18 @@ impl IdentitySystem {
     pub fn ring_index(&self, state_var: usize) -> Option<usize> {
         self.unknowns.iter().position(|&v| v == state_var)
     }
+}
+
+/// A condition `c(p, u) ≢ 0` that the system imposes as `c(p, u*) != 0`.
+#[derive(Clone, Debug)]
+pub struct InputCondition {
+    /// How the condition reads in the source (`the denominator ...`).
+    pub what: String,
+    /// c(p, u*), in the solve ring.
+    pub at_point: QPoly,
+    /// The coefficients of c as a polynomial in the inputs (modulo
+    /// sin^2 + cos^2 = 1), in the solve ring: c ≢ 0 iff one is non-zero.
+    pub coefficients: Vec<QPoly>,
 }
 
 /// The output function of a state at a parameter point, or with its
@@ -284,17 +318,43 @@ fn build(
         }
         if involves_inputs {
             notes.push(format!(
-                "{what} is required non-zero at a random input point; it could vanish there only on a proper algebraic subset of parameters"
+                "{what} is required non-zero at a random input point{UNCHECKED_AT_INPUT_POINT}"
             ));
         }
         p.substitute(&values, &keep, k)
     };
+    // The coefficients of a condition as a polynomial in the inputs.
+    let in_inputs = |p: &QPoly| -> Vec<QPoly> {
+        let e = super::trig_form::reduce_sin_squares(&map_state(t, false, p), &pairs);
+        let mut by_input: BTreeMap<Vec<u32>, Vec<(Monomial, Q)>> = BTreeMap::new();
+        for (m, c) in e.terms() {
+            let mut pm = m.0[..k].to_vec();
+            pm.resize(k, 0);
+            by_input
+                .entry(m.0[kc..].to_vec())
+                .or_default()
+                .push((Monomial(pm), c.clone()));
+        }
+        by_input
+            .into_values()
+            .map(|terms| QPoly::from_terms(k, terms))
+            .filter(|p| !p.is_zero())
+            .collect()
+    };
+    let involves_inputs = |p: &QPoly| p.vars().iter().any(|&v| !is_param_side(t, v));
+    let mut input_conditions: Vec<(String, QPoly, Vec<QPoly>)> = Vec::new();
+    let mut plain_nonzero: Vec<QPoly> = Vec::new();
     let names_t = t.var_names();
     for a in &t.assumptions {
         let text = a
             .poly
             .display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
         let small = to_small(&a.poly, &mut notes, &text);
+        if involves_inputs(&a.poly) {
+            input_conditions.push((text.clone(), small.clone(), in_inputs(&a.poly)));
+        } else if a.relation == Relation::NonZero {
+            plain_nonzero.push(small.clone());
+        }
         match a.relation {
             Relation::NonZero => push_nonzero(&mut nonzero, small),
             Relation::Positive | Relation::Negative => {
@@ -317,7 +377,13 @@ fn build(
     }
     for (_, dt) in unknown.outputs.iter() {
         let text = dt.display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
-        let small = to_small(dt, &mut notes, &format!("the denominator {text}"));
+        let what = format!("the denominator {text}");
+        let small = to_small(dt, &mut notes, &what);
+        if involves_inputs(dt) {
+            input_conditions.push((what, small.clone(), in_inputs(dt)));
+        } else {
+            plain_nonzero.push(small.clone());
+        }
         push_nonzero(&mut nonzero, small);
     }
     notes.dedup();
@@ -380,6 +446,15 @@ fn build(
         positive: positive.iter().map(&lift).collect(),
         notes,
         coefficient_count,
+        input_conditions: input_conditions
+            .into_iter()
+            .map(|(what, at_point, coefficients)| InputCondition {
+                what,
+                at_point: lift(&at_point),
+                coefficients: coefficients.iter().map(&lift).collect(),
+            })
+            .collect(),
+        plain_nonzero: plain_nonzero.iter().map(&lift).collect(),
         parameters: kq,
     }
 }

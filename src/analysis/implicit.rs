@@ -422,6 +422,8 @@ fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<I
         positive: positive.iter().map(up).collect(),
         notes: Vec::new(),
         coefficient_count,
+        input_conditions: vec![],
+        plain_nonzero: vec![],
         parameters: 0,
     })
 }

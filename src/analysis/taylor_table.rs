@@ -130,6 +130,8 @@ pub fn coefficient_system(
             .collect(),
         notes: Vec::new(),
         coefficient_count,
+        input_conditions: vec![],
+        plain_nonzero: vec![],
         parameters: 0,
     }
 }

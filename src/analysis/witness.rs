@@ -278,6 +278,8 @@ mod tests {
             positive: Vec::new(),
             notes: Vec::new(),
             coefficient_count: 1,
+            input_conditions: vec![],
+            plain_nonzero: vec![],
             parameters: 0,
         }
     }
