@@ -414,19 +414,23 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
                 // Only the jet comparison (outputs entering non-linearly)
                 // has no such check.
                 None if !p.exact || f.contains("arc_ellipse") => {}
-                // preloaded_spring reproduces spring on a positive-dimensional
-                // set whose real point is not a map from p.
-                Some(false) if name.contains("preloaded_spring") => {
-                    assert!(p
-                        .notes
-                        .iter()
-                        .any(|n| n.contains("real points were found at p only")));
-                }
                 other => unverified.push(format!("{name}: {other:?} {:?}", p.notes)),
             }
         }
     }
     assert!(unverified.is_empty(), "{}", unverified.join("\n"));
+    // preloaded_spring reproduces spring on a line of parameters; the real
+    // point verified is the map x0 = x0, f0 = 0, found on a slice.
+    let m = load("spring_contact.contact");
+    let r = analyze(&m, &options());
+    assert!(
+        r.pairs[0]
+            .notes
+            .iter()
+            .any(|n| n.contains("is a map from p")),
+        "{:?}",
+        r.pairs[0].notes
+    );
     let m = load("peg_in_hole.contact");
     let r = state_report(&m, &m.states[1], &options());
     assert!(r

@@ -171,10 +171,17 @@ fn reproduces(
         }
         if found == Some(true) && solved.dim != Some(0) && check.outcome == Outcome::Verified {
             // The dimension is generic; the real point must persist too.
-            let persists = match &point {
+            let mut persists = match &point {
                 Some(x) => genericity::map_persists(&family, x, &values, budget)?,
                 None => false,
             };
+            if !persists {
+                // Look for a real solution that is a map from p on slices
+                // of the solution set through such values.
+                if let Some(x) = map_solution(&solved, &known, budget)? {
+                    persists = genericity::map_persists(&family, &x, &values, budget)?;
+                }
+            }
             check = if persists {
                 Check {
                     outcome: Outcome::Verified,
@@ -212,6 +219,61 @@ fn reproduces(
         return Ok(found);
     }
     unreachable!("the last draw returns")
+}
+
+/// A real solution of a positive-dimensional system whose every
+/// coordinate is 0 or ± a value of `known`: the free variables (a maximal
+/// independent set, at most two) are fixed to such values and the
+/// zero-dimensional slices searched (`maps::solutions_among`).
+fn map_solution(solved: &Solved, known: &[Q], budget: &Budget) -> Result<Option<Vec<Q>>, Exceeded> {
+    use num_traits::Zero;
+    const MAX_FREE: usize = 2;
+    let system = &solved.system;
+    let n = system.nvars();
+    let leads: Vec<Vec<usize>> = solved
+        .gb
+        .iter()
+        .filter_map(|p| p.leading_term(&MonomialOrder::Grevlex))
+        .map(|(m, _)| (0..n).filter(|&v| m.0[v] > 0).collect())
+        .collect();
+    let free = max_independent(&leads, n);
+    if free.is_empty() || free.len() > MAX_FREE || free.iter().any(|&v| v >= system.nunknowns()) {
+        return Ok(None);
+    }
+    let mut values: Vec<Q> = vec![Q::zero()];
+    for v in known {
+        for c in [v.clone(), -v.clone()] {
+            if !values.contains(&c) {
+                values.push(c);
+            }
+        }
+    }
+    let combos = values.len().pow(free.len() as u32);
+    for c in 0..combos {
+        budget.check()?;
+        let mut slice = system.clone();
+        let mut rest = c;
+        for &v in &free {
+            let value = &values[rest % values.len()];
+            rest /= values.len();
+            slice
+                .equations
+                .push(&QPoly::q_var(n, v) - &QPoly::constant(n, value.clone()));
+        }
+        let sliced = Solved::solve(slice, budget)?;
+        if sliced.dim != Some(0) {
+            continue;
+        }
+        if let Some(found) = super::maps::solutions_among(&sliced, known, budget)? {
+            if let Some(x) = found
+                .into_iter()
+                .find(|x| super::maps::satisfies_signs(&sliced, x))
+            {
+                return Ok(Some(x));
+            }
+        }
+    }
+    Ok(None)
 }
 
 /// `name = value` for each parameter-side unknown of a state at a point.
