@@ -89,3 +89,64 @@ fn bases_agree_with_singular() {
         assert_eq!(show_q(&ours_q), show_q(&theirs_q), "{name} over Q");
     }
 }
+
+/// The family of each example state's identity system, with q symbolic
+/// (`analysis::genericity`), in the block order (p, z) > q: our reduced
+/// basis against Singular's over Q.
+#[test]
+fn family_bases_agree_with_singular() {
+    use contact_lint::algebra::reader::SystemField;
+    use contact_lint::algebra::MonomialOrder;
+    use contact_lint::analysis::generic::{input_point, Rng};
+    use contact_lint::analysis::identity::{explicit_outputs, parametric_identity_system, Side};
+    if !singular::available() {
+        println!("skipped: Singular is not on PATH");
+        return;
+    }
+    let mut compared = 0;
+    for file in [
+        "peg_in_hole.contact",
+        "spring_contact.contact",
+        "normal_or_angle.contact",
+        "oblique_spring.contact",
+        "snap_fit.contact",
+        "vertex_on_plane_yaw.contact",
+    ] {
+        let path = format!("{}/examples/{file}", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let model = contact_lint::model::check(&contact_lint::syntax::parse(&text).file).model;
+        for state in &model.states {
+            let budget = Budget::unlimited();
+            let Some(outputs) = explicit_outputs(&model, state, &budget).unwrap() else {
+                continue;
+            };
+            let u_star = input_point(state, &mut Rng::new(7));
+            let side = |point| Side {
+                state,
+                outputs: &outputs,
+                point,
+            };
+            let family = parametric_identity_system(&side(None), &side(None), &u_star);
+            let n = family.nvars();
+            let sys = System {
+                // Plain names: Singular does not take `cos(phi)`.
+                vars: (1..=n).map(|i| format!("x{i}")).collect(),
+                field: SystemField::Rationals,
+                order: MonomialOrder::Blocks(vec![n - family.parameters, family.parameters]),
+                polys: family.generators(),
+            };
+            let theirs = singular::reduced_basis(&sys, "0").expect("Singular ran");
+            let ours = groebner_basis(&sys.polys, &sys.order, &budget).unwrap();
+            let show = |g: &[QPoly]| {
+                sorted(
+                    g.iter()
+                        .map(|f| f.display_with(&sys.vars, &sys.order))
+                        .collect(),
+                )
+            };
+            assert_eq!(show(&ours), show(&theirs), "{file} {}", state.name);
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 11, "every state with explicit outputs compared");
+}
