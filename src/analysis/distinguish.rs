@@ -63,13 +63,7 @@ pub fn exists_real(
                 return Ok((Some(true), Some(p[..k].to_vec())));
             }
             // Slice by fixing a maximal independent set of variables.
-            let leads: Vec<Vec<usize>> = solved
-                .gb
-                .iter()
-                .filter_map(|p| p.leading_term(&MonomialOrder::Grevlex))
-                .map(|(m, _)| (0..n).filter(|&v| m.0[v] > 0).collect())
-                .collect();
-            let free = max_independent(&leads, n);
+            let free = free_variables(solved);
             for _ in 0..3 {
                 let mut gens = solved.gb.clone();
                 for &v in &free {
@@ -85,6 +79,19 @@ pub fn exists_real(
             Ok((None, None))
         }
     }
+}
+
+/// A maximal set of variables independent modulo the system's leading
+/// monomials: fixing them leaves finitely many solutions.
+fn free_variables(solved: &Solved) -> Vec<usize> {
+    let n = solved.system.nvars();
+    let leads: Vec<Vec<usize>> = solved
+        .gb
+        .iter()
+        .filter_map(|p| p.leading_term(&MonomialOrder::Grevlex))
+        .map(|(m, _)| (0..n).filter(|&v| m.0[v] > 0).collect())
+        .collect();
+    max_independent(&leads, n)
 }
 
 /// One direction of a pair: can `general` reproduce `special`?
@@ -230,13 +237,7 @@ fn map_solution(solved: &Solved, known: &[Q], budget: &Budget) -> Result<Option<
     const MAX_FREE: usize = 2;
     let system = &solved.system;
     let n = system.nvars();
-    let leads: Vec<Vec<usize>> = solved
-        .gb
-        .iter()
-        .filter_map(|p| p.leading_term(&MonomialOrder::Grevlex))
-        .map(|(m, _)| (0..n).filter(|&v| m.0[v] > 0).collect())
-        .collect();
-    let free = max_independent(&leads, n);
+    let free = free_variables(solved);
     if free.is_empty() || free.len() > MAX_FREE || free.iter().any(|&v| v >= system.nunknowns()) {
         return Ok(None);
     }
