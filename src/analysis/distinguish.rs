@@ -179,14 +179,14 @@ fn reproduces(
         if found == Some(true) && solved.dim != Some(0) && check.outcome == Outcome::Verified {
             // The dimension is generic; the real point must persist too.
             let mut persists = match &point {
-                Some(x) => genericity::map_persists(&family, x, &values, budget)?,
+                Some(x) => genericity::map_persists(&family, x, &values, true, budget)?,
                 None => false,
             };
             if !persists {
                 // Look for a real solution that is a map from p on slices
                 // of the solution set through such values.
                 if let Some(x) = map_solution(&solved, &known, budget)? {
-                    persists = genericity::map_persists(&family, &x, &values, budget)?;
+                    persists = genericity::map_persists(&family, &x, &values, true, budget)?;
                 }
             }
             check = if persists {

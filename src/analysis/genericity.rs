@@ -279,7 +279,7 @@ pub fn check(
             )
         }
         (None, Some(dim)) => {
-            format!("{generic} gives a solution set of dimension {dim}, as {point} does")
+            format!("{generic} gives a solution set of dimension {dim}, as {point} does (the class of each parameter is taken at {point})")
         }
         (None, None) => unreachable!("matched above"),
     };
@@ -294,12 +294,13 @@ pub fn check(
 /// ±(a parameter), a constant ±1 or 0, with σ(q') a solution for every q'
 /// satisfying the constraints: each equation of the family vanishes at
 /// (σ(q), q) modulo the constraints' ideal, and each non-zero condition and
-/// sign condition holds strictly at q, hence near q. Then real solutions
-/// exist at every q' near q, not only at q.
+/// sign condition (with `signs`) holds strictly at q, hence near q. Then
+/// real solutions exist at every q' near q, not only at q.
 pub fn map_persists(
     family: &IdentitySystem,
     solution: &[Q],
     values: &[Q],
+    signs: bool,
     budget: &Budget,
 ) -> Result<bool, Exceeded> {
     use num_traits::{One, Signed};
@@ -350,7 +351,7 @@ pub fn map_persists(
         }
     };
     Ok(family.nonzero.iter().all(|a| holds(a, false))
-        && family.positive.iter().all(|g| holds(g, true)))
+        && (!signs || family.positive.iter().all(|g| holds(g, true))))
 }
 
 /// Whether imposing each condition `c(p, u) ≢ 0` only at the random
@@ -506,7 +507,7 @@ mod tests {
         let b = Budget::unlimited();
         // p^2 - q^2: p = -q everywhere.
         let f = family(vec![poly(&[(1, 2, 0), (-1, 0, 2)])]);
-        assert!(map_persists(&f, &q(-3), &q(3), &b).unwrap());
+        assert!(map_persists(&f, &q(-3), &q(3), true, &b).unwrap());
         // (p - q)(p - q^2 + 12) = p^2 - p q^2 + 12 p - p q + q^3 - 12 q:
         // p = -3 at q = 3 looks like p = -q, but is p = q^2 - 12.
         let f = family(vec![poly(&[
@@ -520,8 +521,8 @@ mod tests {
         assert!(f.equations[0]
             .eval(&[Q::from_integer((-3).into()), Q::from_integer(3.into())])
             .is_zero());
-        assert!(!map_persists(&f, &q(-3), &q(3), &b).unwrap());
-        assert!(map_persists(&f, &q(3), &q(3), &b).unwrap());
+        assert!(!map_persists(&f, &q(-3), &q(3), true, &b).unwrap());
+        assert!(map_persists(&f, &q(3), &q(3), true, &b).unwrap());
     }
 
     /// The system in one unknown p (no parameters) with one condition

@@ -250,7 +250,41 @@ fn verify_point(
     };
     let family = parametric_identity_system(&side_u, &side_q, u_star);
     let values = parameter_values(state, q);
-    super::genericity::check(&family, &values, solved, "q", budget)
+    let check = super::genericity::check(&family, &values, solved, "q", budget)?;
+    if check.outcome != Outcome::Verified || solved.quotient.is_none() {
+        return Ok(check);
+    }
+    // The count is verified; each parameter's values are too when every
+    // solution is a map from q that solves the whole family: then the
+    // values that coincide at q are the same expression in q.
+    let k = solved.system.nunknowns();
+    let at_q_only = |check: Check| Check {
+        outcome: Outcome::Unverified,
+        note: format!(
+            "{}; the values of each parameter are counted at q only",
+            check.note
+        ),
+    };
+    let Some(Some(points)) = solved.points.get() else {
+        return Ok(at_q_only(check));
+    };
+    for p in points {
+        // Signs are settled by the count's check: none vanishes at any
+        // solution, so each keeps its sign near q.
+        match super::genericity::map_persists(&family, &p[..k], &values, false, budget) {
+            Ok(true) => {}
+            Ok(false) => return Ok(at_q_only(check)),
+            Err(e) if super::genericity::must_stop(&e) => return Err(e),
+            Err(_) => return Ok(at_q_only(check)),
+        }
+    }
+    Ok(Check {
+        note: format!(
+            "{}; each solution is a map from q (coordinates ±q_j, ±1 or 0) that solves the system for every q' satisfying the constraints, so each parameter has as many values near q",
+            check.note
+        ),
+        ..check
+    })
 }
 
 /// The verdict, solution count and parameter classes of a solved system.

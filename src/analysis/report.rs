@@ -85,7 +85,9 @@ pub struct StateReport {
     /// True when the verdict does not depend on a truncation order.
     pub exact: bool,
     /// Whether the random point q was verified to give the generic answer
-    /// (see `genericity`); `None` where no point decided the verdict.
+    /// (see `genericity`): the count of S(q) with each parameter's number
+    /// of values, or its dimension. `None` where no point decided the
+    /// verdict (order-limited ones).
     pub generic_point_verified: Option<bool>,
     pub taylor: TaylorTable,
     pub forms: Vec<OutputForm>,
