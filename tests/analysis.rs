@@ -464,3 +464,38 @@ fn other_seeds_are_verified_too() {
         }
     }
 }
+
+/// y = (a - 1) x + (a - 1) b x^2 is globally identifiable, except at
+/// a = 1, where y = 0 for every b. The generator draws a = 1 now and then
+/// (a/b with a = b); such a point is found special and drawn again, so
+/// every seed gives the generic verdict, verified.
+#[test]
+fn a_special_point_is_drawn_again() {
+    let m = parse_model(
+        "sensor x, y\ninput x\noutput y\nstate s {\n    param a, b\n    constraint y = (a - 1)*x + (a - 1)*b*x^2\n}\n",
+    );
+    let mut redrawn = 0;
+    for seed in 0..400 {
+        let o = Options { seed, ..options() };
+        let r = state_report(&m, &m.states[0], &o);
+        assert_eq!(
+            r.identifiability,
+            Identifiability::Global,
+            "seed {seed}: {:?}",
+            r.notes
+        );
+        assert_eq!(
+            r.generic_point_verified,
+            Some(true),
+            "seed {seed}: {:?}",
+            r.notes
+        );
+        if r.notes
+            .iter()
+            .any(|n| n.contains("a = 1,") && n.contains("was special"))
+        {
+            redrawn += 1;
+        }
+    }
+    assert!(redrawn > 0, "some seed draws a = 1");
+}
