@@ -391,14 +391,13 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
                 (true, Some(true)) => {
                     let note = note.expect("a verified point is named in a note");
                     assert!(note.contains("verified generic"), "{f} {}: {note}", s.name);
-                    // A finite S(q) is verified with each parameter's values.
-                    if s.solutions.is_some() {
-                        assert!(
-                            note.contains("each parameter has as many values near q"),
-                            "{f} {}: {note}",
-                            s.name
-                        );
-                    }
+                    // A finite S(q) is verified with each parameter's values,
+                    // an infinite one with each parameter's class.
+                    let expected = match s.solutions {
+                        Some(_) => "each parameter has as many values near q",
+                        None => "so is each parameter's class",
+                    };
+                    assert!(note.contains(expected), "{f} {}: {note}", s.name);
                     // Conditions imposed at the random input point are
                     // checked too (peg_in_hole's edge_on_vertex has one).
                     for n in s.notes.iter().filter(|n| n.contains("random input point")) {

@@ -72,11 +72,25 @@ pub fn must_stop(e: &Exceeded) -> bool {
 /// The fibre at `q` (values of the system's trailing `parameters`
 /// variables) of a parametric system.
 pub fn fibre(system: &IdentitySystem, q: &[Q], budget: &Budget) -> Result<Fibre, Exceeded> {
-    let n = system.nvars();
-    let m = n - system.parameters;
-    assert_eq!(q.len(), system.parameters, "a value for each parameter");
-    let order = MonomialOrder::Blocks(vec![m, system.parameters]);
-    let gb = groebner_basis(&system.generators(), &order, budget)?;
+    let m = system.nvars() - system.parameters;
+    fibre_in(&system.generators(), &[m], q, budget)
+}
+
+/// `fibre` for generators whose last `q.len()` variables are the
+/// parameters, the others ordered by the blocks `main` (an elimination
+/// order among them, when there are several).
+pub fn fibre_in(
+    generators: &[QPoly],
+    main: &[usize],
+    q: &[Q],
+    budget: &Budget,
+) -> Result<Fibre, Exceeded> {
+    let m: usize = main.iter().sum();
+    let n = m + q.len();
+    let mut blocks = main.to_vec();
+    blocks.push(q.len());
+    let order = MonomialOrder::Blocks(blocks);
+    let gb = groebner_basis(generators, &order, budget)?;
     let mut at_q: Vec<Q> = vec![Q::zero(); m];
     at_q.extend_from_slice(q);
     let mut all: Vec<Vec<u32>> = Vec::new();
@@ -279,7 +293,7 @@ pub fn check(
             )
         }
         (None, Some(dim)) => {
-            format!("{generic} gives a solution set of dimension {dim}, as {point} does (the class of each parameter is taken at {point})")
+            format!("{generic} gives a solution set of dimension {dim}, as {point} does")
         }
         (None, None) => unreachable!("matched above"),
     };

@@ -185,7 +185,7 @@ fn decide_within(
         notes.append(&mut redrawn);
         let solved = Solved::solve(system, budget)?;
         let (verdict, solutions, params) = classify(state, &solved, &q, budget, &mut notes)?;
-        let mut check = verify_point(state, &outputs, &u_star, &q, &solved, budget)?;
+        let mut check = verify_point(state, &outputs, &u_star, &q, &solved, &params, budget)?;
         if check.outcome == Outcome::Verified {
             check = super::genericity::with_input_conditions(
                 check,
@@ -236,6 +236,7 @@ fn verify_point(
     u_star: &[Option<Q>],
     q: &[Q],
     solved: &Solved,
+    params: &[(Identifiability, Option<u64>)],
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
     let side_u = Side {
@@ -251,8 +252,11 @@ fn verify_point(
     let family = parametric_identity_system(&side_u, &side_q, u_star);
     let values = parameter_values(state, q);
     let check = super::genericity::check(&family, &values, solved, "q", budget)?;
-    if check.outcome != Outcome::Verified || solved.quotient.is_none() {
+    if check.outcome != Outcome::Verified {
         return Ok(check);
+    }
+    if solved.quotient.is_none() {
+        return verify_classes_on_a_set(state, &family, &values, solved, params, check, budget);
     }
     // The count is verified; each parameter's values are too when every
     // solution is a map from q that solves the whole family: then the
@@ -281,6 +285,115 @@ fn verify_point(
     Ok(Check {
         note: format!(
             "{}; each solution is a map from q (coordinates ±q_j, ±1 or 0) that solves the system for every q' satisfying the constraints, so each parameter has as many values near q",
+            check.note
+        ),
+        ..check
+    })
+}
+
+/// For an infinite S(q), each parameter's class checked like the set
+/// itself: the family's basis with every other unknown eliminated first
+/// has, at a q off its leading coefficients, the generic elimination
+/// ideal of the parameter. No element there means infinitely many values
+/// at every such q' (unidentifiable); the parameter's own variables as
+/// leading monomials mean one value (global, attained by q' itself).
+fn verify_classes_on_a_set(
+    state: &StateModel,
+    family: &IdentitySystem,
+    values: &[Q],
+    solved: &Solved,
+    params: &[(Identifiability, Option<u64>)],
+    check: Check,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    use super::genericity::{capped, fibre_in, must_stop, Fibre};
+    let m = solved.system.nvars();
+    let n = family.nvars();
+    let generators = family.generators();
+    let at_q_only = |check: Check, name: &str| Check {
+        outcome: Outcome::Unverified,
+        note: format!("{}; the class of {name} is taken at q only", check.note),
+    };
+    for (i, &(class, _)) in params.iter().enumerate() {
+        let targets = param_ring_vars(state, &solved.system, i);
+        if targets.is_empty() {
+            continue;
+        }
+        let t = targets.len();
+        // Others first, then the parameter's variables, then q.
+        let mut map: Vec<usize> = (0..n).collect();
+        let mut next = 0;
+        for (v, slot) in map.iter_mut().enumerate().take(m) {
+            if !targets.contains(&v) {
+                *slot = next;
+                next += 1;
+            }
+        }
+        for (j, &v) in targets.iter().enumerate() {
+            map[v] = m - t + j;
+        }
+        let gens: Vec<QPoly> = generators.iter().map(|g| g.rename_vars(&map, n)).collect();
+        let name = &state.params[i].name;
+        let leading = match fibre_in(&gens, &[m - t, t], values, &capped(budget)) {
+            Ok(Fibre::Generic { leading }) => leading,
+            Ok(_) => return Ok(at_q_only(check, name)),
+            Err(e) if must_stop(&e) => return Err(e),
+            Err(_) => return Ok(at_q_only(check, name)),
+        };
+        let eliminant: Vec<&[u32]> = leading
+            .iter()
+            .filter(|e| e[..m - t].iter().all(|&x| x == 0))
+            .map(|e| &e[m - t..])
+            .collect();
+        let unit = |j: usize| {
+            eliminant
+                .iter()
+                .any(|e| e.iter().enumerate().all(|(l, &x)| x == u32::from(l == j)))
+        };
+        // The number of complex values, with multiplicity, from the
+        // eliminant's staircase.
+        let complex_values = || -> Result<Option<usize>, Exceeded> {
+            let monomials: Vec<QPoly> = eliminant
+                .iter()
+                .map(|e| {
+                    QPoly::monomial(
+                        crate::algebra::Monomial(e.to_vec()),
+                        Q::from_integer(1.into()),
+                    )
+                })
+                .collect();
+            let staircase = crate::algebra::quotient::standard_monomials(
+                &monomials,
+                t,
+                &MonomialOrder::Grevlex,
+                budget,
+            )?;
+            Ok(staircase.map(|s| s.len()))
+        };
+        let generic = match class {
+            Identifiability::Unidentifiable => eliminant.is_empty(),
+            Identifiability::Global => (0..t).all(unit),
+            // As many complex values, with multiplicity, as real ones at q:
+            // all are real and simple, so they stay so near q.
+            Identifiability::Local => {
+                let real = params[i].1.map(|c| c as usize);
+                !eliminant.is_empty()
+                    && real.is_some()
+                    && match complex_values() {
+                        Ok(count) => count == real,
+                        Err(e) if must_stop(&e) => return Err(e),
+                        Err(_) => false,
+                    }
+            }
+            _ => false,
+        };
+        if !generic {
+            return Ok(at_q_only(check, name));
+        }
+    }
+    Ok(Check {
+        note: format!(
+            "{}; so is each parameter's class (its elimination ideal is the generic one)",
             check.note
         ),
         ..check

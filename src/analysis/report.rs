@@ -86,7 +86,8 @@ pub struct StateReport {
     pub exact: bool,
     /// Whether the random point q was verified to give the generic answer
     /// (see `genericity`): the count of S(q) with each parameter's number
-    /// of values, or its dimension. `None` where no point decided the
+    /// of values, or its dimension with each parameter's class. `None`
+    /// where no point decided the
     /// verdict (order-limited ones).
     pub generic_point_verified: Option<bool>,
     pub taylor: TaylorTable,
