@@ -125,7 +125,6 @@ pub fn fibre_in(
         }
         all.push(main);
     }
-    let divides = |a: &[u32], b: &[u32]| a.iter().zip(b).all(|(x, y)| x <= y);
     if !all.iter().all(|a| good.iter().any(|g| divides(g, a))) {
         return Ok(Fibre::Special);
     }
@@ -134,11 +133,15 @@ pub fn fibre_in(
     })
 }
 
+/// Whether the monomial with exponents `a` divides that with `b`.
+fn divides(a: &[u32], b: &[u32]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x <= y)
+}
+
 /// The minimal generators of the monomial ideal of `monomials`, sorted.
 pub fn minimal(mut monomials: Vec<Vec<u32>>) -> Vec<Vec<u32>> {
     monomials.sort();
     monomials.dedup();
-    let divides = |a: &[u32], b: &[u32]| a.iter().zip(b).all(|(x, y)| x <= y);
     let keep: Vec<Vec<u32>> = monomials
         .iter()
         .filter(|b| !monomials.iter().any(|a| a != *b && divides(a, b)))

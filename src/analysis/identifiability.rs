@@ -321,17 +321,7 @@ fn verify_classes_on_a_set(
         }
         let t = targets.len();
         // Others first, then the parameter's variables, then q.
-        let mut map: Vec<usize> = (0..n).collect();
-        let mut next = 0;
-        for (v, slot) in map.iter_mut().enumerate().take(m) {
-            if !targets.contains(&v) {
-                *slot = next;
-                next += 1;
-            }
-        }
-        for (j, &v) in targets.iter().enumerate() {
-            map[v] = m - t + j;
-        }
+        let map = targets_last(&targets, m, n);
         let gens: Vec<QPoly> = generators.iter().map(|g| g.rename_vars(&map, n)).collect();
         let name = &state.params[i].name;
         let leading = match fibre_in(&gens, &[m - t, t], values, &capped(budget)) {
@@ -655,6 +645,23 @@ fn consistency_without_point(state: &StateModel, budget: &Budget) -> Result<Deci
     }
 }
 
+/// A renaming of `n` variables that puts the first `m` but `targets` first,
+/// then `targets` (in order) up to `m`, and keeps the rest.
+fn targets_last(targets: &[usize], m: usize, n: usize) -> Vec<usize> {
+    let mut map: Vec<usize> = (0..n).collect();
+    let mut next = 0;
+    for (v, slot) in map.iter_mut().enumerate().take(m) {
+        if !targets.contains(&v) {
+            *slot = next;
+            next += 1;
+        }
+    }
+    for (j, &v) in targets.iter().enumerate() {
+        map[v] = m - targets.len() + j;
+    }
+    map
+}
+
 /// The class of parameter `i` over a positive-dimensional S(q): eliminate
 /// every other variable; a zero eliminant means infinitely many values.
 fn param_by_elimination(
@@ -672,17 +679,7 @@ fn param_by_elimination(
     let n = sys.nvars();
     let t = targets.len();
     // Rename: others first (eliminated), targets last.
-    let mut map = vec![0usize; n];
-    let mut next = 0;
-    for (v, slot) in map.iter_mut().enumerate() {
-        if !targets.contains(&v) {
-            *slot = next;
-            next += 1;
-        }
-    }
-    for (j, &v) in targets.iter().enumerate() {
-        map[v] = n - t + j;
-    }
+    let map = targets_last(&targets, n, n);
     let gens: Vec<QPoly> = solved.gb.iter().map(|p| p.rename_vars(&map, n)).collect();
     let order = MonomialOrder::elimination(n - t, n);
     let gb = groebner_basis(&gens, &order, budget)?;

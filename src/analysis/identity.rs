@@ -282,22 +282,10 @@ fn build(
         let df = map_state(fixed.state, true, df);
         let e = nt.mul(&df).sub(&nf.mul(&dt));
         let e = super::trig_form::reduce_sin_squares(&e, &pairs);
-        let mut by_input: BTreeMap<Vec<u32>, Vec<(Monomial, Q)>> = BTreeMap::new();
-        for (m, c) in e.terms() {
+        for (inputs, coefficient) in coefficients_in_inputs(&e, kc) {
             let mut key = vec![o as u32];
-            key.extend_from_slice(&m.0[kc..]);
-            let mut pm = m.0[..kc].to_vec();
-            pm.resize(kc, 0);
-            by_input
-                .entry(key)
-                .or_default()
-                .push((Monomial(pm), c.clone()));
-        }
-        for (key, terms) in by_input {
-            coeffs
-                .entry(key)
-                .or_default()
-                .push(QPoly::from_terms(kc, terms));
+            key.extend(inputs);
+            coeffs.entry(key).or_default().push(coefficient);
         }
     }
     // Nonzero conditions, in the unknowns only.
@@ -326,19 +314,11 @@ fn build(
     // The coefficients of a condition as a polynomial in the inputs.
     let in_inputs = |p: &QPoly| -> Vec<QPoly> {
         let e = super::trig_form::reduce_sin_squares(&map_state(t, false, p), &pairs);
-        let mut by_input: BTreeMap<Vec<u32>, Vec<(Monomial, Q)>> = BTreeMap::new();
-        for (m, c) in e.terms() {
-            let mut pm = m.0[..k].to_vec();
-            pm.resize(k, 0);
-            by_input
-                .entry(m.0[kc..].to_vec())
-                .or_default()
-                .push((Monomial(pm), c.clone()));
-        }
-        by_input
+        // Only the unknowns occur: the fixed side's block is empty here.
+        let to_unknowns: Vec<usize> = (0..kc).map(|i| if i < k { i } else { 0 }).collect();
+        coefficients_in_inputs(&e, kc)
             .into_values()
-            .map(|terms| QPoly::from_terms(k, terms))
-            .filter(|p| !p.is_zero())
+            .map(|c| c.rename_vars(&to_unknowns, k))
             .collect()
     };
     let involves_inputs = |p: &QPoly| p.vars().iter().any(|&v| !is_param_side(t, v));
@@ -457,6 +437,25 @@ fn build(
         plain_nonzero: plain_nonzero.iter().map(&lift).collect(),
         parameters: kq,
     }
+}
+
+/// The coefficients of `e` as a polynomial in its variables from `kc` on
+/// (the inputs), keyed by their exponents; each is a polynomial in the
+/// first `kc` variables.
+fn coefficients_in_inputs(e: &QPoly, kc: usize) -> BTreeMap<Vec<u32>, QPoly> {
+    let mut by_input: BTreeMap<Vec<u32>, Vec<(Monomial, Q)>> = BTreeMap::new();
+    for (m, c) in e.terms() {
+        let mut pm = m.0[..kc].to_vec();
+        pm.resize(kc, 0);
+        by_input
+            .entry(m.0[kc..].to_vec())
+            .or_default()
+            .push((Monomial(pm), c.clone()));
+    }
+    by_input
+        .into_iter()
+        .map(|(key, terms)| (key, QPoly::from_terms(kc, terms)))
+        .collect()
 }
 
 /// Whether variable `v` of the unknown state is an input-side variable
