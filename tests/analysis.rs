@@ -393,11 +393,17 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
                     assert!(note.contains("verified generic"), "{f} {}: {note}", s.name);
                     // A finite S(q) is verified with each parameter's values,
                     // an infinite one with each parameter's class.
-                    let expected = match s.solutions {
-                        Some(_) => "each parameter has as many values near q",
-                        None => "so is each parameter's class",
+                    // (An infinite one explained by translations: through a
+                    // slice of S(q) meeting each of their orbits once.)
+                    let verified = match s.solutions {
+                        Some(_) => note.contains("each parameter has as many values near q"),
+                        None => {
+                            note.contains("so is each parameter's class")
+                                || (note.contains("take a line of values")
+                                    && note.contains("each parameter has as many values near q"))
+                        }
                     };
-                    assert!(note.contains(expected), "{f} {}: {note}", s.name);
+                    assert!(verified, "{f} {}: {note}", s.name);
                     // Conditions imposed at the random input point are
                     // checked too (peg_in_hole's edge_on_vertex has one).
                     for n in s.notes.iter().filter(|n| n.contains("random input point")) {
@@ -497,4 +503,71 @@ fn a_special_point_is_drawn_again() {
         }
     }
     assert!(redrawn > 0, "some seed draws a = 1");
+}
+
+fn point_note(r: &contact_lint::analysis::StateReport) -> &str {
+    r.notes
+        .iter()
+        .find(|n| n.starts_with("generic point q"))
+        .expect("a point note")
+}
+
+#[test]
+fn translations_that_keep_the_outputs_explain_unidentifiable_parameters() {
+    // The preload and the rest position slide together along the spring.
+    let m = load("spring_contact.contact");
+    let r = state_report(&m, &m.states[1], &options());
+    assert_eq!(r.symmetries, vec!["x0 -> x0 + s, f0 -> f0 + s*k"]);
+    assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
+    // The vertex's height and the plane's offset (the hand derivation's
+    // single combination (d - n3*v3)/n3).
+    let m = load("vertex_on_plane_yaw.contact");
+    let r = state_report(&m, &m.states[0], &options());
+    assert_eq!(r.symmetries, vec!["v3 -> v3 + s, d -> d + s*n3"]);
+    assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
+    let note = point_note(&r);
+    assert!(
+        note.contains("so v3, d take a line of values")
+            && note.contains("the slice v3 = v3_q meets each of their orbits"),
+        "{note}"
+    );
+    // A scaling is no translation: nothing is reported, and the family's
+    // basis verifies the point instead.
+    let m = parse_model(
+        "sensor x, y\ninput x\noutput y\nstate s {\n    param a, b\n    constraint y = a*b*x\n}\n",
+    );
+    let r = state_report(&m, &m.states[0], &options());
+    assert_eq!(r.identifiability, Identifiability::Unidentifiable);
+    assert!(r.symmetries.is_empty(), "{:?}", r.symmetries);
+    assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
+    assert!(point_note(&r).contains("so is each parameter's class"));
+}
+
+#[test]
+fn the_edge_on_edge_model_is_verified_but_for_its_number_of_directions() {
+    let path = format!(
+        "{}/benches/models/edge_on_edge.contact",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let m = parse_model(&std::fs::read_to_string(path).unwrap());
+    let r = state_report(&m, &m.states[0], &options());
+    assert_eq!(
+        r.symmetries,
+        vec![
+            "a3 -> a3 + s, b3 -> b3 + s",
+            "a1 -> a1 + s*e1, a2 -> a2 + s*e2, a3 -> a3 + s*e3",
+            "a3 -> a3 - s*f3, b1 -> b1 + s*f1, b2 -> b2 + s*f2",
+        ]
+    );
+    // The classes are certain; that each direction has exactly its two
+    // values (e -> -e) rests on q.
+    assert_eq!(r.generic_point_verified, Some(false));
+    let note = point_note(&r);
+    assert!(
+        note.contains("so a1, a2, a3, b1, b2, b3 take a line of values")
+            && note.contains(
+                "e1, e2, e3, f1, f2, f3 have at least as many values at every q' near q as at q"
+            ),
+        "{note}"
+    );
 }

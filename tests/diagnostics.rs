@@ -144,6 +144,7 @@ fn state_report(name: &str, class: Identifiability, params: Vec<ParamReport>) ->
         forms: vec![],
         solution_maps: vec![],
         combinations: vec![],
+        symmetries: vec![],
         suggestion: None,
         notes: vec![],
     }
@@ -174,6 +175,7 @@ fn report() -> FileReport {
         ],
     );
     second.combinations = vec!["q5 - q1".into(), "q2".into()];
+    second.symmetries = vec!["q1 -> q1 + s, q5 -> q5 + s".into()];
     FileReport {
         states: vec![first, second],
         pairs: vec![PairReport {
@@ -249,7 +251,10 @@ fn report_conversions() {
                 "unidentifiable-param",
                 "q5",
                 "parameter q5 is not identifiable from the sensors".to_string(),
-                Some("identifiable combination: q5 - q1".to_string())
+                Some(
+                    "identifiable combination: q5 - q1\nthe outputs do not change along q1 -> q1 + s, q5 -> q5 + s"
+                        .to_string(),
+                )
             ),
             (
                 "indistinguishable-states",

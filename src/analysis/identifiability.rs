@@ -77,6 +77,8 @@ pub struct Decision {
     pub outputs: Option<Vec<(QPoly, QPoly)>>,
     /// For order-limited verdicts, the Taylor order that decided.
     pub order_used: Option<u32>,
+    /// The output's symmetries independent at q (see `symmetry`).
+    pub symmetries: Vec<String>,
 }
 
 impl Decision {
@@ -93,6 +95,7 @@ impl Decision {
             u_star: Vec::new(),
             outputs: None,
             order_used: None,
+            symmetries: Vec::new(),
         }
     }
 }
@@ -185,7 +188,17 @@ fn decide_within(
         notes.append(&mut redrawn);
         let solved = Solved::solve(system, budget)?;
         let (verdict, solutions, params) = classify(state, &solved, &q, budget, &mut notes)?;
-        let mut check = verify_point(state, &outputs, &u_star, &q, &solved, &params, budget)?;
+        let mut symmetries = Vec::new();
+        let mut check = verify_point(
+            state,
+            &outputs,
+            &u_star,
+            &q,
+            &solved,
+            &params,
+            &mut symmetries,
+            budget,
+        )?;
         if check.outcome == Outcome::Verified {
             check = super::genericity::with_input_conditions(
                 check,
@@ -223,6 +236,7 @@ fn decide_within(
             u_star,
             outputs: Some(outputs),
             order_used: None,
+            symmetries,
         });
     }
     unreachable!("the last draw returns")
@@ -230,6 +244,7 @@ fn decide_within(
 
 /// Checks that q is generic for the verdict drawn from it (see
 /// `genericity`).
+#[allow(clippy::too_many_arguments)]
 fn verify_point(
     state: &StateModel,
     outputs: &[(QPoly, QPoly)],
@@ -237,6 +252,7 @@ fn verify_point(
     q: &[Q],
     solved: &Solved,
     params: &[(Identifiability, Option<u64>)],
+    symmetries: &mut Vec<String>,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
     let side_u = Side {
@@ -251,16 +267,45 @@ fn verify_point(
     };
     let family = parametric_identity_system(&side_u, &side_q, u_star);
     let values = parameter_values(state, q);
+    if solved.quotient.is_none() {
+        // An infinite S(q) explained by translations needs no basis with q
+        // symbolic for its dimension (see `symmetry_check`).
+        let by_symmetry = super::symmetry_check::check(
+            state, outputs, &family, &values, q, solved, params, symmetries, budget,
+        )?;
+        if let Some(check) = by_symmetry {
+            return Ok(check);
+        }
+    }
     let check = super::genericity::check(&family, &values, solved, "q", budget)?;
     if check.outcome != Outcome::Verified {
         return Ok(check);
     }
     if solved.quotient.is_none() {
-        return verify_classes_on_a_set(state, &family, &values, solved, params, check, budget);
+        return verify_classes_on_a_set(
+            state,
+            &family,
+            &values,
+            solved,
+            params,
+            &[],
+            check,
+            budget,
+        );
     }
-    // The count is verified; each parameter's values are too when every
-    // solution is a map from q that solves the whole family: then the
-    // values that coincide at q are the same expression in q.
+    solutions_persist(&family, &values, solved, check, budget)
+}
+
+/// After the count at q is verified: each parameter's values are too when
+/// every solution is a map from q that solves the whole family; then the
+/// values that coincide at q are the same expression in q.
+pub(super) fn solutions_persist(
+    family: &IdentitySystem,
+    values: &[Q],
+    solved: &Solved,
+    check: Check,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
     let k = solved.system.nunknowns();
     let at_q_only = |check: Check| Check {
         outcome: Outcome::Unverified,
@@ -275,7 +320,7 @@ fn verify_point(
     for p in points {
         // Signs are settled by the count's check: none vanishes at any
         // solution, so each keeps its sign near q.
-        match super::genericity::map_persists(&family, &p[..k], &values, false, budget) {
+        match super::genericity::map_persists(family, &p[..k], values, false, budget) {
             Ok(true) => {}
             Ok(false) => return Ok(at_q_only(check)),
             Err(e) if super::genericity::must_stop(&e) => return Err(e),
@@ -297,12 +342,14 @@ fn verify_point(
 /// ideal of the parameter. No element there means infinitely many values
 /// at every such q' (unidentifiable); the parameter's own variables as
 /// leading monomials mean one value (global, attained by q' itself).
-fn verify_classes_on_a_set(
+#[allow(clippy::too_many_arguments)]
+pub(super) fn verify_classes_on_a_set(
     state: &StateModel,
     family: &IdentitySystem,
     values: &[Q],
     solved: &Solved,
     params: &[(Identifiability, Option<u64>)],
+    settled: &[usize],
     check: Check,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
@@ -316,7 +363,7 @@ fn verify_classes_on_a_set(
     };
     for (i, &(class, _)) in params.iter().enumerate() {
         let targets = param_ring_vars(state, &solved.system, i);
-        if targets.is_empty() {
+        if targets.is_empty() || settled.contains(&i) {
             continue;
         }
         let t = targets.len();
@@ -392,7 +439,7 @@ fn verify_classes_on_a_set(
 
 /// The verdict, solution count and parameter classes of a solved system.
 #[allow(clippy::type_complexity)]
-fn classify(
+pub(super) fn classify(
     state: &StateModel,
     solved: &Solved,
     q: &[Q],
@@ -545,6 +592,7 @@ fn decide_implicit(
                 u_star: Vec::new(),
                 outputs: None,
                 order_used: Some(m + 1 - needed as u32),
+                symmetries: Vec::new(),
             });
         }
     }
@@ -747,6 +795,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         forms: Vec::new(),
         solution_maps: Vec::new(),
         combinations: Vec::new(),
+        symmetries: d.symmetries.clone(),
         suggestion: None,
         notes: d.notes.clone(),
     };

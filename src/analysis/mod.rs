@@ -26,6 +26,8 @@ pub mod identity;
 pub mod implicit;
 pub mod maps;
 pub mod render;
+pub mod symmetry;
+pub mod symmetry_check;
 pub mod taylor_table;
 pub mod witness;
 pub mod zero_dim;

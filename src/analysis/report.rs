@@ -97,6 +97,9 @@ pub struct StateReport {
     pub solution_maps: Vec<String>,
     /// Identifiable combinations of unidentifiable parameters (`f0 - k*x0`).
     pub combinations: Vec<String>,
+    /// Translations of the parameters that leave every output unchanged
+    /// (`x0 -> x0 + s, f0 -> f0 + s*k`), checked exactly for every s.
+    pub symmetries: Vec<String>,
     pub suggestion: Option<SuggestedAssumption>,
     /// Why the verdict is `inconclusive` (which limit was hit), or other
     /// caveats (probability bound of the generic point).

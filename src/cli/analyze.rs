@@ -121,6 +121,7 @@ fn state_json(s: &StateReport) -> Value {
         "forms": s.forms.iter().map(|f| json!({"output": f.output, "text": f.text, "explicit": f.explicit})).collect::<Vec<_>>(),
         "solution_maps": s.solution_maps,
         "combinations": s.combinations,
+        "symmetries": s.symmetries,
         "suggestion": s.suggestion.as_ref().map(|g| json!({"text": g.text, "fixes": g.fixes})),
         "notes": s.notes,
     })
@@ -179,6 +180,9 @@ pub fn text_report(f: &Linted) -> String {
         }
         for c in &s.combinations {
             let _ = writeln!(out, "    identifiable combination: {c}");
+        }
+        for g in &s.symmetries {
+            let _ = writeln!(out, "    outputs unchanged along: {g}");
         }
         if let Some(g) = &s.suggestion {
             let _ = writeln!(out, "    suggestion: {}", g.text);

@@ -212,10 +212,11 @@ fn state_diagnostics(
                     .iter()
                     .filter(|c| mentions(c, &pr.name))
                     .collect();
-                d.help = match combos.len() {
-                    0 => None,
-                    1 => Some(format!("identifiable combination: {}", combos[0])),
-                    _ => Some(format!(
+                let mut help: Vec<String> = Vec::new();
+                match combos.len() {
+                    0 => {}
+                    1 => help.push(format!("identifiable combination: {}", combos[0])),
+                    _ => help.push(format!(
                         "identifiable combinations: {}",
                         combos
                             .iter()
@@ -223,7 +224,12 @@ fn state_diagnostics(
                             .collect::<Vec<_>>()
                             .join(", ")
                     )),
-                };
+                }
+                // The symmetries that move this parameter say why.
+                for g in sr.symmetries.iter().filter(|g| moves(g, &pr.name)) {
+                    help.push(format!("the outputs do not change along {g}"));
+                }
+                d.help = (!help.is_empty()).then(|| help.join("\n"));
                 out.push(d);
             }
             _ => {}
@@ -232,6 +238,13 @@ fn state_diagnostics(
 }
 
 /// Whether the expression text `expr` mentions the identifier `name`.
+/// Whether a symmetry's text (`x0 -> x0 + s, f0 -> f0 + s*k`) moves `name`.
+fn moves(group: &str, name: &str) -> bool {
+    group
+        .split(", ")
+        .any(|m| m.split(" -> ").next() == Some(name))
+}
+
 fn mentions(expr: &str, name: &str) -> bool {
     let is_ident = |c: char| c.is_alphanumeric() || c == '_';
     expr.split(|c: char| !is_ident(c)).any(|w| w == name)

@@ -165,6 +165,21 @@ fn param_hover(name: &str, state: &str, results: &Results) -> String {
             .collect();
         let _ = write!(s, "\n\nidentifiable combinations: {}", c.join(", "));
     }
+    // The translations that move this parameter.
+    let moving: Vec<&String> = report
+        .symmetries
+        .iter()
+        .filter(|g| {
+            g.split(", ")
+                .any(|m| m.split(" -> ").next() == Some(&p.name))
+        })
+        .collect();
+    if !moving.is_empty() {
+        s += "\n\noutputs unchanged along:";
+        for g in moving {
+            let _ = write!(s, "\n- `{g}`");
+        }
+    }
     s
 }
 
@@ -222,6 +237,9 @@ fn state_summary(s: &mut String, r: &StateReport) {
     if !r.combinations.is_empty() {
         let c: Vec<String> = r.combinations.iter().map(|c| format!("`{c}`")).collect();
         let _ = write!(s, "\n\nidentifiable combinations: {}", c.join(", "));
+    }
+    for g in &r.symmetries {
+        let _ = write!(s, "\n\noutputs unchanged along: `{g}`");
     }
     if let Some(sugg) = &r.suggestion {
         let _ = write!(s, "\n\nsuggestion: `{}` makes it global", sugg.text);
