@@ -571,3 +571,46 @@ fn the_edge_on_edge_model_is_verified_but_for_its_number_of_directions() {
         "{note}"
     );
 }
+
+#[test]
+fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_agree() {
+    use contact_lint::analysis::identifiability::CONFIRMED_AT_POINT;
+    let confirmed = |r: &contact_lint::analysis::StateReport| {
+        r.notes.iter().any(|n| n.starts_with(CONFIRMED_AT_POINT))
+    };
+    // A circle (and an axis-aligned ellipse) is determined by its arc:
+    // the multiples of the equation give the one solution the Taylor
+    // coefficients give, so no order can change it.
+    for (file, i) in [
+        ("round_hole.contact", 0),
+        ("arc_ellipse_line.contact", 0),
+        ("arc_ellipse_line.contact", 1),
+    ] {
+        let m = load(file);
+        let r = state_report(&m, &m.states[i], &options());
+        assert!(!r.exact, "still order-limited, as SPEC §3 asks");
+        assert_eq!(r.identifiability, Identifiability::Global);
+        assert!(confirmed(&r), "{file} {}: {:?}", r.name, r.notes);
+    }
+    // The ellipse with c = 1 is the circle.
+    let m = load("arc_ellipse_line.contact");
+    let r = analyze(&m, &options());
+    assert!(
+        r.pairs[0]
+            .notes
+            .iter()
+            .any(|n| n.starts_with("ellipse reproduces the output of arc for certain")),
+        "{:?}",
+        r.pairs[0].notes
+    );
+    // Two lines through the origin: the output is the one through the
+    // point, so the other line's slope is free (unidentifiable), while the
+    // multiples of the equation only swap the slopes (2 solutions). The
+    // subset is smaller than the Taylor set: nothing is confirmed.
+    let m = parse_model(
+        "sensor x, y\ninput x\noutput y\nstate s {\n    param a, b\n    constraint (y - a*x)*(y - b*x) = 0\n}\n",
+    );
+    let r = state_report(&m, &m.states[0], &options());
+    assert_eq!(r.identifiability, Identifiability::Unidentifiable);
+    assert!(!confirmed(&r), "{:?}", r.notes);
+}

@@ -365,12 +365,40 @@ fn reproduces_jets(
                 if let Some(p) = found_point {
                     evidence.map = describe_correspondence(special, &point, &sys, &p);
                 }
+                if reproduces_for_certain(general, special, &point, &known, &mut rng, budget)? {
+                    notes.push(format!(
+                        "{} reproduces the output of {} for certain at this point: for some real parameters its sensor equation is a non-zero multiple of that of {} (the same output surface)",
+                        general.name, special.name, special.name
+                    ));
+                }
             }
             _ => {}
         }
     }
     evidence.order_limited = Some(m0 + JET_ORDERS);
     Ok(Some(true))
+}
+
+/// Whether some real parameters of `general` give a sensor equation that
+/// is a non-zero multiple of `special`'s at `point` (see `proportional`).
+fn reproduces_for_certain(
+    general: &StateModel,
+    special: &StateModel,
+    point: &[Q],
+    known: &[Q],
+    rng: &mut Rng,
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    use super::genericity::{capped, must_stop};
+    let Some(system) = super::proportional::proportional_system(general, special, point) else {
+        return Ok(false);
+    };
+    let budget = capped(budget);
+    match Solved::solve(system, &budget).and_then(|s| exists_real(&s, known, rng, &budget)) {
+        Ok((found, _)) => Ok(found == Some(true)),
+        Err(e) if must_stop(&e) => Err(e),
+        Err(_) => Ok(false),
+    }
 }
 
 /// How `general`'s parameters at `point` (the identity system's unknowns)

@@ -531,6 +531,40 @@ pub(super) fn classify(
     Ok((verdict, solutions, params))
 }
 
+/// The start of the note on an order-limited verdict that no higher order
+/// would change at its point.
+pub const CONFIRMED_AT_POINT: &str = "no order changes this verdict at this point";
+
+/// Whether the solutions reproducing q's output for certain (see
+/// `proportional`) give the verdict found from the Taylor coefficients,
+/// which give a superset: then the true S(q) is squeezed between them.
+#[allow(clippy::type_complexity)]
+fn confirmed_by_proportional(
+    state: &StateModel,
+    point: &[Q],
+    found: &(
+        Identifiability,
+        Option<u64>,
+        Vec<(Identifiability, Option<u64>)>,
+    ),
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    use super::genericity::{capped, must_stop};
+    let Some(system) = super::proportional::proportional_system(state, state, point) else {
+        return Ok(false);
+    };
+    let budget = capped(budget);
+    let outcome = Solved::solve(system, &budget).and_then(|solved| {
+        let mut scratch = Vec::new();
+        classify(state, &solved, point, &budget, &mut scratch)
+    });
+    match outcome {
+        Ok(sub) => Ok(&sub == found),
+        Err(e) if must_stop(&e) => Err(e),
+        Err(_) => Ok(false),
+    }
+}
+
 /// Outputs that enter non-linearly: Taylor coefficient equations at a
 /// generic point of the output surface, order raised until the solution
 /// set (dimension and real count) is the same at two consecutive orders.
@@ -580,6 +614,13 @@ fn decide_implicit(
             ];
             let (verdict, solutions, params) =
                 classify(state, &solved, &point, budget, &mut notes)?;
+            let found = (verdict, solutions, params.clone());
+            if confirmed_by_proportional(state, &point, &found, budget)? {
+                notes.push(format!(
+                    "{}: the parameters whose sensor equation is a non-zero multiple of q's (the same output surface, so the same output) give the same answer, and they are a subset of the solutions of any order",
+                    CONFIRMED_AT_POINT
+                ));
+            }
             return Ok(Decision {
                 verdict,
                 solutions,

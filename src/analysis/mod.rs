@@ -25,6 +25,7 @@ pub mod identifiability;
 pub mod identity;
 pub mod implicit;
 pub mod maps;
+pub mod proportional;
 pub mod render;
 pub mod symmetry;
 pub mod symmetry_check;
