@@ -531,6 +531,14 @@ fn translations_that_keep_the_outputs_explain_unidentifiable_parameters() {
             && note.contains("the slice v3 = v3_q meets each of their orbits"),
         "{note}"
     );
+    // The normal's two values, counted from an eliminant, are found as
+    // points of the slice.
+    assert!(
+        r.notes.iter().any(|n| n
+            == "n1: 2 real values satisfy its eliminant; each is attained, on the slice v3 = v3_q of S(q)"),
+        "{:?}",
+        r.notes
+    );
     // A scaling is no translation: nothing is reported, and the family's
     // basis verifies the point instead.
     let m = parse_model(

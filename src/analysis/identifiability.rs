@@ -188,7 +188,7 @@ fn decide_within(
         notes.append(&mut redrawn);
         let solved = Solved::solve(system, budget)?;
         let (verdict, solutions, params) = classify(state, &solved, &q, budget, &mut notes)?;
-        let mut symmetries = Vec::new();
+        let mut findings = super::symmetry_check::Findings::default();
         let mut check = verify_point(
             state,
             &outputs,
@@ -196,9 +196,16 @@ fn decide_within(
             &q,
             &solved,
             &params,
-            &mut symmetries,
+            &mut findings,
             budget,
         )?;
+        if let Some(slice) = &findings.attained_on {
+            for n in notes.iter_mut() {
+                if let Some(head) = n.strip_suffix(NOT_ATTAINED) {
+                    *n = format!("{head}; each is attained, on the slice {slice} of S(q)");
+                }
+            }
+        }
         if check.outcome == Outcome::Verified {
             check = super::genericity::with_input_conditions(
                 check,
@@ -236,7 +243,7 @@ fn decide_within(
             u_star,
             outputs: Some(outputs),
             order_used: None,
-            symmetries,
+            symmetries: findings.symmetries,
         });
     }
     unreachable!("the last draw returns")
@@ -252,7 +259,7 @@ fn verify_point(
     q: &[Q],
     solved: &Solved,
     params: &[(Identifiability, Option<u64>)],
-    symmetries: &mut Vec<String>,
+    findings: &mut super::symmetry_check::Findings,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
     let side_u = Side {
@@ -271,7 +278,7 @@ fn verify_point(
         // An infinite S(q) explained by translations needs no basis with q
         // symbolic for its dimension (see `symmetry_check`).
         let by_symmetry = super::symmetry_check::check(
-            state, outputs, &family, &values, q, solved, params, symmetries, budget,
+            state, outputs, &family, &values, q, solved, params, findings, budget,
         )?;
         if let Some(check) = by_symmetry {
             return Ok(check);
@@ -530,6 +537,10 @@ pub(super) fn classify(
     };
     Ok((verdict, solutions, params))
 }
+
+/// The end of the note on a local parameter of an infinite S(q) counted
+/// from its eliminant.
+const NOT_ATTAINED: &str = "; not every one was checked to be attained";
 
 /// The start of the note on an order-limited verdict that no higher order
 /// would change at its point.
@@ -790,7 +801,7 @@ fn param_by_elimination(
         1 => (Identifiability::Global, Some(1)),
         c => {
             notes.push(format!(
-                "{}: {c} real values satisfy its eliminant; not every one was checked to be attained",
+                "{}: {c} real values satisfy its eliminant{NOT_ATTAINED}",
                 state.params[i].name
             ));
             (Identifiability::Local, Some(c))

@@ -32,6 +32,16 @@ type Q = BigRational;
 /// exists (a whole check allows `genericity::MAX_PAIRS`).
 const FALLBACK_PAIRS: u64 = 500;
 
+/// What the check learnt besides its outcome.
+#[derive(Default)]
+pub struct Findings {
+    /// The groups independent at q, as text.
+    pub symmetries: Vec<String>,
+    /// The slice (as text) on which the unmoved parameters were found to
+    /// take as many values as in S(q): each value is then attained.
+    pub attained_on: Option<String>,
+}
+
 /// `None` when the symmetries do not explain S(q) at q (the caller falls
 /// back to the family's basis); otherwise the outcome and its note.
 #[allow(clippy::too_many_arguments)]
@@ -43,7 +53,7 @@ pub fn check(
     q: &[Q],
     solved: &Solved,
     params: &[(Identifiability, Option<u64>)],
-    described: &mut Vec<String>,
+    findings: &mut Findings,
     budget: &Budget,
 ) -> Result<Option<Check>, Exceeded> {
     let found = match symmetry::find(state, outputs, &capped(budget)) {
@@ -53,7 +63,9 @@ pub fn check(
     };
     let chosen = independent_at(&found, q, state);
     let k = chosen.len();
-    described.extend(chosen.iter().map(|g| g.describe(state)));
+    findings
+        .symmetries
+        .extend(chosen.iter().map(|g| g.describe(state)));
     if k == 0 || solved.dim != Some(k) || tangent_dimension(&solved.system, q) != Some(k) {
         return Ok(None);
     }
@@ -125,11 +137,11 @@ pub fn check(
             return Ok(Some(finish(Outcome::Verified, check.note)));
         }
         return Ok(Some(check_on_slice(
-            state, family, values, q, solved, params, &moved, &slice, note, budget,
+            state, family, values, q, solved, params, &moved, &slice, note, findings, budget,
         )?));
     }
     Ok(Some(check_on_slice(
-        state, family, values, q, solved, params, &moved, &slice, note, budget,
+        state, family, values, q, solved, params, &moved, &slice, note, findings, budget,
     )?))
 }
 
@@ -305,6 +317,7 @@ fn check_on_slice(
     moved: &[usize],
     slice: &Slice,
     note: String,
+    findings: &mut Findings,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
     let names = state.var_names();
@@ -352,6 +365,7 @@ fn check_on_slice(
             )));
         }
     }
+    findings.attained_on = Some(slice_text.clone());
     let mut note = note;
     if slice.exact {
         // The family's parameters follow its unknowns and z's, in the
