@@ -622,3 +622,71 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
     assert_eq!(r.identifiability, Identifiability::Unidentifiable);
     assert!(!confirmed(&r), "{:?}", r.notes);
 }
+
+/// Each translation reported keeps every output and H, checked apart from
+/// its exact (symbolic) proof: numerically exact values at random points
+/// p of H, random inputs and random s.
+#[test]
+fn translations_keep_the_outputs_at_random_points() {
+    use contact_lint::algebra::{Budget, Q};
+    use contact_lint::analysis::generic::{input_point, is_param_side, param_point, Rng};
+    use contact_lint::model::EquationKind;
+    let bench = format!(
+        "{}/benches/models/edge_on_edge.contact",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let mut models: Vec<contact_lint::model::Model> =
+        common::EXAMPLES.iter().map(|f| load(f)).collect();
+    models.push(parse_model(&std::fs::read_to_string(bench).unwrap()));
+    let mut rng = Rng::new(7);
+    let mut checked = 0;
+    for m in &models {
+        for st in &m.states {
+            let budget = Budget::unlimited();
+            let Some(outputs) =
+                contact_lint::analysis::identity::explicit_outputs(m, st, &budget).unwrap()
+            else {
+                continue;
+            };
+            let found = contact_lint::analysis::symmetry::find(st, &outputs, &budget).unwrap();
+            for g in &found {
+                for _ in 0..3 {
+                    let u = input_point(st, &mut rng);
+                    let p = param_point(st, &u, &mut rng).expect("a point");
+                    let s = rng.rational();
+                    let at = |p: &[Q]| -> Vec<Q> {
+                        (0..st.nvars())
+                            .map(|v| {
+                                if is_param_side(st, v) {
+                                    p[v].clone()
+                                } else {
+                                    u[v].clone().unwrap_or_default()
+                                }
+                            })
+                            .collect()
+                    };
+                    let mut moved = p.clone();
+                    for (v, vel) in &g.moves {
+                        moved[*v] = &p[*v] + &s * vel.eval(&at(&p));
+                    }
+                    for e in st
+                        .equations
+                        .iter()
+                        .filter(|e| e.kind == EquationKind::Param)
+                    {
+                        assert_eq!(e.poly.eval(&at(&moved)), Q::default(), "{}: H", st.name);
+                    }
+                    for (num, den) in &outputs {
+                        let before = num.eval(&at(&p)) / den.eval(&at(&p));
+                        let after = num.eval(&at(&moved)) / den.eval(&at(&moved));
+                        assert_eq!(before, after, "{}: {}", st.name, g.describe(st));
+                    }
+                    checked += 1;
+                }
+            }
+        }
+    }
+    // spring (several multiples of one group), vertex_on_plane_yaw and
+    // the three of edge_on_edge, at least.
+    assert!(checked >= 3 * 5, "only {checked} checks");
+}
