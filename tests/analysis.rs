@@ -415,8 +415,19 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
                     }
                 }
                 // Order-limited verdicts come from Taylor coefficients at a
-                // point of the output surface, not from this check.
-                (false, None) => {}
+                // point of the output surface; they are checked only once
+                // confirmed there (the arcs: verified; the ellipse: its
+                // family exceeds the check's budget).
+                (false, None | Some(false)) => {}
+                (false, Some(true)) => {
+                    let note = note.expect("a verified point is named in a note");
+                    assert!(
+                        note.contains("verified generic")
+                            && note.contains("so the solution set between them has that count too"),
+                        "{f} {}: {note}",
+                        s.name
+                    );
+                }
                 other => unverified.push(format!("{f} {}: {other:?} {note:?}", s.name)),
             }
         }
@@ -599,6 +610,14 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
         assert!(!r.exact, "still order-limited, as SPEC §3 asks");
         assert_eq!(r.identifiability, Identifiability::Global);
         assert!(confirmed(&r), "{file} {}: {:?}", r.name, r.notes);
+        // The two circles' points are generic, too (the ellipse's family
+        // is beyond the check's budget).
+        let expected = if r.name == "ellipse" {
+            Some(false)
+        } else {
+            Some(true)
+        };
+        assert_eq!(r.generic_point_verified, expected, "{:?}", r.notes);
     }
     // The ellipse with c = 1 is the circle.
     let m = load("arc_ellipse_line.contact");

@@ -546,9 +546,10 @@ const NOT_ATTAINED: &str = "; not every one was checked to be attained";
 /// would change at its point.
 pub const CONFIRMED_AT_POINT: &str = "no order changes this verdict at this point";
 
-/// Whether the solutions reproducing q's output for certain (see
-/// `proportional`) give the verdict found from the Taylor coefficients,
-/// which give a superset: then the true S(q) is squeezed between them.
+/// The solutions reproducing q's output for certain (see `proportional`),
+/// when they give the verdict found from the Taylor coefficients, which
+/// give a superset: the true S(q) is then squeezed between them. Only
+/// finite verdicts, whose real counts are comparable, are confirmed.
 #[allow(clippy::type_complexity)]
 fn confirmed_by_proportional(
     state: &StateModel,
@@ -559,21 +560,82 @@ fn confirmed_by_proportional(
         Vec<(Identifiability, Option<u64>)>,
     ),
     budget: &Budget,
-) -> Result<bool, Exceeded> {
+) -> Result<Option<Solved>, Exceeded> {
     use super::genericity::{capped, must_stop};
+    if found.1.is_none() {
+        return Ok(None);
+    }
     let Some(system) = super::proportional::proportional_system(state, state, point) else {
-        return Ok(false);
+        return Ok(None);
     };
     let budget = capped(budget);
     let outcome = Solved::solve(system, &budget).and_then(|solved| {
         let mut scratch = Vec::new();
-        classify(state, &solved, point, &budget, &mut scratch)
+        classify(state, &solved, point, &budget, &mut scratch).map(|sub| (sub, solved))
     });
     match outcome {
-        Ok(sub) => Ok(&sub == found),
+        Ok((sub, solved)) => Ok((&sub == found).then_some(solved)),
         Err(e) if must_stop(&e) => Err(e),
-        Err(_) => Ok(false),
+        Err(_) => Ok(None),
     }
+}
+
+/// For an order-limited verdict confirmed at its point: both systems of
+/// the squeeze are checked like an explicit S(q), each as the fibre of
+/// its family over the point (for the Taylor one, q, u0, y0 and q's jets
+/// symbolic). Both then have the point's count at every point off a
+/// proper algebraic subset, and so does the S(q) between them; with more
+/// than one solution, each Taylor solution must also be a map from the
+/// point that solves its family.
+fn verify_squeeze(
+    model: &Model,
+    state: &StateModel,
+    point: &[Q],
+    order: u32,
+    taylor: &Solved,
+    multiples: &Solved,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    use super::genericity::check;
+    let unverified = |why: &str| Check {
+        outcome: Outcome::Unverified,
+        note: format!("not verified to be generic: {why}"),
+    };
+    let Some((tf, tv)) = super::implicit::implicit_family(model, state, point, order) else {
+        return Ok(unverified("no family of the Taylor system over the point"));
+    };
+    let Some((pf, pv)) = super::proportional::proportional_family(state, point) else {
+        return Ok(unverified("no family of the multiples over the point"));
+    };
+    let on_taylor = check(&tf, &tv, taylor, "q", budget)?;
+    if on_taylor.outcome != Outcome::Verified {
+        return Ok(Check {
+            note: format!("{} (the Taylor system)", on_taylor.note),
+            ..on_taylor
+        });
+    }
+    let on_multiples = check(&pf, &pv, multiples, "q", budget)?;
+    if on_multiples.outcome != Outcome::Verified {
+        return Ok(Check {
+            note: format!(
+                "{} (the multiples of the sensor equation)",
+                on_multiples.note
+            ),
+            ..on_multiples
+        });
+    }
+    let note = format!(
+        "{} (the Taylor system through order {order}, with q, the expansion point (u0, y0) and q's jets there all symbolic); likewise for the multiples of the sensor equation, so the solution set between them has that count too",
+        on_taylor.note
+    );
+    let both = Check {
+        outcome: Outcome::Verified,
+        note,
+    };
+    if taylor.quotient.as_ref().is_some_and(|q| q.vdim() > 1) {
+        return solutions_persist(&tf, &tv, taylor, both, budget);
+    }
+    Ok(both)
 }
 
 /// Outputs that enter non-linearly: Taylor coefficient equations at a
@@ -626,11 +688,19 @@ fn decide_implicit(
             let (verdict, solutions, params) =
                 classify(state, &solved, &point, budget, &mut notes)?;
             let found = (verdict, solutions, params.clone());
-            if confirmed_by_proportional(state, &point, &found, budget)? {
+            let mut verified = None;
+            if let Some(multiples) = confirmed_by_proportional(state, &point, &found, budget)? {
                 notes.push(format!(
                     "{}: the parameters whose sensor equation is a non-zero multiple of q's (the same output surface, so the same output) give the same answer, and they are a subset of the solutions of any order",
                     CONFIRMED_AT_POINT
                 ));
+                let check = verify_squeeze(model, state, &point, m, &solved, &multiples, budget)?;
+                notes.push(format!(
+                    "generic point q = ({}), with (u0, y0) on its output surface; {}",
+                    describe_point(state, &point),
+                    check.note
+                ));
+                verified = Some(check.outcome == Outcome::Verified);
             }
             return Ok(Decision {
                 verdict,
@@ -638,7 +708,7 @@ fn decide_implicit(
                 params,
                 notes,
                 exact: false,
-                verified: None,
+                verified,
                 solved: Some(solved),
                 q: Some(point),
                 u_star: Vec::new(),

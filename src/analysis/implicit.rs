@@ -333,6 +333,20 @@ pub fn jet_system(
 /// Every D^α F with the sensor values and jets substituted: equations in
 /// the state's unknown parameters.
 fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<IdentitySystem> {
+    let k = unknown_vars(state).len();
+    let value = |v: usize| QPoly::constant(k, values[v].clone().unwrap_or_else(Q::zero));
+    Some(assemble(state, d, k, &value))
+}
+
+/// The system of `system_for` in a ring of the unknowns followed by
+/// `width - k` symbols, the sensor side (sensors, their trig, jets) given
+/// by `sensor` in that ring; the z's are inserted after the unknowns.
+fn assemble(
+    state: &StateModel,
+    d: &Derived,
+    width: usize,
+    sensor: &dyn Fn(usize) -> QPoly,
+) -> IdentitySystem {
     let n = state.nvars();
     let total = d.jets.total;
     let (jets, outs, fs, derived) = (&d.jets, &d.outs, &d.fs, &d.derived);
@@ -346,15 +360,12 @@ fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<I
             if let Some(i) = unknowns.iter().position(|&w| w == v) {
                 keep[v] = Some(i);
             } else if v < n && is_param_side(state, v) {
-                vals[v] = Some(QPoly::zero(k));
+                vals[v] = Some(QPoly::zero(width));
             } else {
-                vals[v] = Some(QPoly::constant(
-                    k,
-                    values[v].clone().unwrap_or_else(Q::zero),
-                ));
+                vals[v] = Some(sensor(v));
             }
         }
-        f.substitute(&vals, &keep, k)
+        f.substitute(&vals, &keep, width)
     };
     let mut equations: Vec<QPoly> = Vec::new();
     for a in &jets.alphas {
@@ -403,10 +414,11 @@ fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<I
         .iter()
         .map(|f| outs.iter().map(|&y| subst(&f.derivative(y))).collect())
         .collect();
-    push_nonzero(&mut nonzero, determinant(&jac, k));
+    push_nonzero(&mut nonzero, determinant(&jac, width));
     let nz = nonzero.len();
-    let nn = k + nz;
-    let up = |p: &QPoly| p.rename_vars(&(0..k).collect::<Vec<_>>(), nn);
+    let nn = width + nz;
+    let map: Vec<usize> = (0..width).map(|i| if i < k { i } else { i + nz }).collect();
+    let up = |p: &QPoly| p.rename_vars(&map, nn);
     let mut names: Vec<String> = unknowns
         .iter()
         .map(|&v| state.vars[v].name.clone())
@@ -414,7 +426,9 @@ fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<I
     for i in 0..nz {
         names.push(format!("z{}", i + 1));
     }
-    Some(IdentitySystem {
+    // The symbols (named by the caller).
+    names.extend((k..width).map(|i| format!("t{}", i - k + 1)));
+    IdentitySystem {
         unknowns,
         names,
         equations: equations.iter().map(up).collect(),
@@ -424,8 +438,109 @@ fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<I
         coefficient_count,
         input_conditions: vec![],
         plain_nonzero: vec![],
-        parameters: 0,
-    })
+        parameters: width - k,
+    }
+}
+
+/// The family of `implicit_system` over its point: q, the sensors at
+/// (u0, y0) and q's jets there left symbolic (the ring's last variables,
+/// with z' for ∂F/∂y(q) ≠ 0), constrained by H(q), F(q, u0, y0) = 0 and
+/// q's own jet equations. Returns the family and its parameters' values
+/// at the point.
+pub fn implicit_family(
+    model: &Model,
+    state: &StateModel,
+    point: &[Q],
+    order: u32,
+) -> Option<(IdentitySystem, Vec<Q>)> {
+    let d = derive_all(model, state, order)?;
+    let values = jet_values(state, &d, point, point)?;
+    let n = state.nvars();
+    let total = d.jets.total;
+    let unknowns = unknown_vars(state);
+    let k = unknowns.len();
+    // Symbols: q's unknowns, the sensor side, the jets, then z'.
+    let sensor_side: Vec<usize> = (0..total)
+        .filter(|&v| v >= n || !is_param_side(state, v))
+        .collect();
+    let width = k + k + sensor_side.len() + 1;
+    let symbol = |v: usize| -> Option<usize> {
+        if let Some(i) = unknowns.iter().position(|&w| w == v) {
+            return Some(k + i);
+        }
+        sensor_side.iter().position(|&w| w == v).map(|j| 2 * k + j)
+    };
+    let sensor = |v: usize| QPoly::q_var(width, symbol(v).expect("a sensor-side variable"));
+    let mut family = assemble(state, &d, width, &sensor);
+    // q's side, in the same ring before the z's are inserted.
+    let q_side = |f: &QPoly| -> QPoly {
+        let mut vals: Vec<Option<QPoly>> = vec![None; total];
+        let mut keep: Vec<Option<usize>> = vec![None; total];
+        for v in 0..total {
+            match symbol(v) {
+                Some(j) => keep[v] = Some(j),
+                None => vals[v] = Some(QPoly::zero(width)),
+            }
+        }
+        f.substitute(&vals, &keep, width)
+    };
+    let lift = |p: &QPoly| p.rename_vars(&(0..n).collect::<Vec<_>>(), total);
+    let mut on_q: Vec<QPoly> = Vec::new();
+    for a in &d.jets.alphas {
+        on_q.extend(d.derived[a].iter().map(&q_side));
+    }
+    on_q.extend(param_equations(state).iter().map(|h| q_side(&lift(h))));
+    let jac: Vec<Vec<QPoly>> =
+        d.fs.iter()
+            .map(|f| d.outs.iter().map(|&y| q_side(&f.derivative(y))).collect())
+            .collect();
+    let det = determinant(&jac, width);
+    let zq = QPoly::q_var(width, width - 1);
+    on_q.push(zq.mul(&det).sub(&QPoly::from_i64(width, 1)));
+    // Into the family's ring: the z's sit between the unknowns and q.
+    let nz = family.nonzero.len();
+    let map: Vec<usize> = (0..width).map(|i| if i < k { i } else { i + nz }).collect();
+    for p in on_q {
+        let p = p.rename_vars(&map, width + nz);
+        if !p.is_zero() && !family.equations.contains(&p) {
+            family.equations.push(p.primitive());
+        }
+    }
+    let names = state.var_names();
+    let symbols = unknowns
+        .iter()
+        .map(|&v| format!("{}_q", names[v]))
+        .chain(sensor_side.iter().map(|&v| {
+            if v < n {
+                format!("{}_0", names[v])
+            } else {
+                format!("jet{}", v - n + 1)
+            }
+        }))
+        .chain(std::iter::once("z_q".to_string()));
+    family.names.truncate(k + nz);
+    family.names.extend(symbols);
+    let mut at: Vec<Q> = unknowns.iter().map(|&v| point[v].clone()).collect();
+    for &v in &sensor_side {
+        at.push(values[v].clone()?);
+    }
+    let full: Vec<Q> = (0..total)
+        .map(|v| values[v].clone().unwrap_or_else(Q::zero))
+        .collect();
+    let det_at = det.eval(&{
+        let mut x = vec![Q::zero(); width];
+        for v in 0..total {
+            if let Some(j) = symbol(v) {
+                x[j] = full[v].clone();
+            }
+        }
+        x
+    });
+    if det_at.is_zero() {
+        return None;
+    }
+    at.push(Q::one() / det_at);
+    Some((family, at))
 }
 
 fn determinant(a: &[Vec<QPoly>], n: usize) -> QPoly {

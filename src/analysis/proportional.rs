@@ -78,6 +78,54 @@ pub fn proportional_system(
     fixed: &StateModel,
     q: &[Q],
 ) -> Option<IdentitySystem> {
+    let k = unknown_vars(unknown).len();
+    let cb: BTreeMap<Key, QPoly> = coefficients(fixed)?
+        .into_iter()
+        .map(|(key, c)| (key, QPoly::constant(k, c.eval(q))))
+        .collect();
+    build(unknown, cb, &vec![Q::zero(); k], Vec::new())
+}
+
+/// The family of `proportional_system` for a state against itself over q:
+/// q's unknowns left symbolic (the ring's last variables) with H(q).
+/// Returns it with the parameters' values at `q`.
+pub fn proportional_family(state: &StateModel, q: &[Q]) -> Option<(IdentitySystem, Vec<Q>)> {
+    let unknowns = unknown_vars(state);
+    let k = unknowns.len();
+    let width = 2 * k;
+    // The parameter side of the state's ring into q's symbols.
+    let keep: Vec<Option<usize>> = (0..state.nvars())
+        .map(|v| unknowns.iter().position(|&w| w == v).map(|i| k + i))
+        .collect();
+    let values: Vec<Option<QPoly>> = keep
+        .iter()
+        .map(|slot| slot.is_none().then(|| QPoly::zero(width)))
+        .collect();
+    let on_q = |p: &QPoly| p.substitute(&values, &keep, width);
+    let cb: BTreeMap<Key, QPoly> = coefficients(state)?
+        .into_iter()
+        .map(|(key, c)| (key, on_q(&c)))
+        .collect();
+    let h: Vec<QPoly> = param_equations(state).iter().map(on_q).collect();
+    let values: Vec<Q> = unknowns.iter().map(|&v| q[v].clone()).collect();
+    let mut at = vec![Q::zero(); k];
+    at.extend(values.iter().cloned());
+    let family = build(state, cb, &at, h)?;
+    Some((family, values))
+}
+
+/// The system in a ring of `unknown`'s unknowns followed by symbols (the
+/// z's are then inserted before the symbols): `cb` are the fixed side's
+/// coefficients in that ring, `at` a point of the ring where the
+/// reference coefficient must not vanish (q's values on the symbols),
+/// `extra` more equations (H(q) for a family).
+fn build(
+    unknown: &StateModel,
+    cb: BTreeMap<Key, QPoly>,
+    at: &[Q],
+    extra: Vec<QPoly>,
+) -> Option<IdentitySystem> {
+    let width = at.len();
     if unknown
         .assumptions
         .iter()
@@ -86,38 +134,32 @@ pub fn proportional_system(
         return None;
     }
     let ca = coefficients(unknown)?;
-    let cb: BTreeMap<Key, Q> = coefficients(fixed)?
-        .into_iter()
-        .map(|(key, c)| (key, c.eval(q)))
-        .filter(|(_, c)| !c.is_zero())
-        .collect();
-    let (key0, c0) = cb.iter().next()?;
     let unknowns = unknown_vars(unknown);
     let k = unknowns.len();
+    let (key0, c0) = cb.iter().find(|(_, c)| !c.eval(at).is_zero())?;
     // The parameter side of `unknown`'s ring into the unknowns.
     let keep: Vec<Option<usize>> = (0..unknown.nvars())
         .map(|v| unknowns.iter().position(|&w| w == v))
         .collect();
     let values: Vec<Option<QPoly>> = keep
         .iter()
-        .map(|slot| match slot {
-            Some(_) => None,
-            None => Some(QPoly::zero(k)),
-        })
+        .map(|slot| slot.is_none().then(|| QPoly::zero(width)))
         .collect();
-    let small = |p: &QPoly| p.substitute(&values, &keep, k);
-    let a0 = ca.get(key0).map_or_else(|| QPoly::zero(k), &small);
+    let small = |p: &QPoly| p.substitute(&values, &keep, width);
+    let zero = QPoly::zero(width);
+    let a0 = ca.get(key0).map_or_else(|| zero.clone(), &small);
     let mut equations: Vec<QPoly> = Vec::new();
     let keys: std::collections::BTreeSet<&Key> = ca.keys().chain(cb.keys()).collect();
     for key in keys {
-        let a = ca.get(key).map_or_else(|| QPoly::zero(k), &small);
-        let b = cb.get(key).cloned().unwrap_or_else(Q::zero);
-        let e = a.scale(c0).sub(&a0.scale(&b));
+        let a = ca.get(key).map_or_else(|| zero.clone(), &small);
+        let b = cb.get(key).unwrap_or(&zero);
+        let e = a.mul(c0).sub(&a0.mul(b));
         if !e.is_zero() {
             equations.push(e.primitive());
         }
     }
     equations.extend(param_equations(unknown).iter().map(&small));
+    equations.extend(extra.into_iter().filter(|e| !e.is_zero()));
     let mut nonzero: Vec<QPoly> = Vec::new();
     let mut positive: Vec<QPoly> = Vec::new();
     let mut plain_nonzero: Vec<QPoly> = Vec::new();
@@ -135,6 +177,9 @@ pub fn proportional_system(
                     p
                 };
                 if !p.is_constant() {
+                    // As in the Taylor system: no complex component on
+                    // the sign condition's zero set.
+                    push_nonzero(&mut nonzero, p.clone());
                     positive.push(p);
                 }
             }
@@ -142,14 +187,23 @@ pub fn proportional_system(
     }
     // λ ≠ 0.
     push_nonzero(&mut nonzero, a0);
-    let n = k + nonzero.len();
-    let map: Vec<usize> = (0..k).collect();
+    let nz = nonzero.len();
+    let n = width + nz;
+    let map: Vec<usize> = (0..width).map(|i| if i < k { i } else { i + nz }).collect();
     let lift = |p: &QPoly| p.rename_vars(&map, n);
     let mut names: Vec<String> = unknowns
         .iter()
         .map(|&v| unknown.vars[v].name.clone())
         .collect();
-    names.extend((1..=nonzero.len()).map(|i| format!("z{i}")));
+    names.extend((1..=nz).map(|i| format!("z{i}")));
+    // The fixed side's symbols, if any: q's unknowns.
+    names.extend(
+        unknowns
+            .iter()
+            .cycle()
+            .take(width - k)
+            .map(|&v| format!("{}_q", unknown.vars[v].name)),
+    );
     let coefficient_count = equations.len();
     Some(IdentitySystem {
         unknowns,
@@ -161,6 +215,6 @@ pub fn proportional_system(
         coefficient_count,
         input_conditions: Vec::new(),
         plain_nonzero: plain_nonzero.iter().map(&lift).collect(),
-        parameters: 0,
+        parameters: width - k,
     })
 }

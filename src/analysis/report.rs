@@ -86,9 +86,9 @@ pub struct StateReport {
     pub exact: bool,
     /// Whether the random point q was verified to give the generic answer
     /// (see `genericity`): the count of S(q) with each parameter's number
-    /// of values, or its dimension with each parameter's class. `None`
-    /// where no point decided the
-    /// verdict (order-limited ones).
+    /// of values, or its dimension with each parameter's class. For an
+    /// order-limited verdict, only once it is confirmed at its point (see
+    /// `proportional`); `None` where no point was checked.
     pub generic_point_verified: Option<bool>,
     pub taylor: TaylorTable,
     pub forms: Vec<OutputForm>,
