@@ -524,18 +524,12 @@ pub fn implicit_family(
     for &v in &sensor_side {
         at.push(values[v].clone()?);
     }
-    let full: Vec<Q> = (0..total)
-        .map(|v| values[v].clone().unwrap_or_else(Q::zero))
-        .collect();
-    let det_at = det.eval(&{
-        let mut x = vec![Q::zero(); width];
-        for v in 0..total {
-            if let Some(j) = symbol(v) {
-                x[j] = full[v].clone();
-            }
-        }
-        x
-    });
+    // det is in the ring before the z's: the unknowns (unused), then the
+    // symbols, z' last.
+    let mut x = vec![Q::zero(); k];
+    x.extend(at.iter().cloned());
+    x.push(Q::zero());
+    let det_at = det.eval(&x);
     if det_at.is_zero() {
         return None;
     }
