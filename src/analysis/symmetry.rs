@@ -12,7 +12,8 @@
 //! with s symbolic, so the lifting needs no proof.
 
 use super::identity::unknown_vars;
-use crate::algebra::groebner::{groebner_basis, reduce};
+use crate::algebra::buchberger::remainder_within;
+use crate::algebra::groebner::groebner_basis;
 use crate::algebra::modular::rational_reconstruction;
 use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly};
 use crate::model::{EquationKind, StateModel, VarKind};
@@ -101,11 +102,13 @@ fn relations(state: &StateModel, budget: &Budget) -> Result<Vec<QPoly>, Exceeded
     groebner_basis(&polys, &MonomialOrder::Grevlex, budget)
 }
 
-fn normal_form(p: &QPoly, relations: &[QPoly]) -> QPoly {
+/// The normal form modulo the relations' basis, within the budget (a
+/// large output's products may be slow to reduce).
+fn normal_form(p: &QPoly, relations: &[QPoly], budget: &Budget) -> Result<QPoly, Exceeded> {
     if relations.is_empty() {
-        p.clone()
+        Ok(p.clone())
     } else {
-        reduce(p, relations, &MonomialOrder::Grevlex)
+        remainder_within(p, relations, &MonomialOrder::Grevlex, budget)
     }
 }
 
@@ -155,12 +158,12 @@ pub fn find(
     for (c, ws) in conditions.iter().enumerate() {
         for (ii, w) in ws.iter().enumerate() {
             budget.check()?;
-            let w = normal_form(w, &rel);
+            let w = normal_form(w, &rel, budget)?;
             if w.is_zero() {
                 continue;
             }
             for (mi, m) in basis.iter().enumerate() {
-                let p = normal_form(&w.mul(m), &rel);
+                let p = normal_form(&w.mul(m), &rel, budget)?;
                 budget.check_terms(p.len() as u64)?;
                 for (mono, coeff) in p.terms() {
                     rows.entry((c, mono.clone()))
@@ -215,7 +218,7 @@ pub fn find(
     let mut out = Vec::new();
     for moves in candidates {
         budget.check()?;
-        if let Some(conditions_invariant) = check_exactly(state, outputs, &rel, &moves) {
+        if let Some(conditions_invariant) = check_exactly(state, outputs, &rel, &moves, budget)? {
             out.push(Symmetry {
                 moves,
                 conditions_invariant,
@@ -233,7 +236,8 @@ fn check_exactly(
     outputs: &[(QPoly, QPoly)],
     rel: &[QPoly],
     moves: &[(usize, QPoly)],
-) -> Option<bool> {
+    budget: &Budget,
+) -> Result<Option<bool>, Exceeded> {
     let n = state.nvars();
     let big = n + 1;
     let s = QPoly::q_var(big, n);
@@ -247,11 +251,11 @@ fn check_exactly(
     let moved = |p: &QPoly| p.substitute(&values, &keep, big);
     // The relations are a Gröbner basis of the larger ring too.
     let rel: Vec<QPoly> = rel.iter().map(&up).collect();
-    let zero = |p: &QPoly| normal_form(p, &rel).is_zero();
+    let zero = |p: &QPoly| normal_form(p, &rel, budget).map(|r| r.is_zero());
     for (num, den) in outputs {
         let e = moved(num).mul(&up(den)).sub(&up(num).mul(&moved(den)));
-        if !zero(&e) {
-            return None;
+        if !zero(&e)? {
+            return Ok(None);
         }
     }
     for e in state
@@ -259,8 +263,8 @@ fn check_exactly(
         .iter()
         .filter(|e| e.kind == EquationKind::Param)
     {
-        if !zero(&moved(&e.poly)) {
-            return None;
+        if !zero(&moved(&e.poly))? {
+            return Ok(None);
         }
     }
     let conditions = state
@@ -268,8 +272,12 @@ fn check_exactly(
         .iter()
         .map(|a| &a.poly)
         .chain(outputs.iter().map(|(_, den)| den));
-    let invariant = conditions.into_iter().all(|g| zero(&moved(g).sub(&up(g))));
-    Some(invariant)
+    for g in conditions {
+        if !zero(&moved(g).sub(&up(g)))? {
+            return Ok(Some(false));
+        }
+    }
+    Ok(Some(true))
 }
 
 /// A rational number modulo PRIME, or `None` if PRIME divides its
@@ -407,9 +415,13 @@ mod tests {
         let n = st.nvars();
         let out = outputs(&m);
         let alone = vec![(x0, QPoly::from_i64(n, 1))];
-        assert_eq!(check_exactly(st, &out, &rel, &alone), None);
+        let b = Budget::unlimited();
+        assert_eq!(check_exactly(st, &out, &rel, &alone, &b).unwrap(), None);
         let together = vec![(x0, QPoly::from_i64(n, 1)), (f0, QPoly::q_var(n, k))];
-        assert_eq!(check_exactly(st, &out, &rel, &together), Some(true));
+        assert_eq!(
+            check_exactly(st, &out, &rel, &together, &b).unwrap(),
+            Some(true)
+        );
     }
 
     #[test]
