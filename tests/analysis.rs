@@ -575,7 +575,9 @@ fn the_edge_on_edge_model_is_verified_but_for_its_number_of_directions() {
         vec![
             "a3 -> a3 + s, b3 -> b3 + s",
             "a1 -> a1 + s*e1, a2 -> a2 + s*e2, a3 -> a3 + s*e3",
-            "a3 -> a3 - s*f3, b1 -> b1 + s*f1, b2 -> b2 + s*f2",
+            // (Tidied from a3 -> a3 - s*f3, b1 -> b1 + s*f1, b2 -> b2 + s*f2:
+            // plus f3 times the first.)
+            "b1 -> b1 + s*f1, b2 -> b2 + s*f2, b3 -> b3 + s*f3",
         ]
     );
     // The classes are certain; that each direction has exactly its two

@@ -77,6 +77,107 @@ impl Symmetry {
     }
 }
 
+/// Rewrites groups (independent at some point, in that order) into a nicer
+/// basis of the same span: each group plus ±m times an earlier one (m 1 or
+/// a variable no group moves) when that leaves fewer negative terms (so
+/// `b -> b + s*f` rather than a mix with `a3 -> a3 - s*f3`), then fewer
+/// variables moved by two groups, then fewer terms. Such sums are translations too
+/// (m is unchanged along every group); each is checked exactly all the
+/// same, and kept only if it passes.
+pub fn tidy(
+    groups: &[&Symmetry],
+    state: &StateModel,
+    outputs: &[(QPoly, QPoly)],
+    budget: &Budget,
+) -> Result<Vec<Symmetry>, Exceeded> {
+    let rel = relations(state, budget)?;
+    let n = state.nvars();
+    let mut out: Vec<Symmetry> = groups.iter().map(|g| (*g).clone()).collect();
+    let moved: Vec<usize> = out
+        .iter()
+        .flat_map(|g| g.moves.iter().map(|(v, _)| *v))
+        .collect();
+    let mut multipliers: Vec<QPoly> = vec![QPoly::from_i64(n, 1)];
+    multipliers.extend(
+        unknown_vars(state)
+            .into_iter()
+            .filter(|v| !moved.contains(v))
+            .map(|v| QPoly::q_var(n, v)),
+    );
+    let overlap = |gs: &[Symmetry]| -> (usize, usize, usize) {
+        let negative = gs
+            .iter()
+            .flat_map(|g| g.moves.iter().flat_map(|(_, vel)| vel.terms()))
+            .filter(|(_, c)| c < &Q::zero())
+            .count();
+        let mut shared = 0;
+        for (i, a) in gs.iter().enumerate() {
+            for b in &gs[i + 1..] {
+                shared += a
+                    .moves
+                    .iter()
+                    .filter(|(v, _)| b.velocity(*v).is_some())
+                    .count();
+            }
+        }
+        let terms = gs
+            .iter()
+            .flat_map(|g| g.moves.iter().map(|(_, vel)| vel.len()))
+            .sum();
+        (negative, shared, terms)
+    };
+    for j in 1..out.len() {
+        for i in 0..j {
+            let mut best = overlap(&out);
+            let mut pick: Option<Symmetry> = None;
+            for m in &multipliers {
+                for sign in [1i64, -1] {
+                    let f = m.scale(&Q::from_integer(sign.into()));
+                    let Some(sum) = combine(&out[j], &out[i], &f) else {
+                        continue;
+                    };
+                    let mut trial = out.clone();
+                    trial[j] = sum.clone();
+                    let score = overlap(&trial);
+                    if score < best {
+                        best = score;
+                        pick = Some(sum);
+                    }
+                }
+            }
+            if let Some(mut g) = pick {
+                if let Some(invariant) = check_exactly(state, outputs, &rel, &g.moves, budget)? {
+                    g.conditions_invariant = invariant;
+                    out[j] = g;
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// a + f·b, or `None` if nothing is left moving.
+fn combine(a: &Symmetry, b: &Symmetry, f: &QPoly) -> Option<Symmetry> {
+    let mut vars: Vec<usize> = a.moves.iter().chain(&b.moves).map(|(v, _)| *v).collect();
+    vars.sort();
+    vars.dedup();
+    let moves: Vec<(usize, QPoly)> = vars
+        .into_iter()
+        .filter_map(|v| {
+            let n = f.nvars();
+            let va = a.velocity(v).cloned().unwrap_or_else(|| QPoly::zero(n));
+            let vb = b.velocity(v).cloned().unwrap_or_else(|| QPoly::zero(n));
+            let vel = va.add(&f.mul(&vb));
+            (!vel.is_zero()).then_some((v, vel))
+        })
+        .collect();
+    let conditions_invariant = a.conditions_invariant && b.conditions_invariant;
+    (!moves.is_empty()).then_some(Symmetry {
+        moves,
+        conditions_invariant,
+    })
+}
+
 /// Whether a parameter variable also occurs under sin/cos (then it cannot
 /// be translated alone).
 fn has_trig(state: &StateModel, v: usize) -> bool {

@@ -62,6 +62,13 @@ pub fn check(
         Err(_) => return Ok(None),
     };
     let chosen = independent_at(&found, q, state);
+    // The same span, written with fewer variables shared between groups.
+    let tidied = match symmetry::tidy(&chosen, state, outputs, &capped(budget)) {
+        Ok(t) => t,
+        Err(e) if must_stop(&e) => return Err(e),
+        Err(_) => chosen.iter().map(|g| (*g).clone()).collect(),
+    };
+    let chosen: Vec<&Symmetry> = tidied.iter().collect();
     let k = chosen.len();
     findings
         .symmetries
