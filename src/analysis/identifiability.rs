@@ -580,6 +580,9 @@ fn confirmed_by_proportional(
     }
 }
 
+/// Critical pairs allowed to the Taylor system's family.
+const TAYLOR_FAMILY_PAIRS: u64 = 600;
+
 /// For an order-limited verdict confirmed at its point: both systems of
 /// the squeeze are checked like an explicit S(q), each as the fibre of
 /// its family over the point (for the Taylor one, q, u0, y0 and q's jets
@@ -607,7 +610,11 @@ fn verify_squeeze(
     let Some((pf, pv)) = super::proportional::proportional_family(state, point) else {
         return Ok(unverified("no family of the multiples over the point"));
     };
-    let on_taylor = check(&tf, &tv, taylor, "q", budget)?;
+    // The arcs' families need about 200 pairs; a larger one (the
+    // ellipse's) gives up sooner than a whole check would.
+    let mut tight = budget.clone();
+    tight.max_pairs = tight.max_pairs.min(TAYLOR_FAMILY_PAIRS);
+    let on_taylor = check(&tf, &tv, taylor, "q", &tight)?;
     if on_taylor.outcome != Outcome::Verified {
         return Ok(Check {
             note: format!("{} (the Taylor system)", on_taylor.note),
