@@ -469,6 +469,22 @@ pub fn one() -> Q {
     Q::one()
 }
 
+/// Adds a parameter-only sign assumption (`p > 0` or `p < 0`) as `±p > 0`
+/// to `positive` and as non-zero to `nonzero`: saturating by it removes
+/// complex components on its zero set (a degenerate conic with r = 0, say)
+/// that no real answer can use.
+pub fn push_sign(nonzero: &mut Vec<QPoly>, positive: &mut Vec<QPoly>, p: QPoly, rel: Relation) {
+    let p = if rel == Relation::Negative {
+        p.neg()
+    } else {
+        p
+    };
+    if !p.is_constant() {
+        push_nonzero(nonzero, p.clone());
+        positive.push(p);
+    }
+}
+
 /// Adds the condition `p != 0` to `nonzero`, without the factors already
 /// there: `d^2 != 0` says no more than `d != 0`, and each listed condition
 /// costs the solver a variable.

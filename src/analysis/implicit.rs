@@ -10,7 +10,7 @@
 //! passes through the same point with the same derivatives.
 
 use super::generic::{find_point, is_input_side, is_param_side, param_equations, Conditions, Rng};
-use super::identity::{push_nonzero, unknown_vars, IdentitySystem};
+use super::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
 use crate::algebra::QPoly;
 use crate::model::{EquationKind, Model, StateModel, VarKind};
 use crate::syntax::ast::Relation;
@@ -393,18 +393,7 @@ fn assemble(
         let param_only = a.poly.vars().iter().all(|&v| is_param_side(state, v));
         match a.relation {
             Relation::Positive | Relation::Negative if param_only => {
-                let p = if a.relation == Relation::Negative {
-                    p.neg()
-                } else {
-                    p
-                };
-                if !p.is_constant() {
-                    // Positive is also non-zero: saturating by it removes
-                    // complex components on its zero set (a degenerate conic
-                    // with r = 0, say) that no real answer can use.
-                    push_nonzero(&mut nonzero, p.clone());
-                    positive.push(p);
-                }
+                push_sign(&mut nonzero, &mut positive, p, a.relation)
             }
             _ => push_nonzero(&mut nonzero, p),
         }

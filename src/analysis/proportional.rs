@@ -11,7 +11,7 @@
 //! equations are c_β(p)·c_0(q) − c_0(p)·c_β(q) = 0 and c_0(p) ≠ 0.
 
 use super::generic::{is_param_side, param_equations};
-use super::identity::{push_nonzero, unknown_vars, IdentitySystem};
+use super::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
 use super::implicit::sensor_key;
 use super::trig_form::reduce_sin_squares;
 use crate::algebra::{Monomial, QPoly};
@@ -69,6 +69,21 @@ fn coefficients(state: &StateModel) -> Option<BTreeMap<Key, QPoly>> {
     Some(out)
 }
 
+/// Maps a polynomial in the parameter side of `state`'s ring into a ring
+/// of `width` variables, its unknowns from `offset` on (other variables
+/// to 0).
+fn into_ring(state: &StateModel, width: usize, offset: usize) -> impl Fn(&QPoly) -> QPoly {
+    let unknowns = unknown_vars(state);
+    let keep: Vec<Option<usize>> = (0..state.nvars())
+        .map(|v| unknowns.iter().position(|&w| w == v).map(|i| offset + i))
+        .collect();
+    let values: Vec<Option<QPoly>> = keep
+        .iter()
+        .map(|slot| slot.is_none().then(|| QPoly::zero(width)))
+        .collect();
+    move |p: &QPoly| p.substitute(&values, &keep, width)
+}
+
 /// The system "`unknown`'s sensor equation at p is a non-zero multiple of
 /// `fixed`'s at q" (q: values of `fixed`'s variables), with `unknown`'s H
 /// and assumptions. `None` when either state has several sensor
@@ -94,14 +109,7 @@ pub fn proportional_family(state: &StateModel, q: &[Q]) -> Option<(IdentitySyste
     let k = unknowns.len();
     let width = 2 * k;
     // The parameter side of the state's ring into q's symbols.
-    let keep: Vec<Option<usize>> = (0..state.nvars())
-        .map(|v| unknowns.iter().position(|&w| w == v).map(|i| k + i))
-        .collect();
-    let values: Vec<Option<QPoly>> = keep
-        .iter()
-        .map(|slot| slot.is_none().then(|| QPoly::zero(width)))
-        .collect();
-    let on_q = |p: &QPoly| p.substitute(&values, &keep, width);
+    let on_q = into_ring(state, width, k);
     let cb: BTreeMap<Key, QPoly> = coefficients(state)?
         .into_iter()
         .map(|(key, c)| (key, on_q(&c)))
@@ -138,14 +146,7 @@ fn build(
     let k = unknowns.len();
     let (key0, c0) = cb.iter().find(|(_, c)| !c.eval(at).is_zero())?;
     // The parameter side of `unknown`'s ring into the unknowns.
-    let keep: Vec<Option<usize>> = (0..unknown.nvars())
-        .map(|v| unknowns.iter().position(|&w| w == v))
-        .collect();
-    let values: Vec<Option<QPoly>> = keep
-        .iter()
-        .map(|slot| slot.is_none().then(|| QPoly::zero(width)))
-        .collect();
-    let small = |p: &QPoly| p.substitute(&values, &keep, width);
+    let small = into_ring(unknown, width, 0);
     let zero = QPoly::zero(width);
     let a0 = ca.get(key0).map_or_else(|| zero.clone(), &small);
     let mut equations: Vec<QPoly> = Vec::new();
@@ -170,18 +171,9 @@ fn build(
                 plain_nonzero.push(p.clone());
                 push_nonzero(&mut nonzero, p);
             }
+            // As in the Taylor system.
             Relation::Positive | Relation::Negative => {
-                let p = if a.relation == Relation::Negative {
-                    p.neg()
-                } else {
-                    p
-                };
-                if !p.is_constant() {
-                    // As in the Taylor system: no complex component on
-                    // the sign condition's zero set.
-                    push_nonzero(&mut nonzero, p.clone());
-                    positive.push(p);
-                }
+                push_sign(&mut nonzero, &mut positive, p, a.relation)
             }
         }
     }
