@@ -435,9 +435,9 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
             let name = format!("{f} {:?}", p.states);
             match p.generic_point_verified {
                 Some(true) => {}
-                // Only the jet comparison (outputs entering non-linearly)
-                // has no such check.
-                None if !p.exact || f.contains("arc_ellipse") => {}
+                // An order-limited pair (arc in ellipse) is checked only as
+                // far as its families fit the budget.
+                _ if !p.exact => {}
                 other => unverified.push(format!("{name}: {other:?} {:?}", p.notes)),
             }
         }
@@ -621,7 +621,9 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
         };
         assert_eq!(r.generic_point_verified, expected, "{:?}", r.notes);
     }
-    // The ellipse with c = 1 is the circle.
+    // The ellipse with c = 1 is the circle, at every point of the arc off
+    // a proper algebraic subset (the multiples' family over the arc's
+    // parameters keeps its fibre).
     let m = load("arc_ellipse_line.contact");
     let r = analyze(&m, &options());
     assert!(
@@ -632,6 +634,23 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
         "{:?}",
         r.pairs[0].notes
     );
+    assert!(
+        r.pairs[0]
+            .notes
+            .iter()
+            .any(|n| n.starts_with("ellipse reproduces arc for certain at p")
+                && n.contains("verified generic")),
+        "{:?}",
+        r.pairs[0].notes
+    );
+    // A line matches neither curve's Taylor coefficients, and the
+    // mismatch holds off a proper algebraic subset (the jet system's
+    // family over the curve's point has no generic solution).
+    for pair in &r.pairs[1..] {
+        assert_eq!(pair.verdict, PairVerdict::Distinguishable);
+        assert!(pair.exact);
+        assert_eq!(pair.generic_point_verified, Some(true), "{:?}", pair.notes);
+    }
     // Two lines through the origin: the output is the one through the
     // point, so the other line's slope is free (unidentifiable), while the
     // multiples of the equation only swap the slopes (2 solutions). The

@@ -299,6 +299,9 @@ struct Evidence {
     verified: Option<bool>,
 }
 
+/// Critical pairs allowed to the family of a jet system.
+const JET_FAMILY_PAIRS: u64 = 600;
+
 /// How many orders past the minimum the jets of a non-linear output are
 /// compared before "reproduces" is accepted (each must still be matched).
 const JET_ORDERS: u32 = 2;
@@ -315,7 +318,7 @@ fn reproduces_jets(
 ) -> Result<Option<bool>, Exceeded> {
     let (model, special, general) = (d.model, d.special, d.general);
     let (options, budget) = (d.options, d.budget);
-    use super::implicit::{jet_point, jet_system, surface_point};
+    use super::implicit::{implicit_family, jet_point, jet_system, surface_point};
     let mut rng = Rng::for_task(
         options.seed,
         &format!("jets|{}|{}", special.name, general.name),
@@ -352,6 +355,32 @@ fn reproduces_jets(
         match found {
             Some(false) => {
                 evidence.failed_at = Some(m);
+                // The mismatch holds at every point of the special state's
+                // output surface off a proper algebraic subset when the jet
+                // system's family over it has no generic solution either.
+                let check = match implicit_family(model, general, special, &point, m) {
+                    Some((family, values)) => {
+                        // As for a state's Taylor family: a mismatch proved
+                        // within 600 pairs (arc vs line) is cheap, a larger
+                        // family (arc vs ellipse, ~800 pairs, 0.3 s) is
+                        // left unverified.
+                        let mut tight = budget.clone();
+                        tight.max_pairs = tight.max_pairs.min(JET_FAMILY_PAIRS);
+                        genericity::check(&family, &values, &solved, "p", &tight)?
+                    }
+                    None => Check {
+                        outcome: Outcome::Unverified,
+                        note: "not verified to be generic: no family of the jet system".into(),
+                    },
+                };
+                notes.push(format!(
+                    "{} cannot match the Taylor coefficients of {} through order {m} at p = ({}); {}",
+                    general.name,
+                    special.name,
+                    describe_values(special, &point),
+                    check.note
+                ));
+                evidence.verified = Some(check.outcome == Outcome::Verified);
                 return Ok(Some(false));
             }
             None if m == top => {
@@ -365,11 +394,24 @@ fn reproduces_jets(
                 if let Some(p) = found_point {
                     evidence.map = describe_correspondence(special, &point, &sys, &p);
                 }
-                if reproduces_for_certain(general, special, &point, &known, &mut rng, budget)? {
+                if let Some((multiples, x)) =
+                    reproduces_for_certain(general, special, &point, &known, &mut rng, budget)?
+                {
                     notes.push(format!(
                         "{} reproduces the output of {} for certain at this point: for some real parameters its sensor equation is a non-zero multiple of that of {} (the same output surface)",
                         general.name, special.name, special.name
                     ));
+                    let check = certain_everywhere(
+                        general, special, &point, &known, &multiples, x, budget,
+                    )?;
+                    notes.push(format!(
+                        "{} reproduces {} for certain at p = ({}); {}",
+                        general.name,
+                        special.name,
+                        describe_values(special, &point),
+                        check.note
+                    ));
+                    evidence.verified = Some(check.outcome == Outcome::Verified);
                 }
             }
             _ => {}
@@ -379,8 +421,10 @@ fn reproduces_jets(
     Ok(Some(true))
 }
 
-/// Whether some real parameters of `general` give a sensor equation that
-/// is a non-zero multiple of `special`'s at `point` (see `proportional`).
+/// When some real parameters of `general` give a sensor equation that is
+/// a non-zero multiple of `special`'s at `point` (see `proportional`):
+/// that system, solved, with the real point found.
+#[allow(clippy::type_complexity)]
 fn reproduces_for_certain(
     general: &StateModel,
     special: &StateModel,
@@ -388,17 +432,69 @@ fn reproduces_for_certain(
     known: &[Q],
     rng: &mut Rng,
     budget: &Budget,
-) -> Result<bool, Exceeded> {
+) -> Result<Option<(Solved, Option<Vec<Q>>)>, Exceeded> {
     use super::genericity::{capped, must_stop};
     let Some(system) = super::proportional::proportional_system(general, special, point) else {
-        return Ok(false);
+        return Ok(None);
     };
     let budget = capped(budget);
-    match Solved::solve(system, &budget).and_then(|s| exists_real(&s, known, rng, &budget)) {
-        Ok((found, _)) => Ok(found == Some(true)),
+    let outcome = Solved::solve(system, &budget)
+        .and_then(|s| exists_real(&s, known, rng, &budget).map(|found| (s, found)));
+    match outcome {
+        Ok((solved, (Some(true), x))) => Ok(Some((solved, x))),
+        Ok(_) => Ok(None),
         Err(e) if must_stop(&e) => Err(e),
-        Err(_) => Ok(false),
+        Err(_) => Ok(None),
     }
+}
+
+/// The multiples found at `point` exist near every point of `special`
+/// off a proper algebraic subset: their family over `special`'s
+/// parameters keeps its fibre (Kalkbrener), and the real solution found
+/// is a map from the point that solves the family.
+fn certain_everywhere(
+    general: &StateModel,
+    special: &StateModel,
+    point: &[Q],
+    known: &[Q],
+    multiples: &Solved,
+    found: Option<Vec<Q>>,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    let Some((family, values)) = super::proportional::proportional_family(general, special, point)
+    else {
+        return Ok(Check {
+            outcome: Outcome::Unverified,
+            note: "not verified to be generic: no family of the multiples".into(),
+        });
+    };
+    let check = genericity::check(&family, &values, multiples, "p", budget)?;
+    if check.outcome != Outcome::Verified {
+        return Ok(check);
+    }
+    let mut persists = match &found {
+        Some(x) => genericity::map_persists(&family, x, &values, true, budget)?,
+        None => false,
+    };
+    if !persists {
+        if let Some(x) = map_solution(multiples, known, budget)? {
+            persists = genericity::map_persists(&family, &x, &values, true, budget)?;
+        }
+    }
+    Ok(if persists {
+        Check {
+            outcome: Outcome::Verified,
+            note: format!(
+                "{}; the real solution found is a map from p that solves the system for every p' near p",
+                check.note
+            ),
+        }
+    } else {
+        Check {
+            outcome: Outcome::Unverified,
+            note: format!("{}; real points were found at p only", check.note),
+        }
+    })
 }
 
 /// How `general`'s parameters at `point` (the identity system's unknowns)

@@ -604,10 +604,10 @@ fn verify_squeeze(
         outcome: Outcome::Unverified,
         note: format!("not verified to be generic: {why}"),
     };
-    let Some((tf, tv)) = super::implicit::implicit_family(model, state, point, order) else {
+    let Some((tf, tv)) = super::implicit::implicit_family(model, state, state, point, order) else {
         return Ok(unverified("no family of the Taylor system over the point"));
     };
-    let Some((pf, pv)) = super::proportional::proportional_family(state, point) else {
+    let Some((pf, pv)) = super::proportional::proportional_family(state, state, point) else {
         return Ok(unverified("no family of the multiples over the point"));
     };
     // The arcs' families need about 200 pairs; a larger one (the

@@ -431,38 +431,72 @@ fn assemble(
     }
 }
 
-/// The family of `implicit_system` over its point: q, the sensors at
-/// (u0, y0) and q's jets there left symbolic (the ring's last variables,
-/// with z' for ∂F/∂y(q) ≠ 0), constrained by H(q), F(q, u0, y0) = 0 and
-/// q's own jet equations. Returns the family and its parameters' values
-/// at the point.
+/// The sensor-side variables of a state's jet ring (sensors, their trig,
+/// output jets), each with a name shared by every state of the model.
+fn sensor_side(state: &StateModel, d: &Derived) -> Vec<(usize, String)> {
+    let n = state.nvars();
+    let mut out = Vec::new();
+    for v in 0..d.jets.total {
+        if v < n {
+            if let Some(key) = sensor_key(state, v) {
+                out.push((v, format!("{key:?}")));
+            }
+        } else if let Some(((y, a), _)) = d.jets.index.iter().find(|(_, &w)| w == v) {
+            if let Some(j) = d.outs.iter().position(|o| o == y) {
+                out.push((v, format!("jet {j} {a:?}")));
+            }
+        }
+    }
+    out
+}
+
+/// The family of the jet system of `unknown` against `fixed`'s output
+/// over `fixed`'s point: `fixed`'s parameters, the sensors at (u0, y0) and
+/// `fixed`'s jets there left symbolic (the ring's last variables, with z'
+/// for ∂F/∂y ≠ 0 on `fixed`'s side), constrained by `fixed`'s H, its
+/// sensor equation and its own jet equations. Returns the family and its
+/// parameters' values at `point` (values of `fixed`'s variables).
 pub fn implicit_family(
     model: &Model,
-    state: &StateModel,
+    unknown: &StateModel,
+    fixed: &StateModel,
     point: &[Q],
     order: u32,
 ) -> Option<(IdentitySystem, Vec<Q>)> {
-    let d = derive_all(model, state, order)?;
-    let values = jet_values(state, &d, point, point)?;
-    let n = state.nvars();
-    let total = d.jets.total;
-    let unknowns = unknown_vars(state);
-    let k = unknowns.len();
-    // Symbols: q's unknowns, the sensor side, the jets, then z'.
-    let sensor_side: Vec<usize> = (0..total)
-        .filter(|&v| v >= n || !is_param_side(state, v))
-        .collect();
-    let width = k + k + sensor_side.len() + 1;
-    let symbol = |v: usize| -> Option<usize> {
-        if let Some(i) = unknowns.iter().position(|&w| w == v) {
-            return Some(k + i);
+    let du = derive_all(model, unknown, order)?;
+    let df = derive_all(model, fixed, order)?;
+    let values = jet_values(fixed, &df, point, point)?;
+    let ku = unknown_vars(unknown).len();
+    let fixed_unknowns = unknown_vars(fixed);
+    let kf = fixed_unknowns.len();
+    // Symbols: fixed's unknowns, the sensor side by name, then z'.
+    let side_f = sensor_side(fixed, &df);
+    let width = ku + kf + side_f.len() + 1;
+    let position = |name: &str| side_f.iter().position(|(_, k)| k == name);
+    let side_u: Vec<(usize, usize)> = sensor_side(unknown, &du)
+        .into_iter()
+        .map(|(v, name)| position(&name).map(|j| (v, ku + kf + j)))
+        .collect::<Option<_>>()?;
+    let sensor = |v: usize| -> QPoly {
+        match side_u.iter().find(|(w, _)| *w == v) {
+            Some((_, j)) => QPoly::q_var(width, *j),
+            None => QPoly::zero(width),
         }
-        sensor_side.iter().position(|&w| w == v).map(|j| 2 * k + j)
     };
-    let sensor = |v: usize| QPoly::q_var(width, symbol(v).expect("a sensor-side variable"));
-    let mut family = assemble(state, &d, width, &sensor);
-    // q's side, in the same ring before the z's are inserted.
-    let q_side = |f: &QPoly| -> QPoly {
+    let mut family = assemble(unknown, &du, width, &sensor);
+    // The fixed side, in the same ring before the z's are inserted.
+    let total = df.jets.total;
+    let nf = fixed.nvars();
+    let symbol = |v: usize| -> Option<usize> {
+        if let Some(i) = fixed_unknowns.iter().position(|&w| w == v) {
+            return Some(ku + i);
+        }
+        side_f
+            .iter()
+            .position(|(w, _)| *w == v)
+            .map(|j| ku + kf + j)
+    };
+    let on_fixed = |f: &QPoly| -> QPoly {
         let mut vals: Vec<Option<QPoly>> = vec![None; total];
         let mut keep: Vec<Option<usize>> = vec![None; total];
         for v in 0..total {
@@ -473,49 +507,58 @@ pub fn implicit_family(
         }
         f.substitute(&vals, &keep, width)
     };
-    let lift = |p: &QPoly| p.rename_vars(&(0..n).collect::<Vec<_>>(), total);
-    let mut on_q: Vec<QPoly> = Vec::new();
-    for a in &d.jets.alphas {
-        on_q.extend(d.derived[a].iter().map(&q_side));
+    let lift = |p: &QPoly| p.rename_vars(&(0..nf).collect::<Vec<_>>(), total);
+    let mut constraints: Vec<QPoly> = Vec::new();
+    for a in &df.jets.alphas {
+        constraints.extend(df.derived[a].iter().map(&on_fixed));
     }
-    on_q.extend(param_equations(state).iter().map(|h| q_side(&lift(h))));
-    let jac: Vec<Vec<QPoly>> =
-        d.fs.iter()
-            .map(|f| d.outs.iter().map(|&y| q_side(&f.derivative(y))).collect())
-            .collect();
+    constraints.extend(param_equations(fixed).iter().map(|h| on_fixed(&lift(h))));
+    let jac: Vec<Vec<QPoly>> = df
+        .fs
+        .iter()
+        .map(|f| {
+            df.outs
+                .iter()
+                .map(|&y| on_fixed(&f.derivative(y)))
+                .collect()
+        })
+        .collect();
     let det = determinant(&jac, width);
     let zq = QPoly::q_var(width, width - 1);
-    on_q.push(zq.mul(&det).sub(&QPoly::from_i64(width, 1)));
-    // Into the family's ring: the z's sit between the unknowns and q.
+    constraints.push(zq.mul(&det).sub(&QPoly::from_i64(width, 1)));
+    // Into the family's ring: the z's sit between the unknowns and the
+    // symbols.
     let nz = family.nonzero.len();
-    let map: Vec<usize> = (0..width).map(|i| if i < k { i } else { i + nz }).collect();
-    for p in on_q {
+    let map: Vec<usize> = (0..width)
+        .map(|i| if i < ku { i } else { i + nz })
+        .collect();
+    for p in constraints {
         let p = p.rename_vars(&map, width + nz);
         if !p.is_zero() && !family.equations.contains(&p) {
             family.equations.push(p.primitive());
         }
     }
-    let names = state.var_names();
-    let symbols = unknowns
+    let names = fixed.var_names();
+    let symbols = fixed_unknowns
         .iter()
         .map(|&v| format!("{}_q", names[v]))
-        .chain(sensor_side.iter().map(|&v| {
-            if v < n {
-                format!("{}_0", names[v])
+        .chain(side_f.iter().map(|(v, _)| {
+            if *v < nf {
+                format!("{}_0", names[*v])
             } else {
-                format!("jet{}", v - n + 1)
+                format!("jet{}", v - nf + 1)
             }
         }))
         .chain(std::iter::once("z_q".to_string()));
-    family.names.truncate(k + nz);
+    family.names.truncate(ku + nz);
     family.names.extend(symbols);
-    let mut at: Vec<Q> = unknowns.iter().map(|&v| point[v].clone()).collect();
-    for &v in &sensor_side {
-        at.push(values[v].clone()?);
+    let mut at: Vec<Q> = fixed_unknowns.iter().map(|&v| point[v].clone()).collect();
+    for (v, _) in &side_f {
+        at.push(values[*v].clone()?);
     }
     // det is in the ring before the z's: the unknowns (unused), then the
     // symbols, z' last.
-    let mut x = vec![Q::zero(); k];
+    let mut x = vec![Q::zero(); ku];
     x.extend(at.iter().cloned());
     x.push(Q::zero());
     let det_at = det.eval(&x);

@@ -101,24 +101,35 @@ pub fn proportional_system(
     build(unknown, cb, &vec![Q::zero(); k], Vec::new())
 }
 
-/// The family of `proportional_system` for a state against itself over q:
-/// q's unknowns left symbolic (the ring's last variables) with H(q).
-/// Returns it with the parameters' values at `q`.
-pub fn proportional_family(state: &StateModel, q: &[Q]) -> Option<(IdentitySystem, Vec<Q>)> {
-    let unknowns = unknown_vars(state);
-    let k = unknowns.len();
-    let width = 2 * k;
-    // The parameter side of the state's ring into q's symbols.
-    let on_q = into_ring(state, width, k);
-    let cb: BTreeMap<Key, QPoly> = coefficients(state)?
+/// The family of `proportional_system` over `fixed`'s point q: its
+/// unknowns left symbolic (the ring's last variables) with H(q). Returns
+/// it with the parameters' values at `q`.
+pub fn proportional_family(
+    unknown: &StateModel,
+    fixed: &StateModel,
+    q: &[Q],
+) -> Option<(IdentitySystem, Vec<Q>)> {
+    let ku = unknown_vars(unknown).len();
+    let fixed_unknowns = unknown_vars(fixed);
+    let width = ku + fixed_unknowns.len();
+    // The parameter side of `fixed`'s ring into the symbols.
+    let on_q = into_ring(fixed, width, ku);
+    let cb: BTreeMap<Key, QPoly> = coefficients(fixed)?
         .into_iter()
         .map(|(key, c)| (key, on_q(&c)))
         .collect();
-    let h: Vec<QPoly> = param_equations(state).iter().map(on_q).collect();
-    let values: Vec<Q> = unknowns.iter().map(|&v| q[v].clone()).collect();
-    let mut at = vec![Q::zero(); k];
+    let h: Vec<QPoly> = param_equations(fixed).iter().map(on_q).collect();
+    let values: Vec<Q> = fixed_unknowns.iter().map(|&v| q[v].clone()).collect();
+    let mut at = vec![Q::zero(); ku];
     at.extend(values.iter().cloned());
-    let family = build(state, cb, &at, h)?;
+    let mut family = build(unknown, cb, &at, h)?;
+    // Name the symbols after `fixed`'s parameters.
+    family.names.truncate(family.nvars() - fixed_unknowns.len());
+    family.names.extend(
+        fixed_unknowns
+            .iter()
+            .map(|&v| format!("{}_q", fixed.vars[v].name)),
+    );
     Some((family, values))
 }
 
