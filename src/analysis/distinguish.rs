@@ -178,17 +178,7 @@ fn reproduces(
         }
         if found == Some(true) && solved.dim != Some(0) && check.outcome == Outcome::Verified {
             // The dimension is generic; the real point must persist too.
-            let mut persists = match &point {
-                Some(x) => genericity::map_persists(&family, x, &values, true, budget)?,
-                None => false,
-            };
-            if !persists {
-                // Look for a real solution that is a map from p on slices
-                // of the solution set through such values.
-                if let Some(x) = map_solution(&solved, &known, budget)? {
-                    persists = genericity::map_persists(&family, &x, &values, true, budget)?;
-                }
-            }
+            let persists = real_map_persists(&family, &values, &solved, &known, &point, budget)?;
             check = if persists {
                 Check {
                     outcome: Outcome::Verified,
@@ -373,13 +363,11 @@ fn reproduces_jets(
                         note: "not verified to be generic: no family of the jet system".into(),
                     },
                 };
-                notes.push(format!(
-                    "{} cannot match the Taylor coefficients of {} through order {m} at p = ({}); {}",
-                    general.name,
-                    special.name,
-                    describe_values(special, &point),
-                    check.note
-                ));
+                let what = format!(
+                    "cannot match the Taylor coefficients of {} through order {m}",
+                    special.name
+                );
+                notes.push(at_point(general, special, &what, &point, &check));
                 evidence.verified = Some(check.outcome == Outcome::Verified);
                 return Ok(Some(false));
             }
@@ -404,13 +392,8 @@ fn reproduces_jets(
                     let check = certain_everywhere(
                         general, special, &point, &known, &multiples, x, budget,
                     )?;
-                    notes.push(format!(
-                        "{} reproduces {} for certain at p = ({}); {}",
-                        general.name,
-                        special.name,
-                        describe_values(special, &point),
-                        check.note
-                    ));
+                    let what = format!("reproduces {} for certain", special.name);
+                    notes.push(at_point(general, special, &what, &point, &check));
                     evidence.verified = Some(check.outcome == Outcome::Verified);
                 }
             }
@@ -448,6 +431,44 @@ fn reproduces_for_certain(
     }
 }
 
+/// "`general` `what` at p = (...); `check`'s note".
+fn at_point(
+    general: &StateModel,
+    special: &StateModel,
+    what: &str,
+    p: &[Q],
+    check: &Check,
+) -> String {
+    format!(
+        "{} {what} at p = ({}); {}",
+        general.name,
+        describe_values(special, p),
+        check.note
+    )
+}
+
+/// Whether a real solution of `solved` (the one `found`, else one on
+/// slices of the solution set through p's values) is a map from p that
+/// solves the whole `family`.
+fn real_map_persists(
+    family: &IdentitySystem,
+    values: &[Q],
+    solved: &Solved,
+    known: &[Q],
+    found: &Option<Vec<Q>>,
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    if let Some(x) = found {
+        if genericity::map_persists(family, x, values, true, budget)? {
+            return Ok(true);
+        }
+    }
+    match map_solution(solved, known, budget)? {
+        Some(x) => genericity::map_persists(family, &x, values, true, budget),
+        None => Ok(false),
+    }
+}
+
 /// The multiples found at `point` exist near every point of `special`
 /// off a proper algebraic subset: their family over `special`'s
 /// parameters keeps its fibre (Kalkbrener), and the real solution found
@@ -472,15 +493,7 @@ fn certain_everywhere(
     if check.outcome != Outcome::Verified {
         return Ok(check);
     }
-    let mut persists = match &found {
-        Some(x) => genericity::map_persists(&family, x, &values, true, budget)?,
-        None => false,
-    };
-    if !persists {
-        if let Some(x) = map_solution(multiples, known, budget)? {
-            persists = genericity::map_persists(&family, &x, &values, true, budget)?;
-        }
-    }
+    let persists = real_map_persists(&family, &values, multiples, known, &found, budget)?;
     Ok(if persists {
         Check {
             outcome: Outcome::Verified,
