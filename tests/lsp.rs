@@ -802,3 +802,29 @@ async fn formatting_replaces_the_document_with_its_canonical_form() {
         .unwrap();
     assert_eq!(none, Value::Null);
 }
+
+#[tokio::test]
+async fn a_parameter_hover_names_the_translations_that_move_it() {
+    const URI: &str = "file:///tmp/spring/spring_contact.contact";
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/spring_contact.contact"
+    ))
+    .unwrap();
+    let mut c = Client::new();
+    c.initialize_with(json!({}), json!({"analysisEvents": true}))
+        .await;
+    c.open(URI, 1, &text).await;
+    c.analysis_finished(1).await;
+    let hover = |v: Value| v["contents"]["value"].as_str().unwrap_or("").to_string();
+    // preloaded_spring's `param k, x0, f0`: x0 slides with f0, k does not.
+    let (line, col) = find(&text, "k, x0, f0", 0);
+    let on = |c: u32| doc_position(URI, line, c);
+    let x0 = hover(c.request("textDocument/hover", on(col + 3)).await.unwrap());
+    assert!(
+        x0.contains("outputs unchanged along:\n- `x0 -> x0 + s, f0 -> f0 + s*k`"),
+        "{x0}"
+    );
+    let k = hover(c.request("textDocument/hover", on(col)).await.unwrap());
+    assert!(!k.contains("outputs unchanged along"), "{k}");
+}
