@@ -1150,14 +1150,8 @@ fn combinations(
 /// state's ring (input variables absent), after reducing sin^2.
 pub fn input_coefficients(state: &StateModel, p: &QPoly) -> Vec<QPoly> {
     let n = state.nvars();
-    let pairs: Vec<(usize, usize)> = (0..n)
-        .filter_map(|c| match state.vars[c].kind {
-            VarKind::Cos(j) if super::generic::is_input_side(state, c) => {
-                state.var_index(&VarKind::Sin(j)).map(|s| (c, s))
-            }
-            _ => None,
-        })
-        .collect();
+    // (p has no output variables, so their pairs change nothing.)
+    let pairs = super::trig_form::sensor_pairs(state);
     let p = super::trig_form::reduce_sin_squares(p, &pairs);
     let mut groups: std::collections::BTreeMap<Vec<u32>, Vec<(crate::algebra::Monomial, Q)>> =
         Default::default();

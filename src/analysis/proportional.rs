@@ -13,9 +13,9 @@
 use super::generic::{is_param_side, param_equations};
 use super::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
 use super::implicit::sensor_key;
-use super::trig_form::reduce_sin_squares;
+use super::trig_form::{reduce_sin_squares, sensor_pairs};
 use crate::algebra::{Monomial, QPoly};
-use crate::model::{EquationKind, StateModel, VarKind};
+use crate::model::{EquationKind, StateModel};
 use crate::syntax::ast::Relation;
 use num_rational::BigRational;
 use num_traits::Zero;
@@ -39,15 +39,7 @@ fn coefficients(state: &StateModel) -> Option<BTreeMap<Key, QPoly>> {
         return None;
     }
     let n = state.nvars();
-    let pairs: Vec<(usize, usize)> = (0..n)
-        .filter_map(|c| match state.vars[c].kind {
-            VarKind::Cos(j) if !is_param_side(state, j) => {
-                state.var_index(&VarKind::Sin(j)).map(|s| (c, s))
-            }
-            _ => None,
-        })
-        .collect();
-    let f = reduce_sin_squares(&f.poly, &pairs);
+    let f = reduce_sin_squares(&f.poly, &sensor_pairs(state));
     let mut out: BTreeMap<Key, QPoly> = BTreeMap::new();
     for (m, c) in f.terms() {
         let mut key: Key = Vec::new();

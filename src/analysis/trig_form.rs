@@ -84,6 +84,19 @@ impl TrigPairs {
     }
 }
 
+/// The `(cos var, sin var)` pairs of a state's sensor-side angles (inputs,
+/// outputs), for `reduce_sin_squares`.
+pub fn sensor_pairs(state: &StateModel) -> Vec<(usize, usize)> {
+    (0..state.nvars())
+        .filter_map(|c| match state.vars[c].kind {
+            VarKind::Cos(j) if !matches!(state.vars[j].kind, VarKind::Param(_)) => {
+                state.var_index(&VarKind::Sin(j)).map(|s| (c, s))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
 /// The normal form of `p` modulo cos^2 + sin^2 = 1 for each `(cos var,
 /// sin var)` pair: every sin^2 replaced by 1 - cos^2, so no sin^2 is left.
 pub fn reduce_sin_squares(p: &QPoly, pairs: &[(usize, usize)]) -> QPoly {
