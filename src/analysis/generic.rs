@@ -49,12 +49,13 @@ impl Rng {
     pub fn below(&mut self, n: u64) -> u64 {
         self.next_u64() % n
     }
-    /// A non-zero rational a/b with |a| <= 29, 1 <= b <= 9: small, so the
-    /// exact computations stay small, but drawn from 450+ values.
+    /// A non-zero rational a/b with |a| <= 97, 1 <= b <= 13: small, so the
+    /// exact computations stay small, but drawn from about 1,600 values,
+    /// so that two coordinates coincide by chance rarely.
     pub fn rational(&mut self) -> Q {
-        let a = self.below(58) as i64 - 29;
+        let a = self.below(194) as i64 - 97;
         let a = if a >= 0 { a + 1 } else { a };
-        let b = self.below(9) as i64 + 1;
+        let b = self.below(13) as i64 + 1;
         Q::new(BigInt::from(a), BigInt::from(b))
     }
 }
@@ -179,14 +180,37 @@ pub fn find_point(
     attempts: usize,
 ) -> Option<Vec<Q>> {
     let n = unknown.len();
-    for _ in 0..attempts {
+    // Draws that look special come first to be refused; only when every
+    // one of them does (the constraints force a 0, a ±1 or equal values)
+    // is a plain point taken, and its checks decide whether it is special.
+    let strict = attempts.div_ceil(2).max(1);
+    for k in 0..attempts {
         if let Some(p) = attempt(equations, unknown, fixed, rng, n) {
-            if equations.iter().all(|e| e.eval(&p).is_zero()) && conditions.hold_at(&p) {
+            if equations.iter().all(|e| e.eval(&p).is_zero())
+                && conditions.hold_at(&p)
+                && (k >= strict || looks_generic(&p, unknown))
+            {
                 return Some(p);
             }
         }
     }
     None
+}
+
+/// Whether no chosen coordinate is 0 or ±1 and no two have the same
+/// absolute value: the values where parametrisations end (the circle's
+/// (1, 0)) and where symmetries such as p -> -p or a <-> b fix a point,
+/// so that the point's count would be smaller than the generic one.
+pub fn looks_generic(point: &[Q], chosen: &[bool]) -> bool {
+    let mut seen: Vec<Q> = Vec::new();
+    for (x, _) in point.iter().zip(chosen).filter(|(_, &c)| c) {
+        let a = x.abs();
+        if a.is_zero() || a.is_one() || seen.contains(&a) {
+            return false;
+        }
+        seen.push(a);
+    }
+    true
 }
 
 fn substitute_step(f: &QPoly, step: &Step) -> QPoly {

@@ -197,6 +197,10 @@ pub enum Outcome {
     Unverified,
     /// The point lies on the exceptional set: its verdict may be wrong.
     Special,
+    /// The count of S(q) holds off a proper algebraic subset, but the
+    /// parameters' numbers of values were found at q only: the point may
+    /// be special for them, so it is drawn again.
+    CountOnly,
 }
 
 /// A check and what to tell the user about it.
@@ -287,9 +291,15 @@ pub fn check(
                 format!("{d} complex solutions")
             };
             if !stable {
-                return Ok(Check::unverified(format!(
-                    "{generic} has {solutions}, as {point} has; the real count is {point}'s only (a solution is multiple or on a sign boundary)"
-                )));
+                // A multiple solution or one on a sign boundary: the real
+                // count can change at every neighbour, so the point is
+                // special (SPEC §3), not merely unverified.
+                return Ok(Check {
+                    outcome: Outcome::Special,
+                    note: format!(
+                        "{generic} has {solutions}, as {point} has, but a solution at {point} is multiple or on a sign boundary"
+                    ),
+                });
             }
             format!(
                 "{generic} has {solutions}, as {point} has; they are simple and no sign condition vanishes on them, so every {point}' near {point} has as many real ones"

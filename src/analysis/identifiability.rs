@@ -169,7 +169,7 @@ fn decide_within(
         return decide_implicit(model, state, options, budget);
     };
     // A point found special (see `genericity`) is replaced by a new draw.
-    const DRAWS: usize = 3;
+    const DRAWS: usize = 4;
     let mut redrawn: Vec<String> = Vec::new();
     for draw in 1..=DRAWS {
         let side_u = Side {
@@ -219,7 +219,8 @@ fn decide_within(
             describe_point(state, &q),
             options.seed
         );
-        if check.outcome == Outcome::Special && draw < DRAWS {
+        let redraw = matches!(check.outcome, Outcome::Special | Outcome::CountOnly);
+        if redraw && draw < DRAWS {
             if let Some(next) = param_point(state, &u_star, &mut rng) {
                 redrawn = system_notes;
                 redrawn.push(format!(
@@ -231,6 +232,12 @@ fn decide_within(
             }
         }
         notes.push(format!("{seed_note}; {}", check.note));
+        let (verdict, solutions, params) = unsettled_to_inconclusive(
+            check.outcome,
+            (verdict, solutions, params),
+            DRAWS,
+            &mut notes,
+        );
         return Ok(Decision {
             verdict,
             solutions,
@@ -247,6 +254,50 @@ fn decide_within(
         });
     }
     unreachable!("the last draw returns")
+}
+
+/// A state's verdict, solution count and parameter classes.
+type Classes = (
+    Identifiability,
+    Option<u64>,
+    Vec<(Identifiability, Option<u64>)>,
+);
+
+/// No definite verdict rests on a point found special: after the last of
+/// `draws` points, what the check could not settle is inconclusive.
+fn unsettled_to_inconclusive(
+    outcome: Outcome,
+    found: Classes,
+    draws: usize,
+    notes: &mut Vec<String>,
+) -> Classes {
+    let (verdict, solutions, params) = found;
+    let points = if draws == 1 {
+        "the point drawn".to_string()
+    } else {
+        format!("each of the {draws} points drawn")
+    };
+    match outcome {
+        Outcome::Special => {
+            notes.push(format!("inconclusive: {points} was special"));
+            (
+                Identifiability::Inconclusive,
+                None,
+                vec![(Identifiability::Inconclusive, None); params.len()],
+            )
+        }
+        Outcome::CountOnly => {
+            notes.push(format!(
+                "the parameters' classes are inconclusive: at {points} they were found at that point only"
+            ));
+            (
+                verdict,
+                solutions,
+                vec![(Identifiability::Inconclusive, None); params.len()],
+            )
+        }
+        _ => (verdict, solutions, params),
+    }
 }
 
 /// Checks that q is generic for the verdict drawn from it (see
@@ -315,7 +366,7 @@ pub(super) fn solutions_persist(
 ) -> Result<Check, Exceeded> {
     let k = solved.system.nunknowns();
     let at_q_only = |check: Check| Check {
-        outcome: Outcome::Unverified,
+        outcome: Outcome::CountOnly,
         note: format!(
             "{}; the values of each parameter are counted at q only",
             check.note
@@ -365,7 +416,7 @@ pub(super) fn verify_classes_on_a_set(
     let n = family.nvars();
     let generators = family.generators();
     let at_q_only = |check: Check, name: &str| Check {
-        outcome: Outcome::Unverified,
+        outcome: Outcome::CountOnly,
         note: format!("{}; the class of {name} is taken at q only", check.note),
     };
     for (i, &(class, _)) in params.iter().enumerate() {
@@ -692,7 +743,7 @@ fn decide_implicit(
                     m + 1 - needed as u32
                 ),
             ];
-            let (verdict, solutions, params) =
+            let (mut verdict, mut solutions, mut params) =
                 classify(state, &solved, &point, budget, &mut notes)?;
             let found = (verdict, solutions, params.clone());
             let mut verified = None;
@@ -708,6 +759,12 @@ fn decide_implicit(
                     check.note
                 ));
                 verified = Some(check.outcome == Outcome::Verified);
+                (verdict, solutions, params) = unsettled_to_inconclusive(
+                    check.outcome,
+                    (verdict, solutions, params),
+                    1,
+                    &mut notes,
+                );
             }
             return Ok(Decision {
                 verdict,

@@ -157,6 +157,7 @@ fn finish(outcome: Outcome, text: String) -> Check {
     let note = match outcome {
         Outcome::Verified => format!("verified generic: {text}"),
         Outcome::Unverified => format!("not verified to be generic: {text}"),
+        Outcome::CountOnly => format!("verified generic for the count only: {text}"),
         Outcome::Special => text,
     };
     Check { outcome, note }
@@ -366,10 +367,13 @@ fn check_on_slice(
     let unmoved: Vec<usize> = (0..params.len()).filter(|i| !moved.contains(i)).collect();
     for &i in &unmoved {
         if sliced_params[i] != params[i] {
-            return Ok(unverified(format!(
-                "{} has another number of values",
-                state.params[i].name
-            )));
+            return Ok(finish(
+                Outcome::CountOnly,
+                format!(
+                    "{note}; on the slice {slice_text}, {} has another number of values",
+                    state.params[i].name
+                ),
+            ));
         }
     }
     findings.attained_on = Some(slice_text.clone());
@@ -414,7 +418,7 @@ fn check_on_slice(
         .map(|&i| state.params[i].name.clone())
         .collect();
     Ok(finish(
-        Outcome::Unverified,
+        Outcome::CountOnly,
         format!(
             "{note}; each solution on the slice {slice_text} is a map from q (coordinates ±q_j, ±1 or 0) that solves the system for every q', so {} have at least as many values at every q' near q as at q; that they have no more is taken at q",
             counted.join(", ")
