@@ -199,13 +199,28 @@ fn decide_within(
             &mut findings,
             budget,
         )?;
+        let on_slice = findings.params.take();
         if let Some(slice) = &findings.attained_on {
             for n in notes.iter_mut() {
-                if let Some(head) = n.strip_suffix(NOT_ATTAINED) {
-                    *n = format!("{head}; each is attained, on the slice {slice} of S(q)");
-                }
+                let Some(head) = n.strip_suffix(NOT_ATTAINED) else {
+                    continue;
+                };
+                let fewer = on_slice.as_ref().and_then(|counted| {
+                    let i = state
+                        .params
+                        .iter()
+                        .position(|p| head.starts_with(&format!("{}: ", p.name)))?;
+                    (counted[i] != params[i]).then(|| counted[i].1.unwrap_or(0))
+                });
+                *n = match fewer {
+                    Some(v) => format!(
+                        "{head}, of which {v} satisfy the sign conditions, on the slice {slice} of S(q)"
+                    ),
+                    None => format!("{head}; each is attained, on the slice {slice} of S(q)"),
+                };
             }
         }
+        let params = on_slice.unwrap_or(params);
         if check.outcome == Outcome::Verified {
             check = super::genericity::with_input_conditions(
                 check,
@@ -372,12 +387,26 @@ pub(super) fn solutions_persist(
             check.note
         ),
     };
+    // Only the real solutions that satisfy the signs carry values; one
+    // alone gives each parameter one value, the same near q (the check
+    // found the real count stable). Signs are settled by the count's
+    // check: none vanishes at any solution, so each keeps its sign near q.
+    if solved.count_real(budget)? == Some(1) {
+        return Ok(Check {
+            note: format!(
+                "{}; one real solution satisfies the sign conditions, so each parameter has one value near q",
+                check.note
+            ),
+            ..check
+        });
+    }
     let Some(Some(points)) = solved.points.get() else {
         return Ok(at_q_only(check));
     };
-    for p in points {
-        // Signs are settled by the count's check: none vanishes at any
-        // solution, so each keeps its sign near q.
+    let counted = points
+        .iter()
+        .filter(|p| super::maps::satisfies_signs(solved, p));
+    for p in counted {
         match super::genericity::map_persists(family, &p[..k], values, false, budget) {
             Ok(true) => {}
             Ok(false) => return Ok(at_q_only(check)),
@@ -445,41 +474,16 @@ pub(super) fn verify_classes_on_a_set(
                 .iter()
                 .any(|e| e.iter().enumerate().all(|(l, &x)| x == u32::from(l == j)))
         };
-        // The number of complex values, with multiplicity, from the
-        // eliminant's staircase.
-        let complex_values = || -> Result<Option<usize>, Exceeded> {
-            let monomials: Vec<QPoly> = eliminant
-                .iter()
-                .map(|e| {
-                    QPoly::monomial(
-                        crate::algebra::Monomial(e.to_vec()),
-                        Q::from_integer(1.into()),
-                    )
-                })
-                .collect();
-            let staircase = crate::algebra::quotient::standard_monomials(
-                &monomials,
-                t,
-                &MonomialOrder::Grevlex,
-                budget,
-            )?;
-            Ok(staircase.map(|s| s.len()))
-        };
         let generic = match class {
             Identifiability::Unidentifiable => eliminant.is_empty(),
             Identifiability::Global => (0..t).all(unit),
             // As many complex values, with multiplicity, as real ones at q:
             // all are real and simple, so they stay so near q.
-            Identifiability::Local => {
-                let real = params[i].1.map(|c| c as usize);
-                !eliminant.is_empty()
-                    && real.is_some()
-                    && match complex_values() {
-                        Ok(count) => count == real,
-                        Err(e) if must_stop(&e) => return Err(e),
-                        Err(_) => false,
-                    }
-            }
+            // The eliminant's real values are only an upper bound: one
+            // may be attained by no real point of S(q) (its fibre complex,
+            // or outside the sign conditions), so a count above 1 is left
+            // to the slices, which count real points with the signs.
+            Identifiability::Local => false,
             _ => false,
         };
         if !generic {

@@ -40,6 +40,11 @@ pub struct Findings {
     /// The slice (as text) on which the unmoved parameters were found to
     /// take as many values as in S(q): each value is then attained.
     pub attained_on: Option<String>,
+    /// The parameters' classes as counted on an exact slice, with every
+    /// sign condition: they replace those counted on S(q) from the
+    /// eliminants, which ignore the signs (a normal `n` with `n2 > 0` has
+    /// one real value, not the eliminant's two).
+    pub params: Option<Vec<(Identifiability, Option<u64>)>>,
 }
 
 /// `None` when the symmetries do not explain S(q) at q (the caller falls
@@ -365,8 +370,23 @@ fn check_on_slice(
         Err(e) => return fail(e),
     };
     let unmoved: Vec<usize> = (0..params.len()).filter(|i| !moved.contains(i)).collect();
+    if slice.exact {
+        // The slice meets each orbit once and the groups keep every
+        // condition, so its real values with the signs are S(q)'s.
+        let mut adopted = params.to_vec();
+        for &i in &unmoved {
+            adopted[i] = sliced_params[i];
+        }
+        if adopted
+            .iter()
+            .any(|(c, _)| *c == Identifiability::Inconclusive)
+        {
+            return Ok(unverified("a parameter has no real value".into()));
+        }
+        findings.params = Some(adopted);
+    }
     for &i in &unmoved {
-        if sliced_params[i] != params[i] {
+        if !slice.exact && sliced_params[i] != params[i] {
             return Ok(finish(
                 Outcome::CountOnly,
                 format!(
