@@ -208,14 +208,118 @@ fn reproduces(
             check.note
         ));
         evidence.verified = Some(check.outcome == Outcome::Verified);
-        if found == Some(true) {
-            if let Some(point) = point {
-                evidence.map = describe_correspondence(special, &p, &solved.system, &point);
+        if found == Some(true) && check.outcome == Outcome::Verified {
+            // "Reproduces" must hold over the whole region of `special`,
+            // not only near p: a part where it fails disproves it.
+            if let Some((answer, note)) = elsewhere(d, &gs, &gg, &u_s, &u_g, &mut rng)? {
+                notes.push(note);
+                evidence.verified = Some(answer.is_some());
+                return Ok(answer);
             }
+            notes.push(format!(
+                "{} reproduces {} at each of {} more points drawn over the region of {}",
+                general.name,
+                special.name,
+                super::regions::SAMPLES,
+                special.name
+            ));
+        }
+        if found == Some(true) {
+            // A map is shown only when it is one: its coordinates, read as
+            // ±p_j, ±1 or 0, solve the family for every p' (not a
+            // coincidence of values at p); else the witness names the set.
+            let k = solved.system.nunknowns();
+            let is_map = match &point {
+                Some(x) => genericity::map_persists(&family, &x[..k], &values, true, budget)?,
+                None => false,
+            };
+            evidence.map = match point {
+                Some(x) if is_map => describe_correspondence(special, &p, &solved.system, &x),
+                _ => None,
+            }
+            .or_else(|| {
+                Some(match solved.dim {
+                    Some(0) => "the parameters solving the identity system (finitely many)".into(),
+                    Some(dim) => format!(
+                        "the parameters solving the identity system (a set of dimension {dim})"
+                    ),
+                    None => "the parameters solving the identity system".into(),
+                })
+            });
         }
         return Ok(found);
     }
     unreachable!("the last draw returns")
+}
+
+/// Whether `general` fails to reproduce `special` on some part of the
+/// latter's region: points drawn over it, each solved; a point with no
+/// real solution whose check says the same holds near it is a part of
+/// positive measure (`Some(false)`); one that cannot be checked leaves
+/// the answer open (`None`). `None` overall: no such point was found.
+fn elsewhere(
+    d: &Direction,
+    gs: &[(QPoly, QPoly)],
+    gg: &[(QPoly, QPoly)],
+    u_s: &[Option<Q>],
+    u_g: &[Option<Q>],
+    rng: &mut Rng,
+) -> Result<Option<(Option<bool>, String)>, Exceeded> {
+    use genericity::{capped, must_stop};
+    let (special, general, budget) = (d.special, d.general, d.budget);
+    for _ in 0..super::regions::SAMPLES {
+        budget.check()?;
+        let Some(p) = param_point(special, u_s, rng) else {
+            continue;
+        };
+        let unknown = Side {
+            state: general,
+            outputs: gg,
+            point: None,
+        };
+        let fixed = Side {
+            state: special,
+            outputs: gs,
+            point: Some(&p),
+        };
+        let step = capped(budget);
+        let known = param_side_values(special, &p);
+        let solved = Solved::solve(identity_system(&unknown, &fixed, u_g), &step)
+            .and_then(|s| exists_real(&s, &known, rng, &step).map(|(found, _)| (s, found)));
+        let solved = match solved {
+            Ok((s, Some(false))) => s,
+            Ok(_) => continue,
+            Err(e) if must_stop(&e) => return Err(e),
+            Err(_) => continue,
+        };
+        let family = parametric_identity_system(&unknown, &fixed, u_g);
+        let values = parameter_values(special, &p);
+        let check = genericity::check(&family, &values, &solved, "p", budget)?;
+        let at = format!(
+            "{} cannot reproduce {} at p' = ({})",
+            general.name,
+            special.name,
+            describe_values(special, &p)
+        );
+        return Ok(Some(match check.outcome {
+            Outcome::Verified => (
+                Some(false),
+                format!(
+                    "{at}, another part of its region; {}, so not on a part of positive measure",
+                    check.note
+                ),
+            ),
+            Outcome::Special => continue,
+            _ => (
+                None,
+                format!(
+                    "{at}, and whether that holds on a part of positive measure is unknown: {}",
+                    check.note
+                ),
+            ),
+        }));
+    }
+    Ok(None)
 }
 
 /// A real solution of a positive-dimensional system whose every

@@ -79,6 +79,10 @@ pub struct Decision {
     pub order_used: Option<u32>,
     /// The output's symmetries independent at q (see `symmetry`).
     pub symmetries: Vec<String>,
+    /// Where parts of the region have other counts (see `regions`): the
+    /// counts by part, and the parameter whose sign separates them with
+    /// the sign of the smaller count.
+    pub parts: Option<(String, Option<(usize, Relation)>)>,
 }
 
 impl Decision {
@@ -96,6 +100,7 @@ impl Decision {
             outputs: None,
             order_used: None,
             symmetries: Vec::new(),
+            parts: None,
         }
     }
 }
@@ -247,12 +252,57 @@ fn decide_within(
             }
         }
         notes.push(format!("{seed_note}; {}", check.note));
-        let (verdict, solutions, params) = unsettled_to_inconclusive(
+        let (mut verdict, mut solutions, mut params) = unsettled_to_inconclusive(
             check.outcome,
             (verdict, solutions, params),
             DRAWS,
             &mut notes,
         );
+        let mut parts = None;
+        if check.outcome == Outcome::Verified && solved.quotient.is_some() {
+            use super::regions::{describe_parts, explore, largest, Exploration, Part, SAMPLES};
+            match explore(
+                state,
+                &outputs,
+                &u_star,
+                &(solutions, &params),
+                &mut rng,
+                budget,
+            )? {
+                Exploration::Same => notes.push(format!(
+                    "{SAMPLES} more points drawn over the region gave the same counts"
+                )),
+                Exploration::Parts(found, seen) => {
+                    let here = Part {
+                        solutions,
+                        params: params.clone(),
+                        point: q.clone(),
+                    };
+                    let (text, separated) = describe_parts(state, &here, &found, &seen);
+                    notes.push(format!(
+                        "the count differs between parts of the region: {text}; the class is that of the largest (each part checked like q)"
+                    ));
+                    (solutions, params) = largest(&here, &found);
+                    verdict = super::regions::class_of(solutions);
+                    let smaller_sign = |negative: bool| {
+                        if negative {
+                            Relation::Negative
+                        } else {
+                            Relation::Positive
+                        }
+                    };
+                    parts = Some((text, separated.map(|(i, neg)| (i, smaller_sign(neg)))));
+                }
+                Exploration::Unsettled(why) => {
+                    notes.push(format!(
+                        "inconclusive: the count may differ between parts of the region: {why}"
+                    ));
+                    verdict = Identifiability::Inconclusive;
+                    solutions = None;
+                    params = vec![(Identifiability::Inconclusive, None); params.len()];
+                }
+            }
+        }
         return Ok(Decision {
             verdict,
             solutions,
@@ -266,6 +316,7 @@ fn decide_within(
             outputs: Some(outputs),
             order_used: None,
             symmetries: findings.symmetries,
+            parts,
         });
     }
     unreachable!("the last draw returns")
@@ -318,7 +369,7 @@ fn unsettled_to_inconclusive(
 /// Checks that q is generic for the verdict drawn from it (see
 /// `genericity`).
 #[allow(clippy::too_many_arguments)]
-fn verify_point(
+pub(super) fn verify_point(
     state: &StateModel,
     outputs: &[(QPoly, QPoly)],
     u_star: &[Option<Q>],
@@ -783,6 +834,7 @@ fn decide_implicit(
                 outputs: None,
                 order_used: Some(m + 1 - needed as u32),
                 symmetries: Vec::new(),
+                parts: None,
             });
         }
     }

@@ -26,6 +26,7 @@ pub mod identity;
 pub mod implicit;
 pub mod maps;
 pub mod proportional;
+pub mod regions;
 pub mod render;
 pub mod symmetry;
 pub mod symmetry_check;

@@ -1,0 +1,250 @@
+//! The parts of a state's real region with other counts (SPEC §3).
+//!
+//! A verified point q gives the count of S(q') for every q' near q, but
+//! the real count may differ on another part of the region: a sign
+//! assumption cuts a symmetry on one part and not on another (`q1 < 0`
+//! keeps both orders of {q1, q2} where q2 < 0 too), or a cubic has three
+//! real roots on one side of its discriminant and one on the other. More
+//! points are drawn over the region; each whose count differs is checked
+//! like q (a part of positive measure), and the class is that of the
+//! largest count found.
+
+use super::generic::{param_point, Rng};
+use super::genericity::{capped, must_stop, Outcome};
+use super::identifiability::{classify, verify_point, Solved};
+use super::identity::{identity_system, Side};
+use super::report::Identifiability;
+use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::model::{StateModel, VarKind};
+use num_rational::BigRational;
+use num_traits::Signed;
+
+type Q = BigRational;
+
+/// Points drawn over the region besides q: a part holding half of the
+/// draws is missed with probability 2^-16.
+pub const SAMPLES: usize = 16;
+
+/// Per-parameter classes with their numbers of values.
+pub type ParamClasses = Vec<(Identifiability, Option<u64>)>;
+
+/// A part of the region: its count at a verified point of it.
+#[derive(Clone, Debug)]
+pub struct Part {
+    pub solutions: Option<u64>,
+    pub params: ParamClasses,
+    pub point: Vec<Q>,
+}
+
+/// What the draws over the region found.
+pub enum Exploration {
+    /// Every point drawn gave q's count, or was special.
+    Same,
+    /// Verified parts with other counts (q's part is not among them), and
+    /// the count at every point drawn that was solved.
+    Parts(Vec<Part>, Vec<(Option<u64>, Vec<Q>)>),
+    /// A point gave another count, but could not be checked: the class
+    /// is not known for the whole region.
+    Unsettled(String),
+}
+
+/// Draws `SAMPLES` more points of the region of a state with a finite
+/// S(q) and compares their counts with q's (`found`).
+#[allow(clippy::too_many_arguments)]
+pub fn explore(
+    state: &StateModel,
+    outputs: &[(QPoly, QPoly)],
+    u_star: &[Option<Q>],
+    found: &(Option<u64>, &ParamClasses),
+    rng: &mut Rng,
+    budget: &Budget,
+) -> Result<Exploration, Exceeded> {
+    let mut parts: Vec<Part> = Vec::new();
+    let mut seen: Vec<(Option<u64>, Vec<Q>)> = Vec::new();
+    for _ in 0..SAMPLES {
+        budget.check()?;
+        let Some(q) = param_point(state, u_star, rng) else {
+            continue;
+        };
+        let side_u = Side {
+            state,
+            outputs,
+            point: None,
+        };
+        let side_q = Side {
+            state,
+            outputs,
+            point: Some(&q),
+        };
+        let system = identity_system(&side_u, &side_q, u_star);
+        let step = capped(budget);
+        let outcome = Solved::solve(system, &step).and_then(|solved| {
+            let mut scratch = Vec::new();
+            classify(state, &solved, &q, &step, &mut scratch).map(|c| (solved, c))
+        });
+        let (solved, (_, solutions, params)) = match outcome {
+            Ok(x) => x,
+            Err(e) if must_stop(&e) => return Err(e),
+            // A draw that cannot be solved in time says nothing.
+            Err(_) => continue,
+        };
+        if solved.quotient.is_none() {
+            // Not finite here: q' is special (the finite count holds off
+            // a proper algebraic subset) or the check below says so.
+            continue;
+        }
+        if (solutions, &params) == (found.0, found.1) {
+            seen.push((solutions, q));
+            continue;
+        }
+        if parts
+            .iter()
+            .any(|p| p.solutions == solutions && p.params == params)
+        {
+            seen.push((solutions, q));
+            continue;
+        }
+        let mut findings = super::symmetry_check::Findings::default();
+        let check = match verify_point(
+            state,
+            outputs,
+            u_star,
+            &q,
+            &solved,
+            &params,
+            &mut findings,
+            budget,
+        ) {
+            Ok(c) => c,
+            Err(e) if must_stop(&e) => return Err(e),
+            Err(e) => {
+                return Ok(Exploration::Unsettled(format!(
+                    "the point {} gives another count, but its check stopped ({e})",
+                    describe(state, &q)
+                )))
+            }
+        };
+        match check.outcome {
+            Outcome::Verified => {
+                seen.push((solutions, q.clone()));
+                parts.push(Part {
+                    solutions,
+                    params,
+                    point: q,
+                })
+            }
+            Outcome::Special => continue,
+            _ => {
+                return Ok(Exploration::Unsettled(format!(
+                    "the point {} gives {} solutions, but {}",
+                    describe(state, &q),
+                    solutions.map_or("other".to_string(), |s| s.to_string()),
+                    check.note
+                )))
+            }
+        }
+    }
+    Ok(if parts.is_empty() {
+        Exploration::Same
+    } else {
+        Exploration::Parts(parts, seen)
+    })
+}
+
+/// The class of a finite count.
+pub fn class_of(count: Option<u64>) -> Identifiability {
+    match count {
+        Some(1) => Identifiability::Global,
+        Some(0) | None => Identifiability::Inconclusive,
+        Some(_) => Identifiability::Local,
+    }
+}
+
+/// The largest count of every part, for the state and per parameter.
+pub fn largest(q_part: &Part, parts: &[Part]) -> (Option<u64>, ParamClasses) {
+    let all = || std::iter::once(q_part).chain(parts);
+    let solutions = all().filter_map(|p| p.solutions).max();
+    let params = (0..q_part.params.len())
+        .map(|i| {
+            let values = all().filter_map(|p| p.params[i].1).max();
+            let unidentifiable = all().any(|p| p.params[i].0 == Identifiability::Unidentifiable);
+            if unidentifiable {
+                (Identifiability::Unidentifiable, None)
+            } else {
+                (class_of(values), values)
+            }
+        })
+        .collect();
+    (solutions, params)
+}
+
+/// The parts as text: "2 solutions where q2 < 0, 1 where q2 > 0" when
+/// there are two counts and the sign of one parameter told them apart at
+/// every point drawn, else each count at a point of its part.
+/// With the text, the parameter whose sign told the two counts apart and
+/// whether the smaller count is where it is negative.
+pub fn describe_parts(
+    state: &StateModel,
+    q_part: &Part,
+    parts: &[Part],
+    seen: &[(Option<u64>, Vec<Q>)],
+) -> (String, Option<(usize, bool)>) {
+    let mut all: Vec<&Part> = std::iter::once(q_part).chain(parts).collect();
+    all.sort_by_key(|p| std::cmp::Reverse(p.solutions));
+    let count = |s: Option<u64>| s.map_or("infinitely many".to_string(), |k| k.to_string());
+    let first = match all[0].solutions {
+        Some(1) => "1 solution".to_string(),
+        s => format!("{} solutions", count(s)),
+    };
+    let counts: Vec<Option<u64>> = all.iter().map(|p| p.solutions).collect();
+    let mut points: Vec<(Option<u64>, &[Q])> =
+        seen.iter().map(|(s, p)| (*s, p.as_slice())).collect();
+    points.push((q_part.solutions, &q_part.point));
+    if counts.len() == 2 && counts[0] != counts[1] {
+        for (i, param) in state.params.iter().enumerate() {
+            let Some(v) = state.var_index(&VarKind::Param(i)) else {
+                continue;
+            };
+            let negative_of = |c: Option<u64>| -> Option<bool> {
+                let signs: Vec<bool> = points
+                    .iter()
+                    .filter(|(s, _)| *s == c)
+                    .map(|(_, p)| p[v].is_negative())
+                    .collect();
+                let all_same = signs.iter().all(|&x| x == signs[0]);
+                (!signs.is_empty() && all_same).then(|| signs[0])
+            };
+            if let (Some(a), Some(b)) = (negative_of(counts[0]), negative_of(counts[1])) {
+                if a != b {
+                    let side = |neg: bool| if neg { "< 0" } else { "> 0" };
+                    let text = format!(
+                        "{first} where {name} {}, {} where {name} {}",
+                        side(a),
+                        count(counts[1]),
+                        side(b),
+                        name = param.name
+                    );
+                    return (text, Some((i, b)));
+                }
+            }
+        }
+    }
+    let rest: Vec<String> = all[1..]
+        .iter()
+        .map(|p| format!("{} at ({})", count(p.solutions), describe(state, &p.point)))
+        .collect();
+    let text = format!(
+        "{first} at ({}), {}",
+        describe(state, &all[0].point),
+        rest.join(", ")
+    );
+    (text, None)
+}
+
+fn describe(state: &StateModel, q: &[Q]) -> String {
+    super::identity::unknown_vars(state)
+        .iter()
+        .map(|&v| format!("{} = {}", state.vars[v].name, q[v]))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
