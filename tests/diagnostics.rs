@@ -146,6 +146,7 @@ fn state_report(name: &str, class: Identifiability, params: Vec<ParamReport>) ->
         combinations: vec![],
         symmetries: vec![],
         suggestion: None,
+        parts: None,
         notes: vec![],
     }
 }

@@ -1039,6 +1039,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         combinations: Vec::new(),
         symmetries: d.symmetries.clone(),
         suggestion: None,
+        parts: d.parts.as_ref().map(|(text, _)| text.clone()),
         notes: d.notes.clone(),
     };
     let budget = fresh_budget(&options.budget);
@@ -1097,7 +1098,24 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             }
         }
     }
-    if d.verdict == Identifiability::Local {
+    if let Some((_, Some((i, rel)))) = d.parts {
+        // The sign that gives the part with one solution, checked by
+        // deciding the state again with it assumed.
+        let v = state.var_index(&VarKind::Param(i));
+        if let (Some(v), Identifiability::Local) = (v, d.verdict) {
+            let mut s = state.clone();
+            s.assumptions.push(Assumption {
+                poly: QPoly::q_var(state.nvars(), v),
+                relation: rel,
+                span: state.params[i].span,
+                implicit: false,
+            });
+            if decide(model, &s, options).verdict == Identifiability::Global {
+                report.suggestion = Some(suggestion(&report.params, &report.params[i], rel));
+            }
+        }
+    }
+    if d.verdict == Identifiability::Local && report.suggestion.is_none() {
         let known = d.solved.as_ref().zip(d.q.as_deref());
         report.suggestion = suggest_sign(
             model,

@@ -101,6 +101,10 @@ pub struct StateReport {
     /// (`x0 -> x0 + s, f0 -> f0 + s*k`), checked exactly for every s.
     pub symmetries: Vec<String>,
     pub suggestion: Option<SuggestedAssumption>,
+    /// Where parts of the region have other counts, the counts by part
+    /// ("2 solutions where q2 < 0, 1 where q2 > 0"); the verdict is that
+    /// of the largest.
+    pub parts: Option<String>,
     /// Why the verdict is `inconclusive` (which limit was hit), or other
     /// caveats (probability bound of the generic point).
     pub notes: Vec<String>,

@@ -123,6 +123,7 @@ fn state_json(s: &StateReport) -> Value {
         "combinations": s.combinations,
         "symmetries": s.symmetries,
         "suggestion": s.suggestion.as_ref().map(|g| json!({"text": g.text, "fixes": g.fixes})),
+        "parts": s.parts,
         "notes": s.notes,
     })
 }
@@ -149,7 +150,9 @@ pub fn text_report(f: &Linted) -> String {
             "  state {}: {} ({}{})",
             s.name,
             s.identifiability.as_str(),
-            count(s.solutions, "solution"),
+            s.parts
+                .clone()
+                .unwrap_or_else(|| count(s.solutions, "solution")),
             if s.exact { "" } else { ", order-limited" }
         );
         for p in &s.params {

@@ -222,6 +222,9 @@ fn state_summary(s: &mut String, r: &StateReport) {
         (c, n) => class_text(c, n),
     };
     let _ = write!(s, "\n\n{class}");
+    if let Some(parts) = &r.parts {
+        let _ = write!(s, ": {parts}");
+    }
     if !r.exact {
         s.push_str(" — order-limited");
     }

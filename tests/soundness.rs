@@ -1,0 +1,155 @@
+//! Issue 12: no wrong verdict at any seed. Each model is one of the ways a
+//! verdict went wrong; its truth is derived by hand in the comment, and the
+//! verdict must be that truth (or honestly inconclusive) for every seed.
+
+use contact_lint::analysis::{FileReport, Identifiability, Options, PairVerdict};
+use contact_lint::diagnostics::collect::collect;
+use contact_lint::diagnostics::config::Config;
+
+fn report(file: &str, seed: u64) -> FileReport {
+    let path = format!("{}/tests/data/soundness/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(path).unwrap();
+    let options = Options {
+        seed,
+        ..Options::default()
+    };
+    collect(&text, &Config::default(), &options)
+        .report
+        .expect("analysed")
+}
+
+fn classes(r: &FileReport, state: &str) -> Vec<(String, Identifiability, Option<u64>)> {
+    let s = r.states.iter().find(|s| s.name == state).unwrap();
+    let mut out = vec![(s.name.clone(), s.identifiability, s.solutions)];
+    out.extend(
+        s.params
+            .iter()
+            .map(|p| (p.name.clone(), p.identifiability, p.values)),
+    );
+    out
+}
+
+const SEEDS: std::ops::RangeInclusive<u64> = 1..=12;
+
+/// y = (a + b) x + a b x^2 fixes {a, b} as a set: two solutions, a <-> b.
+/// A point with a = b (where they coincide) must never give "global".
+#[test]
+fn coinciding_values_are_not_a_global_verdict() {
+    use Identifiability::*;
+    for seed in SEEDS.chain([7]) {
+        let r = report("sum_and_product.contact", seed);
+        assert_eq!(
+            classes(&r, "s"),
+            vec![
+                ("s".into(), Local, Some(2)),
+                ("a".into(), Local, Some(2)),
+                ("b".into(), Local, Some(2))
+            ],
+            "seed {seed}: {:?}",
+            r.states[0].notes
+        );
+    }
+}
+
+/// A vertex v on a line n·x = d + r with |n| = 1, n2 > 0: the output
+/// ry = (d + r - n1 rx - ...)/n2 has slope -n1/n2 in rx, so n1/n2 is
+/// fixed, and with n1^2 + n2^2 = 1 and n2 > 0 the normal is fixed (one
+/// real value each: the other root -n violates n2 > 0); the theta terms
+/// then fix v1, v2; only d + r is fixed, so d and r are unidentifiable.
+#[test]
+fn sign_assumptions_apply_to_an_unidentifiable_state() {
+    use Identifiability::*;
+    for seed in SEEDS {
+        let r = report("unit_normal_split_offset.contact", seed);
+        let got = classes(&r, "ball_on_line");
+        assert_eq!(got[0].1, Unidentifiable, "seed {seed}");
+        for (name, class, values) in &got[1..] {
+            let want = if name == "d" || name == "r" {
+                (Unidentifiable, None)
+            } else {
+                (Global, Some(1))
+            };
+            assert!(
+                (*class, *values) == want || *class == Inconclusive,
+                "seed {seed}: {name} is {class:?} {values:?}, want {want:?}"
+            );
+        }
+    }
+}
+
+/// f = k (x - x0) with k > 0 (state a) and without (state b): b gives every
+/// output of a (same parameters); a gives none of b's with k < 0, half of
+/// b's region. So a is nested in b, for every seed.
+#[test]
+fn a_pair_is_decided_over_the_whole_sign_region() {
+    for seed in SEEDS {
+        let r = report("spring_sign_region.contact", seed);
+        assert_eq!(
+            r.pairs[0].verdict,
+            PairVerdict::Nested {
+                special: "a".into(),
+                general: "b".into()
+            },
+            "seed {seed}: {:?}",
+            r.pairs[0].notes
+        );
+    }
+}
+
+/// The ball's offset d + r against the vertex's d: each reproduces the
+/// other (d = d + r one way; any r > 0 with d = d - r the other), so the
+/// pair is indistinguishable; the map is d -> d + r, which is no
+/// coordinate ±p_j, so no witness may name one (such as `d = -v1`, a
+/// coincidence of values at one point).
+#[test]
+fn witnesses_are_maps_or_name_the_family() {
+    for seed in SEEDS {
+        let r = report("ball_or_vertex_on_line.contact", seed);
+        let pair = &r.pairs[0];
+        assert_eq!(pair.verdict, PairVerdict::Indistinguishable, "seed {seed}");
+        let w = pair.witness.as_deref().unwrap_or("");
+        for (name, value) in w
+            .split(" with ")
+            .nth(1)
+            .unwrap_or("")
+            .split(", ")
+            .filter_map(|kv| kv.split_once(" = "))
+        {
+            // Only the identical reading can be a map here: n, v are the
+            // same in both states, and d is not any single parameter.
+            assert!(
+                value == name || w.contains("identity system"),
+                "seed {seed}: witness {w}"
+            );
+        }
+    }
+}
+
+/// y = -(q1 + q2) u^2 - q1 q2 x u fixes {q1, q2} as a set. With q1 < 0:
+/// where q2 < 0 both orders satisfy it (2 solutions), where q2 > 0 only
+/// one does. The class is that of the largest count: local, 2.
+#[test]
+fn counts_that_differ_between_parts_take_the_largest() {
+    use Identifiability::*;
+    for seed in SEEDS {
+        let r = report("swapped_roots_sign.contact", seed);
+        let s = &r.states[0];
+        assert_eq!(
+            classes(&r, "s"),
+            vec![
+                ("s".into(), Local, Some(2)),
+                ("q1".into(), Local, Some(2)),
+                ("q2".into(), Local, Some(2))
+            ],
+            "seed {seed}: {:?}",
+            s.notes
+        );
+        assert_eq!(
+            s.parts.as_deref(),
+            Some("2 solutions where q2 < 0, 1 where q2 > 0"),
+            "seed {seed}"
+        );
+        let fix = s.suggestion.as_ref().expect("a checked fix");
+        assert_eq!(fix.text, "assume q2 > 0", "seed {seed}");
+    }
+}
