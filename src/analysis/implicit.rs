@@ -166,12 +166,7 @@ fn derive_all(model: &Model, state: &StateModel, order: u32) -> Option<Derived> 
     let jets = Jets::new(state, &outs, ni, order);
     let total = jets.total;
     let lift = |p: &QPoly| p.rename_vars(&(0..n).collect::<Vec<_>>(), total);
-    let fs: Vec<QPoly> = state
-        .equations
-        .iter()
-        .filter(|e| e.kind == EquationKind::Sensor)
-        .map(|e| lift(&e.poly))
-        .collect();
+    let fs: Vec<QPoly> = sensor_equations(state).iter().map(lift).collect();
     // D^α F for every α, built from a parent by one derivative.
     let mut derived: HashMap<Vec<u32>, Vec<QPoly>> = HashMap::new();
     for a in &jets.alphas {
@@ -180,13 +175,13 @@ fn derive_all(model: &Model, state: &StateModel, order: u32) -> Option<Derived> 
             Some(j) => {
                 let mut parent = a.clone();
                 parent[j] -= 1;
-                match inputs[j] {
-                    Some(u) => derived[&parent]
-                        .iter()
-                        .map(|f| jets.derive(state, f, u))
-                        .collect(),
+                // `jets.alphas` lists parents before children (by degree).
+                match (inputs.get(j).copied().flatten(), derived.get(&parent)) {
+                    (Some(u), Some(parent)) => {
+                        parent.iter().map(|f| jets.derive(state, f, u)).collect()
+                    }
                     // An input absent from this state: derivatives vanish.
-                    None => vec![QPoly::zero(total); fs.len()],
+                    _ => vec![QPoly::zero(total); fs.len()],
                 }
             }
         };
@@ -278,7 +273,7 @@ fn jet_values(state: &StateModel, d: &Derived, q: &[Q], point: &[Q]) -> Option<V
             mat.push(row);
             rhs.push(-rest);
         }
-        let sol = solve_linear(mat, rhs)?;
+        let sol = solve_linear(mat, rhs, unknown.len())?;
         for (u, s) in unknown.iter().zip(sol) {
             values[*u] = Some(s);
         }
@@ -403,7 +398,7 @@ fn assemble(
         .iter()
         .map(|f| outs.iter().map(|&y| subst(&f.derivative(y))).collect())
         .collect();
-    push_nonzero(&mut nonzero, determinant(&jac, width));
+    push_nonzero(&mut nonzero, full_rank_condition(&jac, width));
     let nz = nonzero.len();
     let nn = width + nz;
     let map: Vec<usize> = (0..width).map(|i| if i < k { i } else { i + nz }).collect();
@@ -523,7 +518,7 @@ pub fn implicit_family(
                 .collect()
         })
         .collect();
-    let det = determinant(&jac, width);
+    let det = full_rank_condition(&jac, width);
     let zq = QPoly::q_var(width, width - 1);
     constraints.push(zq.mul(&det).sub(&QPoly::from_i64(width, 1)));
     // Into the family's ring: the z's sit between the unknowns and the
@@ -569,6 +564,70 @@ pub fn implicit_family(
     Some((family, at))
 }
 
+/// The state's sensor equations F, each once: a constraint written twice
+/// (or a multiple of another) adds no information, and a square ∂F/∂y
+/// keeps the jets' linear systems square.
+fn sensor_equations(state: &StateModel) -> Vec<QPoly> {
+    let mut seen: Vec<QPoly> = Vec::new();
+    let mut out = Vec::new();
+    for e in state
+        .equations
+        .iter()
+        .filter(|e| e.kind == EquationKind::Sensor)
+    {
+        let key = e.poly.primitive();
+        if !seen.contains(&key) {
+            seen.push(key);
+            out.push(e.poly.clone());
+        }
+    }
+    out
+}
+
+/// A polynomial that vanishes exactly at the real points where the
+/// Jacobian `a` (one row per equation, one column per output) has rank
+/// below its column count: the determinant when `a` is square, else the
+/// sum of the squares of its maximal minors (more equations than outputs,
+/// e.g. `y^2 = a*x` beside `y^2 = 2*a*x`). Zero when there are fewer rows
+/// than columns (lowering rejects such states as `output-not-determined`).
+fn full_rank_condition(a: &[Vec<QPoly>], n: usize) -> QPoly {
+    let cols = a.first().map_or(0, Vec::len);
+    if a.len() == cols {
+        return determinant(a, n);
+    }
+    if a.len() < cols || a.iter().any(|r| r.len() != cols) {
+        return QPoly::zero(n);
+    }
+    let mut acc = QPoly::zero(n);
+    for rows in subsets(a.len(), cols) {
+        let minor: Vec<Vec<QPoly>> = rows.iter().map(|&r| a[r].clone()).collect();
+        let d = determinant(&minor, n);
+        acc = acc.add(&d.mul(&d));
+    }
+    acc
+}
+
+/// The `k`-element subsets of `0..n`, each increasing.
+fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
+    let mut out = Vec::new();
+    let mut pick: Vec<usize> = (0..k).collect();
+    if k > n {
+        return out;
+    }
+    loop {
+        out.push(pick.clone());
+        // The last position that can still move right.
+        let Some(i) = (0..k).rev().find(|&i| pick[i] < n - k + i) else {
+            return out;
+        };
+        pick[i] += 1;
+        for j in i + 1..k {
+            pick[j] = pick[j - 1] + 1;
+        }
+    }
+}
+
+/// The determinant of a square matrix (the caller checks the shape).
 fn determinant(a: &[Vec<QPoly>], n: usize) -> QPoly {
     match a.len() {
         0 => QPoly::from_i64(n, 1),
@@ -594,15 +653,20 @@ fn determinant(a: &[Vec<QPoly>], n: usize) -> QPoly {
     }
 }
 
-/// Solves a square linear system over Q; `None` if singular.
-fn solve_linear(mut a: Vec<Vec<Q>>, mut b: Vec<Q>) -> Option<Vec<Q>> {
-    let n = b.len();
-    for col in 0..n {
-        let piv = (col..n).find(|&r| !a[r][col].is_zero())?;
+/// Solves a linear system over Q with at least as many equations as
+/// unknowns (`a` is rows x `width`); `None` when its rank is below the
+/// number of unknowns or the extra equations are inconsistent.
+fn solve_linear(mut a: Vec<Vec<Q>>, mut b: Vec<Q>, width: usize) -> Option<Vec<Q>> {
+    let rows = b.len();
+    if a.len() != rows || rows < width || a.iter().any(|r| r.len() != width) {
+        return None;
+    }
+    for col in 0..width {
+        let piv = (col..rows).find(|&r| !a[r][col].is_zero())?;
         a.swap(col, piv);
         b.swap(col, piv);
         let inv = Q::one() / &a[col][col];
-        for r in 0..n {
+        for r in 0..rows {
             if r == col || a[r][col].is_zero() {
                 continue;
             }
@@ -615,7 +679,11 @@ fn solve_linear(mut a: Vec<Vec<Q>>, mut b: Vec<Q>) -> Option<Vec<Q>> {
             b[r] -= t;
         }
     }
-    Some((0..n).map(|i| &b[i] / &a[i][i]).collect())
+    // Rows past the pivots are all zero now: their right sides must be too.
+    if b[width..].iter().any(|x| !x.is_zero()) {
+        return None;
+    }
+    Some((0..width).map(|i| &b[i] / &a[i][i]).collect())
 }
 
 /// A generic point (q, u0, y0) of the state drawn jointly: H(q) = 0,
@@ -632,12 +700,7 @@ pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option
     let fixed: Vec<Option<Q>> = (0..n)
         .map(|v| if unknown[v] { None } else { Some(Q::zero()) })
         .collect();
-    let sensor: Vec<QPoly> = state
-        .equations
-        .iter()
-        .filter(|e| e.kind == EquationKind::Sensor)
-        .map(|e| e.poly.clone())
-        .collect();
+    let sensor = sensor_equations(state);
     let jac: Vec<Vec<QPoly>> = sensor
         .iter()
         .map(|f| outs.iter().map(|&y| f.derivative(y)).collect())
@@ -650,6 +713,6 @@ pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option
         }
     }
     let mut conds = Conditions::of_state(state);
-    conds.nonzero.push(determinant(&jac, n));
+    conds.nonzero.push(full_rank_condition(&jac, n));
     find_point(&eqs, &conds, &unknown, &fixed, rng, 40)
 }
