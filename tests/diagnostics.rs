@@ -147,6 +147,7 @@ fn state_report(name: &str, class: Identifiability, params: Vec<ParamReport>) ->
         symmetries: vec![],
         suggestion: None,
         notes: vec![],
+        internal_error: None,
     }
 }
 
@@ -185,6 +186,7 @@ fn report() -> FileReport {
             verdict: PairVerdict::Indistinguishable,
             witness: None,
             notes: vec![],
+            internal_error: None,
         }],
     }
 }
@@ -333,6 +335,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
         verdict: PairVerdict::Inconclusive,
         witness: None,
         notes: vec!["time limit of 10000 ms exceeded".into()],
+        internal_error: None,
     });
     let mut s = state_report("edge_on_vertex", Identifiability::Inconclusive, vec![]);
     s.notes = vec!["limit of 1000 critical pairs exceeded".into()];

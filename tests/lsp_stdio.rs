@@ -41,7 +41,16 @@ fn read_message(r: &mut impl BufRead) -> Option<Value> {
 
 impl Server {
     fn start() -> Server {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_contact-lint"))
+        Server::start_with(&[])
+    }
+
+    fn start_with(env: &[(&str, &str)]) -> Server {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_contact-lint"));
+        cmd.env_remove("CONTACT_LINT_TEST_PANIC");
+        for (k, v) in env {
+            cmd.env(k, v);
+        }
+        let mut child = cmd
             .arg("lsp")
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
@@ -158,6 +167,51 @@ fn a_session_over_stdio() {
     s.notify("exit", Value::Null);
     let status = s.child.wait().expect("the server exits");
     assert!(status.success(), "{status}");
+}
+
+/// A panic in one state's analysis (forced by the debug-build hook) is an
+/// `internal-error` diagnostic plus a log message; the other state is
+/// still analysed and the server goes on answering.
+#[test]
+fn a_panic_in_the_analysis_is_a_diagnostic_and_a_log_message() {
+    let mut s = Server::start_with(&[("CONTACT_LINT_TEST_PANIC", "broken")]);
+    s.request(
+        "initialize",
+        json!({"processId": null, "rootUri": null, "capabilities": {}}),
+    );
+    s.notify("initialized", json!({}));
+    let text = "sensor x, f\ninput x\noutput f\nstate broken {\n    param k\n    constraint f = k*x\n}\nstate fine {\n    param k, c\n    constraint f = k*x + c*x\n}\n";
+    let uri = "file:///tmp/stdio/panic.contact";
+    s.notify(
+        "textDocument/didOpen",
+        json!({"textDocument": {"uri": uri, "languageId": "contact", "version": 1, "text": text}}),
+    );
+    let log = s.wait(|m| m["method"] == "window/logMessage");
+    assert_eq!(log["params"]["type"], 1, "an error: {log}");
+    let message = log["params"]["message"].as_str().unwrap();
+    assert!(message.contains("state broken"), "{message}");
+    let published = s.wait(|m| {
+        m["method"] == "textDocument/publishDiagnostics"
+            && m["params"]["diagnostics"].as_array().is_some_and(|d| {
+                d.iter().any(|d| d["code"] == "internal-error")
+                    && d.iter().any(|d| d["code"] == "unidentifiable-param")
+            })
+    });
+    let diags = published["params"]["diagnostics"].as_array().unwrap();
+    let internal = diags
+        .iter()
+        .find(|d| d["code"] == "internal-error")
+        .unwrap();
+    assert_eq!(internal["range"]["start"]["line"], 3);
+    assert_eq!(internal["severity"], 1);
+    let hover = s.request(
+        "textDocument/hover",
+        json!({"textDocument": {"uri": uri}, "position": {"line": 8, "character": 12}}),
+    );
+    assert!(hover.get("result").is_some(), "{hover}");
+    s.request("shutdown", Value::Null);
+    s.notify("exit", Value::Null);
+    assert!(s.child.wait().expect("the server exits").success());
 }
 
 /// Frames the server cannot decode are answered with JSON-RPC errors and

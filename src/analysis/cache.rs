@@ -63,8 +63,9 @@ impl Cache {
         }
         self.misses.fetch_add(1, Ordering::Relaxed);
         // Computed outside the lock so other states proceed in parallel.
-        let r = super::identifiability::state_report(model, s, options);
-        if !was_interrupted(&r.notes) {
+        let r = super::guard::state_report(model, s, options);
+        // A caught panic is not kept: it is a bug to see again, not a verdict.
+        if !was_interrupted(&r.notes) && r.internal_error.is_none() {
             self.states.lock().unwrap().insert(key, r.clone());
         }
         r
@@ -85,8 +86,8 @@ impl Cache {
             return r.clone();
         }
         self.misses.fetch_add(1, Ordering::Relaxed);
-        let r = super::distinguish::pair_report(model, a, b, options);
-        if !was_interrupted(&r.notes) {
+        let r = super::guard::pair_report(model, a, b, options);
+        if !was_interrupted(&r.notes) && r.internal_error.is_none() {
             self.pairs.lock().unwrap().insert(key, r.clone());
         }
         r

@@ -642,5 +642,6 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         exact: !uses_limited,
         generic_point_verified,
         notes,
+        internal_error: None,
     }
 }

@@ -927,6 +927,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         symmetries: d.symmetries.clone(),
         suggestion: None,
         notes: d.notes.clone(),
+        internal_error: None,
     };
     let budget = fresh_budget(&options.budget);
     let form = super::io_form::input_output_form_within(model, state, &budget);

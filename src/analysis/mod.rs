@@ -21,6 +21,7 @@ pub mod distinguish;
 pub mod export;
 pub mod generic;
 pub mod genericity;
+pub mod guard;
 pub mod identifiability;
 pub mod identity;
 pub mod implicit;
@@ -70,8 +71,8 @@ pub fn fresh_budget(b: &Budget) -> Budget {
 pub fn analyze(model: &Model, options: &Options) -> FileReport {
     analyze_with(
         model,
-        |s| identifiability::state_report(model, s, options),
-        |a, b| distinguish::pair_report(model, a, b, options),
+        |s| guard::state_report(model, s, options),
+        |a, b| guard::pair_report(model, a, b, options),
     )
 }
 

@@ -104,6 +104,9 @@ pub struct StateReport {
     /// Why the verdict is `inconclusive` (which limit was hit), or other
     /// caveats (probability bound of the generic point).
     pub notes: Vec<String>,
+    /// The analysis panicked (a bug): the panic's message. The verdict is
+    /// then `inconclusive` (see `guard`).
+    pub internal_error: Option<String>,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -140,6 +143,8 @@ pub struct PairReport {
     /// decided the verdict.
     pub generic_point_verified: Option<bool>,
     pub notes: Vec<String>,
+    /// The analysis panicked (a bug): the panic's message.
+    pub internal_error: Option<String>,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Default)]

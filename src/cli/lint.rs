@@ -43,9 +43,11 @@ impl Session {
         configs.chain(files).collect()
     }
 
-    /// 2 for an unreadable input, 1 for an error diagnostic, else 0.
+    /// 2 for an unreadable input or an internal error, 1 for an error
+    /// diagnostic, else 0.
     pub fn exit_code(&self) -> i32 {
-        if !self.failures.is_empty() {
+        let internal = self.files.iter().any(|f| f.collected.has_internal_errors());
+        if !self.failures.is_empty() || internal {
             2
         } else if self
             .outputs()

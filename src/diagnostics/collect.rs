@@ -28,6 +28,15 @@ pub struct Collected {
 }
 
 impl Collected {
+    /// Whether the analysis of a state or pair panicked (see
+    /// `analysis::guard`): a failure of the tool, not a finding.
+    pub fn has_internal_errors(&self) -> bool {
+        self.report.as_ref().is_some_and(|r| {
+            r.states.iter().any(|s| s.internal_error.is_some())
+                || r.pairs.iter().any(|p| p.internal_error.is_some())
+        })
+    }
+
     pub fn has_errors(&self) -> bool {
         self.diagnostics
             .iter()

@@ -55,6 +55,14 @@ pub fn from_report(
             );
         }
         let witness = (!help.is_empty()).then(|| help.join("\n"));
+        if let Some(message) = &pr.internal_error {
+            out.push(
+                internal_error(sa.name_span, format!("pair {a}, {b}"), message)
+                    .with_label(sb.name_span, format!("{b} declared here"))
+                    .in_state(a.clone()),
+            );
+            continue;
+        }
         match &pr.verdict {
             PairVerdict::Distinguishable => {}
             PairVerdict::Indistinguishable => {
@@ -112,6 +120,16 @@ pub fn from_report(
     out
 }
 
+/// A panic in the analysis of `what` (a bug, caught by `analysis::guard`).
+fn internal_error(span: Span, what: String, message: &str) -> Diagnostic {
+    Diagnostic::new(
+        "internal-error",
+        span,
+        format!("internal error while analysing {what}: {message}"),
+    )
+    .with_help("this is a bug in contact-lint; the rest of the file was still analysed. Please report it with this file")
+}
+
 fn find_state<'m>(model: &'m Model, name: &str) -> Option<&'m StateModel> {
     model.states.iter().find(|s| s.name == name)
 }
@@ -124,6 +142,12 @@ fn state_diagnostics(
     out: &mut Vec<Diagnostic>,
 ) {
     let name = &sr.name;
+    if let Some(message) = &sr.internal_error {
+        out.push(
+            internal_error(sm.name_span, format!("state {name}"), message).in_state(name.clone()),
+        );
+        return;
+    }
     match sr.identifiability {
         Identifiability::Inconsistent => {
             let mut d = Diagnostic::new(

@@ -306,6 +306,25 @@ Example (a large system that may exceed the default time limit):
 ",
     },
     Rule {
+        name: "internal-error",
+        default_severity: Error,
+        summary: "the analysis of a state or a pair failed with a bug in contact-lint",
+        explanation: "\
+The analysis of this state (or pair of states) stopped on an internal
+error: a bug in contact-lint, not in the model. Nothing is concluded for it;
+the other states and pairs of the file are still analysed. The command line
+exits with code 2. Please report the bug with the file (or the smallest part
+of it that still shows the diagnostic).
+
+Example (any state can hit it; the message names the state and the cause):
+
+    state s {
+        param a
+        constraint y^2 = a*x
+    }
+",
+    },
+    Rule {
         name: "unknown-rule",
         default_severity: Warning,
         summary: "an `allow(...)` comment names a rule that does not exist",

@@ -204,6 +204,10 @@ impl Inner {
                 break;
             }
             if let Ok(Some(report)) = report {
+                if let Some(message) = &report.internal_error {
+                    self.log_internal_error(&uri, &format!("state {}", report.name), message)
+                        .await;
+                }
                 if !self.store(&uri, version, |r| r.states.push(report)) {
                     break;
                 }
@@ -226,6 +230,12 @@ impl Inner {
             })
             .await;
             if let (false, Ok(pairs)) = (cancel.load(Ordering::Relaxed), pairs) {
+                for p in &pairs {
+                    if let Some(message) = &p.internal_error {
+                        let what = format!("pair {}, {}", p.states[0], p.states[1]);
+                        self.log_internal_error(&uri, &what, message).await;
+                    }
+                }
                 self.store(&uri, version, |r| r.pairs = pairs);
             }
         }
@@ -238,6 +248,20 @@ impl Inner {
         self.store(&uri, version, |r| r.done = true);
         self.publish(&uri, version).await;
         self.finished(&uri, version, before).await;
+    }
+
+    /// A caught panic (see `analysis::guard`) goes to the client's log as
+    /// well as into an `internal-error` diagnostic.
+    async fn log_internal_error(&self, uri: &Uri, what: &str, message: &str) {
+        self.client
+            .log_message(
+                tower_lsp_server::ls_types::MessageType::ERROR,
+                format!(
+                    "contact-lint: internal error while analysing {what} in {}: {message}",
+                    uri.as_str()
+                ),
+            )
+            .await;
     }
 
     async fn begin_progress(
