@@ -286,7 +286,12 @@ pub fn assume_fix(line: &str, sm: &StateModel, file: &ast::File, text: &str) -> 
     let close_lc = index.line_col(text, close.start, crate::syntax::ColumnUnit::Byte);
     let line_range = index.line_range(text, close_lc.line as usize)?;
     let before_close = &text[line_range.start..close.start];
-    let newline = if text.contains("\r\n") { "\r\n" } else { "\n" };
+    // The file's own line ending (LF, CRLF or a lone CR, see `LineIndex`).
+    let newline = match text.find(['\r', '\n']).map(|i| &text[i..]) {
+        Some(rest) if rest.starts_with("\r\n") => "\r\n",
+        Some(rest) if rest.starts_with('\r') => "\r",
+        _ => "\n",
+    };
     let edit = if before_close.trim().is_empty() {
         // `}` starts its line: insert a whole line before it.
         let indent = member_indent(decl, text, &index).unwrap_or_else(|| "    ".to_string());

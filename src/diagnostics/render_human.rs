@@ -44,7 +44,7 @@ pub fn summary_line(counts: Counts, files: usize) -> String {
 }
 
 /// The text with tabs expanded (to the next multiple of 4 columns) and CRLF
-/// turned into LF, so miette's underlines line up; offsets map across.
+/// and lone CR turned into LF, so miette's underlines line up; offsets map across.
 pub struct Normalized {
     pub text: String,
     /// (old offset, new offset) just after each change, increasing.
@@ -75,11 +75,11 @@ impl Normalized {
                 '\r' if chars.peek().is_some_and(|(_, n)| *n == '\n') => {
                     shifts.push((i + 1, out.len()));
                 }
-                // A lone CR is no line break for `LineIndex`: keep it off
-                // miette's line count too.
+                // A lone CR ends a line for `LineIndex` (and LSP clients):
+                // miette counts LF only, so it becomes one.
                 '\r' => {
-                    out.push(' ');
-                    column += 1;
+                    out.push('\n');
+                    column = 0;
                 }
                 '\n' => {
                     out.push('\n');

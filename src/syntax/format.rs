@@ -32,7 +32,9 @@ pub fn format(text: &str) -> Option<String> {
     let mut prev_end = 0usize;
     for (i, &(token, span)) in tokens.iter().enumerate() {
         let gap = &text[prev_end..span.start];
-        let newlines = gap.matches('\n').count();
+        // LF, CRLF and a lone CR each end a line (as in `LineIndex`).
+        let newlines =
+            gap.matches('\n').count() + gap.matches('\r').count() - gap.matches("\r\n").count();
         prev_end = span.end;
         let word = &text[span.range()];
         if token == Token::Comment {

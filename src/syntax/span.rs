@@ -54,8 +54,9 @@ pub enum ColumnUnit {
 }
 
 /// Line starts of a text, for offset <-> line/column conversion.
-/// A line ends at `\n`; a `\r` before it belongs to the line ending, not to
-/// the line's columns (CRLF files report the same columns as LF ones).
+/// A line ends at `\n`, `\r\n` or a lone `\r`, as in the LSP
+/// specification, so the CLI and editors agree on positions; the `\r` of
+/// a CRLF belongs to the line ending, not to the line's columns.
 #[derive(Clone, Debug)]
 pub struct LineIndex {
     starts: Vec<usize>,
@@ -65,8 +66,10 @@ pub struct LineIndex {
 impl LineIndex {
     pub fn new(text: &str) -> Self {
         let mut starts = vec![0];
-        for (i, b) in text.bytes().enumerate() {
-            if b == b'\n' {
+        let bytes = text.as_bytes();
+        for (i, &b) in bytes.iter().enumerate() {
+            let lone_cr = b == b'\r' && bytes.get(i + 1) != Some(&b'\n');
+            if b == b'\n' || lone_cr {
                 starts.push(i + 1);
             }
         }
@@ -167,6 +170,21 @@ mod tests {
         assert_eq!(
             idx.line_col(text, 3, ColumnUnit::Char),
             LineCol { line: 0, col: 2 }
+        );
+        // A lone CR ends a line, as for LSP clients.
+        let cr = "a\rbc\r\rd\r\ne";
+        let idx = LineIndex::new(cr);
+        assert_eq!(idx.line_count(), 5);
+        let at = |c: char| idx.line_col(cr, cr.find(c).unwrap(), ColumnUnit::Char);
+        assert_eq!(at('c'), LineCol { line: 1, col: 1 });
+        assert_eq!(at('d'), LineCol { line: 3, col: 0 });
+        assert_eq!(at('e'), LineCol { line: 4, col: 0 });
+        assert_eq!(idx.line_range(cr, 1), Some(2..4));
+        assert_eq!(idx.line_range(cr, 2), Some(5..5));
+        assert_eq!(idx.line_range(cr, 3), Some(6..7));
+        assert_eq!(
+            idx.offset(cr, LineCol { line: 3, col: 9 }, ColumnUnit::Char),
+            7
         );
         // Past the end of a line or the file clamps.
         assert_eq!(
