@@ -120,6 +120,7 @@ fn model() -> Model {
             state_model("edge_on_vertex", &["q1", "q2", "q5"]),
         ],
         skipped: vec![],
+        point_names: vec![],
     }
 }
 

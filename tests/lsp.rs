@@ -828,3 +828,32 @@ async fn a_parameter_hover_names_the_translations_that_move_it() {
     let k = hover(c.request("textDocument/hover", on(col)).await.unwrap());
     assert!(!k.contains("outputs unchanged along"), "{k}");
 }
+
+/// The hover of an output shows the Taylor coefficients with the same
+/// expansion-point names as the CLI: `x_0` where a parameter is `x0`.
+#[tokio::test]
+async fn the_output_hover_names_the_expansion_point_apart_from_parameters() {
+    const URI: &str = "file:///tmp/spring/clash.contact";
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/spring_contact.contact"
+    ))
+    .unwrap();
+    let mut c = Client::new();
+    c.initialize_with(json!({}), json!({"analysisEvents": true}))
+        .await;
+    c.open(URI, 1, &text).await;
+    c.analysis_finished(1).await;
+    // `output f` on line 3.
+    let (line, col) = find(&text, "output f", 0);
+    let hover = c
+        .request("textDocument/hover", doc_position(URI, line, col + 7))
+        .await
+        .unwrap();
+    let value = hover["contents"]["value"]
+        .as_str()
+        .unwrap_or("")
+        .to_string();
+    assert!(value.contains("k*x_0"), "{value}");
+    assert!(!value.contains("k*x0 + k*x0"), "{value}");
+}

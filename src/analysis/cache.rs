@@ -25,13 +25,15 @@ pub struct CacheStats {
     pub misses: u64,
 }
 
-/// Everything a state's verdict depends on: its lowered form and the
-/// file's inputs and outputs.
+/// Everything a state's report depends on: its lowered form, the file's
+/// inputs and outputs, and the names of their expansion points (in the
+/// Taylor coefficients' text).
 fn state_key(model: &Model, s: &StateModel) -> String {
     format!(
-        "in [{}] out [{}] {}",
+        "in [{}] out [{}] at [{}] {}",
         model.inputs.join(","),
         model.outputs.join(","),
+        model.point_names.join(","),
         s.canonical_key()
     )
 }

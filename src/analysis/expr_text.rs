@@ -24,37 +24,39 @@ pub struct Names {
 impl Names {
     /// The state's own names: `theta`, `cos(theta)`, `ry`.
     pub fn plain(model: &Model, state: &StateModel) -> Self {
-        Self::build(model, state, "")
+        Self::build(model, state, false)
     }
 
     /// Names at the expansion point: `theta0`, `cos(theta0)`, and `ry0` for
-    /// the value of an output (implicit forms).
+    /// the value of an output (implicit forms), or another name where that
+    /// one is taken in the file (`Model::point_name`).
     pub fn at_point(model: &Model, state: &StateModel) -> Self {
-        Self::build(model, state, "0")
+        Self::build(model, state, true)
     }
 
-    fn build(model: &Model, state: &StateModel, suffix: &str) -> Self {
-        fn base(model: &Model, state: &StateModel, v: usize, suffix: &str) -> String {
+    fn build(model: &Model, state: &StateModel, at_point: bool) -> Self {
+        fn base(model: &Model, state: &StateModel, v: usize, at_point: bool) -> String {
             let var = &state.vars[v];
+            let sensor = |n: &String| {
+                if at_point {
+                    model.point_name(n)
+                } else {
+                    n.clone()
+                }
+            };
             match var.kind {
                 VarKind::Param(i) => state
                     .params
                     .get(i)
                     .map_or_else(|| var.name.clone(), |p| p.name.clone()),
-                VarKind::Input(i) => {
-                    let n = model.inputs.get(i).unwrap_or(&var.name);
-                    format!("{n}{suffix}")
-                }
-                VarKind::Output(i) => {
-                    let n = model.outputs.get(i).unwrap_or(&var.name);
-                    format!("{n}{suffix}")
-                }
-                VarKind::Cos(x) => format!("cos({})", base(model, state, x, suffix)),
-                VarKind::Sin(x) => format!("sin({})", base(model, state, x, suffix)),
+                VarKind::Input(i) => sensor(model.inputs.get(i).unwrap_or(&var.name)),
+                VarKind::Output(i) => sensor(model.outputs.get(i).unwrap_or(&var.name)),
+                VarKind::Cos(x) => format!("cos({})", base(model, state, x, at_point)),
+                VarKind::Sin(x) => format!("sin({})", base(model, state, x, at_point)),
             }
         }
         let names = (0..state.vars.len())
-            .map(|v| base(model, state, v, suffix))
+            .map(|v| base(model, state, v, at_point))
             .collect();
         let is_param = state
             .vars

@@ -16,6 +16,41 @@ pub struct Model {
     pub states: Vec<StateModel>,
     /// Names of states left out because of errors in them.
     pub skipped: Vec<String>,
+    /// The name of each sensor's value at the expansion point (`theta0`),
+    /// parallel to `sensors`, chosen to clash with no name of the file
+    /// (see `point_names`); empty in hand-built models.
+    pub point_names: Vec<String>,
+}
+
+impl Model {
+    /// The name of sensor `sensor`'s value at the expansion point.
+    pub fn point_name(&self, sensor: &str) -> String {
+        self.sensors
+            .iter()
+            .position(|s| s == sensor)
+            .and_then(|k| self.point_names.get(k))
+            .cloned()
+            .unwrap_or_else(|| format!("{sensor}0"))
+    }
+}
+
+/// Expansion-point names for `sensors`: `x0` where that names nothing in
+/// the file (`taken`), else `x_0`, `x00`, `x_00`, ...: a parameter `x0`
+/// beside the point of sensor `x` would make `k*x0 - k*x0` read as zero.
+/// Each name also differs from those chosen before it.
+pub fn point_names(sensors: &[String], taken: &std::collections::BTreeSet<String>) -> Vec<String> {
+    let mut chosen: Vec<String> = Vec::new();
+    for s in sensors {
+        let name = (1..)
+            .flat_map(|zeros| {
+                let z = "0".repeat(zeros);
+                [format!("{s}{z}"), format!("{s}_{z}")]
+            })
+            .find(|n| !taken.contains(n) && !chosen.contains(n))
+            .unwrap_or_else(|| format!("{s}0"));
+        chosen.push(name);
+    }
+    chosen
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]

@@ -108,6 +108,7 @@ fn check_on_this_thread(file: &ast::File) -> Checked {
             .collect(),
         ..Model::default()
     };
+    model.point_names = lowered::point_names(&model.sensors, &declared_names(file));
     for (state, plan) in g.states.iter().zip(&plans) {
         let duplicate_state = g.duplicated.contains(state.name.name.as_str());
         // A state with errors is still lowered, for the problems only the
@@ -124,4 +125,36 @@ fn check_on_this_thread(file: &ast::File) -> Checked {
     issues.retain(|i| seen.insert((i.rule, i.span, i.message.clone())));
     issues.sort_by_key(|i| (i.span.start, i.span.end, i.rule));
     Checked { model, issues }
+}
+
+/// Every name declared in the file: sensors, consts, lets, states and the
+/// parameters and lets of every state (display names must avoid them all).
+fn declared_names(file: &ast::File) -> std::collections::BTreeSet<String> {
+    let mut names = std::collections::BTreeSet::new();
+    for item in &file.items {
+        match item {
+            ast::Item::Names(n) => names.extend(n.names.iter().map(|i| i.name.clone())),
+            ast::Item::Const(c) => {
+                names.insert(c.name.name.clone());
+            }
+            ast::Item::Let(l) => {
+                names.insert(l.name.name.clone());
+            }
+            ast::Item::State(s) => {
+                names.insert(s.name.name.clone());
+                for m in &s.members {
+                    match m {
+                        ast::Member::Param(n) => {
+                            names.extend(n.names.iter().map(|i| i.name.clone()))
+                        }
+                        ast::Member::Let(l) => {
+                            names.insert(l.name.name.clone());
+                        }
+                        _ => {}
+                    }
+                }
+            }
+        }
+    }
+    names
 }

@@ -137,6 +137,7 @@ pub fn model(inputs: &[&str], outputs: &[&str]) -> Model {
         outputs: outputs.iter().map(|s| s.to_string()).collect(),
         states: vec![],
         skipped: vec![],
+        point_names: vec![],
     }
 }
 
