@@ -55,7 +55,106 @@ pub fn front_end(text: &str) -> (Parse, Checked, Vec<Diagnostic>) {
         .map(convert::from_syntax_error)
         .collect();
     diagnostics.extend(checked.issues.iter().map(convert::from_issue));
+    drop_follow_on(&parse, text, &mut diagnostics);
     (parse, checked, diagnostics)
+}
+
+/// Drops `unused-param` and `unused-sensor` for a name that occurs in a
+/// part of the file the parser could not read (the name may well be used
+/// there): an identifier token that is no identifier of the tree. A
+/// parameter counts only within its state.
+pub fn drop_follow_on(parse: &Parse, text: &str, diagnostics: &mut Vec<Diagnostic>) {
+    if parse.errors.is_empty() {
+        return;
+    }
+    let mut parsed = std::collections::HashSet::new();
+    idents_of_file(&parse.file, &mut |span| {
+        parsed.insert(span);
+    });
+    let orphans: Vec<(Span, &str)> = syntax::lexer::lex(text)
+        .into_iter()
+        .filter(|(t, span)| *t == syntax::lexer::Token::Ident && !parsed.contains(span))
+        .filter_map(|(_, span)| Some((span, text.get(span.range())?)))
+        .collect();
+    let state_span = |name: &str| {
+        parse.file.items.iter().find_map(|i| match i {
+            syntax::ast::Item::State(s) if s.name.name == name => Some(s.span),
+            _ => None,
+        })
+    };
+    diagnostics.retain(|d| {
+        let Some(name) = text.get(d.span.range()) else {
+            return true;
+        };
+        let within = match (d.rule, &d.state) {
+            ("unused-sensor", _) => None,
+            ("unused-param", Some(state)) => match state_span(state) {
+                Some(span) => Some(span),
+                None => return true,
+            },
+            _ => return true,
+        };
+        !orphans.iter().any(|(span, word)| {
+            *word == name && within.is_none_or(|w| w.start <= span.start && span.end <= w.end)
+        })
+    });
+}
+
+/// Calls `f` with the span of every identifier in the tree.
+fn idents_of_file(file: &syntax::ast::File, f: &mut dyn FnMut(Span)) {
+    use syntax::ast::{Item, Member};
+    for item in &file.items {
+        match item {
+            Item::Names(n) => n.names.iter().for_each(|i| f(i.span)),
+            Item::Const(c) => {
+                f(c.name.span);
+                idents_of_expr(&c.value, f);
+            }
+            Item::Let(l) => {
+                f(l.name.span);
+                idents_of_expr(&l.value, f);
+            }
+            Item::State(s) => {
+                f(s.name.span);
+                for m in &s.members {
+                    match m {
+                        Member::Param(n) => n.names.iter().for_each(|i| f(i.span)),
+                        Member::Let(l) => {
+                            f(l.name.span);
+                            idents_of_expr(&l.value, f);
+                        }
+                        Member::Constraint(c) => {
+                            idents_of_expr(&c.lhs, f);
+                            idents_of_expr(&c.rhs, f);
+                        }
+                        Member::Assume(a) => idents_of_expr(&a.expr, f),
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn idents_of_expr(e: &syntax::ast::Expr, f: &mut dyn FnMut(Span)) {
+    use syntax::ast::ExprKind;
+    // An explicit stack: trees are at most a few hundred deep (see
+    // `syntax::parse`), but no recursion is needed to walk them.
+    let mut stack = vec![e];
+    while let Some(e) = stack.pop() {
+        match &e.kind {
+            ExprKind::Name(i) => f(i.span),
+            ExprKind::Call { func, arg } => {
+                f(func.span);
+                stack.push(arg);
+            }
+            ExprKind::Neg(x) | ExprKind::Paren(x) => stack.push(x),
+            ExprKind::Binary { lhs, rhs, .. } => {
+                stack.push(lhs);
+                stack.push(rhs);
+            }
+            ExprKind::Number(_) | ExprKind::Error => {}
+        }
+    }
 }
 
 /// The part of the model fit for analysis: `None` if an error outside every

@@ -10,8 +10,8 @@ use crate::diagnostics::collect;
 use crate::diagnostics::convert;
 use crate::diagnostics::suppress::Suppressions;
 use crate::diagnostics::{Config, Diagnostic};
-use crate::model::{self, Checked, Model};
-use crate::syntax::{self, LineIndex, Parse};
+use crate::model::{Checked, Model};
+use crate::syntax::{LineIndex, Parse};
 
 #[derive(Debug)]
 pub struct Snapshot {
@@ -30,15 +30,9 @@ pub struct Snapshot {
 
 impl Snapshot {
     pub fn build(version: i32, text: String, index: LineIndex) -> Snapshot {
-        let parse = syntax::parse(&text);
+        // The same front end as the CLI's, so both report the same.
+        let (parse, checked, front) = collect::front_end(&text);
         let symbols = SymbolIndex::build(&parse.file);
-        let checked = model::check(&parse.file);
-        let mut front: Vec<Diagnostic> = parse
-            .errors
-            .iter()
-            .map(convert::from_syntax_error)
-            .collect();
-        front.extend(checked.issues.iter().map(convert::from_issue));
         let model = collect::analyzable(&parse, &checked, &front);
         let suppressions = Suppressions::of(&parse.file, &text);
         Snapshot {
