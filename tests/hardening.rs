@@ -339,7 +339,7 @@ fn point_names_avoid_every_taken_name_and_each_other() {
     );
     assert_eq!(
         point_names(&sensors, &taken(&["x0", "x_0", "theta0", "theta_0"])),
-        ["x00", "x_00", "theta00"]
+        ["x00", "x__0", "theta00"]
     );
 }
 
