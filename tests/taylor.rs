@@ -199,6 +199,7 @@ fn model(inputs: &[&str], outputs: &[&str], states: Vec<StateModel>) -> Model {
         outputs: outputs.iter().map(|s| s.to_string()).collect(),
         states,
         skipped: Vec::new(),
+        point_names: Vec::new(),
     }
 }
 
