@@ -120,6 +120,7 @@ fn model() -> Model {
             state_model("edge_on_vertex", &["q1", "q2", "q5"]),
         ],
         skipped: vec![],
+        point_names: vec![],
     }
 }
 
@@ -148,6 +149,7 @@ fn state_report(name: &str, class: Identifiability, params: Vec<ParamReport>) ->
         suggestion: None,
         parts: None,
         notes: vec![],
+        internal_error: None,
     }
 }
 
@@ -186,6 +188,7 @@ fn report() -> FileReport {
             verdict: PairVerdict::Indistinguishable,
             witness: None,
             notes: vec![],
+            internal_error: None,
         }],
     }
 }
@@ -334,6 +337,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
         verdict: PairVerdict::Inconclusive,
         witness: None,
         notes: vec!["time limit of 10000 ms exceeded".into()],
+        internal_error: None,
     });
     let mut s = state_report("edge_on_vertex", Identifiability::Inconclusive, vec![]);
     s.notes = vec!["limit of 1000 critical pairs exceeded".into()];

@@ -1041,6 +1041,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         suggestion: None,
         parts: d.parts.as_ref().map(|(text, _)| text.clone()),
         notes: d.notes.clone(),
+        internal_error: None,
     };
     let budget = fresh_budget(&options.budget);
     let form = super::io_form::input_output_form_within(model, state, &budget);
