@@ -19,12 +19,14 @@ pub mod reader;
 
 // On top of the bases: univariate polynomials and real roots, rational
 // functions and gcds, ideal operations (dimension, counting, saturation,
-// elimination) and solving (real solutions, sign conditions).
+// elimination), solving (real solutions, sign conditions) and the exact
+// decision whether a semi-algebraic set has a real point.
 pub mod gcd;
 pub mod ideal;
 pub mod modular_gcd;
 pub mod quotient;
 pub mod ratfunc;
+pub mod real_feasibility;
 pub mod real_roots;
 pub mod solve;
 pub mod univariate;
