@@ -415,7 +415,7 @@ mod tests {
         let (x, y) = (v(2, 0), v(2, 1));
         let circle = &(&x.pow(2) + &y.pow(2)) - &c(2, q(1));
         assert!(empty(decide(
-            &[circle.clone()],
+            std::slice::from_ref(&circle),
             &[&x - &c(2, qq(3, 2))],
             &[],
             2
@@ -444,7 +444,7 @@ mod tests {
     fn hyperbola_branch_with_negative_x() {
         let (x, y) = (v(2, 0), v(2, 1));
         let f = &x.mul(&y) - &c(2, q(1));
-        let p = point(decide(&[f.clone()], &[x.neg()], &[], 2));
+        let p = point(decide(std::slice::from_ref(&f), &[x.neg()], &[], 2));
         assert_eq!(cmp(&p[0], &q(0)), Ordering::Less);
         // Both branches excluded: x < 0 and y > 0 cannot hold with xy = 1.
         assert!(empty(decide(&[f], &[x.neg(), y], &[], 2)));
@@ -454,10 +454,15 @@ mod tests {
     fn cone_upper_half_has_a_point() {
         let (x, y, z) = (v(3, 0), v(3, 1), v(3, 2));
         let cone = &(&x.pow(2) + &y.pow(2)) - &z.pow(2);
-        let p = point(decide(&[cone.clone()], &[z.clone()], &[], 3));
+        let p = point(decide(
+            std::slice::from_ref(&cone),
+            std::slice::from_ref(&z),
+            &[],
+            3,
+        ));
         assert_eq!(cmp(&p[2], &q(0)), Ordering::Greater);
         // Unconditioned, the singular apex alone would do; still a point.
-        point(decide(&[cone.clone()], &[], &[], 3));
+        point(decide(std::slice::from_ref(&cone), &[], &[], 3));
         // z > 0 and x^2 + y^2 < 0 (i.e. z^2 < 0): empty.
         let neg = (&x.pow(2) + &y.pow(2)).neg();
         assert!(empty(decide(&[cone], &[z, neg], &[], 3)));
@@ -499,11 +504,16 @@ mod tests {
     fn nonzero_conditions_and_free_variables() {
         let (x, y, z) = (v(3, 0), v(3, 1), v(3, 2));
         // x^2 = 0 with x != 0: empty; z is free throughout.
-        assert!(empty(decide(&[x.pow(2)], &[], &[x.clone()], 3)));
-        let p = point(decide(&[&x.pow(2) - &y.pow(2)], &[], &[x.clone()], 3));
+        assert!(empty(decide(&[x.pow(2)], &[], std::slice::from_ref(&x), 3)));
+        let p = point(decide(
+            &[&x.pow(2) - &y.pow(2)],
+            &[],
+            std::slice::from_ref(&x),
+            3,
+        ));
         assert_eq!(p[2].as_rational(), Some(&q(0)));
         // No equations at all: x > 0 alone.
-        point(decide(&[], &[x.clone()], &[], 3));
+        point(decide(&[], std::slice::from_ref(&x), &[], 3));
         // Constant conditions.
         assert!(empty(decide(&[], &[c(3, q(-1))], &[], 3)));
         assert!(empty(decide(&[], &[], &[QPoly::zero(3)], 3)));
