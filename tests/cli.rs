@@ -495,3 +495,82 @@ fn export_prints_a_script_or_explains_why_not() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("has errors"));
 }
+
+/// No real point satisfies the unit circle with `c > 3/2`: inconsistent
+/// (an error), decided exactly although no rational point can be drawn.
+#[test]
+fn constraints_without_a_real_point_are_inconsistent() {
+    let dir = scratch("no-real-point");
+    write(
+        &dir,
+        "a.contact",
+        "sensor x, y\ninput x\noutput y\nstate s {\n    param c, sn, k\n    constraint y = k*x\n    \
+         constraint c^2 + sn^2 = 1\n    assume c - 3/2 > 0\n}\n",
+    );
+    let o = run_in(&dir, &["analyze", "--format", "json", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+    let v = json(&o);
+    assert_eq!(
+        v["files"][0]["states"][0]["identifiability"],
+        "inconsistent"
+    );
+    let rules = rules_of(&v);
+    assert!(
+        rules
+            .iter()
+            .any(|(r, s, _, _)| r == "inconsistent-constraints" && s == "error"),
+        "{rules:?}"
+    );
+    // With c > 1/2 there are real points (none rational need be found for
+    // the verdict): not inconsistent.
+    write(
+        &dir,
+        "b.contact",
+        "sensor x, y\ninput x\noutput y\nstate s {\n    param c, sn, k\n    constraint y = k*x\n    \
+         constraint c^2 + sn^2 = 1\n    assume c - 1/2 > 0\n}\n",
+    );
+    let o = run_in(&dir, &["analyze", "--format", "json", "b.contact"], None);
+    let v = json(&o);
+    assert_ne!(
+        v["files"][0]["states"][0]["identifiability"],
+        "inconsistent"
+    );
+}
+
+/// `shared/repro/wrong_*` (issue 12, item 6): a parameter under `sin` and
+/// outside it gets no verdict (it was `unidentifiable` / `local, 2`), only
+/// an `unsupported-expression` error on the trig call.
+#[test]
+fn parameter_both_angle_and_coefficient_gets_no_verdict() {
+    let dir = scratch("angle-and-coefficient");
+    for (name, body) in [
+        (
+            "verdict.contact",
+            "param k, b\n    constraint f = k*x + b + sin(k)",
+        ),
+        ("count.contact", "param k\n    constraint f = k*x + sin(k)"),
+        (
+            "double.contact",
+            "param k\n    constraint f = k*x + sin(2*k)",
+        ),
+    ] {
+        let src = format!("sensor x, f\ninput x\noutput f\nstate s {{\n    {body}\n}}\n");
+        write(&dir, name, &src);
+        let o = run_in(&dir, &["analyze", "--format", "json", name], None);
+        assert_eq!(o.status.code(), Some(1), "{name}: {}", stdout(&o));
+        let v = json(&o);
+        let states = v["files"][0]["states"].as_array().unwrap();
+        assert!(
+            states
+                .iter()
+                .all(|s| s["name"] != "s" || s["identifiability"] == "inconclusive"),
+            "{name}: {states:?}"
+        );
+        let col = src.lines().nth(5).unwrap().find("sin").unwrap() as u64 + 1;
+        assert_eq!(
+            rules_of(&v),
+            vec![("unsupported-expression".into(), "error".into(), 6, col)],
+            "{name}"
+        );
+    }
+}

@@ -12,6 +12,7 @@ use super::report::{Identifiability, ParamReport, StateReport, SuggestedAssumpti
 use super::zero_dim::{dimension, Quotient};
 use super::{fresh_budget, Options};
 use crate::algebra::groebner::groebner_basis;
+use crate::algebra::real_feasibility::{real_feasibility, Feasibility};
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::model::{Assumption, Model, StateModel, VarKind};
 use crate::syntax::ast::Relation;
@@ -776,14 +777,6 @@ fn consistency_without_point(state: &StateModel, budget: &Budget) -> Result<Deci
             }
         })
         .collect();
-    let n = k + nonzero.len();
-    let lift = |p: &QPoly| p.rename_vars(&(0..k).collect::<Vec<_>>(), n);
-    let mut gens: Vec<QPoly> = h.iter().map(lift).collect();
-    for (i, a) in nonzero.iter().enumerate() {
-        gens.push(&QPoly::q_var(n, k + i).mul(&lift(a)) - &QPoly::from_i64(n, 1));
-    }
-    let pos: Vec<QPoly> = positive.iter().map(lift).collect();
-    let gb = groebner_basis(&gens, &MonomialOrder::Grevlex, budget)?;
     let inconsistent = |why: &str| {
         Decision::bare(
             Identifiability::Inconsistent,
@@ -791,34 +784,36 @@ fn consistency_without_point(state: &StateModel, budget: &Budget) -> Result<Deci
             format!("the constraints and assumptions admit no real parameter point: {why}"),
         )
     };
-    match dimension(&gb, &MonomialOrder::Grevlex, n) {
-        None => Ok(inconsistent("they have no complex solution")),
-        Some(0) => {
-            let quotient = Quotient::new(&gb, &MonomialOrder::Grevlex, n, budget)?.expect("dim 0");
-            if quotient.count_real(&pos, budget)? == 0 {
-                Ok(inconsistent(
-                    "none of their finitely many solutions is real and satisfies the signs",
+    let inconclusive = |why: String| Ok(Decision::bare(Identifiability::Inconclusive, np, why));
+    match real_feasibility(&h, &positive, &nonzero, k, budget)? {
+        Some(Feasibility::Empty) => Ok(inconsistent(
+            "proved exactly (the critical points of the distance to a point, which meet every connected component of a real set, include no real one)",
+        )),
+        Some(Feasibility::Point(point)) => {
+            let at: Vec<String> = unknowns
+                .iter()
+                .zip(&point)
+                .map(|(&v, x)| format!("{} = {x}", state.vars[v].name))
+                .collect();
+            // Finitely many complex solutions: no generic rational point can
+            // exist; otherwise the search for one just failed.
+            let order = MonomialOrder::Grevlex;
+            let finite = dimension(&groebner_basis(&h, &order, budget)?, &order, k) == Some(0);
+            if finite {
+                inconclusive(format!(
+                    "the parameter constraints have only finitely many solutions (a real one: {}), so no generic point exists",
+                    at.join(", ")
                 ))
             } else {
-                Ok(Decision::bare(
-                    Identifiability::Inconclusive,
-                    np,
-                    "the parameter constraints have only finitely many (irrational) solutions; no generic rational point exists".into(),
+                inconclusive(format!(
+                    "a real parameter point satisfying the constraints and assumptions exists ({}), but no rational one was found to analyse at",
+                    at.join(", ")
                 ))
             }
         }
-        Some(_) => {
-            // No real point at all, even without the sign conditions?
-            match crate::algebra::solve::has_real_point(&gens, budget) {
-                Ok(Some(false)) => Ok(inconsistent("they have no real solution")),
-                Err(crate::algebra::solve::SolveError::Exceeded(e)) => Err(e),
-                _ => Ok(Decision::bare(
-                    Identifiability::Inconclusive,
-                    np,
-                    "no rational parameter point satisfying the constraints and assumptions was found".into(),
-                )),
-            }
-        }
+        None => inconclusive(
+            "no rational parameter point satisfying the constraints and assumptions was found, and whether a real one exists was not decided (the critical-point system was not zero-dimensional)".into(),
+        ),
     }
 }
 
