@@ -14,6 +14,7 @@ use super::report::{PairReport, PairVerdict};
 use super::zero_dim::{max_independent, Quotient};
 use super::{fresh_budget, Options};
 use crate::algebra::groebner::groebner_basis;
+use crate::algebra::real_feasibility::real_feasibility;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::model::{Model, StateModel};
 use num_rational::BigRational;
@@ -76,7 +77,26 @@ pub fn exists_real(
                     }
                 }
             }
-            Ok((None, None))
+            // Decided exactly when the slices found nothing (only for a
+            // system over a point: a family's parameters are not unknowns).
+            if system.parameters > 0 {
+                return Ok((None, None));
+            }
+            // Capped: an undecided answer here was the old behaviour, so
+            // running out of the cap must not end the whole analysis.
+            let capped = genericity::capped(budget);
+            let found = real_feasibility(
+                &system.equations,
+                &system.positive,
+                &system.nonzero,
+                n,
+                &capped,
+            );
+            match found {
+                Ok(found) => Ok((found.map(|f| !f.is_empty()), None)),
+                Err(e) if genericity::must_stop(&e) => Err(e),
+                Err(_) => Ok((None, None)),
+            }
         }
     }
 }
