@@ -95,6 +95,8 @@ pub(crate) struct Lowerer<'g, 'a> {
     work: usize,
     /// How many lets are being expanded inside each other.
     depth: usize,
+    /// Parameters under a trig function, with the call's span.
+    pub angle_params: Vec<(usize, Span)>,
 }
 
 const TRIG_HELP: &str = "write e.g. `sin(2*theta + phi)`; `sin(theta/2)`, `sin(theta^2)` and `sin(1)` cannot be expanded into polynomials";
@@ -116,6 +118,7 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             implicit: Vec::new(),
             work: 0,
             depth: 0,
+            angle_params: Vec::new(),
         }
     }
 
@@ -358,7 +361,7 @@ impl<'g, 'a> Lowerer<'g, 'a> {
                     den: f.den,
                 })
             }
-            ExprKind::Call { func, arg } => self.call(func, arg),
+            ExprKind::Call { func, arg } => self.call(func, arg, e.span),
             ExprKind::Binary { op, lhs, rhs } => {
                 let a = self.expr(lhs);
                 if *op == BinOp::Pow {
@@ -449,9 +452,14 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         }
     }
 
-    fn call(&mut self, func: &'a ast::Ident, arg: &'a ast::Expr) -> Option<Frac> {
+    fn call(&mut self, func: &'a ast::Ident, arg: &'a ast::Expr, call: Span) -> Option<Frac> {
         let f = self.expr(arg)?;
         let angle = self.angle(func, arg, &f)?;
+        for v in f.num.vars() {
+            if matches!(self.ring.vars[v].kind, VarKind::Param(_)) {
+                self.angle_params.push((v, call));
+            }
+        }
         let n = self.nvars();
         let span = arg.span;
         let (c, s) = trig::cos_sin(n, &angle, &mut |a, b| self.mul(a, b, span))?;
@@ -811,6 +819,14 @@ pub(crate) fn lower_state<'a>(
             }
         }
     }
+    if ok {
+        if let Some(issue) =
+            angle_used_algebraically(&ring, &l.angle_params, &equations, &assumptions)
+        {
+            l.issues.push(issue.in_state(&state.name.name));
+            ok = false;
+        }
+    }
     if ok && !jacobian_has_full_rank(&ring, &equations) {
         let names: Vec<String> = g
             .outputs
@@ -864,6 +880,39 @@ pub(crate) fn lower_state<'a>(
         trig_identities,
     };
     (Some(model), issues)
+}
+
+/// A parameter under `sin`/`cos` whose plain variable also appears in the
+/// lowered polynomials. The expansion makes its cosine and sine unknowns of
+/// their own, tied only by `c^2 + s^2 = 1` and not to the parameter, so any
+/// verdict would treat `k` and `sin(k)` as independent: refused instead.
+fn angle_used_algebraically(
+    ring: &Ring,
+    angle_params: &[(usize, Span)],
+    equations: &[Equation],
+    assumptions: &[Assumption],
+) -> Option<Issue> {
+    angle_params.iter().find_map(|&(v, call)| {
+        let plain = equations
+            .iter()
+            .map(|e| (&e.poly, e.span))
+            .chain(assumptions.iter().map(|a| (&a.poly, a.span)))
+            .find(|(p, _)| p.uses_var(v))?;
+        let name = &ring.vars[v].name;
+        Some(
+            Issue::new(
+                "unsupported-expression",
+                call,
+                format!(
+                    "parameter `{name}` is used both as an angle (under sin/cos) and algebraically; its sine and cosine would be analysed as unknowns independent of `{name}`, which gives wrong verdicts"
+                ),
+            )
+            .with_label(plain.1, format!("`{name}` used algebraically here"))
+            .with_help(
+                "use a separate angle parameter (e.g. `param phi` and `sin(phi)`) if the angle is its own quantity; a parameter that is both an angle and a coefficient cannot be analysed",
+            ),
+        )
+    })
 }
 
 fn push_assumption(list: &mut Vec<Assumption>, a: Assumption) {
