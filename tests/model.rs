@@ -770,3 +770,42 @@ fn files_checked_on_the_callers_thread_fit_a_default_stack() {
         );
     }
 }
+
+/// A parameter both under `sin`/`cos` and outside them (issue 12, item 6):
+/// its sine and cosine would be unknowns independent of it, so the state is
+/// refused with the trig call's span instead of given a wrong verdict. The
+/// reproducers of `shared/repro/wrong_*`, and `sin(2*k)`, `tan(k)`.
+#[test]
+fn parameter_used_as_angle_and_algebraically_is_refused() {
+    let io = "sensor x, f\ninput x\noutput f\n";
+    let src = format!("{io}state s {{\n    param k, b\n    constraint f = k*x + b + sin(k)\n}}\n");
+    let c = check(&src);
+    insta::assert_snapshot!(render(&src, &c.issues));
+    assert_eq!(c.model.skipped, ["s"]);
+    for body in [
+        "param k\n constraint f = k*x + sin(k)",
+        "param k\n constraint f = k*x + sin(2*k)",
+        "param k, b\n let a = cos(k + b)\n constraint f = k*x + a",
+        "param k\n constraint f = x*tan(k)\n assume k > 0",
+    ] {
+        let src = format!("{io}state s {{ {body} }}\n");
+        let c = check(&src);
+        let r = render(&src, &c.issues);
+        assert!(
+            r.starts_with("unsupported-expression: parameter `k` is used both as an angle"),
+            "{body}: {r}"
+        );
+        assert_eq!(c.model.skipped, ["s"], "{body}");
+    }
+    // An angle parameter only under trig, and an input both under trig and
+    // outside it, are fine.
+    for body in [
+        "param k, b\n constraint f = b*x + sin(k)",
+        "param k\n constraint f = k*x + x*cos(x)",
+    ] {
+        let src = format!("{io}state s {{ {body} }}\n");
+        let c = check(&src);
+        assert!(c.issues.is_empty(), "{body}: {:?}", c.issues);
+        assert_eq!(c.model.states.len(), 1);
+    }
+}
