@@ -332,7 +332,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
         states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
         verdict: PairVerdict::Inconclusive,
         witness: None,
-        notes: vec!["time limit of 10000 ms exceeded".into()],
+        notes: vec!["time limit of 10 s reached".into()],
     });
     let mut s = state_report("edge_on_vertex", Identifiability::Inconclusive, vec![]);
     s.notes = vec!["limit of 1000 critical pairs exceeded".into()];
@@ -363,7 +363,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
             (
                 "analysis-inconclusive",
                 "vertex_on_edge",
-                "could not decide whether vertex_on_edge and edge_on_vertex are distinguishable: time limit of 10000 ms exceeded"
+                "could not decide whether vertex_on_edge and edge_on_vertex are distinguishable: time limit of 10 s reached"
             ),
         ]
     );

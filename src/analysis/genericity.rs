@@ -18,7 +18,7 @@ use super::identifiability::Solved;
 use super::identity::IdentitySystem;
 use super::zero_dim::Quotient;
 use crate::algebra::groebner::groebner_basis;
-use crate::algebra::{Budget, Exceeded, Limit, MonomialOrder, QPoly};
+use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use num_rational::BigRational;
 use num_traits::Zero;
 use std::time::{Duration, Instant};
@@ -66,7 +66,7 @@ pub fn capped(budget: &Budget) -> Budget {
 /// Whether a failed verification must stop the analysis (it was
 /// cancelled) rather than only go unverified.
 pub fn must_stop(e: &Exceeded) -> bool {
-    e.limit == Limit::Cancelled
+    e.is_fatal()
 }
 
 /// The fibre at `q` (values of the system's trailing `parameters`

@@ -38,9 +38,17 @@ pub struct AnalysisArgs {
     /// Seed of the generator of generic points (the default is fixed).
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
-    /// Time limit for each state and each pair, in seconds.
+    /// Time limit for each state and each pair, in seconds [default: 10].
     #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
     pub timeout: Option<std::time::Duration>,
+    /// Time limit for the whole analysis of one file, in seconds; states
+    /// and pairs left when it runs out are inconclusive [default: 60].
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    pub file_timeout: Option<std::time::Duration>,
+    /// Memory limit of the analysis of one file, e.g. `512M`, `2G` (bytes
+    /// without a suffix) [default: 1G].
+    #[arg(long, value_name = "SIZE", value_parser = parse_bytes)]
+    pub max_memory: Option<u64>,
 }
 
 #[derive(Debug, Args)]
@@ -107,6 +115,36 @@ fn parse_seconds(text: &str) -> Result<std::time::Duration, String> {
         ));
     }
     Ok(std::time::Duration::from_secs_f64(seconds))
+}
+
+fn parse_bytes(text: &str) -> Result<u64, String> {
+    let t = text.trim();
+    let (digits, unit) = match t.char_indices().find(|(_, c)| !c.is_ascii_digit()) {
+        Some((i, _)) => t.split_at(i),
+        None => (t, ""),
+    };
+    let unit: u64 = match unit
+        .to_ascii_uppercase()
+        .trim_end_matches("IB")
+        .trim_end_matches('B')
+    {
+        "" => 1,
+        "K" => 1 << 10,
+        "M" => 1 << 20,
+        "G" => 1 << 30,
+        _ => {
+            return Err(format!(
+                "`{text}`: use a number of bytes with K, M or G (e.g. `512M`)"
+            ))
+        }
+    };
+    let n: u64 = digits
+        .parse()
+        .map_err(|_| format!("`{text}` is not a size (e.g. `512M`, `2G`)"))?;
+    match n.checked_mul(unit) {
+        Some(b) if b >= 1 << 20 => Ok(b),
+        _ => Err(format!("{text}: the memory limit must be at least 1M")),
+    }
 }
 
 /// The subcommand names, for the implied `check`.

@@ -42,9 +42,18 @@ pub fn options(a: &AnalysisArgs) -> Options {
     if let Some(seed) = a.seed {
         options.seed = seed;
     }
+    let b = &mut options.budget;
     if let Some(limit) = a.timeout {
-        options.budget = crate::algebra::Budget::with_time(limit);
+        b.time_limit = Some(limit);
     }
+    if let Some(limit) = a.file_timeout {
+        b.file_time_limit = Some(limit);
+    }
+    if let Some(bytes) = a.max_memory {
+        b.max_memory = bytes;
+    }
+    // The clocks start per file and per task (`collect::fresh`).
+    *b = b.restart_file();
     options
 }
 

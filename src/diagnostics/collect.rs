@@ -10,7 +10,6 @@ use super::suppress::Suppressions;
 use crate::analysis::{self, FileReport, Options};
 use crate::model::{self, Checked, Model};
 use crate::syntax::{self, Parse, Span};
-use std::time::Instant;
 
 /// Everything learnt about one file.
 #[derive(Clone, Debug)]
@@ -167,12 +166,10 @@ fn collect_with(
     }
 }
 
-/// The options with the time budget restarted now (a `Budget`'s deadline is
-/// absolute, and each file gets the whole limit).
+/// The options with the time budget restarted now (a `Budget`'s deadlines
+/// are absolute, and each file gets the whole limits).
 pub fn fresh(options: &Options) -> Options {
     let mut options = options.clone();
-    if let Some(limit) = options.budget.time_limit {
-        options.budget.deadline = Some(Instant::now() + limit);
-    }
+    options.budget = options.budget.restart_file();
     options
 }

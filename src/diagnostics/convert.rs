@@ -156,7 +156,10 @@ fn state_diagnostics(
             )
             .in_state(name.clone());
             if why.contains("limit") {
-                d.help = Some("raise the limit (e.g. `--timeout`) or simplify the state".into());
+                d.help = Some(
+                    "raise the limit (`--timeout`, `--file-timeout`, `--max-memory`) or simplify the state"
+                        .into(),
+                );
             }
             out.push(d);
         }

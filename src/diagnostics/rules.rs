@@ -294,8 +294,11 @@ Example (a free line through the origin is a special case of a free line):
         explanation: "\
 Every analysis runs under a budget of time and size. When a limit is hit the
 verdict is `inconclusive` and the diagnostic names the limit; nothing is
-guessed. Raise `--timeout`, or simplify the state (fewer parameters, lower
-degrees, fewer trigonometric terms).
+guessed: the time of one state or pair (`--timeout`), of the whole file
+(`--file-timeout`), the size of one polynomial or table, the live memory
+(`--max-memory`), or a cancelled edit in the editor. Raise the limit, or
+simplify the state (fewer parameters, lower degrees, fewer trigonometric
+terms).
 
 Example (a large system that may exceed the default time limit):
 
