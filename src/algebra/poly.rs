@@ -305,9 +305,25 @@ impl<F: Field> Poly<F> {
         keep: &[Option<usize>],
         target_nvars: usize,
     ) -> Self {
-        let mut acc = Self::zero(target_nvars);
+        self.substitute_within(values, keep, target_nvars, &super::Budget::unlimited())
+            .expect("an unlimited budget is never exceeded")
+    }
+
+    /// `substitute` within a budget (checked once per term, and on the
+    /// size of the result).
+    pub fn substitute_within(
+        &self,
+        values: &[Option<Poly<F>>],
+        keep: &[Option<usize>],
+        target_nvars: usize,
+        budget: &super::Budget,
+    ) -> Result<Self, super::Exceeded> {
+        // The terms of all products are gathered and merged once at the
+        // end: adding term by term is quadratic in the result's size.
+        let mut out: Vec<(Monomial, F)> = Vec::new();
         let mut pow_cache: HashMap<(usize, u32), Poly<F>> = HashMap::new();
         for (m, c) in &self.terms {
+            budget.check()?;
             let mut kept = vec![0u32; target_nvars];
             let mut t = Self::constant(target_nvars, c.clone());
             for (v, &e) in m.0.iter().enumerate() {
@@ -316,11 +332,9 @@ impl<F: Field> Poly<F> {
                 }
                 match &values[v] {
                     Some(val) => {
-                        let p = pow_cache
-                            .entry((v, e))
-                            .or_insert_with(|| val.pow(e))
-                            .clone();
-                        t = t.mul(&p);
+                        let p = pow_cache.entry((v, e)).or_insert_with(|| val.pow(e));
+                        t = t.mul(p);
+                        budget.check_size(t.len(), t.total_degree())?;
                     }
                     None => {
                         let tv = keep[v].expect("variable neither substituted nor kept");
@@ -328,10 +342,11 @@ impl<F: Field> Poly<F> {
                     }
                 }
             }
-            let one = c.one_like();
-            acc = acc.add(&t.mul_term(&Monomial(kept), &one));
+            let kept = Monomial(kept);
+            out.extend(t.terms.into_iter().map(|(tm, tc)| (tm.mul(&kept), tc)));
+            budget.check_terms(out.len() as u64)?;
         }
-        acc
+        Ok(Self::from_terms(target_nvars, out))
     }
 
     /// Maps the coefficients into another field (terms whose image is zero

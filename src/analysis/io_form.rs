@@ -176,8 +176,11 @@ pub fn input_output_form_within(
         let keep: Vec<Option<usize>> = (0..n).map(Some).collect();
         let b: Vec<QPoly> = equations
             .iter()
-            .map(|f| trig.normal_form(&f.substitute(&values, &keep, n).neg()))
-            .collect();
+            .map(|f| {
+                let fy0 = f.substitute_within(&values, &keep, n, budget)?;
+                Ok(trig.normal_form(&fy0.neg()))
+            })
+            .collect::<Result<_, Exceeded>>()?;
         let a: Vec<Vec<QPoly>> = rows.iter().map(|&r| jac[r].clone()).collect();
         (0..n_out)
             .map(|k| {
