@@ -88,6 +88,9 @@ impl Quotient {
         };
         let basis = q.algebra.basis();
         let d = basis.len();
+        // The table below holds d^3 rationals: refuse it before it fills
+        // the memory.
+        budget.check_terms((d as u64).saturating_pow(3))?;
         let mut products: Vec<Vec<Q>> = Vec::with_capacity(d * d);
         for i in 0..d {
             for j in 0..d {
