@@ -10,14 +10,19 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::Duration;
 
-/// The time budget of each state and of the pair phase.
-pub const TIME_LIMIT: Duration = Duration::from_secs(10);
+/// The time budget of each state and each pair.
+pub const TIME_LIMIT: Duration = analysis::DEFAULT_TIMEOUT;
 
-/// Options whose budget starts now and stops when `cancel` is set.
+/// The time budget of a whole version of a document.
+pub const FILE_TIME_LIMIT: Duration = analysis::DEFAULT_FILE_TIMEOUT;
+
+/// Options whose budget starts now (for one version of a document) and
+/// stops when `cancel` is set. The memory limit is the process's, shared
+/// by every open document.
 pub fn options(seed: u64, cancel: &Arc<AtomicBool>) -> Options {
     Options {
         seed,
-        budget: Budget::with_time(TIME_LIMIT).cancelled_by(cancel.clone()),
+        budget: Budget::analysis(TIME_LIMIT, FILE_TIME_LIMIT).cancelled_by(cancel.clone()),
     }
 }
 
@@ -35,6 +40,10 @@ pub fn pairs(model: &Model, options: &Options, cache: &Cache) -> Vec<PairReport>
     let states = &model.states;
     let mut out = Vec::new();
     for i in 0..states.len() {
+        if options.budget.is_cancelled() {
+            // The version was superseded: its pairs will never be shown.
+            break;
+        }
         for j in i + 1..states.len() {
             out.push(cache.pair(model, &states[i], &states[j], options));
         }

@@ -189,17 +189,16 @@ impl Inner {
             return;
         };
         let n = model.states.len();
+        // One budget for the whole version: its file deadline spans every
+        // state and pair, its flag is set when the document changes.
+        let options = run::options(self.seed, &cancel);
         let progress = self.begin_progress(&uri, n).await;
         for i in 0..n {
             if cancel.load(Ordering::Relaxed) {
                 break;
             }
-            let (m, c, cache, seed) =
-                (model.clone(), cancel.clone(), self.cache.clone(), self.seed);
-            let report = tokio::task::spawn_blocking(move || {
-                run::state(&m, i, &run::options(seed, &c), &cache)
-            })
-            .await;
+            let (m, o, cache) = (model.clone(), options.clone(), self.cache.clone());
+            let report = tokio::task::spawn_blocking(move || run::state(&m, i, &o, &cache)).await;
             if cancel.load(Ordering::Relaxed) {
                 break;
             }
@@ -219,12 +218,8 @@ impl Inner {
             }
         }
         if !cancel.load(Ordering::Relaxed) && n > 1 {
-            let (m, c, cache, seed) =
-                (model.clone(), cancel.clone(), self.cache.clone(), self.seed);
-            let pairs = tokio::task::spawn_blocking(move || {
-                run::pairs(&m, &run::options(seed, &c), &cache)
-            })
-            .await;
+            let (m, o, cache) = (model.clone(), options.clone(), self.cache.clone());
+            let pairs = tokio::task::spawn_blocking(move || run::pairs(&m, &o, &cache)).await;
             if let (false, Ok(pairs)) = (cancel.load(Ordering::Relaxed), pairs) {
                 self.store(&uri, version, |r| r.pairs = pairs);
             }
