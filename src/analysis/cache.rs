@@ -85,7 +85,7 @@ impl Cache {
             return r.clone();
         }
         self.misses.fetch_add(1, Ordering::Relaxed);
-        let r = super::distinguish::pair_report(model, a, b, options);
+        let r = super::quick::pair(model, a, b, options);
         if !was_interrupted(&r.notes) {
             self.pairs.lock().unwrap().insert(key, r.clone());
         }
@@ -102,7 +102,10 @@ impl Cache {
     }
 }
 
-/// A cancelled run must not be cached: the next run should finish it.
+/// A run stopped by a limit beyond its own (cancelled, the file's time,
+/// the shared memory) must not be cached: the next run should finish it.
 fn was_interrupted(notes: &[String]) -> bool {
-    notes.iter().any(|n| n.contains("cancelled"))
+    notes
+        .iter()
+        .any(|n| crate::algebra::budget::is_fatal_note(n))
 }

@@ -26,6 +26,7 @@ pub mod identity;
 pub mod implicit;
 pub mod maps;
 pub mod proportional;
+pub mod quick;
 pub mod render;
 pub mod symmetry;
 pub mod symmetry_check;
@@ -51,27 +52,36 @@ impl Default for Options {
     fn default() -> Self {
         Options {
             seed: 0x00C0_FFEE,
-            budget: Budget::with_time(std::time::Duration::from_secs(10)),
+            budget: Budget::analysis(DEFAULT_TIMEOUT, DEFAULT_FILE_TIMEOUT),
         }
     }
 }
 
+/// The default time limit of each state and each pair.
+pub const DEFAULT_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(10);
+
+/// The default time limit of a whole file: generous, it only stops a file
+/// of very many states or pairs.
+pub const DEFAULT_FILE_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(60);
+
 /// A budget whose clock starts now: the time limit applies to each state
-/// and each pair separately; limits and the cancel flag are shared.
+/// and each pair separately; the file's deadline, the limits and the
+/// cancel flag are shared.
 pub fn fresh_budget(b: &Budget) -> Budget {
-    let mut b = b.clone();
-    if let Some(limit) = b.time_limit {
-        b.deadline = Some(std::time::Instant::now() + limit);
-    }
-    b
+    b.restart_task()
 }
 
-/// Analyses every state and every pair of states of a model.
+/// Analyses every state and every pair of states of a model (a file: the
+/// file's time limit starts now).
 pub fn analyze(model: &Model, options: &Options) -> FileReport {
+    let options = &Options {
+        budget: options.budget.restart_file(),
+        ..options.clone()
+    };
     analyze_with(
         model,
         |s| identifiability::state_report(model, s, options),
-        |a, b| distinguish::pair_report(model, a, b, options),
+        |a, b| quick::pair(model, a, b, options),
     )
 }
 
