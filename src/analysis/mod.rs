@@ -78,10 +78,11 @@ pub fn analyze(model: &Model, options: &Options) -> FileReport {
         budget: options.budget.restart_file(),
         ..options.clone()
     };
+    let prints = quick::Prints::of(model, &options.budget);
     analyze_with(
         model,
         |s| identifiability::state_report(model, s, options),
-        |a, b| quick::pair(model, a, b, options),
+        |a, b| quick::pair_with(&prints, model, a, b, options),
     )
 }
 

@@ -20,7 +20,7 @@ use crate::algebra::Budget;
 use crate::model::{Model, StateModel, VarKind};
 use num_rational::BigRational;
 use num_traits::Zero;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 
 /// One input-side factor: (0 = u_j, 1 = cos(u_j), 2 = sin(u_j), j, exponent).
 type Factor = (u8, usize, u32);
@@ -131,6 +131,23 @@ pub fn differ(model: &Model, a: &Fingerprint, b: &Fingerprint) -> Option<String>
     None
 }
 
+/// The fingerprint of every state of a file, by name (computed once, used
+/// by each of its n(n-1)/2 pairs).
+pub struct Prints(HashMap<String, Option<Fingerprint>>);
+
+impl Prints {
+    pub fn of(model: &Model, budget: &Budget) -> Prints {
+        let budget = budget.restart_task();
+        Prints(
+            model
+                .states
+                .iter()
+                .map(|s| (s.name.clone(), fingerprint(model, s, &budget)))
+                .collect(),
+        )
+    }
+}
+
 /// The pair's report when the test decides it.
 pub fn pair_report(
     model: &Model,
@@ -139,11 +156,21 @@ pub fn pair_report(
     options: &Options,
 ) -> Option<PairReport> {
     let budget = super::fresh_budget(&options.budget);
-    let why = differ(
-        model,
-        &fingerprint(model, a, &budget)?,
-        &fingerprint(model, b, &budget)?,
-    )?;
+    let (fa, fb) = (
+        fingerprint(model, a, &budget)?,
+        fingerprint(model, b, &budget)?,
+    );
+    decided(model, a, b, &fa, &fb)
+}
+
+fn decided(
+    model: &Model,
+    a: &StateModel,
+    b: &StateModel,
+    fa: &Fingerprint,
+    fb: &Fingerprint,
+) -> Option<PairReport> {
+    let why = differ(model, fa, fb)?;
     Some(PairReport {
         states: [a.name.clone(), b.name.clone()],
         verdict: PairVerdict::Distinguishable,
@@ -155,6 +182,22 @@ pub fn pair_report(
             a.name, b.name
         )],
     })
+}
+
+/// `pair` with the file's fingerprints computed before.
+pub fn pair_with(
+    prints: &Prints,
+    model: &Model,
+    a: &StateModel,
+    b: &StateModel,
+    options: &Options,
+) -> PairReport {
+    let print = |s: &StateModel| prints.0.get(&s.name).and_then(|f| f.as_ref());
+    let quick = match (print(a), print(b)) {
+        (Some(fa), Some(fb)) => decided(model, a, b, fa, fb),
+        _ => None,
+    };
+    quick.unwrap_or_else(|| super::distinguish::pair_report(model, a, b, options))
 }
 
 /// The pair's report: the quick test, else the full analysis.
