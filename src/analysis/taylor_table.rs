@@ -191,6 +191,8 @@ pub fn taylor_table(
         coeffs = taylor_coefficients_within(model, state, form, m, budget)?;
         let mut valued: Vec<(&Coefficient, Q)> = Vec::new();
         for c in &coeffs {
+            // Thousands of coefficients of thousands of variables each.
+            budget.check()?;
             match at_point(state, &c.value, q, &u0) {
                 Some(v) => valued.push((c, v)),
                 None => {
