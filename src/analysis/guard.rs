@@ -62,6 +62,7 @@ fn failed_state(state: &StateModel, message: String) -> StateReport {
         combinations: Vec::new(),
         symmetries: Vec::new(),
         suggestion: None,
+        parts: None,
         notes: vec![format!("internal error: {message}")],
         internal_error: Some(message),
     }

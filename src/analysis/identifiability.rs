@@ -149,8 +149,13 @@ pub fn param_ring_vars(state: &StateModel, sys: &IdentitySystem, i: usize) -> Ve
 
 /// Decides the identifiability of `state`.
 pub fn decide(model: &Model, state: &StateModel, options: &Options) -> Decision {
-    let budget = fresh_budget(&options.budget);
-    match decide_within(model, state, options, &budget) {
+    decide_on(model, state, options, &fresh_budget(&options.budget))
+}
+
+/// `decide` within a budget already started (a state's report shares one
+/// budget between its verdict, its fixes and its tables).
+fn decide_on(model: &Model, state: &StateModel, options: &Options, budget: &Budget) -> Decision {
+    match decide_within(model, state, options, budget) {
         Ok(d) => d,
         Err(e) => Decision::bare(
             Identifiability::Inconclusive,
@@ -1006,7 +1011,8 @@ fn describe_point(state: &StateModel, q: &[Q]) -> String {
 /// the solution maps, a checked sign assumption, identifiable combinations
 /// and the input-output forms.
 pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> StateReport {
-    let d = decide(model, state, options);
+    let budget = fresh_budget(&options.budget);
+    let d = decide_on(model, state, options, &budget);
     let mut report = StateReport {
         name: state.name.clone(),
         identifiability: d.verdict,
@@ -1038,7 +1044,6 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         notes: d.notes.clone(),
         internal_error: None,
     };
-    let budget = fresh_budget(&options.budget);
     let form = super::io_form::input_output_form_within(model, state, &budget);
     if let Err(super::io_form::IoFormError::Exceeded(e)) = &form {
         report
@@ -1106,7 +1111,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
                 span: state.params[i].span,
                 implicit: false,
             });
-            if decide(model, &s, options).verdict == Identifiability::Global {
+            if decide_on(model, &s, options, &budget).verdict == Identifiability::Global {
                 report.suggestion = Some(suggestion(&report.params, &report.params[i], rel));
             }
         }
