@@ -63,9 +63,9 @@ fn disagreements(name: &str, text: &str, seeds: impl Iterator<Item = u64>) -> Ve
                 None => {
                     seen.insert(fact, (value, seed));
                 }
-                Some((v, s)) if *v != value => {
-                    out.push(format!("{name}: {fact} is {v} at seed {s}, {value} at seed {seed}"))
-                }
+                Some((v, s)) if *v != value => out.push(format!(
+                    "{name}: {fact} is {v} at seed {s}, {value} at seed {seed}"
+                )),
                 _ => {}
             }
         }

@@ -1104,13 +1104,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         // deciding the state again with it assumed.
         let v = state.var_index(&VarKind::Param(i));
         if let (Some(v), Identifiability::Local) = (v, d.verdict) {
-            let mut s = state.clone();
-            s.assumptions.push(Assumption {
-                poly: QPoly::q_var(state.nvars(), v),
-                relation: rel,
-                span: state.params[i].span,
-                implicit: false,
-            });
+            let s = with_sign(state, i, v, rel);
             if decide_on(model, &s, options, &budget).verdict == Identifiability::Global {
                 report.suggestion = Some(suggestion(&report.params, &report.params[i], rel));
             }
@@ -1164,13 +1158,7 @@ fn suggest_sign(
                 }
                 continue;
             }
-            let mut s = state.clone();
-            s.assumptions.push(Assumption {
-                poly: QPoly::q_var(state.nvars(), v),
-                relation: rel,
-                span: state.params[i].span,
-                implicit: false,
-            });
+            let s = with_sign(state, i, v, rel);
             let d = decide(model, &s, options);
             if d.verdict == Identifiability::Global {
                 return Some(suggestion(params, p, rel));
@@ -1178,6 +1166,18 @@ fn suggest_sign(
         }
     }
     None
+}
+
+/// The state with `assume p_i > 0` (or `< 0`) added, `v` its variable.
+fn with_sign(state: &StateModel, i: usize, v: usize, rel: Relation) -> StateModel {
+    let mut s = state.clone();
+    s.assumptions.push(Assumption {
+        poly: QPoly::q_var(state.nvars(), v),
+        relation: rel,
+        span: state.params[i].span,
+        implicit: false,
+    });
+    s
 }
 
 fn suggestion(params: &[ParamReport], p: &ParamReport, rel: Relation) -> SuggestedAssumption {

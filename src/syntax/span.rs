@@ -187,6 +187,7 @@ mod tests {
             7
         );
         // Past the end of a line or the file clamps.
+        let idx = LineIndex::new(text);
         assert_eq!(
             idx.offset(text, LineCol { line: 0, col: 99 }, ColumnUnit::Char),
             2
