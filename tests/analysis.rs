@@ -490,7 +490,7 @@ fn a_special_point_is_drawn_again() {
     let m = parse_model(
         "sensor x, y\ninput x\noutput y\nstate s {\n    param a, b\n    constraint y = (a - 1)*x + (a - 1)*b*x^2\n}\n",
     );
-    let mut redrawn = 0;
+    let mut special = 0;
     for seed in 0..400 {
         let o = Options { seed, ..options() };
         let r = state_report(&m, &m.states[0], &o);
@@ -506,14 +506,17 @@ fn a_special_point_is_drawn_again() {
             "seed {seed}: {:?}",
             r.notes
         );
+        // a = 1 is refused before any check (a coordinate ±1), and a
+        // point found special otherwise is drawn again: no verdict rests
+        // on one.
         if r.notes
             .iter()
-            .any(|n| n.contains("a = 1,") && n.contains("was special"))
+            .any(|n| n.starts_with("generic point q = (a = 1,"))
         {
-            redrawn += 1;
+            special += 1;
         }
     }
-    assert!(redrawn > 0, "some seed draws a = 1");
+    assert_eq!(special, 0, "no verdict rests on a = 1");
 }
 
 fn point_note(r: &contact_lint::analysis::StateReport) -> &str {

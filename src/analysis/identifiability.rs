@@ -265,7 +265,7 @@ fn decide_within(
             &mut notes,
         );
         let mut parts = None;
-        if check.outcome == Outcome::Verified && solved.quotient.is_some() {
+        if check.outcome == Outcome::Verified {
             use super::regions::{describe_parts, explore, largest, Exploration, Part, SAMPLES};
             match explore(
                 state,
@@ -289,7 +289,9 @@ fn decide_within(
                         "the count differs between parts of the region: {text}; the class is that of the largest (each part checked like q)"
                     ));
                     (solutions, params) = largest(&here, &found);
-                    verdict = super::regions::class_of(solutions);
+                    if solutions.is_some() {
+                        verdict = super::regions::class_of(solutions);
+                    }
                     let smaller_sign = |negative: bool| {
                         if negative {
                             Relation::Negative
@@ -451,7 +453,7 @@ pub(super) fn solutions_persist(
     if solved.count_real(budget)? == Some(1) {
         return Ok(Check {
             note: format!(
-                "{}; one real solution satisfies the sign conditions, so each parameter has one value near q",
+                "{}; one real solution satisfies the sign conditions, so each parameter has as many values near q (one)",
                 check.note
             ),
             ..check

@@ -48,8 +48,9 @@ pub enum Exploration {
     Unsettled(String),
 }
 
-/// Draws `SAMPLES` more points of the region of a state with a finite
-/// S(q) and compares their counts with q's (`found`).
+/// Draws `SAMPLES` more points of the region of a state and compares
+/// their counts with q's (`found`): of S(q) when finite, of each
+/// parameter's values (on the check's slice, with the signs) when not.
 #[allow(clippy::too_many_arguments)]
 pub fn explore(
     state: &StateModel,
@@ -82,16 +83,43 @@ pub fn explore(
             let mut scratch = Vec::new();
             classify(state, &solved, &q, &step, &mut scratch).map(|c| (solved, c))
         });
-        let (solved, (_, solutions, params)) = match outcome {
+        let (solved, (_, solutions, mut params)) = match outcome {
             Ok(x) => x,
             Err(e) if must_stop(&e) => return Err(e),
             // A draw that cannot be solved in time says nothing.
             Err(_) => continue,
         };
-        if solved.quotient.is_none() {
-            // Not finite here: q' is special (the finite count holds off
-            // a proper algebraic subset) or the check below says so.
+        if solved.quotient.is_some() != found.0.is_some() {
+            // Finite at one point, infinite at the other: q' is special
+            // (each holds off a proper algebraic subset).
             continue;
+        }
+        let mut findings = super::symmetry_check::Findings::default();
+        let mut checked = None;
+        if found.0.is_none() {
+            // An infinite S(q'): its classes with the signs come from the
+            // check's slice, not from the eliminants.
+            let check = match verify_point(
+                state,
+                outputs,
+                u_star,
+                &q,
+                &solved,
+                &params,
+                &mut findings,
+                budget,
+            ) {
+                Ok(c) => c,
+                Err(e) if must_stop(&e) => return Err(e),
+                Err(_) => continue,
+            };
+            match (check.outcome, findings.params.take()) {
+                (Outcome::Verified, Some(on_slice)) => params = on_slice,
+                (Outcome::Verified, None) => {}
+                // Not checked here: this draw says nothing.
+                _ => continue,
+            }
+            checked = Some(check);
         }
         if (solutions, &params) == (found.0, found.1) {
             seen.push((solutions, q));
@@ -104,25 +132,27 @@ pub fn explore(
             seen.push((solutions, q));
             continue;
         }
-        let mut findings = super::symmetry_check::Findings::default();
-        let check = match verify_point(
-            state,
-            outputs,
-            u_star,
-            &q,
-            &solved,
-            &params,
-            &mut findings,
-            budget,
-        ) {
-            Ok(c) => c,
-            Err(e) if must_stop(&e) => return Err(e),
-            Err(e) => {
-                return Ok(Exploration::Unsettled(format!(
-                    "the point {} gives another count, but its check stopped ({e})",
-                    describe(state, &q)
-                )))
-            }
+        let check = match checked {
+            Some(c) => c,
+            None => match verify_point(
+                state,
+                outputs,
+                u_star,
+                &q,
+                &solved,
+                &params,
+                &mut findings,
+                budget,
+            ) {
+                Ok(c) => c,
+                Err(e) if must_stop(&e) => return Err(e),
+                Err(e) => {
+                    return Ok(Exploration::Unsettled(format!(
+                        "the point {} gives another count, but its check stopped ({e})",
+                        describe(state, &q)
+                    )))
+                }
+            },
         };
         match check.outcome {
             Outcome::Verified => {
@@ -192,6 +222,29 @@ pub fn describe_parts(
     let mut all: Vec<&Part> = std::iter::once(q_part).chain(parts).collect();
     all.sort_by_key(|p| std::cmp::Reverse(p.solutions));
     let count = |s: Option<u64>| s.map_or("infinitely many".to_string(), |k| k.to_string());
+    if all.iter().all(|p| p.solutions.is_none()) {
+        // An infinite S(q): the parts differ in a parameter's values.
+        let i = (0..q_part.params.len())
+            .find(|&i| all.iter().any(|p| p.params[i] != q_part.params[i]))
+            .unwrap_or(0);
+        all.sort_by_key(|p| std::cmp::Reverse(p.params[i].1));
+        let text = all
+            .iter()
+            .map(|p| {
+                let values = match p.params[i].1 {
+                    Some(1) => "1 value".to_string(),
+                    v => format!("{} values", count(v)),
+                };
+                format!(
+                    "{values} of {} at ({})",
+                    state.params[i].name,
+                    describe(state, &p.point)
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        return (text, None);
+    }
     let first = match all[0].solutions {
         Some(1) => "1 solution".to_string(),
         s => format!("{} solutions", count(s)),
