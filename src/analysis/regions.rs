@@ -95,20 +95,17 @@ pub fn explore(
             continue;
         }
         let mut findings = super::symmetry_check::Findings::default();
+        // q' checked like q (see `identifiability::verify_point`).
+        let check_here = |params: &ParamClasses, findings: &mut _| {
+            verify_point(
+                state, outputs, u_star, &q, &solved, params, findings, budget,
+            )
+        };
         let mut checked = None;
         if found.0.is_none() {
             // An infinite S(q'): its classes with the signs come from the
             // check's slice, not from the eliminants.
-            let check = match verify_point(
-                state,
-                outputs,
-                u_star,
-                &q,
-                &solved,
-                &params,
-                &mut findings,
-                budget,
-            ) {
+            let check = match check_here(&params, &mut findings) {
                 Ok(c) => c,
                 Err(e) if must_stop(&e) => return Err(e),
                 Err(_) => continue,
@@ -134,16 +131,7 @@ pub fn explore(
         }
         let check = match checked {
             Some(c) => c,
-            None => match verify_point(
-                state,
-                outputs,
-                u_star,
-                &q,
-                &solved,
-                &params,
-                &mut findings,
-                budget,
-            ) {
+            None => match check_here(&params, &mut findings) {
                 Ok(c) => c,
                 Err(e) if must_stop(&e) => return Err(e),
                 Err(e) => {
