@@ -153,3 +153,71 @@ fn counts_that_differ_between_parts_take_the_largest() {
         assert_eq!(fix.text, "assume q2 > 0", "seed {seed}");
     }
 }
+
+/// Issue 13: extra sensor equations restrict the region (see the model's
+/// comments for each state's truth): `doubled` lives where k = 0, so its
+/// output is y = c and both k and c are global (k = 0, c the output);
+/// `shifted` has no parameter values; `degenerate` cannot be decided from
+/// the chosen equation; `consistent` is the plain line. Pairs: `doubled`
+/// (y = c) is the special case of `line` (m = 0, n = c), `consistent` and
+/// `line` are the same state.
+#[test]
+fn extra_sensor_equations_restrict_the_region() {
+    use Identifiability::*;
+    for seed in SEEDS {
+        let r = report("extra_sensor_equations.contact", seed);
+        assert_eq!(
+            classes(&r, "doubled"),
+            vec![
+                ("doubled".into(), Global, Some(1)),
+                ("k".into(), Global, Some(1)),
+                ("c".into(), Global, Some(1))
+            ],
+            "seed {seed}"
+        );
+        let doubled = r.states.iter().find(|s| s.name == "doubled").unwrap();
+        assert!(
+            doubled.notes.iter().any(|n| n
+                == "the 2 sensor equations for 1 output hold at every input only where k = 0: analysed on that region"),
+            "seed {seed}: {:?}",
+            doubled.notes
+        );
+        assert!(classes(&r, "shifted")
+            .iter()
+            .all(|(_, c, _)| *c == Inconsistent));
+        assert!(classes(&r, "degenerate")
+            .iter()
+            .all(|(_, c, _)| *c == Inconclusive));
+        assert_eq!(
+            classes(&r, "consistent"),
+            vec![
+                ("consistent".into(), Global, Some(1)),
+                ("a".into(), Global, Some(1)),
+                ("b".into(), Global, Some(1))
+            ],
+            "seed {seed}"
+        );
+        let pair = |x: &str, y: &str| {
+            r.pairs
+                .iter()
+                .find(|p| p.states == [x.to_string(), y.to_string()])
+                .unwrap()
+                .verdict
+                .clone()
+        };
+        assert_eq!(
+            pair("doubled", "line"),
+            PairVerdict::Nested {
+                special: "doubled".into(),
+                general: "line".into()
+            },
+            "seed {seed}"
+        );
+        assert_eq!(
+            pair("consistent", "line"),
+            PairVerdict::Indistinguishable,
+            "seed {seed}"
+        );
+        assert_eq!(pair("degenerate", "line"), PairVerdict::Inconclusive);
+    }
+}

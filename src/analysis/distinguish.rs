@@ -673,10 +673,47 @@ fn describe_correspondence(
     Some(parts.join(", "))
 }
 
+/// A pair whose analysis ran out of budget before it started.
+fn stopped_pair(a: &StateModel, b: &StateModel, e: Exceeded) -> PairReport {
+    PairReport {
+        states: [a.name.clone(), b.name.clone()],
+        verdict: PairVerdict::Inconclusive,
+        witness: None,
+        exact: false,
+        generic_point_verified: None,
+        notes: vec![format!("analysis stopped: {e}")],
+        internal_error: None,
+    }
+}
+
 /// The verdict for a pair of states.
 pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
     let budget = fresh_budget(&options.budget);
     let mut notes = Vec::new();
+    // Each state over the region its implied constraints allow.
+    let completed = super::implied::complete(model, a, &budget)
+        .and_then(|ca| Ok((ca, super::implied::complete(model, b, &budget)?)));
+    let (ca, cb) = match completed {
+        Ok(c) => c,
+        Err(e) => return stopped_pair(a, b, e),
+    };
+    for c in [&ca, &cb] {
+        if let Some(note) = c.note(model) {
+            notes.push(format!("{}: {note}", c.state.name));
+        }
+        if c.undetermined {
+            return PairReport {
+                states: [a.name.clone(), b.name.clone()],
+                verdict: PairVerdict::Inconclusive,
+                witness: None,
+                exact: false,
+                generic_point_verified: None,
+                notes,
+                internal_error: None,
+            };
+        }
+    }
+    let (a, b) = (&*ca.state, &*cb.state);
     // How b's parameters write a's generic point, and conversely.
     let (mut ev_ab, mut ev_ba) = (Evidence::default(), Evidence::default());
     let result = (|| -> Result<(Option<bool>, Option<bool>), Exceeded> {

@@ -171,6 +171,17 @@ fn decide_within(
     options: &Options,
     budget: &Budget,
 ) -> Result<Decision, Exceeded> {
+    let completed = super::implied::complete(model, state, budget)?;
+    if completed.undetermined {
+        let mut d = Decision::bare(
+            Identifiability::Inconclusive,
+            state.params.len(),
+            completed.note(model).unwrap_or_default(),
+        );
+        d.exact = false;
+        return Ok(d);
+    }
+    let state = &*completed.state;
     let mut rng = Rng::for_task(options.seed, &state.name);
     let u_star = input_point(state, &mut rng);
     let Some(mut q) = param_point(state, &u_star, &mut rng) else {
@@ -1014,7 +1025,32 @@ fn describe_point(state: &StateModel, q: &[Q]) -> String {
 /// and the input-output forms.
 pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> StateReport {
     let budget = fresh_budget(&options.budget);
-    let d = decide_on(model, state, options, &budget);
+    // The region is that of the implied constraints too (see `implied`).
+    let completed = super::implied::complete(model, state, &budget);
+    let (state, mut d) = match &completed {
+        Ok(c) if c.undetermined => (
+            &*c.state,
+            Decision::bare(
+                Identifiability::Inconclusive,
+                state.params.len(),
+                c.note(model).unwrap_or_default(),
+            ),
+        ),
+        Ok(c) => (&*c.state, decide_on(model, &c.state, options, &budget)),
+        Err(e) => (
+            state,
+            Decision::bare(
+                Identifiability::Inconclusive,
+                state.params.len(),
+                format!("analysis stopped: {e}"),
+            ),
+        ),
+    };
+    if let Some(note) = completed.as_ref().ok().and_then(|c| c.note(model)) {
+        if !d.notes.contains(&note) {
+            d.notes.insert(0, note);
+        }
+    }
     let mut report = StateReport {
         name: state.name.clone(),
         identifiability: d.verdict,

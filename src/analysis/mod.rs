@@ -25,6 +25,7 @@ pub mod guard;
 pub mod identifiability;
 pub mod identity;
 pub mod implicit;
+pub mod implied;
 pub mod maps;
 pub mod proportional;
 pub mod quick;
