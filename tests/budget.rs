@@ -21,7 +21,7 @@ fn repro(name: &str) -> String {
 }
 
 fn model_of(text: &str) -> Model {
-    let (parse, checked, front) = collect::front_end(text);
+    let (parse, checked, front) = collect::front_end(text, &Budget::unlimited());
     collect::analyzable(&parse, &checked, &front).expect("an analysable model")
 }
 
@@ -305,4 +305,45 @@ fn the_quick_test_leaves_undecided_what_it_cannot_prove() {
     // 1 against cos(theta): different functions of the inputs.
     let r = quick::pair_report(&m, st("a"), st("h"), &o).expect("decided");
     assert_eq!(r.verdict, PairVerdict::Distinguishable);
+}
+
+/// 200 states that each expand to their size limit: the lowering alone
+/// took 24 s before it ran under the file's time limit. Now the states
+/// past the limit are skipped with a warning that names it (none is
+/// dropped silently: each state has its error or its warning).
+#[test]
+fn the_lowering_stops_at_the_file_time_limit() {
+    let mut text = String::from("sensor x, y, theta\ninput x, theta\noutput y\n");
+    for i in 0..200 {
+        text.push_str(&format!(
+            "state s{i} {{\n    param k\n    constraint y = (k + x + sin(theta) + cos(theta) + {i})^64\n}}\n"
+        ));
+    }
+    let options = with(Budget::analysis(
+        Duration::from_secs(10),
+        Duration::from_millis(200),
+    ));
+    let collected = collect::collect(&text, &Config::default(), &options);
+    let mut stopped = 0;
+    for i in 0..200 {
+        let name = format!("s{i}");
+        let own: Vec<_> = collected
+            .diagnostics
+            .iter()
+            .filter(|d| d.state.as_deref() == Some(name.as_str()))
+            .collect();
+        assert_eq!(own.len(), 1, "{name}: {own:?}");
+        match own[0].rule {
+            "unsupported-expression" => {}
+            "analysis-inconclusive" => {
+                assert_eq!(
+                    own[0].message,
+                    format!("the expressions of state `{name}` were not expanded: time limit of 0.2 s for the whole file reached (--file-timeout); the state is not analysed")
+                );
+                stopped += 1;
+            }
+            other => panic!("{name}: {other}"),
+        }
+    }
+    assert!(stopped > 0);
 }

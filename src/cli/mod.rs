@@ -93,7 +93,8 @@ fn export(a: &args::ExportArgs) -> i32 {
         }
     };
     let text = String::from_utf8_lossy(&bytes);
-    let (parse, checked, front) = collect::front_end(&text);
+    // One state is exported: the lowering's own size caps bound it.
+    let (parse, checked, front) = collect::front_end(&text, &crate::algebra::Budget::unlimited());
     let model = collect::analyzable(&parse, &checked, &front);
     let state = model
         .as_ref()

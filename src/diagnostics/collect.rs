@@ -7,6 +7,7 @@ use super::convert;
 use super::diagnostic::{Diagnostic, Severity};
 use super::rules;
 use super::suppress::Suppressions;
+use crate::algebra::Budget;
 use crate::analysis::{self, FileReport, Options};
 use crate::model::{self, Checked, Model};
 use crate::syntax::{self, Parse, Span};
@@ -45,9 +46,9 @@ impl Collected {
 
 /// Parses and checks `text`: the front end's diagnostics (at default
 /// severities, before configuration and suppression).
-pub fn front_end(text: &str) -> (Parse, Checked, Vec<Diagnostic>) {
+pub fn front_end(text: &str, budget: &Budget) -> (Parse, Checked, Vec<Diagnostic>) {
     let parse = syntax::parse(text);
-    let checked = model::check(&parse.file);
+    let checked = model::check_within(&parse.file, budget);
     let mut diagnostics: Vec<Diagnostic> = parse
         .errors
         .iter()
@@ -245,7 +246,8 @@ fn collect_with(
     config: &Config,
     options: &Options,
 ) -> Collected {
-    let (parse, checked, front) = front_end(&text);
+    // The lowering runs under the file's time limit too.
+    let (parse, checked, front) = front_end(&text, &fresh(options).budget);
     diagnostics.extend(front);
     let report = analyzable(&parse, &checked, &diagnostics).map(|model| {
         let report = analysis::analyze(&model, &fresh(options));

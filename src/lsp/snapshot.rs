@@ -28,10 +28,16 @@ pub struct Snapshot {
     pub suppressions: Suppressions,
 }
 
+/// The time limit of a version's parsing, checks and lowering.
+const FRONT_END_LIMIT: std::time::Duration = std::time::Duration::from_secs(2);
+
 impl Snapshot {
     pub fn build(version: i32, text: String, index: LineIndex) -> Snapshot {
         // The same front end as the CLI's, so both report the same.
-        let (parse, checked, front) = collect::front_end(&text);
+        // Built synchronously on each edit: a short limit keeps the
+        // server answering whatever the document expands to.
+        let budget = crate::algebra::Budget::with_time(FRONT_END_LIMIT);
+        let (parse, checked, front) = collect::front_end(&text, &budget);
         let symbols = SymbolIndex::build(&parse.file);
         let model = collect::analyzable(&parse, &checked, &front);
         let suppressions = Suppressions::of(&parse.file, &text);

@@ -12,7 +12,7 @@ use super::issue::Issue;
 use super::lowered::{Assumption, Equation, EquationKind, Param, StateModel, Var, VarKind};
 use super::names::{Def, Globals, Resolved, StateScope, Sym};
 use super::trig::{self, AngleTerm, MAX_ANGLE_MULTIPLE};
-use crate::algebra::{Monomial, QPoly};
+use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
 use crate::syntax::ast::{self, BinOp, ExprKind, Member, Relation};
 use crate::syntax::Span;
 use num_rational::BigRational;
@@ -28,7 +28,9 @@ pub const MAX_EXPONENT: u32 = 64;
 /// How deeply lets may be expanded inside each other.
 pub const MAX_LET_DEPTH: usize = 4000;
 /// Coefficient multiplications allowed for one product, and for one state.
-const MAX_PRODUCT_WORK: usize = 1_000_000;
+/// (One product cannot be interrupted: at about 1 to 4 µs per unit on a
+/// small machine, the limit keeps it under a second.)
+const MAX_PRODUCT_WORK: usize = 250_000;
 const MAX_TOTAL_WORK: usize = 4_000_000;
 
 /// `num / (f1^m1 * f2^m2 * ...)` with distinct primitive non-constant `f_i`.
@@ -93,6 +95,10 @@ pub(crate) struct Lowerer<'g, 'a> {
     /// Non-constant divisors (primitive), in order of occurrence.
     pub implicit: Vec<(QPoly, Span)>,
     work: usize,
+    /// The file's time limit and cancel flag, checked before each product.
+    budget: &'g Budget,
+    /// Whether the budget's end was reported for this state.
+    stopped: bool,
     /// How many lets are being expanded inside each other.
     depth: usize,
     /// Parameters under a trig function, with the call's span.
@@ -107,6 +113,7 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         scope: Option<&'g StateScope<'a>>,
         ring: &'g Ring,
         state: Option<(&'a str, Span)>,
+        budget: &'g Budget,
     ) -> Self {
         Lowerer {
             g,
@@ -117,6 +124,8 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             issues: Vec::new(),
             implicit: Vec::new(),
             work: 0,
+            budget,
+            stopped: false,
             depth: 0,
             angle_params: Vec::new(),
         }
@@ -134,6 +143,22 @@ impl<'g, 'a> Lowerer<'g, 'a> {
 
     fn unsupported(&mut self, span: Span, message: impl Into<String>) {
         self.report(Issue::new("unsupported-expression", span, message));
+    }
+
+    fn stopped_at(&mut self, span: Span, e: Exceeded) {
+        let state = self
+            .state
+            .map_or(String::new(), |(name, _)| format!(" of state `{name}`"));
+        self.report(
+            Issue::new(
+                "analysis-inconclusive",
+                span,
+                format!("the expressions{state} were not expanded: {e}; the state is not analysed"),
+            )
+            .with_help(
+                "raise the limit (`--file-timeout`), or expand less: use fewer and smaller powers",
+            ),
+        );
     }
 
     fn too_large(&mut self, span: Span) {
@@ -164,14 +189,24 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             .len()
             .saturating_mul(b.len())
             .saturating_mul(coefficient_words(a) * coefficient_words(b));
-        self.work = self.work.saturating_add(work);
+        // Only work done counts: a refused product costs nothing.
+        let total = self.work.saturating_add(work);
         if work > MAX_PRODUCT_WORK
-            || self.work > MAX_TOTAL_WORK
+            || total > MAX_TOTAL_WORK
             || a.total_degree() + b.total_degree() > MAX_DEGREE
         {
             self.too_large(span);
             return None;
         }
+        if let Err(e) = self.budget.check() {
+            // Once per state: every later product stops the same way.
+            if !self.stopped {
+                self.stopped = true;
+                self.stopped_at(span, e);
+            }
+            return None;
+        }
+        self.work = total;
         let p = a.mul(b);
         if p.len() > MAX_TERMS {
             self.too_large(span);
@@ -718,9 +753,9 @@ pub(crate) fn build_ring(g: &Globals<'_>, plan: &StatePlan<'_>) -> Ring {
 
 /// Lowers the consts once at file level (a ring without variables), so
 /// that problems in them are reported once.
-pub(crate) fn check_consts(g: &Globals<'_>, tainted: &[bool]) -> Vec<Issue> {
+pub(crate) fn check_consts(g: &Globals<'_>, tainted: &[bool], budget: &Budget) -> Vec<Issue> {
     let ring = Ring::default();
-    let mut l = Lowerer::new(g, None, &ring, None);
+    let mut l = Lowerer::new(g, None, &ring, None, budget);
     for (i, &bad) in tainted.iter().enumerate() {
         if !bad {
             l.def(Def::Const(i));
@@ -735,6 +770,7 @@ pub(crate) fn lower_state<'a>(
     g: &Globals<'a>,
     plan: &StatePlan<'a>,
     state: &'a ast::StateDecl,
+    budget: &Budget,
 ) -> (Option<StateModel>, Vec<Issue>) {
     let ring = build_ring(g, plan);
     let n = ring.nvars();
@@ -743,6 +779,7 @@ pub(crate) fn lower_state<'a>(
         Some(&plan.scope),
         &ring,
         Some((&state.name.name, state.span)),
+        budget,
     );
     let mut ok = true;
     let mut equations = Vec::new();

@@ -28,23 +28,30 @@ pub struct Checked {
 ///
 /// Issues come sorted by position (then rule), each reported once.
 pub fn check(file: &ast::File) -> Checked {
+    check_within(file, &crate::algebra::Budget::unlimited())
+}
+
+/// `check` with the lowering under `budget` (its deadline and cancel flag;
+/// the sizes have their own caps): a state whose expansion the budget
+/// stops is skipped with an `analysis-inconclusive` warning.
+pub fn check_within(file: &ast::File, budget: &crate::algebra::Budget) -> Checked {
     // The passes recurse over expression trees (the parser allows 5000
     // operators in a chain) and through lets; a thread with a large stack
     // keeps that safe whatever thread the caller runs on. Every level of
     // nesting, through lets too, takes at least one byte of text, so a small
     // file is checked here: the thread costs more than checking it.
     if text_end(file) <= SMALL_FILE {
-        return check_on_this_thread(file);
+        return check_on_this_thread(file, budget);
     }
     std::thread::scope(|scope| {
         std::thread::Builder::new()
             .name("contact-lint-model".into())
             .stack_size(STACK_SIZE)
-            .spawn_scoped(scope, || check_on_this_thread(file))
+            .spawn_scoped(scope, || check_on_this_thread(file, budget))
             .ok()
             .and_then(|h| h.join().ok())
     })
-    .unwrap_or_else(|| check_on_this_thread(file))
+    .unwrap_or_else(|| check_on_this_thread(file, budget))
 }
 
 const STACK_SIZE: usize = 64 << 20;
@@ -68,14 +75,14 @@ fn text_end(file: &ast::File) -> usize {
         .unwrap_or(0)
 }
 
-fn check_on_this_thread(file: &ast::File) -> Checked {
+fn check_on_this_thread(file: &ast::File, budget: &crate::algebra::Budget) -> Checked {
     let mut issues = Vec::new();
     let g = names::collect_globals(file, &mut issues);
     let mut top = checks::check_top(&g, &mut issues);
     let const_tainted: Vec<bool> = (0..g.consts.len())
         .map(|i| top.map.get(&names::Def::Const(i)).is_none_or(|s| s.tainted))
         .collect();
-    issues.extend(lower::check_consts(&g, &const_tainted));
+    issues.extend(lower::check_consts(&g, &const_tainted, budget));
 
     let plans: Vec<checks::StatePlan> = g
         .states
@@ -113,7 +120,7 @@ fn check_on_this_thread(file: &ast::File) -> Checked {
         let duplicate_state = g.duplicated.contains(state.name.name.as_str());
         // A state with errors is still lowered, for the problems only the
         // lowering finds (exponents, trig arguments, sizes).
-        let (lowered, found) = lower::lower_state(&g, plan, state);
+        let (lowered, found) = lower::lower_state(&g, plan, state, &budget.restart_task());
         issues.extend(found);
         match lowered {
             Some(m) if !(plan.tainted || io_missing || duplicate_state) => model.states.push(m),
