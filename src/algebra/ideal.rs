@@ -6,7 +6,8 @@ use super::budget::{Budget, Exceeded};
 use super::groebner::{groebner_basis, reduce};
 use super::monomial::MonomialOrder;
 use super::poly::QPoly;
-use super::quotient::{standard_monomials, Quotient};
+use super::quotient::Quotient;
+use super::staircase::standard_monomials;
 use super::univariate::UPoly;
 
 /// Why an operation that needs a zero-dimensional ideal could not run.

@@ -29,6 +29,7 @@ pub mod ratfunc;
 pub mod real_feasibility;
 pub mod real_roots;
 pub mod solve;
+pub mod staircase;
 pub mod univariate;
 
 pub use budget::{Budget, Exceeded, Limit};

@@ -112,3 +112,9 @@ fn was_interrupted(notes: &[String]) -> bool {
         .iter()
         .any(|n| crate::algebra::budget::is_fatal_note(n))
 }
+
+/// As `analyze`, reusing and filling `cache`: only states whose lowered
+/// form changed (and their pairs) are recomputed.
+pub fn analyze_cached(model: &Model, options: &Options, cache: &Cache) -> FileReport {
+    cache.analyze(model, options)
+}

@@ -5,12 +5,12 @@
 
 use super::generic::{find_point, input_point, is_param_side, param_point, Conditions, Rng};
 use super::genericity::{self, Check, Outcome};
-use super::identifiability::Solved;
 use super::identity::{
     explicit_outputs, identity_system, parameter_values, parametric_identity_system,
     IdentitySystem, Side,
 };
 use super::report::{PairReport, PairVerdict};
+use super::solved::Solved;
 use super::zero_dim::{max_independent, Quotient};
 use super::{fresh_budget, Options};
 use crate::algebra::groebner::groebner_basis;

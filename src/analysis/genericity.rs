@@ -14,8 +14,8 @@
 //! where one vanishes form a proper algebraic subset of each component
 //! through q, so q is verified to be generic rather than assumed to be.
 
-use super::identifiability::Solved;
 use super::identity::IdentitySystem;
+use super::solved::Solved;
 use super::zero_dim::Quotient;
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};

@@ -3,8 +3,8 @@
 //! Candidates are checked against the value polynomials of each
 //! coordinate, then whole candidate points against the system, exactly.
 
-use super::identifiability::Solved;
 use super::report::StateReport;
+use super::solved::Solved;
 use crate::algebra::{Budget, Exceeded};
 use crate::model::{StateModel, VarKind};
 use num_rational::BigRational;

@@ -9,11 +9,13 @@
 //! like q (a part of positive measure), and the class is that of the
 //! largest count found.
 
+use super::classes::classify;
 use super::generic::{param_point, Rng};
 use super::genericity::{capped, must_stop, Outcome};
-use super::identifiability::{classify, verify_point, Solved};
 use super::identity::{identity_system, Side};
+use super::point_check::verify_point;
 use super::report::Identifiability;
+use super::solved::Solved;
 use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::model::{StateModel, VarKind};
 use num_rational::BigRational;
@@ -95,7 +97,7 @@ pub fn explore(
             continue;
         }
         let mut findings = super::symmetry_check::Findings::default();
-        // q' checked like q (see `identifiability::verify_point`).
+        // q' checked like q (see `point_check::verify_point`).
         let check_here = |params: &ParamClasses, findings: &mut _| {
             verify_point(
                 state, outputs, u_star, &q, &solved, params, findings, budget,

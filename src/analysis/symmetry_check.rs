@@ -16,10 +16,11 @@
 //!   checked like a finite S(q) (Kalkbrener, maps from q). Without such a
 //!   slice, each unmoved parameter's elimination family is checked.
 
+use super::classes::{classify, solutions_persist, verify_classes_on_a_set};
 use super::genericity::{capped, must_stop, Check, Outcome};
-use super::identifiability::{classify, solutions_persist, verify_classes_on_a_set, Solved};
 use super::identity::IdentitySystem;
 use super::report::Identifiability;
+use super::solved::Solved;
 use super::symmetry::{self, Symmetry};
 use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::model::{StateModel, VarKind};

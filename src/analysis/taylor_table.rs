@@ -5,10 +5,10 @@
 //! a_α(p, u0) = a_α(q, u0), |α| <= m, already give the same solution set.
 
 use super::generic::is_param_side;
-use super::identifiability::{Decision, Solved};
 use super::identity::{input_key, push_nonzero, IdentitySystem, InputKey};
 use super::io_form::IoForm;
 use super::report::{TaylorCoefficient, TaylorTable};
+use super::solved::{Decision, Solved};
 use super::taylor::{min_order, taylor_coefficients_within, Coefficient};
 use crate::algebra::ratfunc::RatFunc;
 use crate::algebra::{Budget, Exceeded, QPoly};

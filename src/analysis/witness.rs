@@ -4,9 +4,9 @@
 //! a21 = b21 (eq. 21) for the two peg-in-hole states.
 
 use super::generic::{param_point, Rng};
-use super::identifiability::Solved;
 use super::identity::{identity_system, IdentitySystem, InputKey, Side};
 use super::io_form::{input_output_form_within, IoFormError};
+use super::solved::Solved;
 use super::taylor::{min_order, taylor_values_within, Coefficient};
 use super::taylor_table::{at_point, coefficient_name, coefficient_system};
 use super::Options;

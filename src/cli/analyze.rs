@@ -12,7 +12,7 @@ use std::fmt::Write;
 pub const SCHEMA: &str = "contact-lint/analysis/v1";
 
 pub fn run(a: &AnalyzeArgs) -> i32 {
-    let session = lint(&a.paths, &super::options(&a.analysis));
+    let session = lint(&a.paths, &a.analysis.options());
     for f in &session.failures {
         eprintln!("contact-lint: {f}");
     }
@@ -31,7 +31,7 @@ pub fn run(a: &AnalyzeArgs) -> i32 {
             out
         }
     };
-    super::print(&text);
+    super::output::print(&text);
     session.exit_code()
 }
 

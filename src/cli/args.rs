@@ -1,5 +1,6 @@
 //! The command-line grammar (clap derive).
 
+use crate::analysis::Options;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
@@ -162,4 +163,28 @@ pub fn with_default_command(mut args: Vec<std::ffi::OsString>) -> Vec<std::ffi::
         args.insert(1, "check".into());
     }
     args
+}
+
+impl AnalysisArgs {
+    /// The analysis options these arguments ask for.
+    pub fn options(&self) -> Options {
+        let a = self;
+        let mut options = Options::default();
+        if let Some(seed) = a.seed {
+            options.seed = seed;
+        }
+        let b = &mut options.budget;
+        if let Some(limit) = a.timeout {
+            b.time_limit = Some(limit);
+        }
+        if let Some(limit) = a.file_timeout {
+            b.file_time_limit = Some(limit);
+        }
+        if let Some(bytes) = a.max_memory {
+            b.max_memory = bytes;
+        }
+        // The clocks start per file and per task (`collect::fresh`).
+        *b = b.restart_file();
+        options
+    }
 }

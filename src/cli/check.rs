@@ -7,7 +7,7 @@ use crate::diagnostics::{render_github, render_json, render_sarif, Counts, FileD
 use std::io::IsTerminal;
 
 pub fn run(a: &CheckArgs) -> i32 {
-    let session = lint(&a.paths, &super::options(&a.analysis));
+    let session = lint(&a.paths, &a.analysis.options());
     for f in &session.failures {
         eprintln!("contact-lint: {f}");
     }
@@ -18,7 +18,7 @@ pub fn run(a: &CheckArgs) -> i32 {
         CheckFormat::Sarif => render_sarif::render(&outputs),
         CheckFormat::Github => render_github::render(&outputs),
     };
-    super::print(&text);
+    super::output::print(&text);
     session.exit_code()
 }
 

@@ -8,10 +8,10 @@ pub mod args;
 pub mod check;
 pub mod inputs;
 pub mod lint;
+pub mod output;
 
-use crate::analysis::Options;
 use crate::diagnostics::rules;
-use args::{AnalysisArgs, Cli, Command};
+use args::{Cli, Command};
 use clap::Parser;
 
 /// Runs the CLI with the process arguments; returns the exit code.
@@ -37,38 +37,10 @@ pub fn run(args: Vec<std::ffi::OsString>) -> i32 {
     }
 }
 
-pub fn options(a: &AnalysisArgs) -> Options {
-    let mut options = Options::default();
-    if let Some(seed) = a.seed {
-        options.seed = seed;
-    }
-    let b = &mut options.budget;
-    if let Some(limit) = a.timeout {
-        b.time_limit = Some(limit);
-    }
-    if let Some(limit) = a.file_timeout {
-        b.file_time_limit = Some(limit);
-    }
-    if let Some(bytes) = a.max_memory {
-        b.max_memory = bytes;
-    }
-    // The clocks start per file and per task (`collect::fresh`).
-    *b = b.restart_file();
-    options
-}
-
-/// Prints to stdout, ignoring a closed pipe (`contact-lint ... | head`).
-pub fn print(text: &str) {
-    use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    let _ = out.write_all(text.as_bytes());
-    let _ = out.flush();
-}
-
 fn explain(name: &str) -> i32 {
     match rules::rule(name) {
         Some(rule) => {
-            print(&rules::explain(rule));
+            output::print(&rules::explain(rule));
             0
         }
         None => {
@@ -124,9 +96,9 @@ fn export(a: &args::ExportArgs) -> i32 {
         args::ExportTo::Singular => ExportTarget::Singular,
         args::ExportTo::Macaulay2 => ExportTarget::Macaulay2,
     };
-    match export(model, state, target, &collect::fresh(&options(&a.analysis))) {
+    match export(model, state, target, &collect::fresh(&a.analysis.options())) {
         Ok(script) => {
-            print(&script);
+            output::print(&script);
             0
         }
         Err(e) => {

@@ -1,39 +1,8 @@
 //! The one diagnostic type. Plain data: the terminal renderers and the LSP
 //! conversion (in `lsp/`) read it; nothing here knows either.
 
+pub use super::severity::Severity;
 use crate::syntax::Span;
-
-/// How serious a diagnostic is. Ordered from least to most severe.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Severity {
-    Hint,
-    Info,
-    Warning,
-    Error,
-}
-
-impl Severity {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Severity::Hint => "hint",
-            Severity::Info => "info",
-            Severity::Warning => "warning",
-            Severity::Error => "error",
-        }
-    }
-
-    /// Parses the names used in `contact-lint.toml` (`"off"` is not a
-    /// severity: see `config::RuleLevel`).
-    pub fn parse(text: &str) -> Option<Severity> {
-        match text {
-            "hint" => Some(Severity::Hint),
-            "info" => Some(Severity::Info),
-            "warning" => Some(Severity::Warning),
-            "error" => Some(Severity::Error),
-            _ => None,
-        }
-    }
-}
 
 impl std::fmt::Display for Severity {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {

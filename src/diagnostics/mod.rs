@@ -14,6 +14,7 @@ pub mod render_human;
 pub mod render_json;
 pub mod render_sarif;
 pub mod rules;
+pub mod severity;
 pub mod suppress;
 
 pub use collect::{collect, collect_bytes, Collected};

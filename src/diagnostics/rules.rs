@@ -1,7 +1,7 @@
 //! The rule catalogue: every rule's stable name, default severity, summary
 //! and explanation (used by `contact-lint explain RULE` and editor hovers).
 
-use super::diagnostic::Severity;
+use super::severity::Severity;
 
 /// Where the project lives; SARIF's `informationUri`.
 pub const HOMEPAGE: &str = "https://github.com/contact-lint/contact-lint";

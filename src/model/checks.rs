@@ -195,14 +195,14 @@ impl<'g, 'a> Walker<'g, 'a> {
                 ..Summary::default()
             };
         }
-        if self.stack.len() >= super::lower::MAX_LET_DEPTH {
+        if self.stack.len() >= super::limits::MAX_LET_DEPTH {
             let name = self.g.def_name(def, self.scope);
             self.report(Issue::new(
                 "unsupported-expression",
                 name.span,
                 format!(
                     "lets nested too deeply (more than {} levels)",
-                    super::lower::MAX_LET_DEPTH
+                    super::limits::MAX_LET_DEPTH
                 ),
             ));
             return Summary {

@@ -19,14 +19,8 @@ use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 use std::collections::HashMap;
 
-/// The most terms an expanded expression may have.
-pub const MAX_TERMS: usize = 100_000;
-/// The highest total degree of an expanded expression.
-pub const MAX_DEGREE: u64 = 4096;
-/// The largest exponent of `^`.
-pub const MAX_EXPONENT: u32 = 64;
-/// How deeply lets may be expanded inside each other.
-pub const MAX_LET_DEPTH: usize = 4000;
+pub use super::limits::{MAX_DEGREE, MAX_EXPONENT, MAX_LET_DEPTH, MAX_TERMS};
+
 /// Coefficient multiplications allowed for one product, and for one state.
 /// (One product cannot be interrupted: at about 1 to 4 µs per unit on a
 /// small machine, the limit keeps it under a second.)

@@ -5,6 +5,7 @@
 
 pub mod checks;
 pub mod issue;
+pub mod limits;
 pub mod lower;
 pub mod lowered;
 pub mod names;

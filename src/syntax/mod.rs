@@ -10,14 +10,8 @@ pub mod parser;
 pub mod span;
 
 pub use error::SyntaxError;
+pub use parser::Parse;
 pub use span::{ColumnUnit, LineCol, LineIndex, Span};
-
-/// The result of parsing: always a tree, plus every syntax error found.
-#[derive(Clone, Debug, Default)]
-pub struct Parse {
-    pub file: ast::File,
-    pub errors: Vec<SyntaxError>,
-}
 
 /// Parses a whole file. Never panics, never fails: see `Parse`.
 ///

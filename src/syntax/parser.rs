@@ -13,11 +13,17 @@ use super::error::SyntaxError;
 use super::lexer::{lex, Token};
 use super::number::parse_number;
 use super::span::Span;
-use super::Parse;
 use chumsky::input::{Input as _, MappedInput};
 use chumsky::pratt::{infix, left, prefix, right};
 use chumsky::prelude::*;
 use std::collections::HashSet;
+
+/// The result of parsing: always a tree, plus every syntax error found.
+#[derive(Clone, Debug, Default)]
+pub struct Parse {
+    pub file: File,
+    pub errors: Vec<SyntaxError>,
+}
 
 /// The deepest nesting of parentheses, calls, unary `-` and `^` chains in
 /// one expression. Later passes recurse over the tree, on threads with 2 MiB

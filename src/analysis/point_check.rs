@@ -1,0 +1,68 @@
+//! The check that a drawn point q is generic for the verdict found at it:
+//! by the output's symmetries for an infinite S(q), else by the basis with
+//! q symbolic (see `genericity`), then the parameters' counts.
+
+use super::classes::{solutions_persist, verify_classes_on_a_set};
+use super::genericity::{Check, Outcome};
+use super::identity::{parameter_values, parametric_identity_system, Side};
+use super::report::Identifiability;
+use super::solved::Solved;
+use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::model::StateModel;
+use num_rational::BigRational;
+
+type Q = BigRational;
+
+/// Checks that q is generic for the verdict drawn from it (see
+/// `genericity`).
+#[allow(clippy::too_many_arguments)]
+pub fn verify_point(
+    state: &StateModel,
+    outputs: &[(QPoly, QPoly)],
+    u_star: &[Option<Q>],
+    q: &[Q],
+    solved: &Solved,
+    params: &[(Identifiability, Option<u64>)],
+    findings: &mut super::symmetry_check::Findings,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    let side_u = Side {
+        state,
+        outputs,
+        point: None,
+    };
+    let side_q = Side {
+        state,
+        outputs,
+        point: Some(q),
+    };
+    let family = parametric_identity_system(&side_u, &side_q, u_star);
+    let values = parameter_values(state, q);
+    if solved.quotient.is_none() {
+        // An infinite S(q) explained by translations needs no basis with q
+        // symbolic for its dimension (see `symmetry_check`).
+        let by_symmetry = super::symmetry_check::check(
+            state, outputs, &family, &values, q, solved, params, findings, budget,
+        )?;
+        if let Some(check) = by_symmetry {
+            return Ok(check);
+        }
+    }
+    let check = super::genericity::check(&family, &values, solved, "q", budget)?;
+    if check.outcome != Outcome::Verified {
+        return Ok(check);
+    }
+    if solved.quotient.is_none() {
+        return verify_classes_on_a_set(
+            state,
+            &family,
+            &values,
+            solved,
+            params,
+            &[],
+            check,
+            budget,
+        );
+    }
+    solutions_persist(&family, &values, solved, check, budget)
+}
