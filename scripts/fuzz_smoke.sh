@@ -4,6 +4,8 @@
 # the language's dictionary. Exits non-zero on the first crash; the
 # crashing input is left in fuzz/artifacts/TARGET/.
 #   scripts/fuzz_smoke.sh [SECONDS] [TARGET...]
+# FUZZ_SANITIZER=none skips AddressSanitizer (the code is safe Rust: a
+# build several times faster, for CI); the default is cargo-fuzz's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -24,7 +26,7 @@ for t in "${targets[@]}"; do
   # input, for which they are merely starting bytes.
   cp -n fuzz/seeds/* "$corpus"/ 2>/dev/null || true
   echo "== fuzz $t (${seconds}s)"
-  cargo +nightly fuzz run "$t" "$corpus" -- \
+  cargo +nightly fuzz run --sanitizer "${FUZZ_SANITIZER:-address}" "$t" "$corpus" -- \
     -dict=fuzz/contact.dict -max_total_time="$seconds" -max_len=4096 \
     -timeout=30 -rss_limit_mb=2048 -print_final_stats=1
 done

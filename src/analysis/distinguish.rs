@@ -673,19 +673,6 @@ fn describe_correspondence(
     Some(parts.join(", "))
 }
 
-/// A pair whose analysis ran out of budget before it started.
-fn stopped_pair(a: &StateModel, b: &StateModel, e: Exceeded) -> PairReport {
-    PairReport {
-        states: [a.name.clone(), b.name.clone()],
-        verdict: PairVerdict::Inconclusive,
-        witness: None,
-        exact: false,
-        generic_point_verified: None,
-        notes: vec![format!("analysis stopped: {e}")],
-        internal_error: None,
-    }
-}
-
 /// The verdict for a pair of states.
 pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
     let budget = fresh_budget(&options.budget);
@@ -695,22 +682,17 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         .and_then(|ca| Ok((ca, super::implied::complete(model, b, &budget)?)));
     let (ca, cb) = match completed {
         Ok(c) => c,
-        Err(e) => return stopped_pair(a, b, e),
+        Err(e) => {
+            let states = [a.name.clone(), b.name.clone()];
+            return PairReport::inconclusive(states, vec![format!("analysis stopped: {e}")]);
+        }
     };
     for c in [&ca, &cb] {
         if let Some(note) = c.note(model) {
             notes.push(format!("{}: {note}", c.state.name));
         }
         if c.undetermined {
-            return PairReport {
-                states: [a.name.clone(), b.name.clone()],
-                verdict: PairVerdict::Inconclusive,
-                witness: None,
-                exact: false,
-                generic_point_verified: None,
-                notes,
-                internal_error: None,
-            };
+            return PairReport::inconclusive([a.name.clone(), b.name.clone()], notes);
         }
     }
     let (a, b) = (&*ca.state, &*cb.state);

@@ -3,7 +3,7 @@
 //! `internal_error`, so the rest of the file is still analysed and the
 //! edge reports an `internal-error` diagnostic.
 
-use super::report::{Identifiability, PairReport, PairVerdict, ParamReport, StateReport};
+use super::report::{Identifiability, PairReport, ParamReport, StateReport};
 use super::{distinguish, identifiability, Options, TaylorTable};
 use crate::model::{Model, StateModel};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -69,14 +69,10 @@ fn failed_state(state: &StateModel, message: String) -> StateReport {
 }
 
 fn failed_pair(a: &StateModel, b: &StateModel, message: String) -> PairReport {
+    let notes = vec![format!("internal error: {message}")];
     PairReport {
-        states: [a.name.clone(), b.name.clone()],
-        verdict: PairVerdict::Inconclusive,
-        witness: None,
-        exact: false,
-        generic_point_verified: None,
-        notes: vec![format!("internal error: {message}")],
         internal_error: Some(message),
+        ..PairReport::inconclusive([a.name.clone(), b.name.clone()], notes)
     }
 }
 

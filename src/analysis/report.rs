@@ -151,6 +151,21 @@ pub struct PairReport {
     pub internal_error: Option<String>,
 }
 
+impl PairReport {
+    /// An undecided pair with the notes that say why.
+    pub fn inconclusive(states: [String; 2], notes: Vec<String>) -> Self {
+        PairReport {
+            states,
+            verdict: PairVerdict::Inconclusive,
+            witness: None,
+            exact: false,
+            generic_point_verified: None,
+            notes,
+            internal_error: None,
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct FileReport {
     pub states: Vec<StateReport>,
