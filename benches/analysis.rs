@@ -6,7 +6,7 @@
 //! Singular's `std` time summed over the file's ideals, and the fastest
 //! `Singular -q` process for one of them. Run with `cargo bench --bench analysis`.
 
-use contact_lint::analysis::export::{export, ExportTarget};
+use contact_lint::analysis::present::export::{export, ExportTarget};
 use contact_lint::analysis::{analyze, Options};
 use contact_lint::model::Model;
 use std::io::Write;

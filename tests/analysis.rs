@@ -2,7 +2,7 @@
 
 mod common;
 
-use contact_lint::analysis::identifiability::state_report;
+use contact_lint::analysis::present::state_report::state_report;
 use contact_lint::analysis::{analyze, Identifiability, Options, PairVerdict};
 
 fn options() -> Options {
@@ -322,7 +322,7 @@ fn cache_recomputes_only_the_changed_state_and_its_pairs() {
 fn real_counts_agree_with_the_solver() {
     // The Hermite-form counts of the identity systems against the exact
     // real solutions of `algebra::solve`.
-    use contact_lint::analysis::identifiability::decide;
+    use contact_lint::analysis::verdict::identifiability::decide;
     for f in common::EXAMPLES {
         let m = load(f);
         for s in &m.states {
@@ -408,7 +408,9 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
                     // checked too (peg_in_hole's edge_on_vertex has one).
                     for n in s.notes.iter().filter(|n| n.contains("random input point")) {
                         assert!(
-                            n.ends_with(contact_lint::analysis::identity::CHECKED_AT_INPUT_POINT),
+                            n.ends_with(
+                                contact_lint::analysis::system::identity::CHECKED_AT_INPUT_POINT
+                            ),
                             "{f} {}: {n}",
                             s.name
                         );
@@ -598,7 +600,7 @@ fn the_edge_on_edge_model_is_verified_but_for_its_number_of_directions() {
 
 #[test]
 fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_agree() {
-    use contact_lint::analysis::identifiability::CONFIRMED_AT_POINT;
+    use contact_lint::analysis::verify::squeeze::CONFIRMED_AT_POINT;
     let confirmed = |r: &contact_lint::analysis::StateReport| {
         r.notes.iter().any(|n| n.starts_with(CONFIRMED_AT_POINT))
     };

@@ -318,8 +318,10 @@ fn no_import_cycle_between_the_files_of_src() {
     // The checker reads the arrows it must: the identifiability of a state
     // uses the solved system, and no lower file uses it back.
     let of = |s: &str| s.split("::").map(String::from).collect::<ModPath>();
-    assert!(graph[&of("analysis::identifiability")].contains(&of("analysis::solved")));
-    assert!(graph[&of("analysis::guard")].contains(&of("analysis::distinguish")));
+    assert!(
+        graph[&of("analysis::verdict::identifiability")].contains(&of("analysis::system::solved"))
+    );
+    assert!(graph[&of("analysis::guard")].contains(&of("analysis::verdict::distinguish")));
     if let Some(c) = a_cycle(&graph) {
         panic!("import cycle: {}", show(&c));
     }
@@ -364,4 +366,202 @@ fn the_checker_finds_a_cycle_through_a_reexport() {
     // Without the arrow back there is none.
     lib.insert(m("a::c"), "pub struct Thing;\n".to_string());
     assert_eq!(a_cycle(&arrows(&lib)), None);
+}
+
+/// The rank of a module in the layering of SPEC's layout: the folders of
+/// `src/` in order, and inside `analysis/` its stages. `None` for a module
+/// outside both orders (the crate root).
+fn rank(module: &ModPath) -> Option<(usize, usize)> {
+    // algebra and syntax know nothing of each other; the model lowers the
+    // syntax tree into polynomials; lsp and cli are the edges (the command
+    // line starts the server).
+    const LAYERS: [(&str, usize); 7] = [
+        ("algebra", 0),
+        ("syntax", 0),
+        ("model", 1),
+        ("analysis", 2),
+        ("diagnostics", 3),
+        ("lsp", 4),
+        ("cli", 5),
+    ];
+    // Inside analysis: the leaves every stage may use, the stages in order,
+    // then what runs them (per state and pair, per file, the cache).
+    const STAGES: [&[&str]; 7] = [
+        &["report", "options"],
+        &["form"],
+        &["system"],
+        &["verify"],
+        &["verdict"],
+        &["present"],
+        &["guard", "file", "cache"],
+    ];
+    let first = module.first()?;
+    let layer = LAYERS.iter().find(|(l, _)| l == first)?.1;
+    if first != "analysis" || module.len() < 2 {
+        return Some((layer, 0));
+    }
+    let stage = STAGES
+        .iter()
+        .position(|s| s.contains(&module[1].as_str()))?;
+    Some((layer, stage + 1))
+}
+
+/// Every arrow runs down the layers and, inside `analysis/`, from a stage
+/// to itself or to an earlier one: `form → system → verify → verdict →
+/// present`.
+#[test]
+fn imports_run_down_the_layers_and_the_stages() {
+    let lib = library();
+    let graph = arrows(&lib);
+    let mut wrong = Vec::new();
+    let mut seen_stage_arrows = 0;
+    for (from, tos) in &graph {
+        let Some(rf) = rank(from) else { continue };
+        for to in tos {
+            let Some(rt) = rank(to) else { continue };
+            if rf.0 == 2 && rt.0 == 2 && rf.1 != rt.1 && rf.1 > 0 && rt.1 > 0 {
+                seen_stage_arrows += 1;
+            }
+            // Layers other than analysis are compared as wholes; a folder's
+            // façade (`crate::analysis`) stands for the layer.
+            let (rf, rt) = if rf.0 != rt.0 || rf.1 == 0 || rt.1 == 0 {
+                ((rf.0, 0), (rt.0, 0))
+            } else {
+                (rf, rt)
+            };
+            // Two leaves of one layer (syntax, algebra) know nothing of each other.
+            let sideways = rf.0 == rt.0 && from[0] != to[0];
+            if rt > rf || sideways {
+                wrong.push(format!(
+                    "crate::{} -> crate::{}",
+                    from.join("::"),
+                    to.join("::")
+                ));
+            }
+        }
+    }
+    assert!(
+        seen_stage_arrows > 20,
+        "only {seen_stage_arrows} arrows between stages read"
+    );
+    assert!(
+        wrong.is_empty(),
+        "imports against the layering:\n{}",
+        wrong.join("\n")
+    );
+    // The ranks themselves: an unknown folder of analysis/ must be placed.
+    for module in lib.keys() {
+        if module.first().map(String::as_str) == Some("analysis") && module.len() >= 2 {
+            assert!(
+                rank(module).is_some(),
+                "analysis::{} has no stage",
+                module[1]
+            );
+        }
+    }
+}
+
+/// The lengths of the functions of a text: (name, first line, lines), by
+/// brace depth on the text without comments, strings and char literals.
+fn function_lengths(text: &str) -> Vec<(String, usize, usize)> {
+    let lines: Vec<String> = text
+        .lines()
+        .map(|l| {
+            let mut out = String::new();
+            let mut chars = l.chars().peekable();
+            while let Some(c) = chars.next() {
+                match c {
+                    '"' => {
+                        while let Some(d) = chars.next() {
+                            if d == '\\' {
+                                chars.next();
+                            } else if d == '"' {
+                                break;
+                            }
+                        }
+                    }
+                    '\'' if matches!(chars.clone().nth(1), Some('\'')) => {
+                        chars.next();
+                        chars.next();
+                    }
+                    '/' if chars.peek() == Some(&'/') => break,
+                    c => out.push(c),
+                }
+            }
+            out
+        })
+        .collect();
+    let mut out = Vec::new();
+    for (i, l) in lines.iter().enumerate() {
+        let t = l.trim_start();
+        let t = t
+            .strip_prefix("pub(crate) ")
+            .or(t.strip_prefix("pub "))
+            .unwrap_or(t);
+        let Some(rest) = t.strip_prefix("fn ") else {
+            continue;
+        };
+        let name: String = rest
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        let (mut depth, mut opened) = (0i64, false);
+        for (j, l) in lines.iter().enumerate().skip(i) {
+            for c in l.chars() {
+                match c {
+                    '{' => {
+                        depth += 1;
+                        opened = true;
+                    }
+                    '}' => depth -= 1,
+                    _ => {}
+                }
+            }
+            if (opened && depth == 0) || (!opened && l.trim_end().ends_with(';')) {
+                out.push((name.clone(), i + 1, j - i + 1));
+                break;
+            }
+        }
+    }
+    out
+}
+
+/// Issue 14: the analysis stays readable: no file of `src/analysis/` over
+/// 600 lines, no function there over 120.
+#[test]
+fn the_files_and_functions_of_the_analysis_are_small() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/analysis");
+    let mut stack = vec![root];
+    let (mut long, mut files) = (Vec::new(), 0);
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let p = entry.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+                continue;
+            }
+            files += 1;
+            let text = std::fs::read_to_string(&p).unwrap();
+            let n = text.lines().count();
+            if n > 600 {
+                long.push(format!("{}: {n} lines", p.display()));
+            }
+            for (name, line, len) in function_lengths(&text) {
+                if len > 120 {
+                    long.push(format!("{}:{line}: fn {name} has {len} lines", p.display()));
+                }
+            }
+        }
+    }
+    assert!(files > 25, "{files} files read");
+    assert!(long.is_empty(), "too long:\n{}", long.join("\n"));
+}
+
+#[test]
+fn function_lengths_are_read_through_strings_and_comments() {
+    let text = "fn a() {\n    let s = \"}\"; // }\n    let c = '{';\n}\nfn b();\npub fn c() {}\n";
+    assert_eq!(
+        function_lengths(text),
+        vec![("a".into(), 1, 4), ("b".into(), 5, 1), ("c".into(), 6, 1)]
+    );
 }

@@ -5,7 +5,7 @@
 //! zero makes the outcome independent of the machine's speed.
 
 use contact_lint::algebra::Budget;
-use contact_lint::analysis::{analyze, quick, Identifiability, Options, PairVerdict};
+use contact_lint::analysis::{analyze, verdict::quick, Identifiability, Options, PairVerdict};
 use contact_lint::diagnostics::{collect, Config};
 use contact_lint::model::Model;
 use std::process::Command;
@@ -267,7 +267,7 @@ fn perf_500_states_pairs_are_decided_by_their_constant_terms() {
             "{:?}",
             q.witness
         );
-        let full = contact_lint::analysis::distinguish::pair_report(&m, a, b, &options);
+        let full = contact_lint::analysis::verdict::distinguish::pair_report(&m, a, b, &options);
         assert_eq!(
             full.verdict,
             PairVerdict::Distinguishable,

@@ -4,7 +4,7 @@
 
 mod common;
 
-use contact_lint::analysis::export::{export, ideal_summary, ExportTarget};
+use contact_lint::analysis::present::export::{export, ideal_summary, ExportTarget};
 use contact_lint::analysis::Options;
 use contact_lint::model::Model;
 use std::io::Write;

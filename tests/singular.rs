@@ -91,14 +91,16 @@ fn bases_agree_with_singular() {
 }
 
 /// The family of each example state's identity system, with q symbolic
-/// (`analysis::genericity`), in the block order (p, z) > q: our reduced
+/// (`analysis::verify::genericity`), in the block order (p, z) > q: our reduced
 /// basis against Singular's over Q.
 #[test]
 fn family_bases_agree_with_singular() {
     use contact_lint::algebra::reader::SystemField;
     use contact_lint::algebra::MonomialOrder;
-    use contact_lint::analysis::generic::{input_point, Rng};
-    use contact_lint::analysis::identity::{explicit_outputs, parametric_identity_system, Side};
+    use contact_lint::analysis::system::generic::{input_point, Rng};
+    use contact_lint::analysis::system::identity::{
+        explicit_outputs, parametric_identity_system, Side,
+    };
     if !singular::available() {
         println!("skipped: Singular is not on PATH");
         return;

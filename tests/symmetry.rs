@@ -1,4 +1,4 @@
-//! The translations that keep every output (`analysis::symmetry`),
+//! The translations that keep every output (`analysis::verify::symmetry`),
 //! checked apart from their symbolic proof: numerically exact values at
 //! random points p of H, random inputs and random s, on the example files
 //! and on random models.
@@ -6,8 +6,8 @@
 mod common;
 
 use contact_lint::algebra::{Budget, QPoly, Q};
-use contact_lint::analysis::generic::{input_point, is_param_side, param_point, Rng};
-use contact_lint::analysis::symmetry::{find, Symmetry};
+use contact_lint::analysis::system::generic::{input_point, is_param_side, param_point, Rng};
+use contact_lint::analysis::verify::symmetry::{find, Symmetry};
 use contact_lint::model::{EquationKind, Model, StateModel};
 use proptest::prelude::*;
 
@@ -24,7 +24,7 @@ fn load(path: &str) -> Model {
 }
 
 fn outputs(m: &Model, st: &StateModel) -> Option<Vec<(QPoly, QPoly)>> {
-    contact_lint::analysis::identity::explicit_outputs(m, st, &Budget::unlimited()).unwrap()
+    contact_lint::analysis::system::identity::explicit_outputs(m, st, &Budget::unlimited()).unwrap()
 }
 
 /// Checks `g` at `times` random points; false on the first mismatch.

@@ -4,8 +4,8 @@
 
 use contact_lint::algebra::ratfunc::RatFunc;
 use contact_lint::algebra::QPoly;
-use contact_lint::analysis::io_form::{input_output_form, render, IoFormError};
-use contact_lint::analysis::trig_form::TrigPairs;
+use contact_lint::analysis::form::io_form::{input_output_form, render, IoFormError};
+use contact_lint::analysis::form::trig_form::TrigPairs;
 use contact_lint::model::{Equation, EquationKind, Model, Param, StateModel, Var, VarKind};
 use contact_lint::syntax::Span;
 
@@ -441,7 +441,7 @@ fn nonlinear_output_gives_an_implicit_form() {
 // ---------------------------------------------------------------------------
 // Taylor coefficients.
 
-use contact_lint::analysis::taylor::{min_order, taylor_coefficients, Coefficient};
+use contact_lint::analysis::form::taylor::{min_order, taylor_coefficients, Coefficient};
 
 fn coefficient<'a>(cs: &'a [Coefficient], output: usize, index: &[u32]) -> &'a Coefficient {
     cs.iter()
@@ -721,7 +721,7 @@ fn implicit_system_of_two_outputs() {
 // ---------------------------------------------------------------------------
 // Properties.
 
-use contact_lint::analysis::derivation::{Derivation, Frac};
+use contact_lint::analysis::form::derivation::{Derivation, Frac};
 use proptest::prelude::*;
 
 /// Ring (x, a, c, s) with c = cos(x), s = sin(x) and a constant a.
@@ -812,7 +812,7 @@ proptest! {
 // End to end: the example file through the parser and the lowering.
 
 use contact_lint::algebra::Budget;
-use contact_lint::analysis::taylor::taylor_table;
+use contact_lint::analysis::form::taylor::taylor_table;
 
 fn lowered_example(file: &str) -> Model {
     let path = format!("{}/examples/{file}", env!("CARGO_MANIFEST_DIR"));
@@ -892,7 +892,7 @@ fn an_exhausted_budget_stops_the_gcds_of_the_io_form_and_the_coefficients() {
     // reduction. With the deadline already past, they stop with the limit
     // named instead of running on.
     use contact_lint::algebra::{Budget, Limit};
-    use contact_lint::analysis::io_form::input_output_form_within;
+    use contact_lint::analysis::form::io_form::input_output_form_within;
     let spent = Budget::with_time(std::time::Duration::ZERO);
     let m = paper_model();
     let (_, s) = state2();
@@ -901,8 +901,9 @@ fn an_exhausted_budget_stops_the_gcds_of_the_io_form_and_the_coefficients() {
         other => panic!("expected the budget to stop the gcd, got {other:?}"),
     }
     let form = input_output_form(&m, &s).unwrap();
-    let err = contact_lint::analysis::taylor::taylor_coefficients_within(&m, &s, &form, 2, &spent)
-        .expect_err("the budget is spent");
+    let err =
+        contact_lint::analysis::form::taylor::taylor_coefficients_within(&m, &s, &form, 2, &spent)
+            .expect_err("the budget is spent");
     assert!(matches!(err.limit, Limit::Time(_)), "{err}");
     // With room, the same calls succeed.
     let room = Budget::with_time(std::time::Duration::from_secs(60));

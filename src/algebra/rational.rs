@@ -11,10 +11,10 @@
 //! `BigRational` requires for structural equality to be value equality.
 
 use num_bigint::{BigInt, BigUint, Sign};
-use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
-type Q = BigRational;
+// (not `field::Q`: the field module builds on this one)
+use num_rational::BigRational as Q;
 
 /// gcd of two machine words (binary, no division).
 fn gcd_u64(mut a: u64, mut b: u64) -> u64 {

@@ -3,8 +3,8 @@
 //! recomputes only that state and its pairs. Thread-safe: the language
 //! server shares one.
 
-use super::report::{FileReport, PairReport, StateReport};
-use super::Options;
+use crate::analysis::report::{FileReport, PairReport, StateReport};
+use crate::analysis::Options;
 use crate::model::{Model, StateModel};
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -65,7 +65,7 @@ impl Cache {
         }
         self.misses.fetch_add(1, Ordering::Relaxed);
         // Computed outside the lock so other states proceed in parallel.
-        let r = super::guard::state_report(model, s, options);
+        let r = crate::analysis::guard::state_report(model, s, options);
         // A caught panic is not kept: it is a bug to see again, not a verdict.
         if !was_interrupted(&r.notes) && r.internal_error.is_none() {
             self.states.lock().unwrap().insert(key, r.clone());
@@ -88,7 +88,8 @@ impl Cache {
             return r.clone();
         }
         self.misses.fetch_add(1, Ordering::Relaxed);
-        let r = super::quick::pair(model, a, b, options);
+        let r = crate::analysis::verdict::quick::pair_report(model, a, b, options)
+            .unwrap_or_else(|| crate::analysis::guard::pair_report(model, a, b, options));
         if !was_interrupted(&r.notes) && r.internal_error.is_none() {
             self.pairs.lock().unwrap().insert(key, r.clone());
         }
@@ -97,7 +98,7 @@ impl Cache {
 
     /// The report of `model`, from the cache where possible.
     pub fn analyze(&self, model: &Model, options: &Options) -> FileReport {
-        super::analyze_with(
+        crate::analysis::analyze_with(
             model,
             |s| self.state(model, s, options),
             |a, b| self.pair(model, a, b, options),

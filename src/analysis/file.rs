@@ -1,10 +1,10 @@
 //! The analysis of a whole file: every state and every pair, in parallel,
 //! the file's time limit shared.
 
-use super::options::Options;
-use super::report::{FileReport, PairReport, StateReport};
-use super::{guard, quick};
+use crate::analysis::options::Options;
+use crate::analysis::report::{FileReport, PairReport, StateReport};
 use crate::model::Model;
+use {crate::analysis::guard, crate::analysis::verdict::quick};
 
 /// Analyses every state and every pair of states of a model (a file: the
 /// file's time limit starts now).
@@ -17,7 +17,10 @@ pub fn analyze(model: &Model, options: &Options) -> FileReport {
     analyze_with(
         model,
         |s| guard::state_report(model, s, options),
-        |a, b| quick::pair_with(&prints, model, a, b, options),
+        |a, b| {
+            quick::pair_report_with(&prints, model, a, b)
+                .unwrap_or_else(|| guard::pair_report(model, a, b, options))
+        },
     )
 }
 

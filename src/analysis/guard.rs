@@ -3,18 +3,20 @@
 //! `internal_error`, so the rest of the file is still analysed and the
 //! edge reports an `internal-error` diagnostic.
 
-use super::report::{Identifiability, PairReport, ParamReport, StateReport};
-use super::{distinguish, identifiability, Options, TaylorTable};
+use crate::analysis::present::state_report;
+use crate::analysis::report::{Identifiability, PairReport, ParamReport, StateReport};
+use crate::analysis::verdict::distinguish;
+use crate::analysis::{Options, TaylorTable};
 use crate::model::{Model, StateModel};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// `identifiability::state_report` with panics caught.
+/// `present::state_report` with panics caught.
 pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> StateReport {
     // Unwind safety: a panicking task's partial results are dropped, and
     // what it shares (the model, the budget's flags) is only read.
     let run = AssertUnwindSafe(|| {
         test_hook::maybe_panic(&[state.name.as_str()]);
-        identifiability::state_report(model, state, options)
+        state_report::state_report(model, state, options)
     });
     catch_unwind(run).unwrap_or_else(|payload| failed_state(state, panic_message(&*payload)))
 }

@@ -4,43 +4,20 @@
 
 pub mod report;
 
-// The input-output form y = G(p, u) and its Taylor coefficients, with
-// their helpers: the trig normal form, small polynomial matrices, and the
-// printing of values as `.contact` expressions.
-pub mod derivation;
-pub mod expr_text;
-pub mod io_form;
-pub mod poly_matrix;
-pub mod taylor;
-pub mod trig_form;
+// The stages, each depending only on the ones before it (and on the
+// leaves: report, options).
+pub mod form;
+pub mod present;
+pub mod system;
+pub mod verdict;
+pub mod verify;
 
-// Deciding: generic points, the identity system, the verdicts, the cache
-// and the export to other computer algebra systems.
+// Running the stages: per state and pair with panics caught, over a file,
+// through the cache.
 pub mod cache;
-pub mod classes;
-pub mod distinguish;
-pub mod export;
 pub mod file;
-pub mod generic;
-pub mod genericity;
 pub mod guard;
-pub mod identifiability;
-pub mod identity;
-pub mod implicit;
-pub mod implied;
-pub mod maps;
 pub mod options;
-pub mod point_check;
-pub mod proportional;
-pub mod quick;
-pub mod regions;
-pub mod render;
-pub mod solved;
-pub mod symmetry;
-pub mod symmetry_check;
-pub mod taylor_table;
-pub mod witness;
-pub mod zero_dim;
 
 pub use report::*;
 

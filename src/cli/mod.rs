@@ -55,7 +55,7 @@ fn explain(name: &str) -> i32 {
 }
 
 fn export(a: &args::ExportArgs) -> i32 {
-    use crate::analysis::export::{export, ExportTarget};
+    use crate::analysis::present::export::{export, ExportTarget};
     use crate::diagnostics::collect;
     let bytes = match std::fs::read(&a.file) {
         Ok(b) => b,

@@ -55,7 +55,7 @@ pub fn pairs(model: &Model, options: &Options, cache: &Cache) -> Vec<PairReport>
 /// eq. (14), for hovers when the analysis report carries none. `None` when
 /// the state has no input-output form or the budget ran out.
 pub fn taylor_table(model: &Model, i: usize, budget: &Budget) -> Option<analysis::TaylorTable> {
-    use crate::analysis::{io_form, taylor};
+    use crate::analysis::{form::io_form, form::taylor};
     let state = model.states.get(i)?;
     let form = io_form::input_output_form_within(model, state, budget).ok()?;
     let beta = state

@@ -10,18 +10,17 @@
 //! there. λ is eliminated: with a reference coefficient c_0(q) ≠ 0, the
 //! equations are c_β(p)·c_0(q) − c_0(p)·c_β(q) = 0 and c_0(p) ≠ 0.
 
-use super::generic::{is_param_side, param_equations};
-use super::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
-use super::implicit::sensor_key;
-use super::trig_form::{reduce_sin_squares, sensor_pairs};
 use crate::algebra::{Monomial, QPoly};
+use crate::analysis::form::trig_form::{reduce_sin_squares, sensor_pairs};
+use crate::analysis::system::generic::{is_param_side, param_equations};
+use crate::analysis::system::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
+use crate::analysis::system::implicit::sensor_key;
 use crate::model::{EquationKind, StateModel};
 use crate::syntax::ast::Relation;
-use num_rational::BigRational;
 use num_traits::Zero;
 use std::collections::BTreeMap;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// A sensor-side monomial named independently of the state's indexing.
 type Key = Vec<(String, u32)>;

@@ -4,20 +4,19 @@
 //! the lowest order m >= min_order at which the coefficient equations
 //! a_α(p, u0) = a_α(q, u0), |α| <= m, already give the same solution set.
 
-use super::generic::is_param_side;
-use super::identity::{input_key, push_nonzero, IdentitySystem, InputKey};
-use super::io_form::IoForm;
-use super::report::{TaylorCoefficient, TaylorTable};
-use super::solved::{Decision, Solved};
-use super::taylor::{min_order, taylor_coefficients_within, Coefficient};
 use crate::algebra::ratfunc::RatFunc;
 use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::analysis::form::io_form::IoForm;
+use crate::analysis::form::taylor::{min_order, taylor_coefficients_within, Coefficient};
+use crate::analysis::report::{TaylorCoefficient, TaylorTable};
+use crate::analysis::system::generic::is_param_side;
+use crate::analysis::system::identity::{input_key, push_nonzero, IdentitySystem, InputKey};
+use crate::analysis::system::solved::{Decision, Solved};
 use crate::model::{Model, StateModel};
-use num_rational::BigRational;
 use num_traits::Zero;
 use std::collections::HashMap;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// How many orders beyond `min_order` the table looks for the verdict.
 const EXTRA_ORDERS: u32 = 3;
@@ -161,7 +160,7 @@ pub fn taylor_table(
         return Ok((table, notes));
     };
     let sys = &solved.system;
-    let beta = super::generic::param_equations(state).len();
+    let beta = crate::analysis::system::generic::param_equations(state).len();
     let m0 = min_order(
         model.outputs.len(),
         model.inputs.len(),

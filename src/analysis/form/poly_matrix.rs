@@ -2,9 +2,9 @@
 //! modulo the trig identities, for the linear systems of the
 //! input-output form and of implicit differentiation.
 
-use super::trig_form::TrigPairs;
 use crate::algebra::poly::QPoly;
 use crate::algebra::ratfunc::exact_div;
+use crate::analysis::form::trig_form::TrigPairs;
 
 /// The determinant of a square matrix over Q[x], by fraction-free (Bareiss)
 /// elimination: every division is exact in Q[x], so no fractions appear.

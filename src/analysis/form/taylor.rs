@@ -9,14 +9,14 @@
 //! equations F(p, u0, y0) = 0). Printed, they are named `theta0`,
 //! `cos(theta0)`, `ry0`.
 
-use super::derivation::{Derivation, Frac};
-use super::expr_text::{ratfunc_text, Names};
-use super::io_form::{denominator_hints, partial_through_trig, IoForm};
-use super::poly_matrix::det;
-use super::report::{TaylorCoefficient, TaylorTable};
-use super::trig_form::TrigPairs;
 use crate::algebra::ratfunc::RatFunc;
 use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::analysis::form::derivation::{Derivation, Frac};
+use crate::analysis::form::expr_text::{ratfunc_text, Names};
+use crate::analysis::form::io_form::{denominator_hints, partial_through_trig, IoForm};
+use crate::analysis::form::poly_matrix::det;
+use crate::analysis::form::trig_form::TrigPairs;
+use crate::analysis::report::{TaylorCoefficient, TaylorTable};
 use crate::model::{EquationKind, Model, StateModel};
 use std::collections::HashMap;
 

@@ -11,19 +11,18 @@
 //! rational reconstruction. Each candidate kept is then checked exactly,
 //! with s symbolic, so the lifting needs no proof.
 
-use super::identity::unknown_vars;
 use crate::algebra::buchberger::remainder_within;
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::modular::rational_reconstruction;
 use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly};
+use crate::analysis::system::identity::unknown_vars;
 use crate::model::{EquationKind, StateModel, VarKind};
 use num_bigint::BigInt;
 use num_integer::Integer;
-use num_rational::BigRational;
 use num_traits::{ToPrimitive, Zero};
 use std::collections::BTreeMap;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// The prime of the candidate search (2^31 - 1).
 const PRIME: u64 = 2_147_483_647;
@@ -488,7 +487,7 @@ mod tests {
     }
 
     fn outputs(m: &Model) -> Vec<(QPoly, QPoly)> {
-        super::super::identity::explicit_outputs(m, &m.states[0], &Budget::unlimited())
+        crate::analysis::system::identity::explicit_outputs(m, &m.states[0], &Budget::unlimited())
             .unwrap()
             .expect("explicit outputs")
     }

@@ -1,15 +1,14 @@
 //! The solved identity system of a state at a point q, and the decision
 //! drawn from it (see `classes` for the counts).
 
-use super::identity::IdentitySystem;
-use super::report::Identifiability;
-use super::zero_dim::{dimension, Quotient};
 use crate::algebra::groebner::groebner_basis;
+use crate::algebra::hermite::{dimension, Quotient};
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::report::Identifiability;
+use crate::analysis::system::identity::IdentitySystem;
 use crate::syntax::ast::Relation;
-use num_rational::BigRational;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// The solved identity system.
 pub struct Solved {

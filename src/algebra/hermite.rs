@@ -9,10 +9,9 @@
 use crate::algebra::real_roots::real_roots;
 use crate::algebra::univariate::UPoly;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
-use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
-type Q = BigRational;
+use crate::algebra::field::Q;
 
 /// Krull dimension of the ideal whose Gröbner basis is `gb` (any order):
 /// the largest set of variables containing the support of no leading

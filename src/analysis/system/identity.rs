@@ -9,16 +9,15 @@
 //! Added: H(p) = 0, the `!=` assumptions and D(p, u*) != 0 as Rabinowitsch
 //! equations z*a - 1, and the sign assumptions as conditions for counting.
 
-use super::generic::{is_input_side, is_param_side, param_equations};
-use super::io_form::IoFormError;
 use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
+use crate::analysis::form::io_form::IoFormError;
+use crate::analysis::system::generic::{is_input_side, is_param_side, param_equations};
 use crate::model::{Model, StateModel, VarKind};
 use crate::syntax::ast::Relation;
-use num_rational::BigRational;
 use num_traits::{One, Zero};
 use std::collections::BTreeMap;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// How a note on a condition imposed at the random input point ends until
 /// `genericity::input_point_conditions_hold` checks it...
@@ -68,7 +67,8 @@ pub fn explicit_outputs(
     state: &StateModel,
     budget: &Budget,
 ) -> Result<Option<Vec<(QPoly, QPoly)>>, Exceeded> {
-    let form = match super::io_form::input_output_form_within(model, state, budget) {
+    let form = match crate::analysis::form::io_form::input_output_form_within(model, state, budget)
+    {
         Ok(form) => form,
         Err(IoFormError::Exceeded(e)) => return Err(e),
         Err(_) => return Ok(None),
@@ -281,7 +281,7 @@ fn build(
         let nf = map_state(fixed.state, true, nf);
         let df = map_state(fixed.state, true, df);
         let e = nt.mul(&df).sub(&nf.mul(&dt));
-        let e = super::trig_form::reduce_sin_squares(&e, &pairs);
+        let e = crate::analysis::form::trig_form::reduce_sin_squares(&e, &pairs);
         for (inputs, coefficient) in coefficients_in_inputs(&e, kc) {
             let mut key = vec![o as u32];
             key.extend(inputs);
@@ -313,7 +313,8 @@ fn build(
     };
     // The coefficients of a condition as a polynomial in the inputs.
     let in_inputs = |p: &QPoly| -> Vec<QPoly> {
-        let e = super::trig_form::reduce_sin_squares(&map_state(t, false, p), &pairs);
+        let e =
+            crate::analysis::form::trig_form::reduce_sin_squares(&map_state(t, false, p), &pairs);
         // Only the unknowns occur: the fixed side's block is empty here.
         let to_unknowns: Vec<usize> = (0..kc).map(|i| if i < k { i } else { 0 }).collect();
         coefficients_in_inputs(&e, kc)
@@ -505,4 +506,13 @@ pub fn push_nonzero(nonzero: &mut Vec<QPoly>, p: QPoly) {
     if !nonzero.contains(&p) {
         nonzero.push(p);
     }
+}
+
+/// The unknowns of a point, `a = 1, b = -2`, for notes.
+pub fn describe_point(state: &StateModel, q: &[crate::algebra::Q]) -> String {
+    unknown_vars(state)
+        .iter()
+        .map(|&v| format!("{} = {}", state.vars[v].name, q[v]))
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -3,23 +3,22 @@
 //! assumptions of the second state) has no solution — the paper's
 //! a21 = b21 (eq. 21) for the two peg-in-hole states.
 
-use super::generic::{param_point, Rng};
-use super::identity::{identity_system, IdentitySystem, InputKey, Side};
-use super::io_form::{input_output_form_within, IoFormError};
-use super::solved::Solved;
-use super::taylor::{min_order, taylor_values_within, Coefficient};
-use super::taylor_table::{at_point, coefficient_name, coefficient_system};
-use super::Options;
 use crate::algebra::modular::groebner_mod_prime;
 use crate::algebra::real_roots::count_real_roots;
 use crate::algebra::univariate::UPoly;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::form::io_form::{input_output_form_within, IoFormError};
+use crate::analysis::form::taylor::{min_order, taylor_values_within, Coefficient};
+use crate::analysis::system::generic::{param_point, Rng};
+use crate::analysis::system::identity::{identity_system, IdentitySystem, InputKey, Side};
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verdict::taylor_table::{at_point, coefficient_name, coefficient_system};
+use crate::analysis::Options;
 use crate::model::{Model, StateModel, VarKind};
-use num_rational::BigRational;
 use num_traits::Zero;
 use std::collections::HashMap;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// A generic input point for every input of the model (plain value and a
 /// rational point of the unit circle for its cos/sin).
@@ -27,7 +26,7 @@ pub fn model_input_point(model: &Model, rng: &mut Rng) -> HashMap<InputKey, Q> {
     let mut u = HashMap::new();
     for i in 0..model.inputs.len() {
         u.insert(InputKey::Plain(i), rng.rational());
-        let (c, s) = super::generic::circle_point(&rng.rational());
+        let (c, s) = crate::analysis::system::generic::circle_point(&rng.rational());
         u.insert(InputKey::Cos(i), c);
         u.insert(InputKey::Sin(i), s);
     }
@@ -36,7 +35,9 @@ pub fn model_input_point(model: &Model, rng: &mut Rng) -> HashMap<InputKey, Q> {
 
 fn state_values(state: &StateModel, u0: &HashMap<InputKey, Q>) -> Vec<Option<Q>> {
     (0..state.nvars())
-        .map(|v| super::identity::input_key(state, v).and_then(|k| u0.get(&k).cloned()))
+        .map(|v| {
+            crate::analysis::system::identity::input_key(state, v).and_then(|k| u0.get(&k).cloned())
+        })
         .collect()
 }
 
@@ -44,7 +45,7 @@ fn state_values(state: &StateModel, u0: &HashMap<InputKey, Q>) -> Vec<Option<Q>>
 /// (its solution set over Q then almost surely does too). Only used to skip
 /// candidates; a witness is always confirmed over Q.
 fn positive_dimensional_mod_p(
-    sys: &super::identity::IdentitySystem,
+    sys: &crate::analysis::system::identity::IdentitySystem,
     budget: &Budget,
 ) -> Result<bool, Exceeded> {
     let order = MonomialOrder::Grevlex;
@@ -60,7 +61,7 @@ fn positive_dimensional_mod_p(
     if leads.iter().any(|s| s.is_empty()) {
         return Ok(false);
     }
-    Ok(!super::zero_dim::max_independent(&leads, n).is_empty())
+    Ok(!crate::algebra::hermite::max_independent(&leads, n).is_empty())
 }
 
 /// Whether `sys` (at most one coefficient equation, with H and the
@@ -182,7 +183,7 @@ fn one_way(
     );
     // q in the order of the solve ring's unknowns.
     let q_unknowns: Vec<Q> = base.unknowns.iter().map(|&v| q[v].clone()).collect();
-    let beta = |s: &StateModel| super::generic::param_equations(s).len();
+    let beta = |s: &StateModel| crate::analysis::system::generic::param_equations(s).len();
     let count = |s: &StateModel| {
         s.vars
             .iter()

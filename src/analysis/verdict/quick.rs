@@ -13,14 +13,14 @@
 //! sensor equation per output, whose region is all of parameter space (so
 //! never empty); anything else goes to the full analysis.
 
-use super::generic::{is_input_side, is_param_side};
-use super::identity::explicit_outputs;
-use super::{Options, PairReport, PairVerdict};
 use crate::algebra::Budget;
+use crate::analysis::system::generic::{is_input_side, is_param_side};
+use crate::analysis::system::identity::explicit_outputs;
 use crate::model::{Model, StateModel, VarKind};
 use num_rational::BigRational;
 use num_traits::Zero;
 use std::collections::{BTreeMap, HashMap};
+use {crate::analysis::Options, crate::analysis::PairReport, crate::analysis::PairVerdict};
 
 /// One input-side factor: (0 = u_j, 1 = cos(u_j), 2 = sin(u_j), j, exponent).
 type Factor = (u8, usize, u32);
@@ -155,7 +155,7 @@ pub fn pair_report(
     b: &StateModel,
     options: &Options,
 ) -> Option<PairReport> {
-    let budget = super::fresh_budget(&options.budget);
+    let budget = crate::analysis::fresh_budget(&options.budget);
     let (fa, fb) = (
         fingerprint(model, a, &budget)?,
         fingerprint(model, b, &budget)?,
@@ -185,24 +185,13 @@ fn decided(
     })
 }
 
-/// `pair` with the file's fingerprints computed before.
-pub fn pair_with(
+/// `pair_report` with the file's fingerprints computed before.
+pub fn pair_report_with(
     prints: &Prints,
     model: &Model,
     a: &StateModel,
     b: &StateModel,
-    options: &Options,
-) -> PairReport {
+) -> Option<PairReport> {
     let print = |s: &StateModel| prints.0.get(&s.name).and_then(|f| f.as_ref());
-    let quick = match (print(a), print(b)) {
-        (Some(fa), Some(fb)) => decided(model, a, b, fa, fb),
-        _ => None,
-    };
-    quick.unwrap_or_else(|| super::guard::pair_report(model, a, b, options))
-}
-
-/// The pair's report: the quick test, else the full analysis.
-pub fn pair(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
-    pair_report(model, a, b, options)
-        .unwrap_or_else(|| super::guard::pair_report(model, a, b, options))
+    decided(model, a, b, print(a)?, print(b)?)
 }

@@ -14,16 +14,15 @@
 //! where one vanishes form a proper algebraic subset of each component
 //! through q, so q is verified to be generic rather than assumed to be.
 
-use super::identity::IdentitySystem;
-use super::solved::Solved;
-use super::zero_dim::Quotient;
 use crate::algebra::groebner::groebner_basis;
+use crate::algebra::hermite::Quotient;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
-use num_rational::BigRational;
+use crate::analysis::system::identity::IdentitySystem;
+use crate::analysis::system::solved::Solved;
 use num_traits::Zero;
 use std::time::{Duration, Instant};
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// The longest a verification may take, on top of the analysis's own
 /// deadline: it explains a verdict, so it must not hold one up for long.
@@ -476,7 +475,7 @@ pub fn with_input_conditions(
 ) -> Result<Check, Exceeded> {
     match input_point_conditions_hold(system, budget) {
         Ok(true) => {
-            super::identity::mark_input_conditions_checked(notes);
+            crate::analysis::system::identity::mark_input_conditions_checked(notes);
             Ok(check)
         }
         Ok(false) => Ok(Check::unverified(format!(
@@ -600,7 +599,7 @@ mod tests {
             positive: vec![],
             notes: vec![],
             coefficient_count: 0,
-            input_conditions: vec![super::super::identity::InputCondition {
+            input_conditions: vec![crate::analysis::system::identity::InputCondition {
                 what: "c".into(),
                 at_point: one(at_point),
                 coefficients: coefficients.into_iter().map(one).collect(),

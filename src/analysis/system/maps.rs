@@ -3,14 +3,13 @@
 //! Candidates are checked against the value polynomials of each
 //! coordinate, then whole candidate points against the system, exactly.
 
-use super::report::StateReport;
-use super::solved::Solved;
 use crate::algebra::{Budget, Exceeded};
+use crate::analysis::report::StateReport;
+use crate::analysis::system::solved::Solved;
 use crate::model::{StateModel, VarKind};
-use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 const MAX_CANDIDATES: usize = 20_000;
 

@@ -3,23 +3,24 @@
 //! Existence is proven by an exact real solution; non-existence by the
 //! unit ideal or a real-root count of zero; anything else is inconclusive.
 
-use super::generic::{find_point, input_point, is_param_side, param_point, Conditions, Rng};
-use super::genericity::{self, Check, Outcome};
-use super::identity::{
+use crate::algebra::groebner::groebner_basis;
+use crate::algebra::hermite::{max_independent, Quotient};
+use crate::algebra::real_feasibility::real_feasibility;
+use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::report::{PairReport, PairVerdict};
+use crate::analysis::system::generic::{
+    find_point, input_point, is_param_side, param_point, Conditions, Rng,
+};
+use crate::analysis::system::identity::{
     explicit_outputs, identity_system, parameter_values, parametric_identity_system,
     IdentitySystem, Side,
 };
-use super::report::{PairReport, PairVerdict};
-use super::solved::Solved;
-use super::zero_dim::{max_independent, Quotient};
-use super::{fresh_budget, Options};
-use crate::algebra::groebner::groebner_basis;
-use crate::algebra::real_feasibility::real_feasibility;
-use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::genericity::{self, Check, Outcome};
 use crate::model::{Model, StateModel};
-use num_rational::BigRational;
+use {crate::analysis::fresh_budget, crate::analysis::Options};
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// Whether some real parameter point of the unknown state satisfies the
 /// identity system: `Some(true)` proven, `Some(false)` proven impossible,
@@ -40,11 +41,12 @@ pub fn exists_real(
             let k = solved.count_real(budget)?.unwrap_or(0);
             let point = match k {
                 0 => None,
-                _ => super::maps::solutions_among(solved, known, budget)?.and_then(|found| {
-                    found
-                        .into_iter()
-                        .find(|p| super::maps::satisfies_signs(solved, p))
-                }),
+                _ => crate::analysis::system::maps::solutions_among(solved, known, budget)?
+                    .and_then(|found| {
+                        found
+                            .into_iter()
+                            .find(|p| crate::analysis::system::maps::satisfies_signs(solved, p))
+                    }),
             };
             Ok((Some(k > 0), point))
         }
@@ -240,7 +242,7 @@ fn reproduces(
                 "{} reproduces {} at each of {} more points drawn over the region of {}",
                 general.name,
                 special.name,
-                super::regions::SAMPLES,
+                crate::analysis::verify::regions::SAMPLES,
                 special.name
             ));
         }
@@ -287,7 +289,7 @@ fn elsewhere(
 ) -> Result<Option<(Option<bool>, String)>, Exceeded> {
     use genericity::{capped, must_stop};
     let (special, general, budget) = (d.special, d.general, d.budget);
-    for _ in 0..super::regions::SAMPLES {
+    for _ in 0..crate::analysis::verify::regions::SAMPLES {
         budget.check()?;
         let Some(p) = param_point(special, u_s, rng) else {
             continue;
@@ -379,10 +381,11 @@ fn map_solution(solved: &Solved, known: &[Q], budget: &Budget) -> Result<Option<
         if sliced.dim != Some(0) {
             continue;
         }
-        if let Some(found) = super::maps::solutions_among(&sliced, known, budget)? {
+        if let Some(found) = crate::analysis::system::maps::solutions_among(&sliced, known, budget)?
+        {
             if let Some(x) = found
                 .into_iter()
-                .find(|x| super::maps::satisfies_signs(&sliced, x))
+                .find(|x| crate::analysis::system::maps::satisfies_signs(&sliced, x))
             {
                 return Ok(Some(x));
             }
@@ -393,7 +396,7 @@ fn map_solution(solved: &Solved, known: &[Q], budget: &Budget) -> Result<Option<
 
 /// `name = value` for each parameter-side unknown of a state at a point.
 fn describe_values(state: &StateModel, point: &[Q]) -> String {
-    super::identity::unknown_vars(state)
+    crate::analysis::system::identity::unknown_vars(state)
         .iter()
         .map(|&v| format!("{} = {}", state.vars[v].name, point[v]))
         .collect::<Vec<_>>()
@@ -432,7 +435,9 @@ fn reproduces_jets(
 ) -> Result<Option<bool>, Exceeded> {
     let (model, special, general) = (d.model, d.special, d.general);
     let (options, budget) = (d.options, d.budget);
-    use super::implicit::{implicit_family, jet_point, jet_system, surface_point};
+    use crate::analysis::system::implicit::{
+        implicit_family, jet_point, jet_system, surface_point,
+    };
     let mut rng = Rng::for_task(
         options.seed,
         &format!("jets|{}|{}", special.name, general.name),
@@ -444,9 +449,10 @@ fn reproduces_jets(
         ));
         return Ok(None);
     };
-    let k = super::identity::unknown_vars(general).len();
-    let beta = super::generic::param_equations(general).len();
-    let m0 = super::taylor::min_order(model.outputs.len(), model.inputs.len(), k, beta);
+    let k = crate::analysis::system::identity::unknown_vars(general).len();
+    let beta = crate::analysis::system::generic::param_equations(general).len();
+    let m0 =
+        crate::analysis::form::taylor::min_order(model.outputs.len(), model.inputs.len(), k, beta);
     let known = param_side_values(special, &point);
     // Lower orders are cheap and may already prove a mismatch; the answer
     // "reproduces" comes from the top order (its equations include all
@@ -540,8 +546,10 @@ fn reproduces_for_certain(
     rng: &mut Rng,
     budget: &Budget,
 ) -> Result<Option<(Solved, Option<Vec<Q>>)>, Exceeded> {
-    use super::genericity::{capped, must_stop};
-    let Some(system) = super::proportional::proportional_system(general, special, point) else {
+    use crate::analysis::verify::genericity::{capped, must_stop};
+    let Some(system) =
+        crate::analysis::system::proportional::proportional_system(general, special, point)
+    else {
         return Ok(None);
     };
     let budget = capped(budget);
@@ -606,7 +614,8 @@ fn certain_everywhere(
     found: Option<Vec<Q>>,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
-    let Some((family, values)) = super::proportional::proportional_family(general, special, point)
+    let Some((family, values)) =
+        crate::analysis::system::proportional::proportional_family(general, special, point)
     else {
         return Ok(Check {
             outcome: Outcome::Unverified,
@@ -678,8 +687,12 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
     let budget = fresh_budget(&options.budget);
     let mut notes = Vec::new();
     // Each state over the region its implied constraints allow.
-    let completed = super::implied::complete(model, a, &budget)
-        .and_then(|ca| Ok((ca, super::implied::complete(model, b, &budget)?)));
+    let completed = crate::analysis::system::implied::complete(model, a, &budget).and_then(|ca| {
+        Ok((
+            ca,
+            crate::analysis::system::implied::complete(model, b, &budget)?,
+        ))
+    });
     let (ca, cb) = match completed {
         Ok(c) => c,
         Err(e) => {
@@ -734,7 +747,7 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         ),
         Ok((Some(false), Some(false))) => (
             PairVerdict::Distinguishable,
-            super::witness::distinguishing_coefficient(model, a, b, options, &budget).or_else(|| {
+            crate::analysis::verdict::witness::distinguishing_coefficient(model, a, b, options, &budget).or_else(|| {
                 ev_ab.failed_at.zip(ev_ba.failed_at).map(|(m1, m2)| {
                     format!(
                         "no parameters of {} match the Taylor coefficients of {} through order {m1}, nor of {} those of {} through order {m2}",

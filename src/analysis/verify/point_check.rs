@@ -2,16 +2,15 @@
 //! by the output's symmetries for an infinite S(q), else by the basis with
 //! q symbolic (see `genericity`), then the parameters' counts.
 
-use super::classes::{solutions_persist, verify_classes_on_a_set};
-use super::genericity::{Check, Outcome};
-use super::identity::{parameter_values, parametric_identity_system, Side};
-use super::report::Identifiability;
-use super::solved::Solved;
 use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::analysis::report::Identifiability;
+use crate::analysis::system::identity::{parameter_values, parametric_identity_system, Side};
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::classes::{solutions_persist, verify_classes_on_a_set};
+use crate::analysis::verify::genericity::{Check, Outcome};
 use crate::model::StateModel;
-use num_rational::BigRational;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// Checks that q is generic for the verdict drawn from it (see
 /// `genericity`).
@@ -23,7 +22,7 @@ pub fn verify_point(
     q: &[Q],
     solved: &Solved,
     params: &[(Identifiability, Option<u64>)],
-    findings: &mut super::symmetry_check::Findings,
+    findings: &mut crate::analysis::verify::symmetry_check::Findings,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
     let side_u = Side {
@@ -41,14 +40,14 @@ pub fn verify_point(
     if solved.quotient.is_none() {
         // An infinite S(q) explained by translations needs no basis with q
         // symbolic for its dimension (see `symmetry_check`).
-        let by_symmetry = super::symmetry_check::check(
+        let by_symmetry = crate::analysis::verify::symmetry_check::check(
             state, outputs, &family, &values, q, solved, params, findings, budget,
         )?;
         if let Some(check) = by_symmetry {
             return Ok(check);
         }
     }
-    let check = super::genericity::check(&family, &values, solved, "q", budget)?;
+    let check = crate::analysis::verify::genericity::check(&family, &values, solved, "q", budget)?;
     if check.outcome != Outcome::Verified {
         return Ok(check);
     }

@@ -9,19 +9,18 @@
 //! like q (a part of positive measure), and the class is that of the
 //! largest count found.
 
-use super::classes::classify;
-use super::generic::{param_point, Rng};
-use super::genericity::{capped, must_stop, Outcome};
-use super::identity::{identity_system, Side};
-use super::point_check::verify_point;
-use super::report::Identifiability;
-use super::solved::Solved;
 use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::analysis::report::Identifiability;
+use crate::analysis::system::generic::{param_point, Rng};
+use crate::analysis::system::identity::{identity_system, Side};
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::classes::classify;
+use crate::analysis::verify::genericity::{capped, must_stop, Outcome};
+use crate::analysis::verify::point_check::verify_point;
 use crate::model::{StateModel, VarKind};
-use num_rational::BigRational;
 use num_traits::Signed;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// Points drawn over the region besides q: a part holding half of the
 /// draws is missed with probability 2^-16.
@@ -96,7 +95,7 @@ pub fn explore(
             // (each holds off a proper algebraic subset).
             continue;
         }
-        let mut findings = super::symmetry_check::Findings::default();
+        let mut findings = crate::analysis::verify::symmetry_check::Findings::default();
         // q' checked like q (see `point_check::verify_point`).
         let check_here = |params: &ParamClasses, findings: &mut _| {
             verify_point(
@@ -285,7 +284,7 @@ pub fn describe_parts(
 }
 
 fn describe(state: &StateModel, q: &[Q]) -> String {
-    super::identity::unknown_vars(state)
+    crate::analysis::system::identity::unknown_vars(state)
         .iter()
         .map(|&v| format!("{} = {}", state.vars[v].name, q[v]))
         .collect::<Vec<_>>()

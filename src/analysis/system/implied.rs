@@ -14,12 +14,12 @@
 //! functions), vanishes at `p`. Nothing is computed for a state with one
 //! sensor equation per output, the usual case.
 
-use super::expr_text::{poly_text, Names};
-use super::generic::{is_input_side, is_param_side, param_equations};
-use super::trig_form::reduce_sin_squares;
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::ideal::{eliminate, in_radical, is_unit};
 use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly, Q};
+use crate::analysis::form::expr_text::{poly_text, Names};
+use crate::analysis::form::trig_form::reduce_sin_squares;
+use crate::analysis::system::generic::{is_input_side, is_param_side, param_equations};
 use crate::model::{Equation, EquationKind, Model, StateModel};
 use std::borrow::Cow;
 use std::collections::BTreeMap;
@@ -112,14 +112,15 @@ pub fn complete<'a>(
     if new.is_empty() {
         return Ok(unchanged);
     }
-    let span = match super::io_form::input_output_form_within(model, state, budget) {
+    let span = match crate::analysis::form::io_form::input_output_form_within(model, state, budget)
+    {
         Ok(form) => {
             let extra = (0..state.equations.len()).find(|i| {
                 state.equations[*i].kind == EquationKind::Sensor && !form.chosen.contains(i)
             });
             extra.map_or(state.span, |i| state.equations[i].span)
         }
-        Err(super::io_form::IoFormError::Exceeded(e)) => return Err(e),
+        Err(crate::analysis::form::io_form::IoFormError::Exceeded(e)) => return Err(e),
         Err(_) => state.span,
     };
     let added = if is_unit(&implied) {
@@ -156,7 +157,7 @@ fn implied_constraints(
         .filter(|&v| is_param_side(state, v) || is_input_side(state, v))
         .collect();
     let eliminant = eliminate(&polys, &keep, budget)?;
-    let input_pairs: Vec<(usize, usize)> = super::trig_form::sensor_pairs(state)
+    let input_pairs: Vec<(usize, usize)> = crate::analysis::form::trig_form::sensor_pairs(state)
         .into_iter()
         .filter(|&(c, _)| is_input_side(state, c))
         .collect();
@@ -190,9 +191,10 @@ fn implied_constraints(
 /// Whether the determinant of the equations chosen for the outputs vanishes
 /// at every input on all of the completed state's parameter region.
 fn undetermined_on(model: &Model, state: &StateModel, budget: &Budget) -> Result<bool, Exceeded> {
-    let form = match super::io_form::input_output_form_within(model, state, budget) {
+    let form = match crate::analysis::form::io_form::input_output_form_within(model, state, budget)
+    {
         Ok(form) => form,
-        Err(super::io_form::IoFormError::Exceeded(e)) => return Err(e),
+        Err(crate::analysis::form::io_form::IoFormError::Exceeded(e)) => return Err(e),
         // The state's own checks report an output that is not determined.
         Err(_) => return Ok(false),
     };

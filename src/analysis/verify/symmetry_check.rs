@@ -16,18 +16,17 @@
 //!   checked like a finite S(q) (Kalkbrener, maps from q). Without such a
 //!   slice, each unmoved parameter's elimination family is checked.
 
-use super::classes::{classify, solutions_persist, verify_classes_on_a_set};
-use super::genericity::{capped, must_stop, Check, Outcome};
-use super::identity::IdentitySystem;
-use super::report::Identifiability;
-use super::solved::Solved;
-use super::symmetry::{self, Symmetry};
 use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::analysis::report::Identifiability;
+use crate::analysis::system::identity::IdentitySystem;
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::classes::{classify, solutions_persist, verify_classes_on_a_set};
+use crate::analysis::verify::genericity::{capped, must_stop, Check, Outcome};
+use crate::analysis::verify::symmetry::{self, Symmetry};
 use crate::model::{StateModel, VarKind};
-use num_rational::BigRational;
 use num_traits::Zero;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// Critical pairs allowed to each elimination family when no exact slice
 /// exists (a whole check allows `genericity::MAX_PAIRS`).
@@ -405,7 +404,13 @@ fn check_on_slice(
         let nf = family.nvars();
         let first = nf - family.parameters;
         let family_on_slice = sliced(family, &slice.vars, |r| QPoly::q_var(nf, first + r));
-        let check = super::genericity::check(&family_on_slice, values, &on_slice, "q", budget)?;
+        let check = crate::analysis::verify::genericity::check(
+            &family_on_slice,
+            values,
+            &on_slice,
+            "q",
+            budget,
+        )?;
         let text = format!(
             "{note}; the slice {slice_text} meets each of their orbits (whole affine subspaces of S(q'), as the groups keep every condition) exactly once, so its solutions carry the other parameters' values; on the slice, {}",
             body(&check.note)
@@ -427,7 +432,13 @@ fn check_on_slice(
         return Ok(finish(Outcome::Unverified, note));
     };
     for p in points {
-        match super::genericity::map_persists(family, &p[..k], values, false, budget) {
+        match crate::analysis::verify::genericity::map_persists(
+            family,
+            &p[..k],
+            values,
+            false,
+            budget,
+        ) {
             Ok(true) => {}
             Err(e) if must_stop(&e) => return Err(e),
             _ => return Ok(finish(Outcome::Unverified, note)),

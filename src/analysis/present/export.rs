@@ -4,8 +4,8 @@
 //! the denominators, same Rabinowitsch variables z_k), so users can check
 //! the dimension and the number of solutions with a tool they trust.
 
-use super::identifiability::decide;
 use crate::algebra::{MonomialOrder, QPoly};
+use crate::analysis::verdict::identifiability::decide;
 use crate::model::{Model, StateModel};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -30,7 +30,11 @@ struct Exported {
     comment: Vec<String>,
 }
 
-fn build(model: &Model, state: &StateModel, options: &super::Options) -> Result<Exported, String> {
+fn build(
+    model: &Model,
+    state: &StateModel,
+    options: &crate::analysis::Options,
+) -> Result<Exported, String> {
     let d = decide(model, state, options);
     let Some(solved) = d.solved else {
         return Err(format!(
@@ -127,7 +131,7 @@ pub fn export(
     model: &Model,
     state: &StateModel,
     target: ExportTarget,
-    options: &super::Options,
+    options: &crate::analysis::Options,
 ) -> Result<String, String> {
     let e = build(model, state, options)?;
     let gens: Vec<String> = e
@@ -164,7 +168,7 @@ pub fn export(
 pub fn ideal_summary(
     model: &Model,
     state: &StateModel,
-    options: &super::Options,
+    options: &crate::analysis::Options,
 ) -> Result<IdealSummary, String> {
     build(model, state, options).map(|e| e.summary)
 }

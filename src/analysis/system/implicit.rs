@@ -9,16 +9,17 @@
 //! equations for p are D^α F(p, u0, y0, y_·) = 0 for |α| <= m: p's output
 //! passes through the same point with the same derivatives.
 
-use super::generic::{find_point, is_input_side, is_param_side, param_equations, Conditions, Rng};
-use super::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
 use crate::algebra::QPoly;
+use crate::analysis::system::generic::{
+    find_point, is_input_side, is_param_side, param_equations, Conditions, Rng,
+};
+use crate::analysis::system::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
 use crate::model::{EquationKind, Model, StateModel, VarKind};
 use crate::syntax::ast::Relation;
-use num_rational::BigRational;
 use num_traits::{One, Zero};
 use std::collections::HashMap;
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// The jet ring: the state's variables, then y_{o,α} for 1 <= |α| <= order.
 struct Jets {

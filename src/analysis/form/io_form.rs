@@ -2,10 +2,10 @@
 //! functions of the inputs, `y = G(p, u)`, explicit where the outputs enter
 //! the sensor equations linearly, implicit otherwise.
 
-use super::expr_text::{poly_text, ratfunc_text, Names};
-use super::poly_matrix::{det, rank_mod_trig};
-use super::trig_form::TrigPairs;
 use crate::algebra::{ratfunc::RatFunc, Budget, Exceeded, QPoly};
+use crate::analysis::form::expr_text::{poly_text, ratfunc_text, Names};
+use crate::analysis::form::poly_matrix::{det, rank_mod_trig};
+use crate::analysis::form::trig_form::TrigPairs;
 use crate::model::{EquationKind, Model, StateModel, VarKind};
 
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -1,17 +1,23 @@
 //! The counts drawn from a solved identity system: solutions, each
 //! parameter's values, and the checks that they hold near q.
 
-use super::genericity::{Check, Outcome};
-use super::identity::IdentitySystem;
-use super::report::Identifiability;
-use super::solved::Solved;
-use super::zero_dim::Quotient;
 use crate::algebra::groebner::groebner_basis;
+use crate::algebra::hermite::Quotient;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::report::Identifiability;
+use crate::analysis::system::identity::IdentitySystem;
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::genericity::{Check, Outcome};
 use crate::model::{StateModel, VarKind};
-use num_rational::BigRational;
 
-type Q = BigRational;
+/// A state's verdict, solution count and parameter classes.
+pub type Classes = (
+    Identifiability,
+    Option<u64>,
+    Vec<(Identifiability, Option<u64>)>,
+);
+
+use crate::algebra::Q;
 
 /// The polynomial (in the solve ring) whose values identify parameter `i`:
 /// its variable, or cos + λ sin for an angle that only occurs under trig.
@@ -90,12 +96,18 @@ pub fn solutions_persist(
     };
     let counted = points
         .iter()
-        .filter(|p| super::maps::satisfies_signs(solved, p));
+        .filter(|p| crate::analysis::system::maps::satisfies_signs(solved, p));
     for p in counted {
-        match super::genericity::map_persists(family, &p[..k], values, false, budget) {
+        match crate::analysis::verify::genericity::map_persists(
+            family,
+            &p[..k],
+            values,
+            false,
+            budget,
+        ) {
             Ok(true) => {}
             Ok(false) => return Ok(at_q_only(check)),
-            Err(e) if super::genericity::must_stop(&e) => return Err(e),
+            Err(e) if crate::analysis::verify::genericity::must_stop(&e) => return Err(e),
             Err(_) => return Ok(at_q_only(check)),
         }
     }
@@ -125,7 +137,7 @@ pub fn verify_classes_on_a_set(
     check: Check,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
-    use super::genericity::{capped, fibre_in, must_stop, Fibre};
+    use crate::analysis::verify::genericity::{capped, fibre_in, must_stop, Fibre};
     let m = solved.system.nvars();
     let n = family.nvars();
     let generators = family.generators();
@@ -209,13 +221,15 @@ pub fn classify(
         }
         Some(0) => {
             let quotient = solved.quotient.as_ref().expect("zero-dimensional");
-            let qv = super::maps::q_values(solved, q);
-            if let Some(points) = super::maps::all_solutions_exact(solved, &qv, budget)? {
+            let qv = crate::analysis::system::maps::q_values(solved, q);
+            if let Some(points) =
+                crate::analysis::system::maps::all_solutions_exact(solved, &qv, budget)?
+            {
                 // Every solution is a known rational point: count directly
                 // instead of through Hermite forms.
                 let real: Vec<&Vec<Q>> = points
                     .iter()
-                    .filter(|p| super::maps::satisfies_signs(solved, p))
+                    .filter(|p| crate::analysis::system::maps::satisfies_signs(solved, p))
                     .collect();
                 for (i, slot) in params.iter_mut().enumerate() {
                     let Some(f) = param_function(state, &solved.system, i) else {

@@ -8,11 +8,11 @@
 //! cost of a high-order coefficient then grows with its size, not
 //! exponentially, even without a multivariate gcd.
 
-use super::trig_form::TrigPairs;
 use crate::algebra::gcd::gcd_within;
 use crate::algebra::poly::QPoly;
 use crate::algebra::ratfunc::{try_div, RatFunc};
 use crate::algebra::{Budget, Exceeded};
+use crate::analysis::form::trig_form::TrigPairs;
 
 /// `num / ∏ f_i^{k_i}`, each `f_i` primitive, non-constant and distinct.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -15,10 +15,9 @@ use crate::algebra::{Monomial, QPoly};
 use crate::model::{StateModel, VarKind};
 use crate::syntax::ast::Relation;
 use num_bigint::BigInt;
-use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
-type Q = BigRational;
+use crate::algebra::Q;
 
 /// A deterministic generator (SplitMix64): the same seed gives the same
 /// points on every platform.

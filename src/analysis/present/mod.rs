@@ -1,0 +1,5 @@
+//! Stage 5, the presentation of verdicts to other tools: the export of a
+//! state's ideal as a Singular or Macaulay2 script.
+
+pub mod export;
+pub mod state_report;

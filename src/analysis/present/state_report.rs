@@ -1,0 +1,158 @@
+//! The full report of one state: its verdict with the parameters' classes,
+//! the input-output forms, the Taylor table, the solution maps, a verified
+//! sign assumption and the identifiable combinations.
+
+use crate::analysis::form::render::render_fraction;
+use crate::analysis::report::{Identifiability, ParamReport, StateReport, TaylorTable};
+use crate::analysis::system::solved::Decision;
+use crate::analysis::verdict::combinations::combinations;
+use crate::analysis::verdict::identifiability::decide_on;
+use crate::analysis::verdict::suggestion::{suggest_sign, suggestion, with_sign};
+use crate::model::{Model, StateModel, VarKind};
+use {crate::analysis::fresh_budget, crate::analysis::Options};
+
+/// The full report of one state: the decision, the parameter classes,
+/// the solution maps, a checked sign assumption, identifiable combinations
+/// and the input-output forms.
+pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> StateReport {
+    let budget = fresh_budget(&options.budget);
+    // The region is that of the implied constraints too (see `implied`).
+    let completed = crate::analysis::system::implied::complete(model, state, &budget);
+    let (state, mut d) = match &completed {
+        Ok(c) if c.undetermined => (
+            &*c.state,
+            Decision::bare(
+                Identifiability::Inconclusive,
+                state.params.len(),
+                c.note(model).unwrap_or_default(),
+            ),
+        ),
+        Ok(c) => (&*c.state, decide_on(model, &c.state, options, &budget)),
+        Err(e) => (
+            state,
+            Decision::bare(
+                Identifiability::Inconclusive,
+                state.params.len(),
+                format!("analysis stopped: {e}"),
+            ),
+        ),
+    };
+    if let Some(note) = completed.as_ref().ok().and_then(|c| c.note(model)) {
+        if !d.notes.contains(&note) {
+            d.notes.insert(0, note);
+        }
+    }
+    let mut report = StateReport {
+        name: state.name.clone(),
+        identifiability: d.verdict,
+        solutions: d.solutions,
+        params: state
+            .params
+            .iter()
+            .zip(&d.params)
+            .map(|(p, &(c, v))| ParamReport {
+                name: p.name.clone(),
+                identifiability: c,
+                values: v,
+                images: Vec::new(),
+            })
+            .collect(),
+        exact: d.exact,
+        generic_point_verified: d.verified,
+        taylor: TaylorTable {
+            inputs: model.inputs.clone(),
+            outputs: model.outputs.clone(),
+            ..TaylorTable::default()
+        },
+        forms: Vec::new(),
+        solution_maps: Vec::new(),
+        combinations: Vec::new(),
+        symmetries: d.symmetries.clone(),
+        suggestion: None,
+        parts: d.parts.as_ref().map(|(text, _)| text.clone()),
+        notes: d.notes.clone(),
+        internal_error: None,
+    };
+    let form = crate::analysis::form::io_form::input_output_form_within(model, state, &budget);
+    if let Err(crate::analysis::form::io_form::IoFormError::Exceeded(e)) = &form {
+        report
+            .notes
+            .push(format!("input-output form not computed: {e}"));
+    }
+    if let Ok(form) = form {
+        let texts = crate::analysis::form::io_form::render(model, state, &form);
+        let explicit = form.explicit.is_some();
+        for (j, text) in texts.into_iter().enumerate() {
+            report.forms.push(crate::analysis::report::OutputForm {
+                output: if explicit {
+                    model.outputs.get(j).cloned().unwrap_or_default()
+                } else {
+                    model.outputs.join(", ")
+                },
+                text,
+                explicit,
+            });
+        }
+        let has_unknowns = d.solved.as_ref().is_some_and(|s| s.system.nunknowns() > 0);
+        if has_unknowns {
+            match crate::analysis::verdict::taylor_table::taylor_table(
+                model, state, &form, &d, &budget,
+            ) {
+                Ok((table, notes)) => {
+                    report.taylor = table;
+                    report.notes.extend(notes);
+                }
+                Err(e) => report.notes.push(format!("Taylor table not computed: {e}")),
+            }
+        }
+    } else if let Some(outputs) = &d.outputs {
+        let names = state.var_names();
+        for (j, (num, den)) in outputs.iter().enumerate() {
+            let y = model.outputs.get(j).cloned().unwrap_or_default();
+            report.forms.push(crate::analysis::report::OutputForm {
+                output: y.clone(),
+                text: format!("{y} = {}", render_fraction(num, den, &names)),
+                explicit: true,
+            });
+        }
+    }
+    if let (Some(solved), Some(q)) = (&d.solved, &d.q) {
+        if d.verdict == Identifiability::Local {
+            if let Err(e) =
+                crate::analysis::system::maps::solution_maps(state, solved, q, &mut report, &budget)
+            {
+                report
+                    .notes
+                    .push(format!("solution maps not computed: {e}"));
+            }
+        }
+        if d.verdict == Identifiability::Unidentifiable {
+            if let Some(outputs) = &d.outputs {
+                report.combinations = combinations(state, outputs, &report.params);
+            }
+        }
+    }
+    if let Some((_, Some((i, rel)))) = d.parts {
+        // The sign that gives the part with one solution, checked by
+        // deciding the state again with it assumed.
+        let v = state.var_index(&VarKind::Param(i));
+        if let (Some(v), Identifiability::Local) = (v, d.verdict) {
+            let s = with_sign(state, i, v, rel);
+            if decide_on(model, &s, options, &budget).verdict == Identifiability::Global {
+                report.suggestion = Some(suggestion(&report.params, &report.params[i], rel));
+            }
+        }
+    }
+    if d.verdict == Identifiability::Local && report.suggestion.is_none() {
+        let known = d.solved.as_ref().zip(d.q.as_deref());
+        report.suggestion = suggest_sign(
+            model,
+            state,
+            options,
+            &report.params,
+            report.solutions.unwrap_or(0),
+            known,
+        );
+    }
+    report
+}

@@ -1,0 +1,13 @@
+//! Stage 2, the system: generic points q and u*, the identity system
+//! saying that a state's output equals the output at q, its variants for
+//! implicit outputs (jets, proportional sensor equations), the parameter
+//! equations implied by extra sensor equations, and the solved system S(q)
+//! with its exact solutions.
+
+pub mod generic;
+pub mod identity;
+pub mod implicit;
+pub mod implied;
+pub mod maps;
+pub mod proportional;
+pub mod solved;

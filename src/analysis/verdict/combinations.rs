@@ -1,0 +1,108 @@
+//! Identifiable combinations of the unidentifiable parameters of a state.
+
+use crate::algebra::QPoly;
+use crate::analysis::form::render::{render_fraction, render_poly_ascending};
+use crate::analysis::report::{Identifiability, ParamReport};
+use crate::model::{StateModel, VarKind};
+use num_traits::{Signed, Zero};
+
+use crate::algebra::Q;
+
+/// Identifiable combinations of the unidentifiable parameters: the
+/// coefficients of G in the inputs, normalised by a denominator
+/// coefficient, that involve an unidentifiable parameter.
+pub(crate) fn combinations(
+    state: &StateModel,
+    outputs: &[(QPoly, QPoly)],
+    params: &[ParamReport],
+) -> Vec<String> {
+    let names = state.var_names();
+    let unid: Vec<usize> = params
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.identifiability == Identifiability::Unidentifiable)
+        .flat_map(|(i, _)| {
+            let v = state.var_index(&VarKind::Param(i));
+            let mut vs = Vec::new();
+            if let Some(v) = v {
+                vs.push(v);
+                for kind in [VarKind::Cos(v), VarKind::Sin(v)] {
+                    if let Some(w) = state.var_index(&kind) {
+                        vs.push(w);
+                    }
+                }
+            }
+            vs
+        })
+        .collect();
+    let mut out: Vec<String> = Vec::new();
+    for (num, den) in outputs {
+        let nc = input_coefficients(state, num);
+        let dc = input_coefficients(state, den);
+        let norm = dc
+            .iter()
+            .find(|c| c.is_constant())
+            .or_else(|| dc.first())
+            .cloned();
+        let Some(norm) = norm else { continue };
+        for c in nc.iter().chain(dc.iter()) {
+            if c.is_constant() || !c.vars().iter().any(|v| unid.contains(v)) {
+                continue;
+            }
+            let text = if norm.is_constant() {
+                let k = norm.constant_term().cloned().unwrap_or_else(Q::zero);
+                let mut p = c.scale(&(Q::from_integer(1.into()) / k));
+                if p.terms()
+                    .iter()
+                    .min_by_key(|(m, _)| m.degree())
+                    .is_some_and(|(_, c)| c.is_negative())
+                {
+                    p = p.neg();
+                }
+                render_poly_ascending(&p, &names)
+            } else {
+                render_fraction(c, &norm, &names)
+            };
+            if !out.contains(&text) {
+                out.push(text);
+            }
+        }
+    }
+    out
+}
+
+/// The coefficients of `p` with respect to the input-side monomials, in the
+/// state's ring (input variables absent), after reducing sin^2.
+pub fn input_coefficients(state: &StateModel, p: &QPoly) -> Vec<QPoly> {
+    let n = state.nvars();
+    // (p has no output variables, so their pairs change nothing.)
+    let pairs = crate::analysis::form::trig_form::sensor_pairs(state);
+    let p = crate::analysis::form::trig_form::reduce_sin_squares(p, &pairs);
+    let mut groups: std::collections::BTreeMap<Vec<u32>, Vec<(crate::algebra::Monomial, Q)>> =
+        Default::default();
+    for (m, c) in p.terms() {
+        let key: Vec<u32> = (0..n)
+            .map(|v| {
+                if crate::analysis::system::generic::is_input_side(state, v) {
+                    m.0[v]
+                } else {
+                    0
+                }
+            })
+            .collect();
+        let mut rest = m.0.clone();
+        for (v, e) in rest.iter_mut().enumerate() {
+            if crate::analysis::system::generic::is_input_side(state, v) {
+                *e = 0;
+            }
+        }
+        groups
+            .entry(key)
+            .or_default()
+            .push((crate::algebra::Monomial(rest), c.clone()));
+    }
+    groups
+        .into_values()
+        .map(|t| QPoly::from_terms(n, t))
+        .collect()
+}

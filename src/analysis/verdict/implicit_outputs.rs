@@ -1,0 +1,117 @@
+//! The identifiability of a state whose outputs enter the constraints
+//! non-linearly: Taylor coefficient equations at a generic point of the
+//! output surface, order raised until the solution set settles.
+
+use crate::algebra::{Budget, Exceeded};
+use crate::analysis::report::Identifiability;
+use crate::analysis::system::generic::Rng;
+use crate::analysis::system::identity::describe_point;
+use crate::analysis::system::identity::unknown_vars;
+use crate::analysis::system::solved::{Decision, Solved};
+use crate::analysis::verdict::undecided::{consistency_without_point, unsettled_to_inconclusive};
+use crate::analysis::verify::classes::classify;
+use crate::analysis::verify::genericity::Outcome;
+use crate::analysis::verify::squeeze::{
+    confirmed_by_proportional, verify_squeeze, CONFIRMED_AT_POINT,
+};
+use crate::analysis::Options;
+use crate::model::{Model, StateModel};
+
+/// Outputs that enter non-linearly: Taylor coefficient equations at a
+/// generic point of the output surface, order raised until the solution
+/// set (dimension and real count) is the same at two consecutive orders.
+pub(crate) fn decide_implicit(
+    model: &Model,
+    state: &StateModel,
+    options: &Options,
+    budget: &Budget,
+) -> Result<Decision, Exceeded> {
+    use crate::analysis::form::taylor::min_order;
+    use crate::analysis::system::implicit::{implicit_system, surface_point};
+    let np = state.params.len();
+    let mut rng = Rng::for_task(options.seed, &format!("implicit|{}", state.name));
+    let Some(point) = surface_point(model, state, &mut rng) else {
+        let mut d = consistency_without_point(state, budget)?;
+        if d.verdict == Identifiability::Inconclusive {
+            d.notes = vec!["no rational point (q, u0, y0) on the output surface was found".into()];
+        }
+        return Ok(d);
+    };
+    let k = unknown_vars(state).len();
+    let beta = crate::analysis::system::generic::param_equations(state).len();
+    let m0 = min_order(model.outputs.len(), model.inputs.len(), k, beta);
+    const EXTRA_ORDERS: u32 = 4;
+    // A positive-dimensional set must persist over three orders, a finite
+    // count over two, before it is taken as the answer.
+    let mut history: Vec<(Option<usize>, Option<u64>)> = Vec::new();
+    for m in m0..=m0 + EXTRA_ORDERS {
+        budget.check()?;
+        let Some(system) = implicit_system(model, state, &point, &point, m) else {
+            break;
+        };
+        let solved = Solved::solve(system, budget)?;
+        let count = solved.count_real(budget)?;
+        let now = (solved.dim, count);
+        history.push(now);
+        let needed = if solved.dim == Some(0) { 2 } else { 3 };
+        let settled =
+            history.len() >= needed && history[history.len() - needed..].iter().all(|h| *h == now);
+        if settled {
+            let mut notes = vec![
+                format!(
+                    "order-limited: an output enters non-linearly; Taylor coefficients at a generic point ({}) through order {m} give the same solution set as through order {}",
+                    describe_point(state, &point),
+                    m + 1 - needed as u32
+                ),
+            ];
+            let (mut verdict, mut solutions, mut params) =
+                classify(state, &solved, &point, budget, &mut notes)?;
+            let found = (verdict, solutions, params.clone());
+            let mut verified = None;
+            if let Some(multiples) = confirmed_by_proportional(state, &point, &found, budget)? {
+                notes.push(format!(
+                    "{}: the parameters whose sensor equation is a non-zero multiple of q's (the same output surface, so the same output) give the same answer, and they are a subset of the solutions of any order",
+                    CONFIRMED_AT_POINT
+                ));
+                let check = verify_squeeze(model, state, &point, m, &solved, &multiples, budget)?;
+                notes.push(format!(
+                    "generic point q = ({}), with (u0, y0) on its output surface; {}",
+                    describe_point(state, &point),
+                    check.note
+                ));
+                verified = Some(check.outcome == Outcome::Verified);
+                (verdict, solutions, params) = unsettled_to_inconclusive(
+                    check.outcome,
+                    (verdict, solutions, params),
+                    1,
+                    &mut notes,
+                );
+            }
+            return Ok(Decision {
+                verdict,
+                solutions,
+                params,
+                notes,
+                exact: false,
+                verified,
+                solved: Some(solved),
+                q: Some(point),
+                u_star: Vec::new(),
+                outputs: None,
+                order_used: Some(m + 1 - needed as u32),
+                symmetries: Vec::new(),
+                parts: None,
+            });
+        }
+    }
+    let mut d = Decision::bare(
+        Identifiability::Inconclusive,
+        np,
+        format!(
+            "order-limited analysis did not settle: the solution set still changed at order {}",
+            m0 + EXTRA_ORDERS
+        ),
+    );
+    d.exact = false;
+    Ok(d)
+}

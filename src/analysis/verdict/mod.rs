@@ -1,0 +1,13 @@
+//! Stage 4, the verdicts: a state's identifiability and a pair's
+//! distinguishability, decided from the verified systems, with the witness
+//! coefficient of a distinguishable pair and the Taylor table of a state.
+
+pub mod combinations;
+pub mod distinguish;
+pub mod identifiability;
+pub mod implicit_outputs;
+pub mod quick;
+pub mod suggestion;
+pub mod taylor_table;
+pub mod undecided;
+pub mod witness;

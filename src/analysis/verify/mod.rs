@@ -1,0 +1,12 @@
+//! Stage 3, the verification: whether the point q drawn told the truth for
+//! the whole region (the basis with q symbolic, the outputs' symmetries, the
+//! persistence of solutions, the parts of the region with other counts),
+//! and the counts drawn from a solved system.
+
+pub mod classes;
+pub mod genericity;
+pub mod point_check;
+pub mod regions;
+pub mod squeeze;
+pub mod symmetry;
+pub mod symmetry_check;

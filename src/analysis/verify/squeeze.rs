@@ -1,0 +1,122 @@
+//! The squeeze of an order-limited verdict: the solutions whose sensor
+//! equation is a multiple of q's are a subset of S(q), the Taylor system's
+//! a superset; when both give the same answer, and both are verified
+//! generic, so is S(q) between them.
+
+use crate::algebra::{Budget, Exceeded};
+use crate::analysis::report::Identifiability;
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::classes::{classify, solutions_persist};
+use crate::analysis::verify::genericity::{Check, Outcome};
+use crate::model::{Model, StateModel};
+
+use crate::algebra::Q;
+
+/// The start of the note on an order-limited verdict that no higher order
+/// would change at its point.
+pub const CONFIRMED_AT_POINT: &str = "no order changes this verdict at this point";
+
+/// The solutions reproducing q's output for certain (see `proportional`),
+/// when they give the verdict found from the Taylor coefficients, which
+/// give a superset: the true S(q) is then squeezed between them. Only
+/// finite verdicts, whose real counts are comparable, are confirmed.
+#[allow(clippy::type_complexity)]
+pub(crate) fn confirmed_by_proportional(
+    state: &StateModel,
+    point: &[Q],
+    found: &(
+        Identifiability,
+        Option<u64>,
+        Vec<(Identifiability, Option<u64>)>,
+    ),
+    budget: &Budget,
+) -> Result<Option<Solved>, Exceeded> {
+    use crate::analysis::verify::genericity::{capped, must_stop};
+    if found.1.is_none() {
+        return Ok(None);
+    }
+    let Some(system) =
+        crate::analysis::system::proportional::proportional_system(state, state, point)
+    else {
+        return Ok(None);
+    };
+    let budget = capped(budget);
+    let outcome = Solved::solve(system, &budget).and_then(|solved| {
+        let mut scratch = Vec::new();
+        classify(state, &solved, point, &budget, &mut scratch).map(|sub| (sub, solved))
+    });
+    match outcome {
+        Ok((sub, solved)) => Ok((&sub == found).then_some(solved)),
+        Err(e) if must_stop(&e) => Err(e),
+        Err(_) => Ok(None),
+    }
+}
+
+/// Critical pairs allowed to the Taylor system's family.
+const TAYLOR_FAMILY_PAIRS: u64 = 600;
+
+/// For an order-limited verdict confirmed at its point: both systems of
+/// the squeeze are checked like an explicit S(q), each as the fibre of
+/// its family over the point (for the Taylor one, q, u0, y0 and q's jets
+/// symbolic). Both then have the point's count at every point off a
+/// proper algebraic subset, and so does the S(q) between them; with more
+/// than one solution, each Taylor solution must also be a map from the
+/// point that solves its family.
+pub(crate) fn verify_squeeze(
+    model: &Model,
+    state: &StateModel,
+    point: &[Q],
+    order: u32,
+    taylor: &Solved,
+    multiples: &Solved,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    use crate::analysis::verify::genericity::check;
+    let unverified = |why: &str| Check {
+        outcome: Outcome::Unverified,
+        note: format!("not verified to be generic: {why}"),
+    };
+    let Some((tf, tv)) =
+        crate::analysis::system::implicit::implicit_family(model, state, state, point, order)
+    else {
+        return Ok(unverified("no family of the Taylor system over the point"));
+    };
+    let Some((pf, pv)) =
+        crate::analysis::system::proportional::proportional_family(state, state, point)
+    else {
+        return Ok(unverified("no family of the multiples over the point"));
+    };
+    // The arcs' families need about 200 pairs; a larger one (the
+    // ellipse's) gives up sooner than a whole check would.
+    let mut tight = budget.clone();
+    tight.max_pairs = tight.max_pairs.min(TAYLOR_FAMILY_PAIRS);
+    let on_taylor = check(&tf, &tv, taylor, "q", &tight)?;
+    if on_taylor.outcome != Outcome::Verified {
+        return Ok(Check {
+            note: format!("{} (the Taylor system)", on_taylor.note),
+            ..on_taylor
+        });
+    }
+    let on_multiples = check(&pf, &pv, multiples, "q", budget)?;
+    if on_multiples.outcome != Outcome::Verified {
+        return Ok(Check {
+            note: format!(
+                "{} (the multiples of the sensor equation)",
+                on_multiples.note
+            ),
+            ..on_multiples
+        });
+    }
+    let note = format!(
+        "{} (the Taylor system through order {order}, with q, the expansion point (u0, y0) and q's jets there all symbolic); likewise for the multiples of the sensor equation, so the solution set between them has that count too",
+        on_taylor.note
+    );
+    let both = Check {
+        outcome: Outcome::Verified,
+        note,
+    };
+    if taylor.quotient.as_ref().is_some_and(|q| q.vdim() > 1) {
+        return solutions_persist(&tf, &tv, taylor, both, budget);
+    }
+    Ok(both)
+}
