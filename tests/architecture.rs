@@ -321,7 +321,7 @@ fn no_import_cycle_between_the_files_of_src() {
     assert!(
         graph[&of("analysis::verdict::identifiability")].contains(&of("analysis::system::solved"))
     );
-    assert!(graph[&of("analysis::guard")].contains(&of("analysis::verdict::distinguish")));
+    assert!(graph[&of("analysis::guard")].contains(&of("analysis::present::pair_report")));
     if let Some(c) = a_cycle(&graph) {
         panic!("import cycle: {}", show(&c));
     }

@@ -267,7 +267,7 @@ fn perf_500_states_pairs_are_decided_by_their_constant_terms() {
             "{:?}",
             q.witness
         );
-        let full = contact_lint::analysis::verdict::distinguish::pair_report(&m, a, b, &options);
+        let full = contact_lint::analysis::present::pair_report::pair_report(&m, a, b, &options);
         assert_eq!(
             full.verdict,
             PairVerdict::Distinguishable,

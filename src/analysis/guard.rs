@@ -3,9 +3,9 @@
 //! `internal_error`, so the rest of the file is still analysed and the
 //! edge reports an `internal-error` diagnostic.
 
+use crate::analysis::present::pair_report;
 use crate::analysis::present::state_report;
 use crate::analysis::report::{Identifiability, PairReport, ParamReport, StateReport};
-use crate::analysis::verdict::distinguish;
 use crate::analysis::{Options, TaylorTable};
 use crate::model::{Model, StateModel};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -21,11 +21,11 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
     catch_unwind(run).unwrap_or_else(|payload| failed_state(state, panic_message(&*payload)))
 }
 
-/// `distinguish::pair_report` with panics caught.
+/// `present::pair_report` with panics caught.
 pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
     let run = AssertUnwindSafe(|| {
         test_hook::maybe_panic(&[a.name.as_str(), b.name.as_str()]);
-        distinguish::pair_report(model, a, b, options)
+        pair_report::pair_report(model, a, b, options)
     });
     catch_unwind(run).unwrap_or_else(|payload| failed_pair(a, b, panic_message(&*payload)))
 }

@@ -2,4 +2,5 @@
 //! state's ideal as a Singular or Macaulay2 script.
 
 pub mod export;
+pub mod pair_report;
 pub mod state_report;

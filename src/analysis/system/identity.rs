@@ -20,7 +20,7 @@ use std::collections::BTreeMap;
 use crate::algebra::Q;
 
 /// How a note on a condition imposed at the random input point ends until
-/// `genericity::input_point_conditions_hold` checks it...
+/// `input_conditions::input_point_conditions_hold` checks it...
 pub const UNCHECKED_AT_INPUT_POINT: &str =
     "; it could vanish there only on a proper algebraic subset of parameters";
 /// ... and after it has.

@@ -8,6 +8,8 @@ pub mod generic;
 pub mod identity;
 pub mod implicit;
 pub mod implied;
+pub mod jets;
 pub mod maps;
 pub mod proportional;
 pub mod solved;
+pub mod surface;

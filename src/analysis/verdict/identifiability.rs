@@ -118,7 +118,7 @@ fn decide_within(
         }
         let params = on_slice.unwrap_or(params);
         if check.outcome == Outcome::Verified {
-            check = crate::analysis::verify::genericity::with_input_conditions(
+            check = crate::analysis::verify::input_conditions::with_input_conditions(
                 check,
                 &solved.system,
                 &mut notes,

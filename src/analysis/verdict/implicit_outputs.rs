@@ -27,7 +27,7 @@ pub(crate) fn decide_implicit(
     budget: &Budget,
 ) -> Result<Decision, Exceeded> {
     use crate::analysis::form::taylor::min_order;
-    use crate::analysis::system::implicit::{implicit_system, surface_point};
+    use crate::analysis::system::{implicit::implicit_system, surface::surface_point};
     let np = state.params.len();
     let mut rng = Rng::for_task(options.seed, &format!("implicit|{}", state.name));
     let Some(point) = surface_point(model, state, &mut rng) else {

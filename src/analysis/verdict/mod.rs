@@ -3,10 +3,12 @@
 //! coefficient of a distinguishable pair and the Taylor table of a state.
 
 pub mod combinations;
-pub mod distinguish;
+pub mod direction;
 pub mod identifiability;
 pub mod implicit_outputs;
 pub mod quick;
+pub mod reproduces;
+pub mod reproduces_jets;
 pub mod suggestion;
 pub mod taylor_table;
 pub mod undecided;

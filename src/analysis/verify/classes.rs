@@ -98,7 +98,7 @@ pub fn solutions_persist(
         .iter()
         .filter(|p| crate::analysis::system::maps::satisfies_signs(solved, p));
     for p in counted {
-        match crate::analysis::verify::genericity::map_persists(
+        match crate::analysis::verify::persistence::map_persists(
             family,
             &p[..k],
             values,

@@ -210,7 +210,7 @@ pub struct Check {
 }
 
 impl Check {
-    fn unverified(note: String) -> Self {
+    pub(crate) fn unverified(note: String) -> Self {
         Check {
             outcome: Outcome::Unverified,
             note,
@@ -315,184 +315,11 @@ pub fn check(
     })
 }
 
-/// Whether a real solution found at the point (`solution`: values of the
-/// unknowns) is the value at `values` of a map σ whose every coordinate is
-/// ±(a parameter), a constant ±1 or 0, with σ(q') a solution for every q'
-/// satisfying the constraints: each equation of the family vanishes at
-/// (σ(q), q) modulo the constraints' ideal, and each non-zero condition and
-/// sign condition (with `signs`) holds strictly at q, hence near q. Then
-/// real solutions exist at every q' near q, not only at q. Where values of
-/// q coincide, each reading is tried (the same index first), up to
-/// `MAX_MAPS`.
-pub fn map_persists(
-    family: &IdentitySystem,
-    solution: &[Q],
-    values: &[Q],
-    signs: bool,
-    budget: &Budget,
-) -> Result<bool, Exceeded> {
-    use num_traits::{One, Signed};
-    const MAX_MAPS: usize = 64;
-    let n = family.nvars();
-    let k = family.nunknowns();
-    let first = n - family.parameters;
-    let one = Q::one();
-    // The readings of each coordinate as an expression in q.
-    let mut readings: Vec<Vec<QPoly>> = Vec::with_capacity(k);
-    for (r, v) in solution.iter().enumerate().take(k) {
-        let mut here: Vec<QPoly> = Vec::new();
-        if v.is_zero() {
-            here.push(QPoly::zero(n));
-        } else {
-            let mut order: Vec<usize> = (0..values.len()).collect();
-            order.sort_by_key(|&j| j != r);
-            for j in order {
-                if &values[j] == v {
-                    here.push(QPoly::q_var(n, first + j));
-                } else if values[j] == -v.clone() {
-                    here.push(QPoly::q_var(n, first + j).neg());
-                }
-            }
-            if v.abs() == one {
-                here.push(QPoly::constant(n, v.clone()));
-            }
-        }
-        if here.is_empty() {
-            return Ok(false);
-        }
-        readings.push(here);
-    }
-    // The constraints on q alone: the family's equations in its last block.
-    let on_q: Vec<QPoly> = family
-        .equations
-        .iter()
-        .filter(|e| e.vars().iter().all(|&v| v >= first))
-        .cloned()
-        .collect();
-    let gb = groebner_basis(&on_q, &MonomialOrder::Grevlex, &capped(budget))?;
-    let mut at_q: Vec<Q> = vec![Q::zero(); first];
-    at_q.extend_from_slice(values);
-    let mut keep: Vec<Option<usize>> = (0..n).map(Some).collect();
-    for slot in keep.iter_mut().take(k) {
-        *slot = None;
-    }
-    let maps = readings
-        .iter()
-        .try_fold(1usize, |acc, r| acc.checked_mul(r.len()))
-        .unwrap_or(usize::MAX);
-    for index in 0..maps.min(MAX_MAPS) {
-        budget.check()?;
-        let mut sigma: Vec<Option<QPoly>> = vec![None; n];
-        let mut rest = index;
-        for (r, options) in readings.iter().enumerate() {
-            sigma[r] = Some(options[rest % options.len()].clone());
-            rest /= options.len();
-        }
-        let solves = family.equations.iter().all(|e| {
-            let image = e.substitute(&sigma, &keep, n);
-            crate::algebra::groebner::reduce(&image, &gb, &MonomialOrder::Grevlex).is_zero()
-        });
-        if !solves {
-            continue;
-        }
-        let holds = |p: &QPoly, strict_positive: bool| {
-            let v = p.substitute(&sigma, &keep, n).eval(&at_q);
-            if strict_positive {
-                v.is_positive()
-            } else {
-                !v.is_zero()
-            }
-        };
-        if family.nonzero.iter().all(|a| holds(a, false))
-            && (!signs || family.positive.iter().all(|g| holds(g, true)))
-        {
-            return Ok(true);
-        }
-    }
-    Ok(false)
-}
-
-/// Whether imposing each condition `c(p, u) ≢ 0` only at the random
-/// input point u* (as `c(p, u*) != 0`) lost no solution: a lost one would
-/// satisfy the equations, the plain `!=` conditions and c(p, u*) = 0 while
-/// some coefficient c_α of c in the inputs is non-zero. Each such system
-/// (one per condition and coefficient, with z c_α - 1) must be the unit
-/// ideal; the first without one coefficient proves it for all.
-pub fn input_point_conditions_hold(
-    system: &IdentitySystem,
-    budget: &Budget,
-) -> Result<bool, Exceeded> {
-    if system.input_conditions.is_empty() {
-        return Ok(true);
-    }
-    let budget = capped(budget);
-    let k = system.nunknowns();
-    let m = system.plain_nonzero.len();
-    let n = k + m + 1;
-    let first = system.nvars() - system.parameters;
-    // Into [unknowns, one z per plain condition, w]; the system's z's and
-    // parameters do not occur in what is mapped.
-    let map: Vec<usize> = (0..system.nvars()).map(|v| v.min(n - 1)).collect();
-    let down = |p: &QPoly| p.rename_vars(&map, n);
-    let mut base: Vec<QPoly> = system
-        .equations
-        .iter()
-        .filter(|e| e.vars().iter().all(|&v| v < first))
-        .map(down)
-        .collect();
-    for (j, a) in system.plain_nonzero.iter().enumerate() {
-        base.push(&QPoly::q_var(n, k + j).mul(&down(a)) - &QPoly::from_i64(n, 1));
-    }
-    let unit = |gens: Vec<QPoly>| -> Result<bool, Exceeded> {
-        let gb = groebner_basis(&gens, &MonomialOrder::Grevlex, &budget)?;
-        Ok(crate::algebra::ideal::is_unit(&gb))
-    };
-    for c in &system.input_conditions {
-        let mut gens = base.clone();
-        gens.push(down(&c.at_point));
-        if unit(gens.clone())? {
-            continue;
-        }
-        let w = QPoly::q_var(n, n - 1);
-        for a in &c.coefficients {
-            let mut with = gens.clone();
-            with.push(&w.mul(&down(a)) - &QPoly::from_i64(n, 1));
-            if !unit(with)? {
-                return Ok(false);
-            }
-        }
-    }
-    Ok(true)
-}
-
-/// A verified check, kept verified only if the conditions imposed at the
-/// input point lost nothing; their notes in `notes` say which.
-pub fn with_input_conditions(
-    check: Check,
-    system: &IdentitySystem,
-    notes: &mut [String],
-    budget: &Budget,
-) -> Result<Check, Exceeded> {
-    match input_point_conditions_hold(system, budget) {
-        Ok(true) => {
-            crate::analysis::system::identity::mark_input_conditions_checked(notes);
-            Ok(check)
-        }
-        Ok(false) => Ok(Check::unverified(format!(
-            "{}; but a condition required at the random input point may exclude solutions",
-            check.note
-        ))),
-        Err(e) if must_stop(&e) => Err(e),
-        Err(e) => Ok(Check::unverified(format!(
-            "{}; the conditions at the random input point were not checked ({e})",
-            check.note
-        ))),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::verify::input_conditions::input_point_conditions_hold;
+    use crate::analysis::verify::persistence::map_persists;
 
     /// A family in one unknown p and one parameter q.
     fn family(equations: Vec<QPoly>) -> IdentitySystem {

@@ -5,7 +5,10 @@
 
 pub mod classes;
 pub mod genericity;
+pub mod input_conditions;
+pub mod persistence;
 pub mod point_check;
+pub mod real_points;
 pub mod regions;
 pub mod squeeze;
 pub mod symmetry;

@@ -432,7 +432,7 @@ fn check_on_slice(
         return Ok(finish(Outcome::Unverified, note));
     };
     for p in points {
-        match crate::analysis::verify::genericity::map_persists(
+        match crate::analysis::verify::persistence::map_persists(
             family,
             &p[..k],
             values,

@@ -1,0 +1,133 @@
+//! The report of a pair of states (Definition 1 of the paper): both
+//! directions decided, the verdict with its witness, the order-limited
+//! notes. Existence is proven by an exact real solution; non-existence by
+//! the unit ideal or a real-root count of zero; anything else is
+//! inconclusive.
+
+use crate::algebra::Exceeded;
+use crate::analysis::report::{PairReport, PairVerdict};
+use crate::model::{Model, StateModel};
+use {crate::analysis::fresh_budget, crate::analysis::Options};
+
+use crate::analysis::verdict::direction::{Direction, Evidence};
+use crate::analysis::verdict::reproduces::reproduces;
+
+/// The verdict for a pair of states.
+pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
+    let budget = fresh_budget(&options.budget);
+    let mut notes = Vec::new();
+    // Each state over the region its implied constraints allow.
+    let completed = crate::analysis::system::implied::complete(model, a, &budget).and_then(|ca| {
+        Ok((
+            ca,
+            crate::analysis::system::implied::complete(model, b, &budget)?,
+        ))
+    });
+    let (ca, cb) = match completed {
+        Ok(c) => c,
+        Err(e) => {
+            let states = [a.name.clone(), b.name.clone()];
+            return PairReport::inconclusive(states, vec![format!("analysis stopped: {e}")]);
+        }
+    };
+    for c in [&ca, &cb] {
+        if let Some(note) = c.note(model) {
+            notes.push(format!("{}: {note}", c.state.name));
+        }
+        if c.undetermined {
+            return PairReport::inconclusive([a.name.clone(), b.name.clone()], notes);
+        }
+    }
+    let (a, b) = (&*ca.state, &*cb.state);
+    // How b's parameters write a's generic point, and conversely.
+    let (mut ev_ab, mut ev_ba) = (Evidence::default(), Evidence::default());
+    let result = (|| -> Result<(Option<bool>, Option<bool>), Exceeded> {
+        let direction = |special, general| Direction {
+            model,
+            special,
+            general,
+            options,
+            budget: &budget,
+        };
+        let ab = reproduces(&direction(a, b), &mut notes, &mut ev_ab)?;
+        let ba = reproduces(&direction(b, a), &mut notes, &mut ev_ba)?;
+        Ok((ab, ba))
+    })();
+    let (b_from_a, a_from_b) = (ev_ab.map.clone(), ev_ba.map.clone());
+    let via = |general: &StateModel, special: &StateModel, map: &Option<String>| {
+        map.as_ref()
+            .map(|m| format!("{} reproduces {} with {m}", general.name, special.name))
+    };
+    // A "reproduces" found from finitely many coefficients is order-limited.
+    let limited: Vec<(u32, &str, &str)> = [(&ev_ab, a, b), (&ev_ba, b, a)]
+        .iter()
+        .filter_map(|(e, s, g)| {
+            e.order_limited
+                .map(|m| (m, s.name.as_str(), g.name.as_str()))
+        })
+        .collect();
+    let (verdict, witness) = match result {
+        Err(e) => {
+            notes.push(format!("analysis stopped: {e}"));
+            (PairVerdict::Inconclusive, None)
+        }
+        Ok((Some(true), Some(true))) => (
+            PairVerdict::Indistinguishable,
+            via(b, a, &b_from_a).or_else(|| via(a, b, &a_from_b)),
+        ),
+        Ok((Some(false), Some(false))) => (
+            PairVerdict::Distinguishable,
+            crate::analysis::verdict::witness::distinguishing_coefficient(model, a, b, options, &budget).or_else(|| {
+                ev_ab.failed_at.zip(ev_ba.failed_at).map(|(m1, m2)| {
+                    format!(
+                        "no parameters of {} match the Taylor coefficients of {} through order {m1}, nor of {} those of {} through order {m2}",
+                        b.name, a.name, a.name, b.name
+                    )
+                })
+            }),
+        ),
+        // `b` reproduces `a`'s outputs: `a` is the special case.
+        Ok((Some(true), Some(false))) => (
+            PairVerdict::Nested {
+                special: a.name.clone(),
+                general: b.name.clone(),
+            },
+            via(b, a, &b_from_a),
+        ),
+        Ok((Some(false), Some(true))) => (
+            PairVerdict::Nested {
+                special: b.name.clone(),
+                general: a.name.clone(),
+            },
+            via(a, b, &a_from_b),
+        ),
+        Ok(_) => (PairVerdict::Inconclusive, None),
+    };
+    // Only a verdict that used a "reproduces" rests on finitely many orders.
+    let uses_limited = match &verdict {
+        PairVerdict::Indistinguishable => !limited.is_empty(),
+        PairVerdict::Nested { special, .. } => limited.iter().any(|(_, s, _)| s == special),
+        _ => false,
+    };
+    if uses_limited {
+        for (m, s, g) in &limited {
+            notes.push(format!(
+                "order-limited: an output enters non-linearly; {g} matches the Taylor coefficients of {s} through order {m}"
+            ));
+        }
+    }
+    // Both directions decided the verdict, so both points must be generic.
+    let generic_point_verified = match (ev_ab.verified, ev_ba.verified) {
+        (Some(x), Some(y)) if verdict != PairVerdict::Inconclusive => Some(x && y),
+        _ => None,
+    };
+    PairReport {
+        states: [a.name.clone(), b.name.clone()],
+        verdict,
+        witness,
+        exact: !uses_limited,
+        generic_point_verified,
+        notes,
+        internal_error: None,
+    }
+}

@@ -1,0 +1,106 @@
+//! One direction of a pair (can `general` reproduce `special`?), what it
+//! found besides its answer, and the texts of its notes.
+
+use crate::algebra::Budget;
+use crate::analysis::system::generic::is_param_side;
+use crate::analysis::system::identity::IdentitySystem;
+use crate::analysis::verify::genericity::Check;
+use crate::analysis::Options;
+use crate::model::{Model, StateModel};
+
+use crate::algebra::Q;
+
+/// One direction of a pair: can `general` reproduce `special`?
+#[derive(Clone, Copy)]
+pub(crate) struct Direction<'a> {
+    pub(crate) model: &'a Model,
+    pub(crate) special: &'a StateModel,
+    pub(crate) general: &'a StateModel,
+    pub(crate) options: &'a Options,
+    pub(crate) budget: &'a Budget,
+}
+
+/// What one direction of a pair found besides its answer.
+#[derive(Default)]
+pub(crate) struct Evidence {
+    /// How the general state's parameters write the special one's point.
+    pub(crate) map: Option<String>,
+    /// The answer rests on Taylor coefficients through this order only.
+    pub(crate) order_limited: Option<u32>,
+    /// No parameters matched the coefficients through this order.
+    pub(crate) failed_at: Option<u32>,
+    /// Whether the point of the special state was verified generic.
+    pub(crate) verified: Option<bool>,
+}
+
+/// The values of a state's parameter-side variables at a point.
+pub(crate) fn param_side_values(state: &StateModel, point: &[Q]) -> Vec<Q> {
+    (0..state.nvars())
+        .filter(|&v| is_param_side(state, v))
+        .map(|v| point[v].clone())
+        .collect()
+}
+
+/// `name = value` for each parameter-side unknown of a state at a point.
+pub(crate) fn describe_values(state: &StateModel, point: &[Q]) -> String {
+    crate::analysis::system::identity::unknown_vars(state)
+        .iter()
+        .map(|&v| format!("{} = {}", state.vars[v].name, point[v]))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// "`general` `what` at p = (...); `check`'s note".
+pub(crate) fn at_point(
+    general: &StateModel,
+    special: &StateModel,
+    what: &str,
+    p: &[Q],
+    check: &Check,
+) -> String {
+    format!(
+        "{} {what} at p = ({}); {}",
+        general.name,
+        describe_values(special, p),
+        check.note
+    )
+}
+
+/// How `general`'s parameters at `point` (the identity system's unknowns)
+/// are written in `special`'s at its generic point `p`, e.g.
+/// `cos(phi) = n1, sin(phi) = n2, d = d`; `None` unless every coordinate is
+/// recognised as ± one of `special`'s values (or 0).
+pub(crate) fn describe_correspondence(
+    special: &StateModel,
+    p: &[Q],
+    sys: &IdentitySystem,
+    point: &[Q],
+) -> Option<String> {
+    use num_traits::{Signed, Zero};
+    let side: Vec<usize> = (0..special.nvars())
+        .filter(|&v| is_param_side(special, v))
+        .collect();
+    let mut parts = Vec::new();
+    for (r, value) in point.iter().enumerate().take(sys.nunknowns()) {
+        let rhs = if value.is_zero() || value.abs() == Q::from_integer(1.into()) {
+            value.to_string()
+        } else {
+            // Prefer a variable of the same name (the same offset `d`).
+            let same = side.iter().find(|&&w| {
+                special.vars[w].name == sys.names[r] && (&p[w] == value || p[w] == -value.clone())
+            });
+            let w = same.or_else(|| {
+                side.iter()
+                    .find(|&&w| &p[w] == value || p[w] == -value.clone())
+            })?;
+            let name = &special.vars[*w].name;
+            if &p[*w] == value {
+                name.clone()
+            } else {
+                format!("-{name}")
+            }
+        };
+        parts.push(format!("{} = {rhs}", sys.names[r]));
+    }
+    Some(parts.join(", "))
+}

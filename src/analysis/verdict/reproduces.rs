@@ -1,0 +1,239 @@
+//! Whether one state reproduces the explicit outputs of another (Definition
+//! 1 of the paper, one direction): the identity system at a generic point
+//! of the special state, verified for its whole region.
+
+use crate::algebra::{Exceeded, QPoly};
+use crate::analysis::system::generic::{input_point, param_point, Rng};
+use crate::analysis::system::identity::{
+    explicit_outputs, identity_system, parameter_values, parametric_identity_system, Side,
+};
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::genericity::{self, Check, Outcome};
+
+use crate::algebra::Q;
+use crate::analysis::verdict::direction::{
+    describe_correspondence, describe_values, param_side_values, Direction, Evidence,
+};
+use crate::analysis::verdict::reproduces_jets::reproduces_jets;
+use crate::analysis::verify::real_points::{exists_real, real_map_persists};
+
+/// Can state `general` reproduce the output of `special` at a generic
+/// point of `special`?
+pub(crate) fn reproduces(
+    d: &Direction,
+    notes: &mut Vec<String>,
+    evidence: &mut Evidence,
+) -> Result<Option<bool>, Exceeded> {
+    let Direction {
+        model,
+        special,
+        general,
+        options,
+        budget,
+    } = *d;
+    let (Some(gs), Some(gg)) = (
+        explicit_outputs(model, special, budget)?,
+        explicit_outputs(model, general, budget)?,
+    ) else {
+        return reproduces_jets(d, notes, evidence);
+    };
+    let mut rng = Rng::for_task(options.seed, &format!("{}|{}", special.name, general.name));
+    let u_s = input_point(special, &mut rng);
+    let Some(mut p) = param_point(special, &u_s, &mut rng) else {
+        notes.push(format!("no generic point found for {}", special.name));
+        return Ok(None);
+    };
+    let u_g = input_point(general, &mut rng);
+    // A point found special (see `genericity`) is replaced by a new draw.
+    const DRAWS: usize = 3;
+    for draw in 1..=DRAWS {
+        let unknown = Side {
+            state: general,
+            outputs: &gg,
+            point: None,
+        };
+        let fixed = Side {
+            state: special,
+            outputs: &gs,
+            point: Some(&p),
+        };
+        let sys = identity_system(&unknown, &fixed, &u_g);
+        let solved = Solved::solve(sys, budget)?;
+        let known = param_side_values(special, &p);
+        let (found, point) = exists_real(&solved, &known, &mut rng, budget)?;
+        if found.is_none() {
+            notes.push(format!(
+                "could not decide whether {} reproduces {}: the system is positive-dimensional and no real point was found",
+                general.name, special.name
+            ));
+            return Ok(found);
+        }
+        let family = parametric_identity_system(&unknown, &fixed, &u_g);
+        let values = parameter_values(special, &p);
+        let mut check = genericity::check(&family, &values, &solved, "p", budget)?;
+        if check.outcome == Outcome::Special && draw < DRAWS {
+            if let Some(next) = param_point(special, &u_s, &mut rng) {
+                notes.push(format!(
+                    "the point p of {} drawn for {} was special ({}); drawn again",
+                    special.name, general.name, check.note
+                ));
+                p = next;
+                continue;
+            }
+        }
+        if found == Some(true) && solved.dim != Some(0) && check.outcome == Outcome::Verified {
+            // The dimension is generic; the real point must persist too.
+            let persists = real_map_persists(&family, &values, &solved, &known, &point, budget)?;
+            check = if persists {
+                Check {
+                    outcome: Outcome::Verified,
+                    note: format!("{}; the real solution found is a map from p that solves the system for every p' near p", check.note),
+                }
+            } else {
+                Check {
+                    outcome: Outcome::Unverified,
+                    note: format!("{}; real points were found at p only", check.note),
+                }
+            };
+        }
+        if check.outcome == Outcome::Verified {
+            check = crate::analysis::verify::input_conditions::with_input_conditions(
+                check,
+                &solved.system,
+                notes,
+                budget,
+            )?;
+        }
+        let what = if found == Some(true) {
+            "reproduces"
+        } else {
+            "cannot reproduce"
+        };
+        notes.push(format!(
+            "{} {what} {} at p = ({}) of seed {}; {}",
+            general.name,
+            special.name,
+            describe_values(special, &p),
+            options.seed,
+            check.note
+        ));
+        evidence.verified = Some(check.outcome == Outcome::Verified);
+        if found == Some(true) && check.outcome == Outcome::Verified {
+            // "Reproduces" must hold over the whole region of `special`,
+            // not only near p: a part where it fails disproves it.
+            if let Some((answer, note)) = elsewhere(d, &gs, &gg, &u_s, &u_g, &mut rng)? {
+                notes.push(note);
+                evidence.verified = Some(answer.is_some());
+                return Ok(answer);
+            }
+            notes.push(format!(
+                "{} reproduces {} at each of {} more points drawn over the region of {}",
+                general.name,
+                special.name,
+                crate::analysis::verify::regions::SAMPLES,
+                special.name
+            ));
+        }
+        if found == Some(true) {
+            // A map is shown only when it is one: its coordinates, read as
+            // ±p_j, ±1 or 0, solve the family for every p' (not a
+            // coincidence of values at p); else the witness names the set.
+            let k = solved.system.nunknowns();
+            let is_map = match &point {
+                Some(x) => crate::analysis::verify::persistence::map_persists(
+                    &family,
+                    &x[..k],
+                    &values,
+                    true,
+                    budget,
+                )?,
+                None => false,
+            };
+            evidence.map = match point {
+                Some(x) if is_map => describe_correspondence(special, &p, &solved.system, &x),
+                _ => None,
+            }
+            .or_else(|| {
+                Some(match solved.dim {
+                    Some(0) => "the parameters solving the identity system (finitely many)".into(),
+                    Some(dim) => format!(
+                        "the parameters solving the identity system (a set of dimension {dim})"
+                    ),
+                    None => "the parameters solving the identity system".into(),
+                })
+            });
+        }
+        return Ok(found);
+    }
+    unreachable!("the last draw returns")
+}
+
+/// Whether `general` fails to reproduce `special` on some part of the
+/// latter's region: points drawn over it, each solved; a point with no
+/// real solution whose check says the same holds near it is a part of
+/// positive measure (`Some(false)`); one that cannot be checked leaves
+/// the answer open (`None`). `None` overall: no such point was found.
+pub(crate) fn elsewhere(
+    d: &Direction,
+    gs: &[(QPoly, QPoly)],
+    gg: &[(QPoly, QPoly)],
+    u_s: &[Option<Q>],
+    u_g: &[Option<Q>],
+    rng: &mut Rng,
+) -> Result<Option<(Option<bool>, String)>, Exceeded> {
+    use genericity::{capped, must_stop};
+    let (special, general, budget) = (d.special, d.general, d.budget);
+    for _ in 0..crate::analysis::verify::regions::SAMPLES {
+        budget.check()?;
+        let Some(p) = param_point(special, u_s, rng) else {
+            continue;
+        };
+        let unknown = Side {
+            state: general,
+            outputs: gg,
+            point: None,
+        };
+        let fixed = Side {
+            state: special,
+            outputs: gs,
+            point: Some(&p),
+        };
+        let step = capped(budget);
+        let known = param_side_values(special, &p);
+        let solved = Solved::solve(identity_system(&unknown, &fixed, u_g), &step)
+            .and_then(|s| exists_real(&s, &known, rng, &step).map(|(found, _)| (s, found)));
+        let solved = match solved {
+            Ok((s, Some(false))) => s,
+            Ok(_) => continue,
+            Err(e) if must_stop(&e) => return Err(e),
+            Err(_) => continue,
+        };
+        let family = parametric_identity_system(&unknown, &fixed, u_g);
+        let values = parameter_values(special, &p);
+        let check = genericity::check(&family, &values, &solved, "p", budget)?;
+        let at = format!(
+            "{} cannot reproduce {} at p' = ({})",
+            general.name,
+            special.name,
+            describe_values(special, &p)
+        );
+        return Ok(Some(match check.outcome {
+            Outcome::Verified => (
+                Some(false),
+                format!(
+                    "{at}, another part of its region; {}, so not on a part of positive measure",
+                    check.note
+                ),
+            ),
+            Outcome::Special => continue,
+            _ => (
+                None,
+                format!(
+                    "{at}, and whether that holds on a part of positive measure is unknown: {}",
+                    check.note
+                ),
+            ),
+        }));
+    }
+    Ok(None)
+}

@@ -1,0 +1,205 @@
+//! Whether one state reproduces another whose output enters the
+//! constraints non-linearly: the output jets matched at a generic point of
+//! the output surface, and the multiples of the sensor equation that
+//! reproduce it for certain.
+
+use crate::algebra::{Budget, Exceeded};
+use crate::analysis::system::generic::Rng;
+use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::genericity::{self, Check, Outcome};
+use crate::model::StateModel;
+
+use crate::algebra::Q;
+use crate::analysis::verdict::direction::{
+    at_point, describe_correspondence, param_side_values, Direction, Evidence,
+};
+use crate::analysis::verify::real_points::{exists_real, real_map_persists};
+
+/// Critical pairs allowed to the family of a jet system.
+pub(crate) const JET_FAMILY_PAIRS: u64 = 600;
+
+/// How many orders past the minimum the jets of a non-linear output are
+/// compared before "reproduces" is accepted (each must still be matched).
+pub(crate) const JET_ORDERS: u32 = 2;
+
+/// `reproduces` when an output enters non-linearly: the general state's
+/// parameters must match the special state's output jets at a generic point
+/// (u0, y0) of its output surface. A mismatch at some order is a proof
+/// (matching every coefficient is necessary); a match at every order
+/// through the minimum order + JET_ORDERS is accepted as order-limited.
+pub(crate) fn reproduces_jets(
+    d: &Direction,
+    notes: &mut Vec<String>,
+    evidence: &mut Evidence,
+) -> Result<Option<bool>, Exceeded> {
+    let (model, special, general) = (d.model, d.special, d.general);
+    let (options, budget) = (d.options, d.budget);
+    use crate::analysis::system::implicit::{implicit_family, jet_system};
+    use crate::analysis::system::jets::jet_point;
+    use crate::analysis::system::surface::surface_point;
+    let mut rng = Rng::for_task(
+        options.seed,
+        &format!("jets|{}|{}", special.name, general.name),
+    );
+    let Some(point) = surface_point(model, special, &mut rng) else {
+        notes.push(format!(
+            "no rational point on the output surface of {} was found",
+            special.name
+        ));
+        return Ok(None);
+    };
+    let k = crate::analysis::system::identity::unknown_vars(general).len();
+    let beta = crate::analysis::system::generic::param_equations(general).len();
+    let m0 =
+        crate::analysis::form::taylor::min_order(model.outputs.len(), model.inputs.len(), k, beta);
+    let known = param_side_values(special, &point);
+    // Lower orders are cheap and may already prove a mismatch; the answer
+    // "reproduces" comes from the top order (its equations include all
+    // lower ones).
+    let top = m0 + JET_ORDERS;
+    for m in 0..=top {
+        budget.check()?;
+        let Some(jets) = jet_point(model, special, &point, &point, m) else {
+            notes.push(format!(
+                "the output of {} is singular at the generic point",
+                special.name
+            ));
+            return Ok(None);
+        };
+        let Some(sys) = jet_system(model, general, &jets, m) else {
+            return Ok(None);
+        };
+        let solved = Solved::solve(sys.clone(), budget)?;
+        let (found, found_point) = exists_real(&solved, &known, &mut rng, budget)?;
+        match found {
+            Some(false) => {
+                evidence.failed_at = Some(m);
+                // The mismatch holds at every point of the special state's
+                // output surface off a proper algebraic subset when the jet
+                // system's family over it has no generic solution either.
+                let check = match implicit_family(model, general, special, &point, m) {
+                    Some((family, values)) => {
+                        // As for a state's Taylor family: a mismatch proved
+                        // within 600 pairs (arc vs line) is cheap, a larger
+                        // family (arc vs ellipse, ~800 pairs, 0.3 s) is
+                        // left unverified.
+                        let mut tight = budget.clone();
+                        tight.max_pairs = tight.max_pairs.min(JET_FAMILY_PAIRS);
+                        genericity::check(&family, &values, &solved, "p", &tight)?
+                    }
+                    None => Check {
+                        outcome: Outcome::Unverified,
+                        note: "not verified to be generic: no family of the jet system".into(),
+                    },
+                };
+                let what = format!(
+                    "cannot match the Taylor coefficients of {} through order {m}",
+                    special.name
+                );
+                notes.push(at_point(general, special, &what, &point, &check));
+                evidence.verified = Some(check.outcome == Outcome::Verified);
+                return Ok(Some(false));
+            }
+            None if m == top => {
+                notes.push(format!(
+                    "could not decide whether {} matches the Taylor coefficients of {} through order {m}",
+                    general.name, special.name
+                ));
+                return Ok(None);
+            }
+            Some(true) if m == top => {
+                if let Some(p) = found_point {
+                    evidence.map = describe_correspondence(special, &point, &sys, &p);
+                }
+                if let Some((multiples, x)) =
+                    reproduces_for_certain(general, special, &point, &known, &mut rng, budget)?
+                {
+                    notes.push(format!(
+                        "{} reproduces the output of {} for certain at this point: for some real parameters its sensor equation is a non-zero multiple of that of {} (the same output surface)",
+                        general.name, special.name, special.name
+                    ));
+                    let check = certain_everywhere(
+                        general, special, &point, &known, &multiples, x, budget,
+                    )?;
+                    let what = format!("reproduces {} for certain", special.name);
+                    notes.push(at_point(general, special, &what, &point, &check));
+                    evidence.verified = Some(check.outcome == Outcome::Verified);
+                }
+            }
+            _ => {}
+        }
+    }
+    evidence.order_limited = Some(m0 + JET_ORDERS);
+    Ok(Some(true))
+}
+
+/// When some real parameters of `general` give a sensor equation that is
+/// a non-zero multiple of `special`'s at `point` (see `proportional`):
+/// that system, solved, with the real point found.
+#[allow(clippy::type_complexity)]
+pub(crate) fn reproduces_for_certain(
+    general: &StateModel,
+    special: &StateModel,
+    point: &[Q],
+    known: &[Q],
+    rng: &mut Rng,
+    budget: &Budget,
+) -> Result<Option<(Solved, Option<Vec<Q>>)>, Exceeded> {
+    use crate::analysis::verify::genericity::{capped, must_stop};
+    let Some(system) =
+        crate::analysis::system::proportional::proportional_system(general, special, point)
+    else {
+        return Ok(None);
+    };
+    let budget = capped(budget);
+    let outcome = Solved::solve(system, &budget)
+        .and_then(|s| exists_real(&s, known, rng, &budget).map(|found| (s, found)));
+    match outcome {
+        Ok((solved, (Some(true), x))) => Ok(Some((solved, x))),
+        Ok(_) => Ok(None),
+        Err(e) if must_stop(&e) => Err(e),
+        Err(_) => Ok(None),
+    }
+}
+
+/// The multiples found at `point` exist near every point of `special`
+/// off a proper algebraic subset: their family over `special`'s
+/// parameters keeps its fibre (Kalkbrener), and the real solution found
+/// is a map from the point that solves the family.
+pub(crate) fn certain_everywhere(
+    general: &StateModel,
+    special: &StateModel,
+    point: &[Q],
+    known: &[Q],
+    multiples: &Solved,
+    found: Option<Vec<Q>>,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    let Some((family, values)) =
+        crate::analysis::system::proportional::proportional_family(general, special, point)
+    else {
+        return Ok(Check {
+            outcome: Outcome::Unverified,
+            note: "not verified to be generic: no family of the multiples".into(),
+        });
+    };
+    let check = genericity::check(&family, &values, multiples, "p", budget)?;
+    if check.outcome != Outcome::Verified {
+        return Ok(check);
+    }
+    let persists = real_map_persists(&family, &values, multiples, known, &found, budget)?;
+    Ok(if persists {
+        Check {
+            outcome: Outcome::Verified,
+            note: format!(
+                "{}; the real solution found is a map from p that solves the system for every p' near p",
+                check.note
+            ),
+        }
+    } else {
+        Check {
+            outcome: Outcome::Unverified,
+            note: format!("{}; real points were found at p only", check.note),
+        }
+    })
+}
