@@ -42,80 +42,8 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             d.notes.insert(0, note);
         }
     }
-    let mut report = StateReport {
-        name: state.name.clone(),
-        identifiability: d.verdict,
-        solutions: d.solutions,
-        params: state
-            .params
-            .iter()
-            .zip(&d.params)
-            .map(|(p, &(c, v))| ParamReport {
-                name: p.name.clone(),
-                identifiability: c,
-                values: v,
-                images: Vec::new(),
-            })
-            .collect(),
-        exact: d.exact,
-        generic_point_verified: d.verified,
-        taylor: TaylorTable {
-            inputs: model.inputs.clone(),
-            outputs: model.outputs.clone(),
-            ..TaylorTable::default()
-        },
-        forms: Vec::new(),
-        solution_maps: Vec::new(),
-        combinations: Vec::new(),
-        symmetries: d.symmetries.clone(),
-        suggestion: None,
-        parts: d.parts.as_ref().map(|(text, _)| text.clone()),
-        notes: d.notes.clone(),
-        internal_error: None,
-    };
-    let form = crate::analysis::form::io_form::input_output_form_within(model, state, &budget);
-    if let Err(crate::analysis::form::io_form::IoFormError::Exceeded(e)) = &form {
-        report
-            .notes
-            .push(format!("input-output form not computed: {e}"));
-    }
-    if let Ok(form) = form {
-        let texts = crate::analysis::form::io_form::render(model, state, &form);
-        let explicit = form.explicit.is_some();
-        for (j, text) in texts.into_iter().enumerate() {
-            report.forms.push(crate::analysis::report::OutputForm {
-                output: if explicit {
-                    model.outputs.get(j).cloned().unwrap_or_default()
-                } else {
-                    model.outputs.join(", ")
-                },
-                text,
-                explicit,
-            });
-        }
-        let has_unknowns = d.solved.as_ref().is_some_and(|s| s.system.nunknowns() > 0);
-        if has_unknowns {
-            match crate::analysis::verdict::taylor_table::taylor_table(
-                model, state, &form, &d, &budget,
-            ) {
-                Ok((table, notes)) => {
-                    report.taylor = table;
-                    report.notes.extend(notes);
-                }
-                Err(e) => report.notes.push(format!("Taylor table not computed: {e}")),
-            }
-        }
-    } else if let Some(outputs) = &d.outputs {
-        let names = state.var_names();
-        for (j, (num, den)) in outputs.iter().enumerate() {
-            let y = model.outputs.get(j).cloned().unwrap_or_default();
-            report.forms.push(crate::analysis::report::OutputForm {
-                output: y.clone(),
-                text: format!("{y} = {}", render_fraction(num, den, &names)),
-                explicit: true,
-            });
-        }
-    }
+    let mut report = skeleton(model, state, &d);
+    add_forms(model, state, &d, &budget, &mut report);
     if let (Some(solved), Some(q)) = (&d.solved, &d.q) {
         if d.verdict == Identifiability::Local {
             if let Err(e) =
@@ -155,4 +83,93 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         );
     }
     report
+}
+
+/// The report of a decision, before its forms, tables, maps and fixes.
+fn skeleton(model: &Model, state: &StateModel, d: &Decision) -> StateReport {
+    StateReport {
+        name: state.name.clone(),
+        identifiability: d.verdict,
+        solutions: d.solutions,
+        params: state
+            .params
+            .iter()
+            .zip(&d.params)
+            .map(|(p, &(c, v))| ParamReport {
+                name: p.name.clone(),
+                identifiability: c,
+                values: v,
+                images: Vec::new(),
+            })
+            .collect(),
+        exact: d.exact,
+        generic_point_verified: d.verified,
+        taylor: TaylorTable {
+            inputs: model.inputs.clone(),
+            outputs: model.outputs.clone(),
+            ..TaylorTable::default()
+        },
+        forms: Vec::new(),
+        solution_maps: Vec::new(),
+        combinations: Vec::new(),
+        symmetries: d.symmetries.clone(),
+        suggestion: None,
+        parts: d.parts.as_ref().map(|(text, _)| text.clone()),
+        notes: d.notes.clone(),
+        internal_error: None,
+    }
+}
+
+/// The input-output forms and, where the system has unknowns, the Taylor
+/// table of the decision.
+fn add_forms(
+    model: &Model,
+    state: &StateModel,
+    d: &Decision,
+    budget: &crate::algebra::Budget,
+    report: &mut StateReport,
+) {
+    let form = crate::analysis::form::io_form::input_output_form_within(model, state, budget);
+    if let Err(crate::analysis::form::io_form::IoFormError::Exceeded(e)) = &form {
+        report
+            .notes
+            .push(format!("input-output form not computed: {e}"));
+    }
+    if let Ok(form) = form {
+        let texts = crate::analysis::form::io_form::render(model, state, &form);
+        let explicit = form.explicit.is_some();
+        for (j, text) in texts.into_iter().enumerate() {
+            report.forms.push(crate::analysis::report::OutputForm {
+                output: if explicit {
+                    model.outputs.get(j).cloned().unwrap_or_default()
+                } else {
+                    model.outputs.join(", ")
+                },
+                text,
+                explicit,
+            });
+        }
+        let has_unknowns = d.solved.as_ref().is_some_and(|s| s.system.nunknowns() > 0);
+        if has_unknowns {
+            match crate::analysis::verdict::taylor_table::taylor_table(
+                model, state, &form, d, budget,
+            ) {
+                Ok((table, notes)) => {
+                    report.taylor = table;
+                    report.notes.extend(notes);
+                }
+                Err(e) => report.notes.push(format!("Taylor table not computed: {e}")),
+            }
+        }
+    } else if let Some(outputs) = &d.outputs {
+        let names = state.var_names();
+        for (j, (num, den)) in outputs.iter().enumerate() {
+            let y = model.outputs.get(j).cloned().unwrap_or_default();
+            report.forms.push(crate::analysis::report::OutputForm {
+                output: y.clone(),
+                text: format!("{y} = {}", render_fraction(num, den, &names)),
+                explicit: true,
+            });
+        }
+    }
 }

@@ -215,42 +215,112 @@ fn build(
     u_star: &[Option<Q>],
     symbolic: Option<&[usize]>,
 ) -> IdentitySystem {
-    let t = unknown.state;
-    let unknowns = unknown_vars(t);
-    let k = unknowns.len();
-    // Symbolic fixed parameters sit after the unknowns while the
-    // coefficients are collected.
-    let kq = symbolic.map_or(0, |f| f.len());
-    let kc = k + kq;
-    // Common ring for the identity: unknowns, then every input key.
-    let mut keys: Vec<InputKey> = Vec::new();
-    for st in [t, fixed.state] {
-        for v in 0..st.nvars() {
-            if let Some(key) = input_key(st, v) {
-                if !keys.contains(&key) {
-                    keys.push(key);
+    let ring = Ring::new(unknown.state, fixed, u_star, symbolic);
+    let coeffs = ring.coefficients(unknown.outputs, fixed.outputs);
+    let conditions = ring.conditions(unknown.outputs);
+    ring.assemble(coeffs, conditions)
+}
+
+/// The ring an identity system is built in: `t`'s unknowns, the fixed
+/// side's symbolic parameters (for a family), then one variable per input
+/// key of either state.
+struct Ring<'a> {
+    t: &'a StateModel,
+    fixed_state: &'a StateModel,
+    fixed_point: Option<&'a [Q]>,
+    symbolic: Option<&'a [usize]>,
+    u_star: &'a [Option<Q>],
+    unknowns: Vec<usize>,
+    /// Unknowns, symbolic parameters, both (the coefficients' variables).
+    k: usize,
+    kq: usize,
+    kc: usize,
+    keys: Vec<InputKey>,
+    /// Variables of the whole ring.
+    big: usize,
+    /// The (cos, sin) variable pairs of the input keys.
+    pairs: Vec<(usize, usize)>,
+}
+
+/// The conditions of an identity system, in the unknowns only.
+#[derive(Default)]
+struct SideConditions {
+    notes: Vec<String>,
+    nonzero: Vec<QPoly>,
+    positive: Vec<QPoly>,
+    input_conditions: Vec<(String, QPoly, Vec<QPoly>)>,
+    plain_nonzero: Vec<QPoly>,
+}
+
+impl<'a> Ring<'a> {
+    fn new(
+        t: &'a StateModel,
+        fixed: &Side<'a>,
+        u_star: &'a [Option<Q>],
+        symbolic: Option<&'a [usize]>,
+    ) -> Self {
+        let unknowns = unknown_vars(t);
+        let k = unknowns.len();
+        // Symbolic fixed parameters sit after the unknowns while the
+        // coefficients are collected.
+        let kq = symbolic.map_or(0, |f| f.len());
+        let kc = k + kq;
+        let mut keys: Vec<InputKey> = Vec::new();
+        for st in [t, fixed.state] {
+            for v in 0..st.nvars() {
+                if let Some(key) = input_key(st, v) {
+                    if !keys.contains(&key) {
+                        keys.push(key);
+                    }
                 }
             }
         }
+        keys.sort();
+        let pairs: Vec<(usize, usize)> = keys
+            .iter()
+            .enumerate()
+            .filter_map(|(ci, key)| match key {
+                InputKey::Cos(i) => keys
+                    .iter()
+                    .position(|x| *x == InputKey::Sin(*i))
+                    .map(|si| (kc + ci, kc + si)),
+                _ => None,
+            })
+            .collect();
+        Ring {
+            t,
+            fixed_state: fixed.state,
+            fixed_point: fixed.point,
+            symbolic,
+            u_star,
+            unknowns,
+            k,
+            kq,
+            kc,
+            big: kc + keys.len(),
+            keys,
+            pairs,
+        }
     }
-    keys.sort();
-    let big = kc + keys.len();
-    // `fixed_side`: the state at `fixed.point`, or symbolic.
-    let map_state = |st: &StateModel, fixed_side: bool, p: &QPoly| -> QPoly {
+
+    /// A polynomial of `st` in the ring; `fixed_side`: `st` is the fixed
+    /// state, at its point or symbolic.
+    fn map_state(&self, st: &StateModel, fixed_side: bool, p: &QPoly) -> QPoly {
+        let (k, kc, big) = (self.k, self.kc, self.big);
         let mut values: Vec<Option<QPoly>> = vec![None; st.nvars()];
         let mut keep: Vec<Option<usize>> = vec![None; st.nvars()];
         for v in 0..st.nvars() {
             if let Some(key) = input_key(st, v) {
-                keep[v] = Some(kc + keys.iter().position(|x| *x == key).unwrap());
+                keep[v] = Some(kc + self.keys.iter().position(|x| *x == key).unwrap());
             } else if is_param_side(st, v) {
-                match (fixed_side, symbolic, fixed.point) {
+                match (fixed_side, self.symbolic, self.fixed_point) {
                     (true, Some(fv), _) => match fv.iter().position(|&w| w == v) {
                         Some(i) => keep[v] = Some(k + i),
                         None => values[v] = Some(QPoly::zero(big)),
                     },
                     (true, None, Some(q)) => values[v] = Some(QPoly::constant(big, q[v].clone())),
                     (true, None, None) => unreachable!("a fixed side has a point or is symbolic"),
-                    (false, ..) => match unknowns.iter().position(|&w| w == v) {
+                    (false, ..) => match self.unknowns.iter().position(|&w| w == v) {
                         Some(i) => keep[v] = Some(i),
                         // A plain angle variable that occurs nowhere.
                         None => values[v] = Some(QPoly::zero(big)),
@@ -261,182 +331,213 @@ fn build(
             }
         }
         p.substitute(&values, &keep, big)
-    };
-    let pairs: Vec<(usize, usize)> = keys
-        .iter()
-        .enumerate()
-        .filter_map(|(ci, key)| match key {
-            InputKey::Cos(i) => keys
-                .iter()
-                .position(|x| *x == InputKey::Sin(*i))
-                .map(|si| (kc + ci, kc + si)),
-            _ => None,
-        })
-        .collect();
-    let mut coeffs: BTreeMap<Vec<u32>, Vec<QPoly>> = BTreeMap::new();
-    for (o, (nt, dt)) in unknown.outputs.iter().enumerate() {
-        let (nf, df) = &fixed.outputs[o];
-        let nt = map_state(t, false, nt);
-        let dt = map_state(t, false, dt);
-        let nf = map_state(fixed.state, true, nf);
-        let df = map_state(fixed.state, true, df);
-        let e = nt.mul(&df).sub(&nf.mul(&dt));
-        let e = crate::analysis::form::trig_form::reduce_sin_squares(&e, &pairs);
-        for (inputs, coefficient) in coefficients_in_inputs(&e, kc) {
-            let mut key = vec![o as u32];
-            key.extend(inputs);
-            coeffs.entry(key).or_default().push(coefficient);
-        }
     }
-    // Nonzero conditions, in the unknowns only.
-    let mut notes = Vec::new();
-    let mut nonzero: Vec<QPoly> = Vec::new();
-    let mut positive: Vec<QPoly> = Vec::new();
-    let to_small = |p: &QPoly, notes: &mut Vec<String>, what: &str| -> QPoly {
-        let involves_inputs = p.vars().iter().any(|&v| !is_param_side(t, v));
+
+    /// The coefficients, in the inputs, of each output's identity
+    /// N_t D_f - N_f D_t, keyed by (output, input exponents).
+    fn coefficients(
+        &self,
+        outputs_t: &[(QPoly, QPoly)],
+        outputs_f: &[(QPoly, QPoly)],
+    ) -> BTreeMap<Vec<u32>, Vec<QPoly>> {
+        let mut coeffs: BTreeMap<Vec<u32>, Vec<QPoly>> = BTreeMap::new();
+        for (o, (nt, dt)) in outputs_t.iter().enumerate() {
+            let (nf, df) = &outputs_f[o];
+            let nt = self.map_state(self.t, false, nt);
+            let dt = self.map_state(self.t, false, dt);
+            let nf = self.map_state(self.fixed_state, true, nf);
+            let df = self.map_state(self.fixed_state, true, df);
+            let e = nt.mul(&df).sub(&nf.mul(&dt));
+            let e = crate::analysis::form::trig_form::reduce_sin_squares(&e, &self.pairs);
+            for (inputs, coefficient) in coefficients_in_inputs(&e, self.kc) {
+                let mut key = vec![o as u32];
+                key.extend(inputs);
+                coeffs.entry(key).or_default().push(coefficient);
+            }
+        }
+        coeffs
+    }
+
+    fn involves_inputs(&self, p: &QPoly) -> bool {
+        p.vars().iter().any(|&v| !is_param_side(self.t, v))
+    }
+
+    /// A polynomial of `t` in the unknowns only, the inputs at u*; a note
+    /// when that makes a condition on the inputs one at a point.
+    fn to_small(&self, p: &QPoly, notes: &mut Vec<String>, what: &str) -> QPoly {
+        let t = self.t;
         let mut values: Vec<Option<QPoly>> = vec![None; t.nvars()];
         let mut keep: Vec<Option<usize>> = vec![None; t.nvars()];
         for v in 0..t.nvars() {
-            if let Some(i) = unknowns.iter().position(|&w| w == v) {
+            if let Some(i) = self.unknowns.iter().position(|&w| w == v) {
                 keep[v] = Some(i);
             } else {
-                let val = u_star[v].clone().unwrap_or_else(Q::zero);
-                values[v] = Some(QPoly::constant(k, val));
+                let val = self.u_star[v].clone().unwrap_or_else(Q::zero);
+                values[v] = Some(QPoly::constant(self.k, val));
             }
         }
-        if involves_inputs {
+        if self.involves_inputs(p) {
             notes.push(format!(
                 "{what} is required non-zero at a random input point{UNCHECKED_AT_INPUT_POINT}"
             ));
         }
-        p.substitute(&values, &keep, k)
-    };
-    // The coefficients of a condition as a polynomial in the inputs.
-    let in_inputs = |p: &QPoly| -> Vec<QPoly> {
-        let e =
-            crate::analysis::form::trig_form::reduce_sin_squares(&map_state(t, false, p), &pairs);
+        p.substitute(&values, &keep, self.k)
+    }
+
+    /// The coefficients of a condition as a polynomial in the inputs.
+    fn in_inputs(&self, p: &QPoly) -> Vec<QPoly> {
+        let e = crate::analysis::form::trig_form::reduce_sin_squares(
+            &self.map_state(self.t, false, p),
+            &self.pairs,
+        );
         // Only the unknowns occur: the fixed side's block is empty here.
-        let to_unknowns: Vec<usize> = (0..kc).map(|i| if i < k { i } else { 0 }).collect();
-        coefficients_in_inputs(&e, kc)
+        let k = self.k;
+        let to_unknowns: Vec<usize> = (0..self.kc).map(|i| if i < k { i } else { 0 }).collect();
+        coefficients_in_inputs(&e, self.kc)
             .into_values()
             .map(|c| c.rename_vars(&to_unknowns, k))
             .collect()
-    };
-    let involves_inputs = |p: &QPoly| p.vars().iter().any(|&v| !is_param_side(t, v));
-    let mut input_conditions: Vec<(String, QPoly, Vec<QPoly>)> = Vec::new();
-    let mut plain_nonzero: Vec<QPoly> = Vec::new();
-    let names_t = t.var_names();
-    for a in &t.assumptions {
-        let text = a
-            .poly
-            .display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
-        let small = to_small(&a.poly, &mut notes, &text);
-        if involves_inputs(&a.poly) {
-            input_conditions.push((text.clone(), small.clone(), in_inputs(&a.poly)));
-        } else if a.relation == Relation::NonZero {
-            plain_nonzero.push(small.clone());
-        }
-        match a.relation {
-            Relation::NonZero => push_nonzero(&mut nonzero, small),
-            Relation::Positive | Relation::Negative => {
-                let small = if a.relation == Relation::Negative {
-                    small.neg()
-                } else {
-                    small
-                };
-                if a.poly.vars().iter().all(|&v| is_param_side(t, v)) {
-                    if !small.is_constant() {
-                        positive.push(small.clone());
+    }
+
+    /// The assumptions of `t` and the denominators of its outputs as
+    /// conditions on the unknowns.
+    fn conditions(&self, outputs_t: &[(QPoly, QPoly)]) -> SideConditions {
+        let mut c = SideConditions::default();
+        let names_t = self.t.var_names();
+        for a in &self.t.assumptions {
+            let text = a
+                .poly
+                .display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
+            let small = self.to_small(&a.poly, &mut c.notes, &text);
+            if self.involves_inputs(&a.poly) {
+                c.input_conditions
+                    .push((text.clone(), small.clone(), self.in_inputs(&a.poly)));
+            } else if a.relation == Relation::NonZero {
+                c.plain_nonzero.push(small.clone());
+            }
+            match a.relation {
+                Relation::NonZero => push_nonzero(&mut c.nonzero, small),
+                Relation::Positive | Relation::Negative => {
+                    let small = if a.relation == Relation::Negative {
+                        small.neg()
+                    } else {
+                        small
+                    };
+                    if a.poly.vars().iter().all(|&v| is_param_side(self.t, v)) {
+                        if !small.is_constant() {
+                            c.positive.push(small.clone());
+                        }
+                    } else {
+                        // A sign condition that depends on the inputs: kept
+                        // only as non-vanishing.
+                        push_nonzero(&mut c.nonzero, small);
                     }
-                } else {
-                    // A sign condition that depends on the inputs: kept
-                    // only as non-vanishing.
-                    push_nonzero(&mut nonzero, small);
                 }
             }
         }
-    }
-    for (_, dt) in unknown.outputs.iter() {
-        let text = dt.display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
-        let what = format!("the denominator {text}");
-        let small = to_small(dt, &mut notes, &what);
-        if involves_inputs(dt) {
-            input_conditions.push((what, small.clone(), in_inputs(dt)));
-        } else {
-            plain_nonzero.push(small.clone());
+        for (_, dt) in outputs_t.iter() {
+            let text = dt.display_with(&names_t, &crate::algebra::MonomialOrder::Grevlex);
+            let what = format!("the denominator {text}");
+            let small = self.to_small(dt, &mut c.notes, &what);
+            if self.involves_inputs(dt) {
+                c.input_conditions
+                    .push((what, small.clone(), self.in_inputs(dt)));
+            } else {
+                c.plain_nonzero.push(small.clone());
+            }
+            push_nonzero(&mut c.nonzero, small);
         }
-        push_nonzero(&mut nonzero, small);
+        c.notes.dedup();
+        c
     }
-    notes.dedup();
-    let nz = nonzero.len();
-    let n = k + nz + kq;
-    let lift = |p: &QPoly| -> QPoly {
-        let map: Vec<usize> = (0..k).collect();
-        p.rename_vars(&map, n)
-    };
-    // Unknowns stay first; symbolic parameters go after the z's.
-    let coefficient_map: Vec<usize> = (0..kc).map(|i| if i < k { i } else { i + nz }).collect();
-    let mut equations: Vec<QPoly> = Vec::new();
-    let mut coefficient_count = 0;
-    for (_, polys) in coeffs {
-        for p in polys {
-            if !p.is_zero() {
-                let p = p.rename_vars(&coefficient_map, n).primitive();
-                if !equations.contains(&p) {
-                    equations.push(p);
-                    coefficient_count += 1;
+
+    /// The system: the coefficient equations and H in the unknowns, one
+    /// Rabinowitsch variable z per non-zero condition, then the symbolic
+    /// parameters with the fixed side's H.
+    fn assemble(self, coeffs: BTreeMap<Vec<u32>, Vec<QPoly>>, c: SideConditions) -> IdentitySystem {
+        let SideConditions {
+            mut notes,
+            nonzero,
+            positive,
+            input_conditions,
+            plain_nonzero,
+        } = c;
+        let (k, kq, kc) = (self.k, self.kq, self.kc);
+        let nz = nonzero.len();
+        let n = k + nz + kq;
+        let lift = |p: &QPoly| -> QPoly {
+            let map: Vec<usize> = (0..k).collect();
+            p.rename_vars(&map, n)
+        };
+        // Unknowns stay first; symbolic parameters go after the z's.
+        let coefficient_map: Vec<usize> = (0..kc).map(|i| if i < k { i } else { i + nz }).collect();
+        let mut equations: Vec<QPoly> = Vec::new();
+        let mut coefficient_count = 0;
+        for (_, polys) in coeffs {
+            for p in polys {
+                if !p.is_zero() {
+                    let p = p.rename_vars(&coefficient_map, n).primitive();
+                    if !equations.contains(&p) {
+                        equations.push(p);
+                        coefficient_count += 1;
+                    }
                 }
             }
         }
-    }
-    for h in param_equations(t) {
-        let small = to_small(&h, &mut notes, "H");
-        let p = lift(&small);
-        if !p.is_zero() && !equations.contains(&p) {
-            equations.push(p);
-        }
-    }
-    let mut names: Vec<String> = unknowns.iter().map(|&v| t.vars[v].name.clone()).collect();
-    for i in 0..nz {
-        names.push(format!("z{}", i + 1));
-    }
-    if let Some(fv) = symbolic {
-        // H(q) and the trig identities of the fixed side's angles.
-        let fs = fixed.state;
-        let mut keep: Vec<Option<usize>> = vec![None; fs.nvars()];
-        let mut values: Vec<Option<QPoly>> = vec![None; fs.nvars()];
-        for v in 0..fs.nvars() {
-            match fv.iter().position(|&w| w == v) {
-                Some(j) => keep[v] = Some(k + nz + j),
-                None => values[v] = Some(QPoly::zero(n)),
-            }
-        }
-        for h in param_equations(fs) {
-            let p = h.substitute(&values, &keep, n).primitive();
+        for h in param_equations(self.t) {
+            let small = self.to_small(&h, &mut notes, "H");
+            let p = lift(&small);
             if !p.is_zero() && !equations.contains(&p) {
                 equations.push(p);
             }
         }
-        names.extend(fv.iter().map(|&v| format!("{}_q", fs.vars[v].name)));
-    }
-    IdentitySystem {
-        unknowns,
-        names,
-        equations,
-        nonzero: nonzero.iter().map(&lift).collect(),
-        positive: positive.iter().map(&lift).collect(),
-        notes,
-        coefficient_count,
-        input_conditions: input_conditions
-            .into_iter()
-            .map(|(what, at_point, coefficients)| InputCondition {
-                what,
-                at_point: lift(&at_point),
-                coefficients: coefficients.iter().map(&lift).collect(),
-            })
-            .collect(),
-        plain_nonzero: plain_nonzero.iter().map(&lift).collect(),
-        parameters: kq,
+        let t = self.t;
+        let mut names: Vec<String> = self
+            .unknowns
+            .iter()
+            .map(|&v| t.vars[v].name.clone())
+            .collect();
+        for i in 0..nz {
+            names.push(format!("z{}", i + 1));
+        }
+        if let Some(fv) = self.symbolic {
+            // H(q) and the trig identities of the fixed side's angles.
+            let fs = self.fixed_state;
+            let mut keep: Vec<Option<usize>> = vec![None; fs.nvars()];
+            let mut values: Vec<Option<QPoly>> = vec![None; fs.nvars()];
+            for v in 0..fs.nvars() {
+                match fv.iter().position(|&w| w == v) {
+                    Some(j) => keep[v] = Some(k + nz + j),
+                    None => values[v] = Some(QPoly::zero(n)),
+                }
+            }
+            for h in param_equations(fs) {
+                let p = h.substitute(&values, &keep, n).primitive();
+                if !p.is_zero() && !equations.contains(&p) {
+                    equations.push(p);
+                }
+            }
+            names.extend(fv.iter().map(|&v| format!("{}_q", fs.vars[v].name)));
+        }
+        IdentitySystem {
+            unknowns: self.unknowns,
+            names,
+            equations,
+            nonzero: nonzero.iter().map(&lift).collect(),
+            positive: positive.iter().map(&lift).collect(),
+            notes,
+            coefficient_count,
+            input_conditions: input_conditions
+                .into_iter()
+                .map(|(what, at_point, coefficients)| InputCondition {
+                    what,
+                    at_point: lift(&at_point),
+                    coefficients: coefficients.iter().map(&lift).collect(),
+                })
+                .collect(),
+            plain_nonzero: plain_nonzero.iter().map(&lift).collect(),
+            parameters: kq,
+        }
     }
 }
 

@@ -1,7 +1,7 @@
 //! Identifiability of one state (SPEC §3): S(q), the parameter points that
 //! give the same output function as a generic point q, counted exactly.
 
-use crate::algebra::{Budget, Exceeded};
+use crate::algebra::{Budget, Exceeded, QPoly, Q};
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::generic::{input_point, param_point, Rng};
 use crate::analysis::system::identity::describe_point;
@@ -9,6 +9,7 @@ use crate::analysis::system::identity::{explicit_outputs, identity_system, Side}
 use crate::analysis::system::solved::{Decision, Solved};
 use crate::analysis::verdict::implicit_outputs::decide_implicit;
 use crate::analysis::verdict::undecided::{consistency_without_point, unsettled_to_inconclusive};
+use crate::analysis::verify::classes::Classes;
 use crate::analysis::verify::classes::{classify, NOT_ATTAINED};
 use crate::analysis::verify::genericity::Outcome;
 use crate::analysis::verify::point_check::verify_point;
@@ -97,24 +98,7 @@ fn decide_within(
         )?;
         let on_slice = findings.params.take();
         if let Some(slice) = &findings.attained_on {
-            for n in notes.iter_mut() {
-                let Some(head) = n.strip_suffix(NOT_ATTAINED) else {
-                    continue;
-                };
-                let fewer = on_slice.as_ref().and_then(|counted| {
-                    let i = state
-                        .params
-                        .iter()
-                        .position(|p| head.starts_with(&format!("{}: ", p.name)))?;
-                    (counted[i] != params[i]).then(|| counted[i].1.unwrap_or(0))
-                });
-                *n = match fewer {
-                    Some(v) => format!(
-                        "{head}, of which {v} satisfy the sign conditions, on the slice {slice} of S(q)"
-                    ),
-                    None => format!("{head}; each is attained, on the slice {slice} of S(q)"),
-                };
-            }
+            note_counts_on_slice(state, slice, on_slice.as_deref(), &params, &mut notes);
         }
         let params = on_slice.unwrap_or(params);
         if check.outcome == Outcome::Verified {
@@ -151,52 +135,10 @@ fn decide_within(
         );
         let mut parts = None;
         if check.outcome == Outcome::Verified {
-            use crate::analysis::verify::regions::{
-                describe_parts, explore, largest, Exploration, Part, SAMPLES,
-            };
-            match explore(
-                state,
-                &outputs,
-                &u_star,
-                &(solutions, &params),
-                &mut rng,
-                budget,
-            )? {
-                Exploration::Same => notes.push(format!(
-                    "{SAMPLES} more points drawn over the region gave the same counts"
-                )),
-                Exploration::Parts(found, seen) => {
-                    let here = Part {
-                        solutions,
-                        params: params.clone(),
-                        point: q.clone(),
-                    };
-                    let (text, separated) = describe_parts(state, &here, &found, &seen);
-                    notes.push(format!(
-                        "the count differs between parts of the region: {text}; the class is that of the largest (each part checked like q)"
-                    ));
-                    (solutions, params) = largest(&here, &found);
-                    if solutions.is_some() {
-                        verdict = crate::analysis::verify::regions::class_of(solutions);
-                    }
-                    let smaller_sign = |negative: bool| {
-                        if negative {
-                            Relation::Negative
-                        } else {
-                            Relation::Positive
-                        }
-                    };
-                    parts = Some((text, separated.map(|(i, neg)| (i, smaller_sign(neg)))));
-                }
-                Exploration::Unsettled(why) => {
-                    notes.push(format!(
-                        "inconclusive: the count may differ between parts of the region: {why}"
-                    ));
-                    verdict = Identifiability::Inconclusive;
-                    solutions = None;
-                    params = vec![(Identifiability::Inconclusive, None); params.len()];
-                }
-            }
+            let found = (verdict, solutions, params);
+            let explored = explore_region(state, &outputs, &u_star, &q, found, &mut rng, budget)?;
+            ((verdict, solutions, params), parts) = explored.0;
+            notes.push(explored.1);
         }
         return Ok(Decision {
             verdict,
@@ -215,4 +157,99 @@ fn decide_within(
         });
     }
     unreachable!("the last draw returns")
+}
+
+/// The notes on parameter values not all attained, restated for the
+/// slice of S(q) the symmetry check counted on (`counted`: the classes
+/// there, when they were counted).
+fn note_counts_on_slice(
+    state: &StateModel,
+    slice: &str,
+    counted: Option<&[(Identifiability, Option<u64>)]>,
+    params: &[(Identifiability, Option<u64>)],
+    notes: &mut [String],
+) {
+    for n in notes.iter_mut() {
+        let Some(head) = n.strip_suffix(NOT_ATTAINED) else {
+            continue;
+        };
+        let fewer = counted.and_then(|counted| {
+            let i = state
+                .params
+                .iter()
+                .position(|p| head.starts_with(&format!("{}: ", p.name)))?;
+            (counted[i] != params[i]).then(|| counted[i].1.unwrap_or(0))
+        });
+        *n = match fewer {
+            Some(v) => format!(
+                "{head}, of which {v} satisfy the sign conditions, on the slice {slice} of S(q)"
+            ),
+            None => format!("{head}; each is attained, on the slice {slice} of S(q)"),
+        };
+    }
+}
+
+/// The sign assumption that gives the part of a region with fewer
+/// solutions, and the text of the parts.
+type Parts = Option<(String, Option<(usize, Relation)>)>;
+
+/// The classes found at a verified q, checked over the whole region: more
+/// points drawn, and the parts with other counts (each checked like q);
+/// the class is that of the largest. With the note that says which.
+fn explore_region(
+    state: &StateModel,
+    outputs: &[(QPoly, QPoly)],
+    u_star: &[Option<Q>],
+    q: &[Q],
+    found: Classes,
+    rng: &mut Rng,
+    budget: &Budget,
+) -> Result<((Classes, Parts), String), Exceeded> {
+    use crate::analysis::verify::regions::{
+        class_of, describe_parts, explore, largest, Exploration, Part, SAMPLES,
+    };
+    let (verdict, solutions, params) = found;
+    Ok(
+        match explore(state, outputs, u_star, &(solutions, &params), rng, budget)? {
+            Exploration::Same => (
+                ((verdict, solutions, params), None),
+                format!("{SAMPLES} more points drawn over the region gave the same counts"),
+            ),
+            Exploration::Parts(found, seen) => {
+                let here = Part {
+                    solutions,
+                    params: params.clone(),
+                    point: q.to_vec(),
+                };
+                let (text, separated) = describe_parts(state, &here, &found, &seen);
+                let note = format!(
+                    "the count differs between parts of the region: {text}; the class is that of the largest (each part checked like q)"
+                );
+                let (solutions, params) = largest(&here, &found);
+                let verdict = if solutions.is_some() {
+                    class_of(solutions)
+                } else {
+                    verdict
+                };
+                let sign = |negative: bool| {
+                    if negative {
+                        Relation::Negative
+                    } else {
+                        Relation::Positive
+                    }
+                };
+                let parts = Some((text, separated.map(|(i, neg)| (i, sign(neg)))));
+                (((verdict, solutions, params), parts), note)
+            }
+            Exploration::Unsettled(why) => {
+                let unknown = vec![(Identifiability::Inconclusive, None); params.len()];
+                (
+                    ((Identifiability::Inconclusive, None, unknown), None),
+                    format!(
+                        "inconclusive: the count may differ between parts of the region: {why}"
+                    ),
+                )
+            }
+        },
+    )
 }

@@ -8,14 +8,17 @@ use crate::analysis::system::identity::{
     explicit_outputs, identity_system, parameter_values, parametric_identity_system, Side,
 };
 use crate::analysis::system::solved::Solved;
-use crate::analysis::verify::genericity::{self, Check, Outcome};
+use crate::analysis::verify::genericity::{self, Outcome};
 
+use crate::algebra::Budget;
 use crate::algebra::Q;
+use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::verdict::direction::{
     describe_correspondence, describe_values, param_side_values, Direction, Evidence,
 };
 use crate::analysis::verdict::reproduces_jets::reproduces_jets;
-use crate::analysis::verify::real_points::{exists_real, real_map_persists};
+use crate::analysis::verify::real_points::{exists_real, persisting};
+use crate::model::StateModel;
 
 /// Can state `general` reproduce the output of `special` at a generic
 /// point of `special`?
@@ -83,18 +86,7 @@ pub(crate) fn reproduces(
         }
         if found == Some(true) && solved.dim != Some(0) && check.outcome == Outcome::Verified {
             // The dimension is generic; the real point must persist too.
-            let persists = real_map_persists(&family, &values, &solved, &known, &point, budget)?;
-            check = if persists {
-                Check {
-                    outcome: Outcome::Verified,
-                    note: format!("{}; the real solution found is a map from p that solves the system for every p' near p", check.note),
-                }
-            } else {
-                Check {
-                    outcome: Outcome::Unverified,
-                    note: format!("{}; real points were found at p only", check.note),
-                }
-            };
+            check = persisting(check, &family, &values, &solved, &known, &point, budget)?;
         }
         if check.outcome == Outcome::Verified {
             check = crate::analysis::verify::input_conditions::with_input_conditions(
@@ -135,33 +127,9 @@ pub(crate) fn reproduces(
             ));
         }
         if found == Some(true) {
-            // A map is shown only when it is one: its coordinates, read as
-            // ±p_j, ±1 or 0, solve the family for every p' (not a
-            // coincidence of values at p); else the witness names the set.
-            let k = solved.system.nunknowns();
-            let is_map = match &point {
-                Some(x) => crate::analysis::verify::persistence::map_persists(
-                    &family,
-                    &x[..k],
-                    &values,
-                    true,
-                    budget,
-                )?,
-                None => false,
-            };
-            evidence.map = match point {
-                Some(x) if is_map => describe_correspondence(special, &p, &solved.system, &x),
-                _ => None,
-            }
-            .or_else(|| {
-                Some(match solved.dim {
-                    Some(0) => "the parameters solving the identity system (finitely many)".into(),
-                    Some(dim) => format!(
-                        "the parameters solving the identity system (a set of dimension {dim})"
-                    ),
-                    None => "the parameters solving the identity system".into(),
-                })
-            });
+            evidence.map = Some(map_evidence(
+                special, &p, &family, &values, &solved, point, budget,
+            )?);
         }
         return Ok(found);
     }
@@ -236,4 +204,41 @@ pub(crate) fn elsewhere(
         }));
     }
     Ok(None)
+}
+
+/// How the general state reproduces the special one: a map is shown only
+/// when it is one (its coordinates, read as ±p_j, ±1 or 0, solve the
+/// family for every p', not a coincidence of values at p); else the
+/// solution set is named.
+fn map_evidence(
+    special: &StateModel,
+    p: &[Q],
+    family: &IdentitySystem,
+    values: &[Q],
+    solved: &Solved,
+    point: Option<Vec<Q>>,
+    budget: &Budget,
+) -> Result<String, Exceeded> {
+    let k = solved.system.nunknowns();
+    let is_map = match &point {
+        Some(x) => crate::analysis::verify::persistence::map_persists(
+            family,
+            &x[..k],
+            values,
+            true,
+            budget,
+        )?,
+        None => false,
+    };
+    let map = match point {
+        Some(x) if is_map => describe_correspondence(special, p, &solved.system, &x),
+        _ => None,
+    };
+    Ok(map.unwrap_or_else(|| match solved.dim {
+        Some(0) => "the parameters solving the identity system (finitely many)".into(),
+        Some(dim) => {
+            format!("the parameters solving the identity system (a set of dimension {dim})")
+        }
+        None => "the parameters solving the identity system".into(),
+    }))
 }

@@ -13,7 +13,7 @@ use crate::algebra::Q;
 use crate::analysis::verdict::direction::{
     at_point, describe_correspondence, param_side_values, Direction, Evidence,
 };
-use crate::analysis::verify::real_points::{exists_real, real_map_persists};
+use crate::analysis::verify::real_points::{exists_real, persisting};
 
 /// Critical pairs allowed to the family of a jet system.
 pub(crate) const JET_FAMILY_PAIRS: u64 = 600;
@@ -187,19 +187,5 @@ pub(crate) fn certain_everywhere(
     if check.outcome != Outcome::Verified {
         return Ok(check);
     }
-    let persists = real_map_persists(&family, &values, multiples, known, &found, budget)?;
-    Ok(if persists {
-        Check {
-            outcome: Outcome::Verified,
-            note: format!(
-                "{}; the real solution found is a map from p that solves the system for every p' near p",
-                check.note
-            ),
-        }
-    } else {
-        Check {
-            outcome: Outcome::Unverified,
-            note: format!("{}; real points were found at p only", check.note),
-        }
-    })
+    persisting(check, &family, &values, multiples, known, &found, budget)
 }

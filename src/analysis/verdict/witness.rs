@@ -183,25 +183,7 @@ fn one_way(
     );
     // q in the order of the solve ring's unknowns.
     let q_unknowns: Vec<Q> = base.unknowns.iter().map(|&v| q[v].clone()).collect();
-    let beta = |s: &StateModel| crate::analysis::system::generic::param_equations(s).len();
-    let count = |s: &StateModel| {
-        s.vars
-            .iter()
-            .filter(|v| matches!(v.kind, VarKind::Param(_)))
-            .count()
-    };
-    let top = min_order(
-        model.outputs.len(),
-        model.inputs.len(),
-        count(fixed),
-        beta(fixed),
-    )
-    .max(min_order(
-        model.outputs.len(),
-        model.inputs.len(),
-        count(unknown),
-        beta(unknown),
-    )) + 1;
+    let top = search_top(model, fixed, unknown);
     // Order by order, lowest first (the paper's argument stops at the first
     // coefficient that cannot match). The coefficients are expanded once
     // through the minimum order, and through `top` only when those all
@@ -231,21 +213,7 @@ fn one_way(
                 continue;
             };
             let sys = coefficient_system(unknown, &[(other, value)], &base, &u0, true);
-            if real_solution_on_a_line(&sys, &q_unknowns) {
-                continue;
-            }
-            if positive_dimensional_mod_p(&sys, budget)? {
-                // Solvable for all but finitely many primes' worth of bad
-                // luck: not a witness, and not worth an exact computation.
-                continue;
-            }
-            let s = Solved::solve(sys, budget)?;
-            let impossible = match s.dim {
-                None => true,
-                Some(0) => s.count_real(budget)? == Some(0),
-                Some(_) => false,
-            };
-            if impossible {
+            if cannot_hold(sys, &q_unknowns, budget)? {
                 return Ok(Some(format!(
                     "{} = {}",
                     coefficient_name(fixed_letter, model, c),
@@ -255,6 +223,40 @@ fn one_way(
         }
     }
     Ok(None)
+}
+
+/// The highest order the search for a witness goes to: one past the larger
+/// of the two states' minimum orders (eq. 14, counting their parameters).
+fn search_top(model: &Model, fixed: &StateModel, unknown: &StateModel) -> u32 {
+    let order = |s: &StateModel| {
+        let params = s
+            .vars
+            .iter()
+            .filter(|v| matches!(v.kind, VarKind::Param(_)))
+            .count();
+        let beta = crate::analysis::system::generic::param_equations(s).len();
+        min_order(model.outputs.len(), model.inputs.len(), params, beta)
+    };
+    order(fixed).max(order(unknown)) + 1
+}
+
+/// Whether one coefficient equation (with H and the unknown state's
+/// conditions) has no real solution: cheap tests for a solution first.
+fn cannot_hold(sys: IdentitySystem, q_unknowns: &[Q], budget: &Budget) -> Result<bool, Exceeded> {
+    if real_solution_on_a_line(&sys, q_unknowns) {
+        return Ok(false);
+    }
+    if positive_dimensional_mod_p(&sys, budget)? {
+        // Solvable for all but finitely many primes' worth of bad
+        // luck: not a witness, and not worth an exact computation.
+        return Ok(false);
+    }
+    let s = Solved::solve(sys, budget)?;
+    Ok(match s.dim {
+        None => true,
+        Some(0) => s.count_real(budget)? == Some(0),
+        Some(_) => false,
+    })
 }
 
 #[cfg(test)]

@@ -10,7 +10,7 @@ use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::system::generic::{find_point, Conditions, Rng};
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::system::solved::Solved;
-use crate::analysis::verify::genericity::{self};
+use crate::analysis::verify::genericity::{self, Check, Outcome};
 
 use crate::algebra::Q;
 
@@ -184,4 +184,29 @@ pub(crate) fn real_map_persists(
         }
         None => Ok(false),
     }
+}
+
+/// A verified check of a positive-dimensional system, kept verified when
+/// the real point found is a map from p that solves the whole family.
+pub(crate) fn persisting(
+    check: Check,
+    family: &IdentitySystem,
+    values: &[Q],
+    solved: &Solved,
+    known: &[Q],
+    point: &Option<Vec<Q>>,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    let persists = real_map_persists(family, values, solved, known, point, budget)?;
+    Ok(if persists {
+        Check {
+            outcome: Outcome::Verified,
+            note: format!("{}; the real solution found is a map from p that solves the system for every p' near p", check.note),
+        }
+    } else {
+        Check {
+            outcome: Outcome::Unverified,
+            note: format!("{}; real points were found at p only", check.note),
+        }
+    })
 }

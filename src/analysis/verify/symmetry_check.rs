@@ -425,6 +425,32 @@ fn check_on_slice(
         }
         note = text;
     }
+    lower_bound_on_slice(
+        state,
+        family,
+        values,
+        &on_slice,
+        &unmoved,
+        &slice_text,
+        note,
+        budget,
+    )
+}
+
+/// The count on a slice as a lower bound: each solution of the slice is a
+/// map from q solving the whole family, so a point of S(q') at every q'
+/// near q; else unverified.
+#[allow(clippy::too_many_arguments)]
+fn lower_bound_on_slice(
+    state: &StateModel,
+    family: &IdentitySystem,
+    values: &[Q],
+    on_slice: &Solved,
+    unmoved: &[usize],
+    slice_text: &str,
+    note: String,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
     // A lower bound: solutions of the slice that are maps from q solving
     // the whole family are points of S(q') at every q'.
     let k = on_slice.system.nunknowns();
