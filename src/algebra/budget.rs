@@ -178,11 +178,6 @@ impl Budget {
         self
     }
 
-    pub fn with_max_memory(mut self, bytes: u64) -> Self {
-        self.max_memory = bytes;
-        self
-    }
-
     /// The same limits with the task's clock restarted now (each state and
     /// each pair gets the whole time limit; the file deadline stays).
     pub fn restart_task(&self) -> Budget {

@@ -3,7 +3,7 @@
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, ToPrimitive, Zero};
 use std::fmt::{Debug, Display};
 use std::hash::Hash;
 
@@ -222,11 +222,6 @@ pub fn q(n: i64) -> BigRational {
 /// Shorthand for `n/d` (panics on `d == 0`; for tests and constants).
 pub fn qq(n: i64, d: i64) -> BigRational {
     BigRational::new(BigInt::from(n), BigInt::from(d))
-}
-
-/// `|x|` of a rational.
-pub fn abs_q(x: &BigRational) -> BigRational {
-    x.abs()
 }
 
 #[cfg(test)]

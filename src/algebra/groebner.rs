@@ -74,16 +74,6 @@ pub fn groebner_basis_direct<F: Field>(
     buchberger::buchberger(polys, order, budget)
 }
 
-/// The same basis by the generic Buchberger engine, whatever the field
-/// (the reference the faster engines are tested against).
-pub fn groebner_basis_buchberger<F: Field>(
-    polys: &[Poly<F>],
-    order: &MonomialOrder,
-    budget: &Budget,
-) -> Result<Vec<Poly<F>>, Exceeded> {
-    buchberger::buchberger(polys, order, budget)
-}
-
 fn downcast<F: Field, G: Field>(p: &Poly<F>) -> Poly<G> {
     (p as &dyn Any)
         .downcast_ref::<Poly<G>>()
@@ -99,23 +89,6 @@ fn cast_vec<G: Field, F: Field>(v: Vec<Poly<G>>) -> Vec<Poly<F>> {
 /// Remainder of `f` on division by `g` (the normal form for a Gröbner basis).
 pub fn reduce<F: Field>(f: &Poly<F>, g: &[Poly<F>], order: &MonomialOrder) -> Poly<F> {
     buchberger::remainder(f, g, order)
-}
-
-/// Minimalises and inter-reduces a Gröbner basis.
-pub fn interreduce<F: Field>(g: Vec<Poly<F>>, order: &MonomialOrder) -> Vec<Poly<F>> {
-    let Some(nvars) = g.first().map(|p| p.nvars()) else {
-        return g;
-    };
-    let sorted = g
-        .iter()
-        .filter(|p| !p.is_zero())
-        .map(|p| buchberger::SortedPoly::from_poly(p, order))
-        .collect();
-    buchberger::reduce_basis(sorted, order, &Budget::unlimited())
-        .expect("an unlimited budget")
-        .iter()
-        .map(|p| p.to_poly(nvars))
-        .collect()
 }
 
 #[cfg(test)]

@@ -113,12 +113,6 @@ fn search(
     search(v + 1, nvars, supports, chosen, current, best);
 }
 
-/// Whether the ideal (reduced basis `gb`) has finitely many solutions and at
-/// least one.
-pub fn is_zero_dimensional(gb: &[QPoly], nvars: usize, order: &MonomialOrder) -> bool {
-    dimension(gb, nvars, order).0 == 0
-}
-
 /// The number of solutions over C counted with multiplicity (the dimension
 /// of Q[X]/I); `None` if there are infinitely many. The unit ideal has 0.
 pub fn count_solutions_with_multiplicity(

@@ -54,14 +54,6 @@ impl Feasibility {
     pub fn is_empty(&self) -> bool {
         matches!(self, Feasibility::Empty)
     }
-
-    /// The point's coordinates if they are all rational.
-    pub fn rational_point(&self) -> Option<Vec<Q>> {
-        match self {
-            Feasibility::Empty => None,
-            Feasibility::Point(coords) => coords.iter().map(|c| c.as_rational().cloned()).collect(),
-        }
-    }
 }
 
 /// Decides whether `{x in R^nvars : equations = 0, positive > 0, nonzero != 0}`

@@ -498,18 +498,6 @@ pub fn refine(p: &UPoly, interval: &Interval, width: &Q) -> Interval {
     r.interval
 }
 
-/// The sign of `g` at the root of `p` isolated by `interval`.
-pub fn sign_at_root(
-    p: &UPoly,
-    interval: &Interval,
-    g: &UPoly,
-    budget: &Budget,
-) -> Result<i8, Exceeded> {
-    let mut r = RealRoot::new(p.squarefree_part(), interval.clone());
-    normalise(&mut r);
-    r.sign_of(g, budget)
-}
-
 /// The distinct real roots of `p`, ascending, as exact real algebraic numbers.
 pub fn real_roots(p: &UPoly, budget: &Budget) -> Result<Vec<RealRoot>, Exceeded> {
     if p.is_constant() {
@@ -619,13 +607,6 @@ fn variations_01(p: &[BigInt]) -> usize {
     let mut r: Vec<BigInt> = p.iter().rev().cloned().collect();
     taylor_shift_one(&mut r);
     sign_variations(r.iter())
-}
-
-/// Descartes' bound for the number of roots of `g` in the open interval
-/// `(lo, hi)`; zero certifies there are none.
-pub fn descartes_bound(g: &UPoly, lo: &Q, hi: &Q) -> usize {
-    let map = UPoly::from_coeffs(vec![lo.clone(), hi - lo]);
-    variations_01(&g.compose(&map).integer_coeffs())
 }
 
 #[cfg(test)]

@@ -92,9 +92,8 @@ impl SignCondition {
 /// The shared representation of all solutions: `x_i = g_i(t)` modulo `m_t`.
 #[derive(Debug)]
 struct Shape {
-    /// The separating linear form.
-    t: QPoly,
-    /// Its minimal polynomial (square-free, degree = number of solutions).
+    /// The minimal polynomial of the separating linear form t (square-free,
+    /// degree = number of solutions).
     m_t: UPoly,
     /// `x_i = g[i](t)` on every solution.
     g: Vec<UPoly>,
@@ -216,18 +215,6 @@ impl RealPoint {
         let pulled = self.shape.pull_back(f, budget)?;
         t.sign_of(&pulled, budget)
     }
-
-    /// An interval narrower than `width` around coordinate `i`.
-    pub fn approximate(&self, i: usize, width: &Q, budget: &Budget) -> Result<Interval, Exceeded> {
-        let mut r = self.coords[i].value.clone();
-        r.refine_to(width, budget)?;
-        Ok(r.interval().clone())
-    }
-
-    /// The separating linear form the representation uses.
-    pub fn separating_form(&self) -> &QPoly {
-        &self.shape.t
-    }
 }
 
 impl fmt::Display for RealPoint {
@@ -325,7 +312,6 @@ pub fn real_solutions(polys: &[QPoly], budget: &Budget) -> Result<RealSolutions,
     }
     if n == 0 {
         let shape = Arc::new(Shape {
-            t: QPoly::zero(0),
             m_t: UPoly::x(),
             g: Vec::new(),
             radical: None,
@@ -460,7 +446,6 @@ fn separate(radical: &Quotient, elims: &[UPoly], budget: &Budget) -> Result<Shap
         budget.check()?;
         if let Some((m_t, g)) = radical.express_in_powers(&t, &vars, budget)? {
             return Ok(Shape {
-                t,
                 m_t,
                 g,
                 radical: Some(radical.clone()),

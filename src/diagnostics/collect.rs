@@ -36,12 +36,6 @@ impl Collected {
                 || r.pairs.iter().any(|p| p.internal_error.is_some())
         })
     }
-
-    pub fn has_errors(&self) -> bool {
-        self.diagnostics
-            .iter()
-            .any(|d| d.severity == Severity::Error)
-    }
 }
 
 /// Parses and checks `text`: the front end's diagnostics (at default

@@ -73,10 +73,6 @@ impl Diagnostic {
         self.help = Some(help.into());
         self
     }
-    pub fn with_fix(mut self, fix: Fix) -> Self {
-        self.fix = Some(fix);
-        self
-    }
     pub fn in_state(mut self, state: impl Into<String>) -> Self {
         self.state = Some(state.into());
         self

@@ -144,15 +144,6 @@ impl Frac {
         Frac { num, den }
     }
 
-    /// The product of the denominator's factors.
-    pub fn den_poly(&self) -> QPoly {
-        self.den
-            .iter()
-            .fold(QPoly::from_i64(self.num.nvars(), 1), |acc, (f, k)| {
-                acc.mul(&f.pow(*k))
-            })
-    }
-
     /// As a reduced rational function (numerator in trig normal form; the
     /// denominator stays a product of its factors). Each factor is split
     /// by its gcd with the numerator, so only gcds with the (small)

@@ -73,11 +73,6 @@ impl TrigPairs {
         self.normal_form(p).is_zero()
     }
 
-    /// Whether `r ≡ 0` (its numerator is).
-    pub fn is_zero_rat(&self, r: &RatFunc) -> bool {
-        self.is_zero(r.num())
-    }
-
     /// `a ≡ b`: `num(a)*den(b) - num(b)*den(a)` has normal form 0.
     pub fn equiv(&self, a: &RatFunc, b: &RatFunc) -> bool {
         self.is_zero(&a.num().mul(b.den()).sub(&b.num().mul(a.den())))

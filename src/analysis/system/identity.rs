@@ -11,13 +11,14 @@
 
 use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
 use crate::analysis::form::io_form::IoFormError;
-use crate::analysis::system::generic::{is_input_side, is_param_side, param_equations};
-use crate::model::{Model, StateModel, VarKind};
+use crate::analysis::system::generic::{is_param_side, param_equations};
+use crate::model::{Model, StateModel};
 use crate::syntax::ast::Relation;
 use num_traits::{One, Zero};
 use std::collections::BTreeMap;
 
 use crate::algebra::Q;
+use crate::analysis::system::variables::{input_key, unknown_vars, InputKey};
 
 /// How a note on a condition imposed at the random input point ends until
 /// `input_conditions::input_point_conditions_hold` checks it...
@@ -33,29 +34,6 @@ pub fn mark_input_conditions_checked(notes: &mut [String]) {
         if let Some(head) = n.strip_suffix(UNCHECKED_AT_INPUT_POINT) {
             *n = format!("{head}{CHECKED_AT_INPUT_POINT}");
         }
-    }
-}
-
-/// An input-side variable, the same in every state of a file.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum InputKey {
-    Plain(usize),
-    Cos(usize),
-    Sin(usize),
-}
-
-pub fn input_key(state: &StateModel, v: usize) -> Option<InputKey> {
-    match &state.vars[v].kind {
-        VarKind::Input(i) => Some(InputKey::Plain(*i)),
-        VarKind::Cos(j) => match state.vars[*j].kind {
-            VarKind::Input(i) => Some(InputKey::Cos(i)),
-            _ => None,
-        },
-        VarKind::Sin(j) => match state.vars[*j].kind {
-            VarKind::Input(i) => Some(InputKey::Sin(i)),
-            _ => None,
-        },
-        _ => None,
     }
 }
 
@@ -78,25 +56,6 @@ pub fn explicit_outputs(
             .map(|r| (r.num().clone(), r.den().clone()))
             .collect()
     }))
-}
-
-/// The unknowns of a state: its parameter-side variables, leaving out the
-/// plain variable of a parameter that only occurs under sin/cos.
-pub fn unknown_vars(state: &StateModel) -> Vec<usize> {
-    let used = |v: usize| {
-        state.equations.iter().any(|e| e.poly.uses_var(v))
-            || state.assumptions.iter().any(|a| a.poly.uses_var(v))
-    };
-    (0..state.nvars())
-        .filter(|&v| is_param_side(state, v))
-        .filter(|&v| {
-            let has_trig = state
-                .vars
-                .iter()
-                .any(|w| matches!(w.kind, VarKind::Cos(j) | VarKind::Sin(j) if j == v));
-            used(v) || !has_trig
-        })
-        .collect()
 }
 
 /// The polynomial system of one identity G_T(p, u) = G_S(q, u).
@@ -560,12 +519,6 @@ fn coefficients_in_inputs(e: &QPoly, kc: usize) -> BTreeMap<Vec<u32>, QPoly> {
         .collect()
 }
 
-/// Whether variable `v` of the unknown state is an input-side variable
-/// (re-exported for the Taylor table).
-pub fn is_input(state: &StateModel, v: usize) -> bool {
-    is_input_side(state, v)
-}
-
 /// `1` as a rational.
 pub fn one() -> Q {
     Q::one()
@@ -607,13 +560,4 @@ pub fn push_nonzero(nonzero: &mut Vec<QPoly>, p: QPoly) {
     if !nonzero.contains(&p) {
         nonzero.push(p);
     }
-}
-
-/// The unknowns of a point, `a = 1, b = -2`, for notes.
-pub fn describe_point(state: &StateModel, q: &[crate::algebra::Q]) -> String {
-    unknown_vars(state)
-        .iter()
-        .map(|&v| format!("{} = {}", state.vars[v].name, q[v]))
-        .collect::<Vec<_>>()
-        .join(", ")
 }

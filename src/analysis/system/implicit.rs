@@ -11,7 +11,8 @@
 
 use crate::algebra::QPoly;
 use crate::analysis::system::generic::{is_param_side, param_equations};
-use crate::analysis::system::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
+use crate::analysis::system::identity::{push_nonzero, push_sign, IdentitySystem};
+use crate::analysis::system::variables::unknown_vars;
 use crate::model::{Model, StateModel};
 use crate::syntax::ast::Relation;
 use num_traits::{One, Zero};

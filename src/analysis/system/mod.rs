@@ -13,3 +13,4 @@ pub mod maps;
 pub mod proportional;
 pub mod solved;
 pub mod surface;
+pub mod variables;

@@ -13,8 +13,9 @@
 use crate::algebra::{Monomial, QPoly};
 use crate::analysis::form::trig_form::{reduce_sin_squares, sensor_pairs};
 use crate::analysis::system::generic::{is_param_side, param_equations};
-use crate::analysis::system::identity::{push_nonzero, push_sign, unknown_vars, IdentitySystem};
+use crate::analysis::system::identity::{push_nonzero, push_sign, IdentitySystem};
 use crate::analysis::system::jets::sensor_key;
+use crate::analysis::system::variables::unknown_vars;
 use crate::model::{EquationKind, StateModel};
 use crate::syntax::ast::Relation;
 use num_traits::Zero;

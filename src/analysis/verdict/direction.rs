@@ -43,7 +43,7 @@ pub(crate) fn param_side_values(state: &StateModel, point: &[Q]) -> Vec<Q> {
 
 /// `name = value` for each parameter-side unknown of a state at a point.
 pub(crate) fn describe_values(state: &StateModel, point: &[Q]) -> String {
-    crate::analysis::system::identity::unknown_vars(state)
+    crate::analysis::system::variables::unknown_vars(state)
         .iter()
         .map(|&v| format!("{} = {}", state.vars[v].name, point[v]))
         .collect::<Vec<_>>()

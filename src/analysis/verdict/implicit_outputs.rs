@@ -5,9 +5,9 @@
 use crate::algebra::{Budget, Exceeded};
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::generic::Rng;
-use crate::analysis::system::identity::describe_point;
-use crate::analysis::system::identity::unknown_vars;
 use crate::analysis::system::solved::{Decision, Solved};
+use crate::analysis::system::variables::describe_point;
+use crate::analysis::system::variables::unknown_vars;
 use crate::analysis::verdict::undecided::{consistency_without_point, unsettled_to_inconclusive};
 use crate::analysis::verify::classes::classify;
 use crate::analysis::verify::genericity::Outcome;

@@ -48,7 +48,7 @@ pub(crate) fn reproduces_jets(
         ));
         return Ok(None);
     };
-    let k = crate::analysis::system::identity::unknown_vars(general).len();
+    let k = crate::analysis::system::variables::unknown_vars(general).len();
     let beta = crate::analysis::system::generic::param_equations(general).len();
     let m0 =
         crate::analysis::form::taylor::min_order(model.outputs.len(), model.inputs.len(), k, beta);

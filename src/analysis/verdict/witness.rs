@@ -10,8 +10,9 @@ use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::form::io_form::{input_output_form_within, IoFormError};
 use crate::analysis::form::taylor::{min_order, taylor_values_within, Coefficient};
 use crate::analysis::system::generic::{param_point, Rng};
-use crate::analysis::system::identity::{identity_system, IdentitySystem, InputKey, Side};
+use crate::analysis::system::identity::{identity_system, IdentitySystem, Side};
 use crate::analysis::system::solved::Solved;
+use crate::analysis::system::variables::InputKey;
 use crate::analysis::verdict::taylor_table::{at_point, coefficient_name, coefficient_system};
 use crate::analysis::Options;
 use crate::model::{Model, StateModel, VarKind};
@@ -36,7 +37,8 @@ pub fn model_input_point(model: &Model, rng: &mut Rng) -> HashMap<InputKey, Q> {
 fn state_values(state: &StateModel, u0: &HashMap<InputKey, Q>) -> Vec<Option<Q>> {
     (0..state.nvars())
         .map(|v| {
-            crate::analysis::system::identity::input_key(state, v).and_then(|k| u0.get(&k).cloned())
+            crate::analysis::system::variables::input_key(state, v)
+                .and_then(|k| u0.get(&k).cloned())
         })
         .collect()
 }

@@ -284,7 +284,7 @@ pub fn describe_parts(
 }
 
 fn describe(state: &StateModel, q: &[Q]) -> String {
-    crate::analysis::system::identity::unknown_vars(state)
+    crate::analysis::system::variables::unknown_vars(state)
         .iter()
         .map(|&v| format!("{} = {}", state.vars[v].name, q[v]))
         .collect::<Vec<_>>()

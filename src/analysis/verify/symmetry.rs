@@ -15,7 +15,7 @@ use crate::algebra::buchberger::remainder_within;
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::modular::rational_reconstruction;
 use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly};
-use crate::analysis::system::identity::unknown_vars;
+use crate::analysis::system::variables::unknown_vars;
 use crate::model::{EquationKind, StateModel, VarKind};
 use num_bigint::BigInt;
 use num_integer::Integer;
