@@ -229,8 +229,10 @@ fn a_cancelled_budget_stops_before_any_verdict() {
 
 #[test]
 fn cancelling_a_running_analysis_stops_it() {
-    // Without the flag this state runs into its (here ten-minute) limit.
-    let m = model_of(&repro("memory_trig_power_64.contact"));
+    // Without the flag this state takes seconds (3.4 s in the test profile)
+    // and no limit stops it; a state that hits a size limit instead can
+    // finish before the flag is set on a fast machine.
+    let m = model_of(&repro("budget_overrun_40_inputs.contact"));
     let flag = Arc::new(AtomicBool::new(false));
     let options = with(
         Budget::analysis(Duration::from_secs(600), Duration::from_secs(600))
