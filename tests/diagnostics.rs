@@ -182,6 +182,7 @@ fn report() -> FileReport {
     FileReport {
         states: vec![first, second],
         pairs: vec![PairReport {
+            order_limits: Vec::new(),
             exact: true,
             generic_point_verified: Some(true),
             states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
@@ -331,6 +332,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
         general: "vertex_on_edge".into(),
     };
     r.pairs.push(PairReport {
+        order_limits: Vec::new(),
         exact: true,
         generic_point_verified: None,
         states: ["vertex_on_edge".into(), "edge_on_vertex".into()],

@@ -73,6 +73,7 @@ fn failed_state(state: &StateModel, message: String) -> StateReport {
 fn failed_pair(a: &StateModel, b: &StateModel, message: String) -> PairReport {
     let notes = vec![format!("internal error: {message}")];
     PairReport {
+        order_limits: Vec::new(),
         internal_error: Some(message),
         ..PairReport::inconclusive([a.name.clone(), b.name.clone()], notes)
     }

@@ -146,15 +146,39 @@ pub struct PairReport {
     /// the generic answer (see `genericity`); `None` where no such point
     /// decided the verdict.
     pub generic_point_verified: Option<bool>,
+    /// The reproductions the verdict rests on that were found from
+    /// finitely many Taylor coefficients (empty when `exact`).
+    pub order_limits: Vec<OrderLimit>,
     pub notes: Vec<String>,
     /// The analysis panicked (a bug): the panic's message.
     pub internal_error: Option<String>,
+}
+
+/// A reproduction found from finitely many Taylor coefficients: `general`
+/// matches those of `special` through `order` (an output enters the
+/// constraints non-linearly).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct OrderLimit {
+    pub special: String,
+    pub general: String,
+    pub order: u32,
+}
+
+impl std::fmt::Display for OrderLimit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "order-limited: an output enters non-linearly; {} matches the Taylor coefficients of {} through order {}",
+            self.general, self.special, self.order
+        )
+    }
 }
 
 impl PairReport {
     /// An undecided pair with the notes that say why.
     pub fn inconclusive(states: [String; 2], notes: Vec<String>) -> Self {
         PairReport {
+            order_limits: Vec::new(),
             states,
             verdict: PairVerdict::Inconclusive,
             witness: None,

@@ -45,15 +45,8 @@ pub fn from_report(
             continue;
         };
         let mut help: Vec<String> = pr.witness.iter().map(|w| format!("witness: {w}")).collect();
-        if !pr.exact {
-            // The verdict rests on finitely many Taylor orders: say so.
-            help.extend(
-                pr.notes
-                    .iter()
-                    .filter(|n| n.starts_with("order-limited"))
-                    .cloned(),
-            );
-        }
+        // The verdict rests on finitely many Taylor orders: say so.
+        help.extend(pr.order_limits.iter().map(ToString::to_string));
         let witness = (!help.is_empty()).then(|| help.join("\n"));
         if let Some(message) = &pr.internal_error {
             out.push(

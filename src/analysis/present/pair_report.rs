@@ -5,7 +5,7 @@
 //! inconclusive.
 
 use crate::algebra::Exceeded;
-use crate::analysis::report::{PairReport, PairVerdict};
+use crate::analysis::report::{OrderLimit, PairReport, PairVerdict};
 use crate::model::{Model, StateModel};
 use {crate::analysis::fresh_budget, crate::analysis::Options};
 
@@ -59,11 +59,14 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
             .map(|m| format!("{} reproduces {} with {m}", general.name, special.name))
     };
     // A "reproduces" found from finitely many coefficients is order-limited.
-    let limited: Vec<(u32, &str, &str)> = [(&ev_ab, a, b), (&ev_ba, b, a)]
+    let limited: Vec<OrderLimit> = [(&ev_ab, a, b), (&ev_ba, b, a)]
         .iter()
         .filter_map(|(e, s, g)| {
-            e.order_limited
-                .map(|m| (m, s.name.as_str(), g.name.as_str()))
+            e.order_limited.map(|order| OrderLimit {
+                special: s.name.clone(),
+                general: g.name.clone(),
+                order,
+            })
         })
         .collect();
     let (verdict, witness) = match result {
@@ -106,22 +109,18 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
     // Only a verdict that used a "reproduces" rests on finitely many orders.
     let uses_limited = match &verdict {
         PairVerdict::Indistinguishable => !limited.is_empty(),
-        PairVerdict::Nested { special, .. } => limited.iter().any(|(_, s, _)| s == special),
+        PairVerdict::Nested { special, .. } => limited.iter().any(|l| &l.special == special),
         _ => false,
     };
-    if uses_limited {
-        for (m, s, g) in &limited {
-            notes.push(format!(
-                "order-limited: an output enters non-linearly; {g} matches the Taylor coefficients of {s} through order {m}"
-            ));
-        }
-    }
+    let order_limits = if uses_limited { limited } else { Vec::new() };
+    notes.extend(order_limits.iter().map(ToString::to_string));
     // Both directions decided the verdict, so both points must be generic.
     let generic_point_verified = match (ev_ab.verified, ev_ba.verified) {
         (Some(x), Some(y)) if verdict != PairVerdict::Inconclusive => Some(x && y),
         _ => None,
     };
     PairReport {
+        order_limits,
         states: [a.name.clone(), b.name.clone()],
         verdict,
         witness,

@@ -172,6 +172,7 @@ fn decided(
 ) -> Option<PairReport> {
     let why = differ(model, fa, fb)?;
     Some(PairReport {
+        order_limits: Vec::new(),
         states: [a.name.clone(), b.name.clone()],
         verdict: PairVerdict::Distinguishable,
         witness: Some(why.clone()),
