@@ -14,26 +14,35 @@ type ModPath = Vec<String>;
 fn library() -> BTreeMap<ModPath, String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut out = BTreeMap::new();
-    let mut stack = vec![root.clone()];
+    for p in rust_files(&root) {
+        if p.ends_with("main.rs") {
+            continue;
+        }
+        let rel = p.strip_prefix(&root).unwrap().with_extension("");
+        let mut path: ModPath = rel
+            .components()
+            .map(|c| c.as_os_str().to_string_lossy().into_owned())
+            .collect();
+        if matches!(path.last().map(String::as_str), Some("mod" | "lib")) {
+            path.pop();
+        }
+        out.insert(path, strip_comments(&std::fs::read_to_string(&p).unwrap()));
+    }
+    out
+}
+
+/// The `.rs` files below `dir`.
+fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
     while let Some(dir) = stack.pop() {
         for entry in std::fs::read_dir(&dir).unwrap() {
             let p = entry.unwrap().path();
             if p.is_dir() {
                 stack.push(p);
-                continue;
+            } else if p.extension().is_some_and(|e| e == "rs") {
+                out.push(p);
             }
-            if p.extension().is_none_or(|e| e != "rs") || p.ends_with("main.rs") {
-                continue;
-            }
-            let rel = p.strip_prefix(&root).unwrap().with_extension("");
-            let mut path: ModPath = rel
-                .components()
-                .map(|c| c.as_os_str().to_string_lossy().into_owned())
-                .collect();
-            if matches!(path.last().map(String::as_str), Some("mod" | "lib")) {
-                path.pop();
-            }
-            out.insert(path, strip_comments(&std::fs::read_to_string(&p).unwrap()));
         }
     }
     out
@@ -530,30 +539,21 @@ fn function_lengths(text: &str) -> Vec<(String, usize, usize)> {
 /// 600 lines, no function there over 120.
 #[test]
 fn the_files_and_functions_of_the_analysis_are_small() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/analysis");
-    let mut stack = vec![root];
-    let (mut long, mut files) = (Vec::new(), 0);
-    while let Some(dir) = stack.pop() {
-        for entry in std::fs::read_dir(&dir).unwrap() {
-            let p = entry.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-                continue;
-            }
-            files += 1;
-            let text = std::fs::read_to_string(&p).unwrap();
-            let n = text.lines().count();
-            if n > 600 {
-                long.push(format!("{}: {n} lines", p.display()));
-            }
-            for (name, line, len) in function_lengths(&text) {
-                if len > 120 {
-                    long.push(format!("{}:{line}: fn {name} has {len} lines", p.display()));
-                }
+    let files = rust_files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src/analysis"));
+    let mut long = Vec::new();
+    for p in &files {
+        let text = std::fs::read_to_string(p).unwrap();
+        let n = text.lines().count();
+        if n > 600 {
+            long.push(format!("{}: {n} lines", p.display()));
+        }
+        for (name, line, len) in function_lengths(&text) {
+            if len > 120 {
+                long.push(format!("{}:{line}: fn {name} has {len} lines", p.display()));
             }
         }
     }
-    assert!(files > 25, "{files} files read");
+    assert!(files.len() > 25, "{} files read", files.len());
     assert!(long.is_empty(), "too long:\n{}", long.join("\n"));
 }
 

@@ -467,7 +467,7 @@ fn state1_coefficients_are_eq16() {
     let (r, s) = state1();
     let m = paper_model();
     let form = input_output_form(&m, &s).unwrap();
-    let cs = taylor_coefficients(&m, &s, &form, 2);
+    let cs = taylor_coefficients(&m, &s, &form, 2).unwrap();
     let indices: Vec<Vec<u32>> = cs.iter().map(|c| c.index.clone()).collect();
     assert_eq!(
         indices,
@@ -506,7 +506,7 @@ fn state1_coefficients_are_eq16() {
     assert_eq!(coefficient(&cs, 0, &[1, 1]).text, "0");
     assert_texts_read_back(&r, &s, &cs);
     // Cyclic: the third θ-derivative is minus the first.
-    let cs3 = taylor_coefficients(&m, &s, &form, 3);
+    let cs3 = taylor_coefficients(&m, &s, &form, 3).unwrap();
     let a30 = &coefficient(&cs3, 0, &[3, 0]).value;
     assert_equiv(&s, a30, &coefficient(&cs, 0, &[1, 0]).value.neg(), "a30");
 }
@@ -516,7 +516,7 @@ fn state2_coefficients_are_eq20() {
     let (r, s) = state2();
     let m = paper_model();
     let form = input_output_form(&m, &s).unwrap();
-    let cs = taylor_coefficients(&m, &s, &form, 2);
+    let cs = taylor_coefficients(&m, &s, &form, 2).unwrap();
     let d = "(q2*cos(theta0) + q1*sin(theta0))";
     // cos(2u) = c^2 - s^2, sin(2u) = 2sc. The paper's printed b20 (as it
     // reached our text copy) lacks the terms 3*q1^2*q5 and 4*q2^3*q3*sin;
@@ -577,7 +577,7 @@ fn paper_states_need_order_two() {
 fn implicit_output_by_implicit_differentiation() {
     let (r, s, m) = implicit_state();
     let form = input_output_form(&m, &s).unwrap();
-    let cs = taylor_coefficients(&m, &s, &form, 3);
+    let cs = taylor_coefficients(&m, &s, &form, 3).unwrap();
     assert_eq!(cs.len(), 4);
     // y^2 + p1 y = u: y' = 1/(2y + p1), y'' = -2/(2y + p1)^3,
     // y''' = 12/(2y + p1)^5.
@@ -611,7 +611,7 @@ fn implicit_output_under_a_trig_function() {
     let form = input_output_form(&m, &s).unwrap();
     assert_eq!(form.explicit, None);
     assert_eq!(form.jacobian_det, r.poly("cos(y)"));
-    let cs = taylor_coefficients(&m, &s, &form, 2);
+    let cs = taylor_coefficients(&m, &s, &form, 2).unwrap();
     assert_equiv(&s, &cs[1].value, &r.rat("p1/cos(y0)"), "y'");
     assert_equiv(&s, &cs[2].value, &r.rat("p1^2*sin(y0)/cos(y0)^3"), "y''");
     assert_texts_read_back(&r, &s, &cs);
@@ -633,7 +633,7 @@ fn three_inputs() {
     let s = state_from(&r, "three", &["p1"], &["y*(p1 + b) - a*sin(theta)"], &[]);
     let m = model(&["a", "b", "theta"], &["y"], vec![s.clone()]);
     let form = input_output_form(&m, &s).unwrap();
-    let cs = taylor_coefficients(&m, &s, &form, 2);
+    let cs = taylor_coefficients(&m, &s, &form, 2).unwrap();
     let indices: Vec<Vec<u32>> = cs.iter().map(|c| c.index.clone()).collect();
     assert_eq!(
         indices,
@@ -675,7 +675,7 @@ fn three_inputs() {
 fn two_outputs_coefficients() {
     let (r, s, m) = two_output_state();
     let form = input_output_form(&m, &s).unwrap();
-    let cs = taylor_coefficients(&m, &s, &form, 1);
+    let cs = taylor_coefficients(&m, &s, &form, 1).unwrap();
     // Output-major: y1's three coefficients, then y2's.
     let keys: Vec<(usize, Vec<u32>)> = cs.iter().map(|c| (c.output, c.index.clone())).collect();
     assert_eq!(
@@ -713,7 +713,7 @@ fn implicit_system_of_two_outputs() {
     let m = model(&["u"], &["y1", "y2"], vec![s.clone()]);
     let form = input_output_form(&m, &s).unwrap();
     assert_eq!(form.explicit, None);
-    let cs = taylor_coefficients(&m, &s, &form, 1);
+    let cs = taylor_coefficients(&m, &s, &form, 1).unwrap();
     assert_equiv(&s, &cs[1].value, &r.rat("1/(y2 - y1)"), "y1'");
     assert_equiv(&s, &cs[3].value, &r.rat("-1/(y2 - y1)"), "y2'");
 }
@@ -858,7 +858,7 @@ fn peg_in_hole_file_gives_the_papers_coefficients() {
     let s2 = &m.states[1];
     let f2 = input_output_form(&m, s2).unwrap();
     let r2 = ring_of(s2);
-    let cs = taylor_coefficients(&m, s2, &f2, 2);
+    let cs = taylor_coefficients(&m, s2, &f2, 2).unwrap();
     assert_equiv(
         s2,
         &coefficient(&cs, 0, &[1, 1]).value,
@@ -875,7 +875,7 @@ fn spring_file_coefficients() {
     for s in &m.states {
         let form = input_output_form(&m, s).unwrap();
         let r = ring_of(s);
-        let cs = taylor_coefficients(&m, s, &form, 2);
+        let cs = taylor_coefficients(&m, s, &form, 2).unwrap();
         // f = k*(x - x0) (+ f0): f' = k, f'' = 0.
         assert_equiv(s, &cs[1].value, &r.rat("k"), "f'");
         assert!(cs[2].value.is_zero());

@@ -145,9 +145,9 @@ pub fn taylor_coefficients(
     state: &StateModel,
     form: &IoForm,
     order: u32,
-) -> Vec<Coefficient> {
-    // An unlimited budget is never exceeded.
-    taylor_coefficients_within(model, state, form, order, &Budget::unlimited()).unwrap_or_default()
+) -> Result<Vec<Coefficient>, Exceeded> {
+    // Unlimited in time, still under the size caps: an error is passed on.
+    taylor_coefficients_within(model, state, form, order, &Budget::unlimited())
 }
 
 /// [`taylor_coefficients`] under a budget (time, cancellation, and the

@@ -97,19 +97,8 @@ pub fn solutions_persist(
     let counted = points
         .iter()
         .filter(|p| crate::analysis::system::maps::satisfies_signs(solved, p));
-    for p in counted {
-        match crate::analysis::verify::persistence::map_persists(
-            family,
-            &p[..k],
-            values,
-            false,
-            budget,
-        ) {
-            Ok(true) => {}
-            Ok(false) => return Ok(at_q_only(check)),
-            Err(e) if crate::analysis::verify::genericity::must_stop(&e) => return Err(e),
-            Err(_) => return Ok(at_q_only(check)),
-        }
+    if !crate::analysis::verify::persistence::all_persist(family, counted, k, values, budget)? {
+        return Ok(at_q_only(check));
     }
     Ok(Check {
         note: format!(

@@ -8,7 +8,7 @@ use crate::analysis::system::identity::IdentitySystem;
 use num_traits::Zero;
 
 use crate::algebra::Q;
-use crate::analysis::verify::genericity::*;
+use crate::analysis::verify::genericity::{capped, must_stop};
 
 /// Whether a real solution found at the point (`solution`: values of the
 /// unknowns) is the value at `values` of a map σ whose every coordinate is
@@ -105,4 +105,24 @@ pub fn map_persists(
         }
     }
     Ok(false)
+}
+
+/// Whether every one of `points` (solve-ring values, unknowns first) is a
+/// map from q that solves the family; `false` also where a check ran out of
+/// its own cap, an error only where the whole analysis must stop.
+pub fn all_persist<'a>(
+    family: &IdentitySystem,
+    points: impl IntoIterator<Item = &'a Vec<Q>>,
+    k: usize,
+    values: &[Q],
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    for p in points {
+        match map_persists(family, &p[..k], values, false, budget) {
+            Ok(true) => {}
+            Err(e) if must_stop(&e) => return Err(e),
+            _ => return Ok(false),
+        }
+    }
+    Ok(true)
 }

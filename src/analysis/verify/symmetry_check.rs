@@ -457,18 +457,8 @@ fn lower_bound_on_slice(
     let Some(Some(points)) = on_slice.points.get() else {
         return Ok(finish(Outcome::Unverified, note));
     };
-    for p in points {
-        match crate::analysis::verify::persistence::map_persists(
-            family,
-            &p[..k],
-            values,
-            false,
-            budget,
-        ) {
-            Ok(true) => {}
-            Err(e) if must_stop(&e) => return Err(e),
-            _ => return Ok(finish(Outcome::Unverified, note)),
-        }
+    if !crate::analysis::verify::persistence::all_persist(family, points, k, values, budget)? {
+        return Ok(finish(Outcome::Unverified, note));
     }
     let counted: Vec<String> = unmoved
         .iter()
