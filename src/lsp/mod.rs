@@ -10,6 +10,7 @@ pub mod document;
 pub mod encoding;
 pub mod hover;
 pub mod inlay;
+pub mod requests;
 pub mod results;
 pub mod run;
 pub mod semantic;
@@ -17,6 +18,7 @@ pub mod server;
 pub mod snapshot;
 pub mod stdio_guard;
 pub mod symbols;
+pub mod view;
 
 pub use server::Backend;
 

@@ -3,10 +3,12 @@
 //! function and converts its answer.
 
 use super::document::{DocumentText, TextChange};
-use super::encoding::{Encoding, PosConv};
+use super::encoding::Encoding;
+use super::requests;
 use super::results::Results;
 use super::snapshot::Snapshot;
-use super::{actions, completion, convert, hover, inlay, run, semantic, symbols};
+use super::view::View;
+use super::{convert, run};
 use crate::analysis::cache::Cache;
 use crate::diagnostics::{config, Config, Diagnostic};
 use serde_json::{json, Value};
@@ -14,7 +16,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
-use tower_lsp_server::jsonrpc::{Error, Result};
+use tower_lsp_server::jsonrpc::Result;
 use tower_lsp_server::ls_types::notification::Notification;
 use tower_lsp_server::ls_types::*;
 use tower_lsp_server::{Client, LanguageServer};
@@ -68,8 +70,6 @@ pub struct Backend {
     inner: Arc<Inner>,
 }
 
-type View = (Arc<Snapshot>, Arc<Results>, Arc<Vec<Diagnostic>>, Encoding);
-
 impl Inner {
     fn lock(&self) -> std::sync::MutexGuard<'_, State> {
         // A panic in one handler must not take every later request down.
@@ -78,13 +78,11 @@ impl Inner {
 
     fn view(&self, uri: &Uri) -> Option<View> {
         let st = self.lock();
-        st.docs.get(uri).map(|d| {
-            (
-                d.snapshot.clone(),
-                d.results.clone(),
-                d.diagnostics.clone(),
-                st.encoding,
-            )
+        st.docs.get(uri).map(|d| View {
+            snap: d.snapshot.clone(),
+            results: d.results.clone(),
+            diags: d.diagnostics.clone(),
+            encoding: st.encoding,
         })
     }
 
@@ -142,14 +140,14 @@ impl Inner {
     /// Publishes the diagnostics of `version` if it is still current.
     async fn publish(&self, uri: &Uri, version: i32) {
         let _guard = self.publish.lock().await;
-        let Some((snap, results, _, enc)) = self.view(uri) else {
+        let Some(view) = self.view(uri) else {
             return;
         };
-        if snap.version != version {
+        if view.snap.version != version {
             return;
         }
         let config = self.config_for(uri);
-        let diags = Arc::new(snap.diagnostics(&results, &config));
+        let diags = Arc::new(view.snap.diagnostics(&view.results, &config));
         {
             let mut st = self.lock();
             match st.docs.get_mut(uri) {
@@ -157,7 +155,7 @@ impl Inner {
                 _ => return,
             }
         }
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
+        let conv = view.conv();
         let lsp_diags = diags
             .iter()
             .map(|d| convert::diagnostic(conv, uri, d))
@@ -340,48 +338,6 @@ impl Backend {
     }
 }
 
-/// Fills in the Taylor tables the analysis report left empty, when the
-/// hover is on an input or an output (computed off the request loop,
-/// under a short budget).
-async fn with_taylor_tables(
-    snap: &Arc<Snapshot>,
-    results: Arc<Results>,
-    offset: usize,
-) -> Arc<Results> {
-    let on_io = snap.symbols.symbol_at(offset).is_some_and(|id| {
-        matches!(
-            snap.symbols.symbols[id].kind,
-            symbols::SymbolKind::Input | symbols::SymbolKind::Output
-        )
-    });
-    let missing = results
-        .states
-        .iter()
-        .any(|r| r.taylor.coefficients.is_empty());
-    if !on_io || !missing || snap.model.is_none() {
-        return results;
-    }
-    let (s, r) = (snap.clone(), results.clone());
-    let filled = tokio::task::spawn_blocking(move || {
-        let model = s.model.as_ref()?;
-        let budget = crate::algebra::Budget::with_time(std::time::Duration::from_secs(3));
-        let mut r = (*r).clone();
-        for report in r
-            .states
-            .iter_mut()
-            .filter(|x| x.taylor.coefficients.is_empty())
-        {
-            let i = model.states.iter().position(|st| st.name == report.name)?;
-            if let Some(t) = run::taylor_table(model, i, &budget) {
-                report.taylor = t;
-            }
-        }
-        Some(Arc::new(r))
-    })
-    .await;
-    filled.ok().flatten().unwrap_or(results)
-}
-
 fn position_params(p: &TextDocumentPositionParams) -> (&Uri, Position) {
     (&p.text_document.uri, p.position)
 }
@@ -552,67 +508,21 @@ impl LanguageServer for Backend {
 
     async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
         let (uri, pos) = position_params(&params.text_document_position_params);
-        let Some((snap, results, diags, enc)) = self.inner.view(uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let offset = conv.offset(pos);
-        let results = with_taylor_tables(&snap, results, offset).await;
-        Ok(hover::hover(&snap, &results, &diags, offset).map(|h| convert::hover(conv, &h)))
+        match self.inner.view(uri) {
+            Some(view) => Ok(requests::hover::handle(view, pos).await),
+            None => Ok(None),
+        }
     }
 
     async fn inlay_hint(&self, params: InlayHintParams) -> Result<Option<Vec<InlayHint>>> {
-        let Some((snap, results, _, enc)) = self.inner.view(&params.text_document.uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let span = conv.span(params.range);
-        let hints = inlay::param_hints(&snap, &results, span.range());
-        Ok(Some(
-            hints.iter().map(|h| convert::inlay_hint(conv, h)).collect(),
-        ))
+        let view = self.inner.view(&params.text_document.uri);
+        Ok(view.map(|v| requests::inlay_hint::handle(&v, params.range)))
     }
 
     async fn code_action(&self, params: CodeActionParams) -> Result<Option<CodeActionResponse>> {
         let uri = &params.text_document.uri;
-        let Some((snap, _, diags, enc)) = self.inner.view(uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let span = conv.span(params.range);
-        let mut out = Vec::new();
-        for d in diags.iter() {
-            if d.span.start > span.end || d.span.end < span.start {
-                continue;
-            }
-            let lsp_diag = convert::diagnostic(conv, uri, d);
-            if let Some(fix) = &d.fix {
-                let edits = fix
-                    .edits
-                    .iter()
-                    .map(|e| convert::text_edit(conv, e.span, &e.new_text))
-                    .collect();
-                out.push(convert::quick_fix(
-                    uri,
-                    fix.title.clone(),
-                    edits,
-                    Some(lsp_diag.clone()),
-                    true,
-                ));
-            }
-            if let Some(state) = &d.state {
-                if let Some(edit) = actions::allow_rule(&snap, state, d.rule) {
-                    out.push(convert::quick_fix(
-                        uri,
-                        format!("Allow `{}` in state `{state}`", d.rule),
-                        vec![convert::text_edit(conv, edit.span, &edit.text)],
-                        Some(lsp_diag),
-                        false,
-                    ));
-                }
-            }
-        }
-        Ok(Some(out))
+        let view = self.inner.view(uri);
+        Ok(view.map(|v| requests::code_action::handle(&v, uri, params.range)))
     }
 
     async fn goto_definition(
@@ -620,41 +530,15 @@ impl LanguageServer for Backend {
         params: GotoDefinitionParams,
     ) -> Result<Option<GotoDefinitionResponse>> {
         let (uri, pos) = position_params(&params.text_document_position_params);
-        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let Some(id) = snap.symbols.symbol_at(conv.offset(pos)) else {
-            return Ok(None);
-        };
-        let def = snap.symbols.symbols[id].def;
-        Ok(Some(GotoDefinitionResponse::Scalar(Location::new(
-            uri.clone(),
-            conv.range(def),
-        ))))
+        let view = self.inner.view(uri);
+        Ok(view.and_then(|v| requests::definition::handle(&v, uri, pos)))
     }
 
     async fn references(&self, params: ReferenceParams) -> Result<Option<Vec<Location>>> {
         let (uri, pos) = position_params(&params.text_document_position);
-        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let Some(id) = snap.symbols.symbol_at(conv.offset(pos)) else {
-            return Ok(None);
-        };
-        let sym = &snap.symbols.symbols[id];
-        let mut spans = sym.refs.clone();
-        if params.context.include_declaration {
-            spans.push(sym.def);
-            spans.sort();
-        }
-        Ok(Some(
-            spans
-                .into_iter()
-                .map(|s| Location::new(uri.clone(), conv.range(s)))
-                .collect(),
-        ))
+        let with_declaration = params.context.include_declaration;
+        let view = self.inner.view(uri);
+        Ok(view.and_then(|v| requests::references::handle(&v, uri, pos, with_declaration)))
     }
 
     async fn prepare_rename(
@@ -662,103 +546,42 @@ impl LanguageServer for Backend {
         params: TextDocumentPositionParams,
     ) -> Result<Option<PrepareRenameResponse>> {
         let (uri, pos) = position_params(&params);
-        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let occ = snap.symbols.occurrence_at(conv.offset(pos));
-        Ok(occ
-            .filter(|o| o.symbol.is_some())
-            .map(|o| PrepareRenameResponse::Range(conv.range(o.span))))
+        let view = self.inner.view(uri);
+        Ok(view.and_then(|v| requests::prepare_rename::handle(&v, pos)))
     }
 
     async fn rename(&self, params: RenameParams) -> Result<Option<WorkspaceEdit>> {
         let (uri, pos) = position_params(&params.text_document_position);
-        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let Some(id) = snap.symbols.symbol_at(conv.offset(pos)) else {
-            return Ok(None);
-        };
-        let new_name = params.new_name;
-        if !symbols::is_identifier(&new_name) {
-            return Err(Error::invalid_params(format!(
-                "`{new_name}` is not an identifier"
-            )));
+        match self.inner.view(uri) {
+            Some(v) => requests::rename::handle(&v, uri, pos, params.new_name),
+            None => Ok(None),
         }
-        if let Some(other) = snap.symbols.clashes(id, &new_name) {
-            let kind = snap.symbols.symbols[other].kind.describe();
-            return Err(Error::invalid_params(format!(
-                "`{new_name}` is already a {kind} here"
-            )));
-        }
-        let edits = snap
-            .symbols
-            .all_spans(id)
-            .into_iter()
-            .map(|s| TextEdit::new(conv.range(s), new_name.clone()))
-            .collect();
-        Ok(Some(WorkspaceEdit {
-            changes: Some(HashMap::from([(uri.clone(), edits)])),
-            ..Default::default()
-        }))
     }
 
     async fn formatting(&self, params: DocumentFormattingParams) -> Result<Option<Vec<TextEdit>>> {
-        let Some((snap, _, _, enc)) = self.inner.view(&params.text_document.uri) else {
-            return Ok(None);
-        };
-        // `None` when the file has syntax errors: leave it as it is.
-        let Some(formatted) = crate::syntax::format::format(&snap.text) else {
-            return Ok(None);
-        };
-        if formatted == snap.text {
-            return Ok(Some(Vec::new()));
-        }
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let whole = crate::syntax::Span::new(0, snap.text.len());
-        Ok(Some(vec![convert::text_edit(conv, whole, &formatted)]))
+        let view = self.inner.view(&params.text_document.uri);
+        Ok(view.and_then(|v| requests::formatting::handle(&v)))
     }
 
     async fn document_symbol(
         &self,
         params: DocumentSymbolParams,
     ) -> Result<Option<DocumentSymbolResponse>> {
-        let Some((snap, _, _, enc)) = self.inner.view(&params.text_document.uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        Ok(Some(DocumentSymbolResponse::Nested(
-            convert::document_symbols(conv, &snap.symbols),
-        )))
+        let view = self.inner.view(&params.text_document.uri);
+        Ok(view.map(|v| requests::document_symbol::handle(&v)))
     }
 
     async fn semantic_tokens_full(
         &self,
         params: SemanticTokensParams,
     ) -> Result<Option<SemanticTokensResult>> {
-        let Some((snap, _, _, enc)) = self.inner.view(&params.text_document.uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let tokens = semantic::tokens(&snap.parse.file, &snap.symbols);
-        Ok(Some(SemanticTokensResult::Tokens(SemanticTokens {
-            result_id: None,
-            data: convert::semantic_tokens(conv, &tokens),
-        })))
+        let view = self.inner.view(&params.text_document.uri);
+        Ok(view.map(|v| requests::semantic_tokens::handle(&v)))
     }
 
     async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {
         let (uri, pos) = position_params(&params.text_document_position);
-        let Some((snap, _, _, enc)) = self.inner.view(uri) else {
-            return Ok(None);
-        };
-        let conv = PosConv::new(&snap.text, &snap.index, enc);
-        let items = completion::complete(&snap.text, &snap.symbols, conv.offset(pos))
-            .iter()
-            .map(convert::completion_item)
-            .collect();
-        Ok(Some(CompletionResponse::Array(items)))
+        let view = self.inner.view(uri);
+        Ok(view.map(|v| requests::completion::handle(&v, pos)))
     }
 }

@@ -1,0 +1,44 @@
+//! `textDocument/codeAction`: the fixes of the diagnostics in a range, and
+//! for each diagnostic of a state an `allow` comment for its rule there.
+
+use crate::lsp::view::View;
+use crate::lsp::{actions, convert};
+use tower_lsp_server::ls_types::{CodeActionResponse, Range, Uri};
+
+pub fn handle(view: &View, uri: &Uri, range: Range) -> CodeActionResponse {
+    let conv = view.conv();
+    let span = conv.span(range);
+    let mut out = Vec::new();
+    for d in view.diags.iter() {
+        if d.span.start > span.end || d.span.end < span.start {
+            continue;
+        }
+        let lsp_diag = convert::diagnostic(conv, uri, d);
+        if let Some(fix) = &d.fix {
+            let edits = fix
+                .edits
+                .iter()
+                .map(|e| convert::text_edit(conv, e.span, &e.new_text))
+                .collect();
+            out.push(convert::quick_fix(
+                uri,
+                fix.title.clone(),
+                edits,
+                Some(lsp_diag.clone()),
+                true,
+            ));
+        }
+        if let Some(state) = &d.state {
+            if let Some(edit) = actions::allow_rule(&view.snap, state, d.rule) {
+                out.push(convert::quick_fix(
+                    uri,
+                    format!("Allow `{}` in state `{state}`", d.rule),
+                    vec![convert::text_edit(conv, edit.span, &edit.text)],
+                    Some(lsp_diag),
+                    false,
+                ));
+            }
+        }
+    }
+    out
+}
