@@ -3,7 +3,7 @@
 mod common;
 
 use contact_lint::analysis::present::state_report::state_report;
-use contact_lint::analysis::{analyze, Identifiability, Options, PairVerdict};
+use contact_lint::analysis::{analyze, Identifiability, Note, Options, PairVerdict};
 
 fn options() -> Options {
     Options::default()
@@ -57,7 +57,8 @@ fn spring_verdicts() {
     println!("{f:#?}");
     assert_eq!(f.states[0].identifiability, Identifiability::Global);
     assert_eq!(f.states[1].identifiability, Identifiability::Unidentifiable);
-    assert_eq!(f.states[1].combinations, vec!["f0 - k*x0"]);
+    assert_eq!(texts(&f.states[1].combinations), vec!["f0 - k*x0"]);
+    assert_eq!(f.states[1].combinations[0].params, ["k", "x0", "f0"]);
     assert_eq!(f.pairs[0].verdict, PairVerdict::Indistinguishable);
 }
 
@@ -264,7 +265,7 @@ fn a_cancelled_analysis_is_inconclusive_and_names_the_limit() {
     for s in &f.states {
         assert_eq!(s.identifiability, Identifiability::Inconclusive);
         assert!(
-            s.notes.iter().any(|n| n.contains("cancelled")),
+            s.notes.iter().any(|n| matches!(n.limit(), Some(e) if e.limit == contact_lint::algebra::budget::Limit::Cancelled)),
             "{:?}",
             s.notes
         );
@@ -358,7 +359,7 @@ fn real_counts_agree_with_the_solver() {
 fn unidentifiable_states_report_combinations() {
     let m = load("vertex_on_plane_yaw.contact");
     let r = state_report(&m, &m.states[0], &options());
-    assert_eq!(r.combinations, vec!["(d - n3*v3)/n3"], "{r:#?}");
+    assert_eq!(texts(&r.combinations), vec!["(d - n3*v3)/n3"], "{r:#?}");
     let m = load("snap_fit.contact");
     let r = state_report(&m, &m.states[1], &options());
     assert_eq!(r.solution_maps, vec!["a -> b, b -> a"]);
@@ -382,11 +383,13 @@ fn unidentifiable_states_report_combinations() {
 #[test]
 fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
     let mut unverified = Vec::new();
+    let mut input_conditions = 0;
     for f in common::EXAMPLES {
         let m = load(f);
         let r = analyze(&m, &options());
         for s in &r.states {
-            let note = s.notes.iter().find(|n| n.starts_with("generic point q"));
+            let texts: Vec<String> = s.notes.iter().map(ToString::to_string).collect();
+            let note = texts.iter().find(|n| n.starts_with("generic point q"));
             match (s.exact, s.generic_point_verified) {
                 (true, Some(true)) => {
                     let note = note.expect("a verified point is named in a note");
@@ -406,14 +409,11 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
                     assert!(verified, "{f} {}: {note}", s.name);
                     // Conditions imposed at the random input point are
                     // checked too (peg_in_hole's edge_on_vertex has one).
-                    for n in s.notes.iter().filter(|n| n.contains("random input point")) {
-                        assert!(
-                            n.ends_with(
-                                contact_lint::analysis::system::identity::CHECKED_AT_INPUT_POINT
-                            ),
-                            "{f} {}: {n}",
-                            s.name
-                        );
+                    for n in &s.notes {
+                        if let Note::InputCondition { checked, .. } = n {
+                            assert!(checked, "{f} {}: {n}", s.name);
+                            input_conditions += 1;
+                        }
                     }
                 }
                 // Order-limited verdicts come from Taylor coefficients at a
@@ -445,6 +445,8 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
         }
     }
     assert!(unverified.is_empty(), "{}", unverified.join("\n"));
+    // peg_in_hole's edge_on_vertex has one, at least.
+    assert!(input_conditions > 0);
     // preloaded_spring reproduces spring on a line of parameters; the real
     // point verified is the map x0 = x0, f0 = 0, found on a slice.
     let m = load("spring_contact.contact");
@@ -453,6 +455,7 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
         r.pairs[0]
             .notes
             .iter()
+            .map(ToString::to_string)
             .any(|n| n.contains("is a map from p")),
         "{:?}",
         r.pairs[0].notes
@@ -462,7 +465,7 @@ fn every_exact_verdict_of_the_examples_has_a_verified_generic_point() {
     assert!(r
         .notes
         .iter()
-        .any(|n| n.contains("random input point") && n.contains("verified: no solution")));
+        .any(|n| matches!(n, Note::InputCondition { checked: true, .. })));
 }
 
 #[test]
@@ -513,6 +516,7 @@ fn a_special_point_is_drawn_again() {
         // on one.
         if r.notes
             .iter()
+            .map(ToString::to_string)
             .any(|n| n.starts_with("generic point q = (a = 1,"))
         {
             special += 1;
@@ -521,9 +525,10 @@ fn a_special_point_is_drawn_again() {
     assert_eq!(special, 0, "no verdict rests on a = 1");
 }
 
-fn point_note(r: &contact_lint::analysis::StateReport) -> &str {
+fn point_note(r: &contact_lint::analysis::StateReport) -> String {
     r.notes
         .iter()
+        .map(ToString::to_string)
         .find(|n| n.starts_with("generic point q"))
         .expect("a point note")
 }
@@ -533,13 +538,13 @@ fn translations_that_keep_the_outputs_explain_unidentifiable_parameters() {
     // The preload and the rest position slide together along the spring.
     let m = load("spring_contact.contact");
     let r = state_report(&m, &m.states[1], &options());
-    assert_eq!(r.symmetries, vec!["x0 -> x0 + s, f0 -> f0 + s*k"]);
+    assert_eq!(texts(&r.symmetries), vec!["x0 -> x0 + s, f0 -> f0 + s*k"]);
     assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
     // The vertex's height and the plane's offset (the hand derivation's
     // single combination (d - n3*v3)/n3).
     let m = load("vertex_on_plane_yaw.contact");
     let r = state_report(&m, &m.states[0], &options());
-    assert_eq!(r.symmetries, vec!["v3 -> v3 + s, d -> d + s*n3"]);
+    assert_eq!(texts(&r.symmetries), vec!["v3 -> v3 + s, d -> d + s*n3"]);
     assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
     let note = point_note(&r);
     assert!(
@@ -550,7 +555,7 @@ fn translations_that_keep_the_outputs_explain_unidentifiable_parameters() {
     // The normal's two values, counted from an eliminant, are found as
     // points of the slice.
     assert!(
-        r.notes.iter().any(|n| n
+        r.notes.iter().map(ToString::to_string).any(|n| n
             == "n1: 2 real values satisfy its eliminant; each is attained, on the slice v3 = v3_q of S(q)"),
         "{:?}",
         r.notes
@@ -576,7 +581,7 @@ fn the_edge_on_edge_model_is_verified_but_for_its_number_of_directions() {
     let m = parse_model(&std::fs::read_to_string(path).unwrap());
     let r = state_report(&m, &m.states[0], &options());
     assert_eq!(
-        r.symmetries,
+        texts(&r.symmetries),
         vec![
             "a3 -> a3 + s, b3 -> b3 + s",
             "a1 -> a1 + s*e1, a2 -> a2 + s*e2, a3 -> a3 + s*e3",
@@ -602,7 +607,10 @@ fn the_edge_on_edge_model_is_verified_but_for_its_number_of_directions() {
 fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_agree() {
     use contact_lint::analysis::verify::squeeze::CONFIRMED_AT_POINT;
     let confirmed = |r: &contact_lint::analysis::StateReport| {
-        r.notes.iter().any(|n| n.starts_with(CONFIRMED_AT_POINT))
+        r.notes
+            .iter()
+            .map(ToString::to_string)
+            .any(|n| n.starts_with(CONFIRMED_AT_POINT))
     };
     // A circle (and an axis-aligned ellipse) is determined by its arc:
     // the multiples of the equation give the one solution the Taylor
@@ -635,6 +643,7 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
         r.pairs[0]
             .notes
             .iter()
+            .map(ToString::to_string)
             .any(|n| n.starts_with("ellipse reproduces the output of arc for certain")),
         "{:?}",
         r.pairs[0].notes
@@ -643,6 +652,7 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
         r.pairs[0]
             .notes
             .iter()
+            .map(ToString::to_string)
             .any(|n| n.starts_with("ellipse reproduces arc for certain at p")
                 && n.contains("verified generic")),
         "{:?}",
@@ -666,4 +676,8 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
     let r = state_report(&m, &m.states[0], &options());
     assert_eq!(r.identifiability, Identifiability::Unidentifiable);
     assert!(!confirmed(&r), "{:?}", r.notes);
+}
+
+fn texts<T: ToString>(items: &[T]) -> Vec<String> {
+    items.iter().map(ToString::to_string).collect()
 }

@@ -4,6 +4,7 @@
 //! (`tests/data/repro/`) at tiny limits; no test here is timed — a limit of
 //! zero makes the outcome independent of the machine's speed.
 
+use contact_lint::algebra::budget::Limit;
 use contact_lint::algebra::Budget;
 use contact_lint::analysis::{analyze, verdict::quick, Identifiability, Options, PairVerdict};
 use contact_lint::diagnostics::{collect, Config};
@@ -193,7 +194,9 @@ fn the_file_time_limit_ends_every_remaining_state_and_pair() {
             s.name
         );
         assert!(
-            s.notes.iter().any(|n| n.contains("--file-timeout")),
+            s.notes
+                .iter()
+                .any(|n| matches!(n.limit(), Some(e) if matches!(e.limit, Limit::FileTime(_)))),
             "{:?}",
             s.notes
         );
@@ -201,7 +204,9 @@ fn the_file_time_limit_ends_every_remaining_state_and_pair() {
     for p in &r.pairs {
         assert_eq!(p.verdict, PairVerdict::Inconclusive, "{:?}", p.states);
         assert!(
-            p.notes.iter().any(|n| n.contains("--file-timeout")),
+            p.notes
+                .iter()
+                .any(|n| matches!(n.limit(), Some(e) if matches!(e.limit, Limit::FileTime(_)))),
             "{:?}",
             p.notes
         );
@@ -219,7 +224,9 @@ fn a_cancelled_budget_stops_before_any_verdict() {
     for s in &r.states {
         assert_eq!(s.identifiability, Identifiability::Inconclusive);
         assert!(
-            s.notes.iter().any(|n| n.contains("cancelled")),
+            s.notes
+                .iter()
+                .any(|n| matches!(n.limit(), Some(e) if e.limit == Limit::Cancelled)),
             "{:?}",
             s.notes
         );
@@ -244,7 +251,10 @@ fn cancelling_a_running_analysis_stops_it() {
     let r = worker.join().unwrap();
     assert_eq!(r.states[0].identifiability, Identifiability::Inconclusive);
     assert!(
-        r.states[0].notes.iter().any(|n| n.contains("cancelled")),
+        r.states[0]
+            .notes
+            .iter()
+            .any(|n| matches!(n.limit(), Some(e) if e.limit == Limit::Cancelled)),
         "{:?}",
         r.states[0].notes
     );

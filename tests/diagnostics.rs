@@ -3,6 +3,9 @@
 //! snapshot of each renderer for one file with several diagnostics (CRLF
 //! line endings, a tab, Unicode identifiers).
 
+use contact_lint::algebra::budget::{Exceeded, Limit};
+use contact_lint::analysis::note::{Image, Note, Part};
+use contact_lint::analysis::Expression;
 use contact_lint::analysis::{
     FileReport, Identifiability, PairReport, PairVerdict, ParamReport, StateReport,
     SuggestedAssumption, TaylorTable,
@@ -129,7 +132,20 @@ fn param(name: &str, class: Identifiability, values: Option<u64>, images: &[&str
         name: name.into(),
         identifiability: class,
         values,
-        images: images.iter().map(|s| s.to_string()).collect(),
+        images: images
+            .iter()
+            .map(|s| Image::Signed {
+                name: s.trim_start_matches('-').to_string(),
+                negative: s.starts_with('-'),
+            })
+            .collect(),
+    }
+}
+
+fn expr(text: &str, params: &[&str]) -> Expression {
+    Expression {
+        text: text.into(),
+        params: params.iter().map(|p| p.to_string()).collect(),
     }
 }
 
@@ -177,8 +193,8 @@ fn report() -> FileReport {
             param("q5", Unidentifiable, None, &[]),
         ],
     );
-    second.combinations = vec!["q5 - q1".into(), "q2".into()];
-    second.symmetries = vec!["q1 -> q1 + s, q5 -> q5 + s".into()];
+    second.combinations = vec![expr("q5 - q1", &["q5", "q1"]), expr("q2", &["q2"])];
+    second.symmetries = vec![expr("q1 -> q1 + s, q5 -> q5 + s", &["q1", "q5"])];
     FileReport {
         states: vec![first, second],
         pairs: vec![PairReport {
@@ -338,11 +354,21 @@ fn nested_pairs_and_inconclusive_verdicts() {
         states: ["vertex_on_edge".into(), "edge_on_vertex".into()],
         verdict: PairVerdict::Inconclusive,
         witness: None,
-        notes: vec!["time limit of 10 s reached".into()],
+        notes: vec![Note::Stopped {
+            part: Part::Analysis,
+            limit: Exceeded {
+                limit: Limit::Time(std::time::Duration::from_secs(10)),
+            },
+        }],
         internal_error: None,
     });
     let mut s = state_report("edge_on_vertex", Identifiability::Inconclusive, vec![]);
-    s.notes = vec!["limit of 1000 critical pairs exceeded".into()];
+    s.notes = vec![Note::Stopped {
+        part: Part::Analysis,
+        limit: Exceeded {
+            limit: Limit::Pairs(1000),
+        },
+    }];
     r.states.push(s);
     let ds = convert::from_report(&r, &model(), &tree(vec![]), TEXT);
     let got: Vec<(&str, &str, &str)> = ds
@@ -355,7 +381,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
             (
                 "analysis-inconclusive",
                 "edge_on_vertex",
-                "identifiability of state edge_on_vertex is inconclusive: limit of 1000 critical pairs exceeded"
+                "identifiability of state edge_on_vertex is inconclusive: analysis stopped: size limit reached: 1000 critical pairs"
             ),
             (
                 "nested-states",
@@ -370,7 +396,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
             (
                 "analysis-inconclusive",
                 "vertex_on_edge",
-                "could not decide whether vertex_on_edge and edge_on_vertex are distinguishable: time limit of 10 s reached"
+                "could not decide whether vertex_on_edge and edge_on_vertex are distinguishable: analysis stopped: time limit of 10 s reached"
             ),
         ]
     );

@@ -3,7 +3,7 @@
 //! describe the same model, so every verdict must stay the same (over the
 //! bundled examples).
 
-use contact_lint::analysis::{self, FileReport, Options, PairVerdict};
+use contact_lint::analysis::{self, FileReport, Note, Options, PairVerdict};
 use contact_lint::model;
 use contact_lint::syntax::{self, ast, lexer, Span};
 use proptest::prelude::*;
@@ -255,7 +255,8 @@ fn verdicts(
     assert!(parse.errors.is_empty(), "{:?}\n{text}", parse.errors);
     let checked = model::check(&parse.file);
     let report: FileReport = analysis::analyze(&checked.model, &Options::default());
-    let limited = |notes: &[String]| notes.iter().any(|n| n.contains("exceeded"));
+    // A verdict a limit stopped may change with the work a renaming makes.
+    let limited = |notes: &[Note]| notes.iter().any(|n| n.limit().is_some());
     let mut out = BTreeMap::new();
     for s in &report.states {
         let limited = limited(&s.notes);

@@ -177,7 +177,7 @@ fn extra_sensor_equations_restrict_the_region() {
         );
         let doubled = r.states.iter().find(|s| s.name == "doubled").unwrap();
         assert!(
-            doubled.notes.iter().any(|n| n
+            doubled.notes.iter().any(|n| n.to_string()
                 == "the 2 sensor equations for 1 output hold at every input only where k = 0: analysed on that region"),
             "seed {seed}: {:?}",
             doubled.notes

@@ -58,12 +58,6 @@ impl Exceeded {
     }
 }
 
-/// Whether a report's note says it was stopped by a fatal limit (see
-/// `Exceeded::is_fatal`; the wording is that of `Display`).
-pub fn is_fatal_note(note: &str) -> bool {
-    note.contains("cancelled") || note.contains("--file-timeout") || note.contains("--max-memory")
-}
-
 fn seconds(d: &Duration) -> String {
     format!("{} s", d.as_secs_f64())
 }

@@ -3,6 +3,7 @@
 //! recomputes only that state and its pairs. Thread-safe: the language
 //! server shares one.
 
+use crate::analysis::note::Note;
 use crate::analysis::report::{FileReport, PairReport, StateReport};
 use crate::analysis::Options;
 use crate::model::{Model, StateModel};
@@ -108,10 +109,8 @@ impl Cache {
 
 /// A run stopped by a limit beyond its own (cancelled, the file's time,
 /// the shared memory) must not be cached: the next run should finish it.
-fn was_interrupted(notes: &[String]) -> bool {
-    notes
-        .iter()
-        .any(|n| crate::algebra::budget::is_fatal_note(n))
+fn was_interrupted(notes: &[Note]) -> bool {
+    notes.iter().any(Note::is_fatal)
 }
 
 /// As `analyze`, reusing and filling `cache`: only states whose lowered

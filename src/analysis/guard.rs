@@ -3,6 +3,7 @@
 //! `internal_error`, so the rest of the file is still analysed and the
 //! edge reports an `internal-error` diagnostic.
 
+use crate::analysis::note::Note;
 use crate::analysis::present::pair_report;
 use crate::analysis::present::state_report;
 use crate::analysis::report::{Identifiability, PairReport, ParamReport, StateReport};
@@ -65,13 +66,13 @@ fn failed_state(state: &StateModel, message: String) -> StateReport {
         symmetries: Vec::new(),
         suggestion: None,
         parts: None,
-        notes: vec![format!("internal error: {message}")],
+        notes: vec![Note::Internal(message.clone())],
         internal_error: Some(message),
     }
 }
 
 fn failed_pair(a: &StateModel, b: &StateModel, message: String) -> PairReport {
-    let notes = vec![format!("internal error: {message}")];
+    let notes = vec![Note::Internal(message.clone())];
     PairReport {
         order_limits: Vec::new(),
         internal_error: Some(message),

@@ -2,6 +2,7 @@
 //! and distinguishability verdicts, and the per-state cache.
 //! Depends on `model` and `algebra`; knows nothing of LSP or terminals.
 
+pub mod note;
 pub mod report;
 
 // The stages, each depending only on the ones before it (and on the

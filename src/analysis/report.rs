@@ -1,6 +1,28 @@
 //! What the analysis reports: plain data, no spans beyond those of the
 //! model, no LSP or terminal types.
 
+pub use crate::analysis::note::{Image, Note, OrderLimit};
+
+/// A finding shown as an expression (an identifiable combination, a
+/// symmetry), with the names of the parameters it involves.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Expression {
+    pub text: String,
+    pub params: Vec<String>,
+}
+
+impl Expression {
+    pub fn involves(&self, name: &str) -> bool {
+        self.params.iter().any(|p| p == name)
+    }
+}
+
+impl std::fmt::Display for Expression {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
 /// A verdict class (SPEC §3, §5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Identifiability {
@@ -30,7 +52,7 @@ pub struct ParamReport {
     /// Number of values over S(q); `None` when infinite or unknown.
     pub values: Option<u64>,
     /// How this parameter maps in each non-trivial solution, e.g. `-p1`.
-    pub images: Vec<String>,
+    pub images: Vec<Image>,
 }
 
 /// One Taylor coefficient `∂^|α| y / ∂u^α` at `u0`.
@@ -96,10 +118,10 @@ pub struct StateReport {
     /// `p1 -> -p1, p2 -> -p2, p5 -> -p5` (when recognised).
     pub solution_maps: Vec<String>,
     /// Identifiable combinations of unidentifiable parameters (`f0 - k*x0`).
-    pub combinations: Vec<String>,
+    pub combinations: Vec<Expression>,
     /// Translations of the parameters that leave every output unchanged
     /// (`x0 -> x0 + s, f0 -> f0 + s*k`), checked exactly for every s.
-    pub symmetries: Vec<String>,
+    pub symmetries: Vec<Expression>,
     pub suggestion: Option<SuggestedAssumption>,
     /// Where parts of the region have other counts, the counts by part
     /// ("2 solutions where q2 < 0, 1 where q2 > 0"); the verdict is that
@@ -107,7 +129,7 @@ pub struct StateReport {
     pub parts: Option<String>,
     /// Why the verdict is `inconclusive` (which limit was hit), or other
     /// caveats (probability bound of the generic point).
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
     /// The analysis panicked (a bug): the panic's message. The verdict is
     /// then `inconclusive` (see `guard`).
     pub internal_error: Option<String>,
@@ -149,34 +171,14 @@ pub struct PairReport {
     /// The reproductions the verdict rests on that were found from
     /// finitely many Taylor coefficients (empty when `exact`).
     pub order_limits: Vec<OrderLimit>,
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
     /// The analysis panicked (a bug): the panic's message.
     pub internal_error: Option<String>,
 }
 
-/// A reproduction found from finitely many Taylor coefficients: `general`
-/// matches those of `special` through `order` (an output enters the
-/// constraints non-linearly).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct OrderLimit {
-    pub special: String,
-    pub general: String,
-    pub order: u32,
-}
-
-impl std::fmt::Display for OrderLimit {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "order-limited: an output enters non-linearly; {} matches the Taylor coefficients of {} through order {}",
-            self.general, self.special, self.order
-        )
-    }
-}
-
 impl PairReport {
     /// An undecided pair with the notes that say why.
-    pub fn inconclusive(states: [String; 2], notes: Vec<String>) -> Self {
+    pub fn inconclusive(states: [String; 2], notes: Vec<Note>) -> Self {
         PairReport {
             order_limits: Vec::new(),
             states,

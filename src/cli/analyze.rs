@@ -73,7 +73,7 @@ fn file_json(f: &Linted) -> Value {
                 "witness": p.witness,
                 "exact": p.exact,
                 "generic_point_verified": p.generic_point_verified,
-                "notes": p.notes,
+                "notes": texts(&p.notes),
             });
             if let PairVerdict::Nested { special, general } = &p.verdict {
                 v["special"] = json!(special);
@@ -90,7 +90,7 @@ fn param_json(p: &ParamReport) -> Value {
         "name": p.name,
         "identifiability": p.identifiability.as_str(),
         "values": p.values,
-        "images": p.images,
+        "images": p.images.iter().map(ToString::to_string).collect::<Vec<_>>(),
     })
 }
 
@@ -120,11 +120,11 @@ fn state_json(s: &StateReport) -> Value {
         "taylor": taylor_json(&s.taylor),
         "forms": s.forms.iter().map(|f| json!({"output": f.output, "text": f.text, "explicit": f.explicit})).collect::<Vec<_>>(),
         "solution_maps": s.solution_maps,
-        "combinations": s.combinations,
-        "symmetries": s.symmetries,
+        "combinations": texts(&s.combinations),
+        "symmetries": texts(&s.symmetries),
         "suggestion": s.suggestion.as_ref().map(|g| json!({"text": g.text, "fixes": g.fixes})),
         "parts": s.parts,
-        "notes": s.notes,
+        "notes": texts(&s.notes),
     })
 }
 
@@ -156,11 +156,11 @@ pub fn text_report(f: &Linted) -> String {
             if s.exact { "" } else { ", order-limited" }
         );
         for p in &s.params {
-            let images: Vec<&str> = p
+            let images: Vec<String> = p
                 .images
                 .iter()
-                .map(String::as_str)
-                .filter(|im| *im != p.name)
+                .filter(|im| !im.is(&p.name, false))
+                .map(ToString::to_string)
                 .collect();
             let images = if images.is_empty() {
                 String::new()
@@ -230,4 +230,9 @@ pub fn text_report(f: &Linted) -> String {
     }
     out.push('\n');
     out
+}
+
+/// Notes or expressions as the JSON's list of strings.
+fn texts<T: ToString>(notes: &[T]) -> Vec<String> {
+    notes.iter().map(ToString::to_string).collect()
 }

@@ -2,6 +2,7 @@
 //! verdicts) into `Diagnostic`s at their rules' default severities.
 
 use super::diagnostic::{Diagnostic, Edit, Fix};
+use crate::analysis::present::note_text::joined;
 use crate::analysis::{FileReport, Identifiability, PairVerdict, StateReport};
 use crate::model::{Issue, Model, StateModel};
 use crate::syntax::{ast, LineIndex, Span, SyntaxError};
@@ -96,7 +97,7 @@ pub fn from_report(
                 let why = if pr.notes.is_empty() {
                     String::new()
                 } else {
-                    format!(": {}", pr.notes.join("; "))
+                    format!(": {}", joined(&pr.notes, "; "))
                 };
                 out.push(
                     Diagnostic::new(
@@ -164,7 +165,7 @@ fn state_diagnostics(
             let why = if sr.notes.is_empty() {
                 "a limit was hit".to_string()
             } else {
-                sr.notes.join("; ")
+                joined(&sr.notes, "; ")
             };
             let mut d = Diagnostic::new(
                 "analysis-inconclusive",
@@ -172,7 +173,8 @@ fn state_diagnostics(
                 format!("identifiability of state {name} is inconclusive: {why}"),
             )
             .in_state(name.clone());
-            if why.contains("limit") {
+            // Raising a limit helps only where one stopped the analysis.
+            if sr.notes.is_empty() || sr.notes.iter().any(|n| n.limit().is_some()) {
                 d.help = Some(
                     "raise the limit (`--timeout`, `--file-timeout`, `--max-memory`) or simplify the state"
                         .into(),
@@ -199,7 +201,7 @@ fn state_diagnostics(
                 let maps: Vec<String> = pr
                     .images
                     .iter()
-                    .filter(|im| **im != pr.name)
+                    .filter(|im| !im.is(&pr.name, false))
                     .map(|im| format!("{} -> {im}", pr.name))
                     .collect();
                 if !maps.is_empty() {
@@ -227,10 +229,10 @@ fn state_diagnostics(
                     format!("parameter {} is not identifiable from the sensors", pr.name),
                 )
                 .in_state(name.clone());
-                let combos: Vec<&String> = sr
+                let combos: Vec<&crate::analysis::Expression> = sr
                     .combinations
                     .iter()
-                    .filter(|c| mentions(c, &pr.name))
+                    .filter(|c| c.involves(&pr.name))
                     .collect();
                 let mut help: Vec<String> = Vec::new();
                 match combos.len() {
@@ -240,13 +242,13 @@ fn state_diagnostics(
                         "identifiable combinations: {}",
                         combos
                             .iter()
-                            .map(|c| c.as_str())
+                            .map(|c| c.text.as_str())
                             .collect::<Vec<_>>()
                             .join(", ")
                     )),
                 }
                 // The symmetries that move this parameter say why.
-                for g in sr.symmetries.iter().filter(|g| moves(g, &pr.name)) {
+                for g in sr.symmetries.iter().filter(|g| g.involves(&pr.name)) {
                     help.push(format!("the outputs do not change along {g}"));
                 }
                 d.help = (!help.is_empty()).then(|| help.join("\n"));
@@ -255,19 +257,6 @@ fn state_diagnostics(
             _ => {}
         }
     }
-}
-
-/// Whether the expression text `expr` mentions the identifier `name`.
-/// Whether a symmetry's text (`x0 -> x0 + s, f0 -> f0 + s*k`) moves `name`.
-fn moves(group: &str, name: &str) -> bool {
-    group
-        .split(", ")
-        .any(|m| m.split(" -> ").next() == Some(name))
-}
-
-fn mentions(expr: &str, name: &str) -> bool {
-    let is_ident = |c: char| c.is_alphanumeric() || c == '_';
-    expr.split(|c: char| !is_ident(c)).any(|w| w == name)
 }
 
 /// The edit that inserts `line` (e.g. `assume p1 > 0`) as the last member of

@@ -166,13 +166,10 @@ fn param_hover(name: &str, state: &str, results: &Results) -> String {
         let _ = write!(s, "\n\nidentifiable combinations: {}", c.join(", "));
     }
     // The translations that move this parameter.
-    let moving: Vec<&String> = report
+    let moving: Vec<_> = report
         .symmetries
         .iter()
-        .filter(|g| {
-            g.split(", ")
-                .any(|m| m.split(" -> ").next() == Some(&p.name))
-        })
+        .filter(|g| g.involves(&p.name))
         .collect();
     if !moving.is_empty() {
         s += "\n\noutputs unchanged along:";

@@ -40,7 +40,7 @@ fn build(
         return Err(format!(
             "state {}: no identifiability ideal was built ({})",
             state.name,
-            d.notes.join("; ")
+            crate::analysis::present::note_text::joined(&d.notes, "; ")
         ));
     };
     let summary = IdealSummary {
@@ -62,7 +62,7 @@ fn build(
         format!(
             "seed {}; {}",
             options.seed,
-            d.notes.last().cloned().unwrap_or_default()
+            d.notes.last().map(ToString::to_string).unwrap_or_default()
         ),
     ];
     for (k, a) in sys.nonzero.iter().enumerate() {

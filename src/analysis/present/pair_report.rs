@@ -5,6 +5,7 @@
 //! inconclusive.
 
 use crate::algebra::Exceeded;
+use crate::analysis::note::Note;
 use crate::analysis::report::{OrderLimit, PairReport, PairVerdict};
 use crate::model::{Model, StateModel};
 use {crate::analysis::fresh_budget, crate::analysis::Options};
@@ -27,12 +28,12 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         Ok(c) => c,
         Err(e) => {
             let states = [a.name.clone(), b.name.clone()];
-            return PairReport::inconclusive(states, vec![format!("analysis stopped: {e}")]);
+            return PairReport::inconclusive(states, vec![Note::stopped(e)]);
         }
     };
     for c in [&ca, &cb] {
         if let Some(note) = c.note(model) {
-            notes.push(format!("{}: {note}", c.state.name));
+            notes.push(note.of_state(&c.state.name));
         }
         if c.undetermined {
             return PairReport::inconclusive([a.name.clone(), b.name.clone()], notes);
@@ -71,7 +72,7 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         .collect();
     let (verdict, witness) = match result {
         Err(e) => {
-            notes.push(format!("analysis stopped: {e}"));
+            notes.push(Note::stopped(e));
             (PairVerdict::Inconclusive, None)
         }
         Ok((Some(true), Some(true))) => (
@@ -113,7 +114,7 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         _ => false,
     };
     let order_limits = if uses_limited { limited } else { Vec::new() };
-    notes.extend(order_limits.iter().map(ToString::to_string));
+    notes.extend(order_limits.iter().cloned().map(Note::OrderLimited));
     // Both directions decided the verdict, so both points must be generic.
     let generic_point_verified = match (ev_ab.verified, ev_ba.verified) {
         (Some(x), Some(y)) if verdict != PairVerdict::Inconclusive => Some(x && y),

@@ -3,6 +3,7 @@
 //! sign assumption and the identifiable combinations.
 
 use crate::analysis::form::render::render_fraction;
+use crate::analysis::note::{Note, Part};
 use crate::analysis::report::{Identifiability, ParamReport, StateReport, TaylorTable};
 use crate::analysis::system::solved::Decision;
 use crate::analysis::verdict::combinations::combinations;
@@ -24,7 +25,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             Decision::bare(
                 Identifiability::Inconclusive,
                 state.params.len(),
-                c.note(model).unwrap_or_default(),
+                c.note(model).unwrap_or_else(|| Note::text("")),
             ),
         ),
         Ok(c) => (&*c.state, decide_on(model, &c.state, options, &budget)),
@@ -33,7 +34,7 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             Decision::bare(
                 Identifiability::Inconclusive,
                 state.params.len(),
-                format!("analysis stopped: {e}"),
+                Note::stopped(e.clone()),
             ),
         ),
     };
@@ -49,9 +50,10 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             if let Err(e) =
                 crate::analysis::system::maps::solution_maps(state, solved, q, &mut report, &budget)
             {
-                report
-                    .notes
-                    .push(format!("solution maps not computed: {e}"));
+                report.notes.push(Note::Stopped {
+                    part: Part::SolutionMaps,
+                    limit: e,
+                });
             }
         }
         if d.verdict == Identifiability::Unidentifiable {
@@ -131,9 +133,10 @@ fn add_forms(
 ) {
     let form = crate::analysis::form::io_form::input_output_form_within(model, state, budget);
     if let Err(crate::analysis::form::io_form::IoFormError::Exceeded(e)) = &form {
-        report
-            .notes
-            .push(format!("input-output form not computed: {e}"));
+        report.notes.push(Note::Stopped {
+            part: Part::IoForm,
+            limit: e.clone(),
+        });
     }
     if let Ok(form) = form {
         let texts = crate::analysis::form::io_form::render(model, state, &form);
@@ -158,7 +161,10 @@ fn add_forms(
                     report.taylor = table;
                     report.notes.extend(notes);
                 }
-                Err(e) => report.notes.push(format!("Taylor table not computed: {e}")),
+                Err(e) => report.notes.push(Note::Stopped {
+                    part: Part::TaylorTable,
+                    limit: e,
+                }),
             }
         }
     } else if let Some(outputs) = &d.outputs {

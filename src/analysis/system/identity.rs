@@ -11,6 +11,7 @@
 
 use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
 use crate::analysis::form::io_form::IoFormError;
+use crate::analysis::note::Note;
 use crate::analysis::system::generic::{is_param_side, param_equations};
 use crate::model::{Model, StateModel};
 use crate::syntax::ast::Relation;
@@ -20,19 +21,12 @@ use std::collections::BTreeMap;
 use crate::algebra::Q;
 use crate::analysis::system::variables::{input_key, unknown_vars, InputKey};
 
-/// How a note on a condition imposed at the random input point ends until
-/// `input_conditions::input_point_conditions_hold` checks it...
-pub const UNCHECKED_AT_INPUT_POINT: &str =
-    "; it could vanish there only on a proper algebraic subset of parameters";
-/// ... and after it has.
-pub const CHECKED_AT_INPUT_POINT: &str =
-    "; verified: no solution of the identity is lost by requiring it there only";
-
-/// Marks the notes of conditions at the input point as checked.
-pub fn mark_input_conditions_checked(notes: &mut [String]) {
+/// Marks the notes of conditions at the input point as checked, once
+/// `input_conditions::input_point_conditions_hold` has.
+pub fn mark_input_conditions_checked(notes: &mut [Note]) {
     for n in notes.iter_mut() {
-        if let Some(head) = n.strip_suffix(UNCHECKED_AT_INPUT_POINT) {
-            *n = format!("{head}{CHECKED_AT_INPUT_POINT}");
+        if let Note::InputCondition { checked, .. } = n {
+            *checked = true;
         }
     }
 }
@@ -73,7 +67,7 @@ pub struct IdentitySystem {
     /// Conditions `> 0` for counting real solutions.
     pub positive: Vec<QPoly>,
     /// Caveats (a random input point used for a condition).
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
     /// The coefficient equations keyed by input monomial (for display).
     pub coefficient_count: usize,
     /// The non-zero conditions that involve inputs, which the system only
@@ -132,6 +126,23 @@ pub struct Side<'a> {
     /// Values of the parameter-side variables (the fixed side), or `None`
     /// for the unknown side.
     pub point: Option<&'a [Q]>,
+}
+
+impl<'a> Side<'a> {
+    /// A state against itself at `q`: the unknown side p and the fixed
+    /// side q, for S(q) = { p : outputs(p) ≡ outputs(q) }.
+    pub fn against_itself(
+        state: &'a StateModel,
+        outputs: &'a [(QPoly, QPoly)],
+        q: &'a [Q],
+    ) -> (Side<'a>, Side<'a>) {
+        let side = |point| Side {
+            state,
+            outputs,
+            point,
+        };
+        (side(None), side(Some(q)))
+    }
 }
 
 /// Builds the identity system `unknown(p) ≡ fixed(q)` in the inputs.
@@ -204,7 +215,7 @@ struct Ring<'a> {
 /// The conditions of an identity system, in the unknowns only.
 #[derive(Default)]
 struct SideConditions {
-    notes: Vec<String>,
+    notes: Vec<Note>,
     nonzero: Vec<QPoly>,
     positive: Vec<QPoly>,
     input_conditions: Vec<(String, QPoly, Vec<QPoly>)>,
@@ -323,7 +334,7 @@ impl<'a> Ring<'a> {
 
     /// A polynomial of `t` in the unknowns only, the inputs at u*; a note
     /// when that makes a condition on the inputs one at a point.
-    fn to_small(&self, p: &QPoly, notes: &mut Vec<String>, what: &str) -> QPoly {
+    fn to_small(&self, p: &QPoly, notes: &mut Vec<Note>, what: &str) -> QPoly {
         let t = self.t;
         let mut values: Vec<Option<QPoly>> = vec![None; t.nvars()];
         let mut keep: Vec<Option<usize>> = vec![None; t.nvars()];
@@ -336,9 +347,10 @@ impl<'a> Ring<'a> {
             }
         }
         if self.involves_inputs(p) {
-            notes.push(format!(
-                "{what} is required non-zero at a random input point{UNCHECKED_AT_INPUT_POINT}"
-            ));
+            notes.push(Note::InputCondition {
+                what: what.to_string(),
+                checked: false,
+            });
         }
         p.substitute(&values, &keep, self.k)
     }

@@ -19,6 +19,7 @@ use crate::algebra::ideal::{eliminate, in_radical, is_unit};
 use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly, Q};
 use crate::analysis::form::expr_text::{poly_text, Names};
 use crate::analysis::form::trig_form::reduce_sin_squares;
+use crate::analysis::note::Note;
 use crate::analysis::system::generic::{is_input_side, is_param_side, param_equations};
 use crate::model::{Equation, EquationKind, Model, StateModel};
 use std::borrow::Cow;
@@ -38,7 +39,7 @@ pub struct Completed<'a> {
 
 impl Completed<'_> {
     /// What the analysis should tell the user, if anything was added.
-    pub fn note(&self, model: &Model) -> Option<String> {
+    pub fn note(&self, model: &Model) -> Option<Note> {
         if self.added.is_empty() {
             return None;
         }
@@ -55,9 +56,9 @@ impl Completed<'_> {
             if outputs == 1 { "" } else { "s" }
         );
         if is_unit(&self.added) {
-            return Some(format!(
+            return Some(Note::text(format!(
                 "the {what} hold at every input for no parameter values"
-            ));
+            )));
         }
         let texts: Vec<String> = self
             .added
@@ -73,7 +74,7 @@ impl Completed<'_> {
                 ", where the outputs are not determined by the equations chosen for them",
             );
         }
-        Some(note)
+        Some(Note::text(note))
     }
 }
 

@@ -4,6 +4,7 @@
 //! coordinate, then whole candidate points against the system, exactly.
 
 use crate::algebra::{Budget, Exceeded};
+use crate::analysis::note::{Image, Note};
 use crate::analysis::report::StateReport;
 use crate::analysis::system::solved::Solved;
 use crate::model::{StateModel, VarKind};
@@ -29,9 +30,9 @@ pub fn solution_maps(
         None => recognisable_solutions(solved, &qv, budget)?,
     };
     let Some(found) = found else {
-        report
-            .notes
-            .push("the non-trivial solutions are not of the form ±q_j; no map shown".into());
+        report.notes.push(Note::text(
+            "the non-trivial solutions are not of the form ±q_j; no map shown",
+        ));
         return Ok(());
     };
     let found: Vec<Vec<Q>> = found
@@ -40,11 +41,11 @@ pub fn solution_maps(
         .collect();
     let expected = report.solutions.unwrap_or(0).saturating_sub(1) as usize;
     if found.len() < expected {
-        report.notes.push(format!(
+        report.notes.push(Note::text(format!(
             "{} of {} non-trivial solutions recognised as maps from q",
             found.len(),
             expected
-        ));
+        )));
     }
     for p in &found {
         report
@@ -233,35 +234,43 @@ pub fn satisfies_signs(solved: &Solved, p: &[Q]) -> bool {
     }
 }
 
-fn image(names: &[String], qv: &[Q], r: usize, value: &Q) -> String {
+fn image(names: &[String], qv: &[Q], r: usize, value: &Q) -> Image {
+    let signed = |w: usize, negative: bool| Image::Signed {
+        name: names[w].clone(),
+        negative,
+    };
     if value == &qv[r] {
-        return names[r].clone();
+        return signed(r, false);
     }
     if value == &-qv[r].clone() {
-        return format!("-{}", names[r]);
+        return signed(r, true);
     }
-    for w in 0..qv.len() {
-        if value == &qv[w] {
-            return names[w].clone();
+    for (w, at_q) in qv.iter().enumerate() {
+        if value == at_q {
+            return signed(w, false);
         }
-        if value == &-qv[w].clone() {
-            return format!("-{}", names[w]);
+        if value == &-at_q.clone() {
+            return signed(w, true);
         }
     }
-    value.to_string()
+    Image::Value(value.clone())
 }
 
 /// The angle map for a (cos, sin) pair, when it is a reflection or a turn.
-fn angle_image(name: &str, c0: &Q, s0: &Q, c: &Q, s: &Q) -> Option<String> {
+fn angle_image(name: &str, c0: &Q, s0: &Q, c: &Q, s: &Q) -> Option<Image> {
     let (nc, ns) = (-c0.clone(), -s0.clone());
+    let signed = |negative: bool| Image::Signed {
+        name: name.to_string(),
+        negative,
+    };
     if c == c0 && s == s0 {
-        Some(name.to_string())
+        Some(signed(false))
     } else if c == c0 && s == &ns {
-        Some(format!("-{name}"))
+        Some(signed(true))
     } else if c == &nc && s == &ns {
-        Some(format!("{name} + pi"))
+        Some(Image::Turned(name.to_string()))
     } else if c == &nc && s == s0 {
-        Some(format!("pi - {name}"))
+        Some(Image::Reflected(name.to_string()))
     } else {
         None
     }
@@ -278,19 +287,22 @@ fn trig_pair(state: &StateModel, solved: &Solved, i: usize) -> Option<(usize, us
     Some((c, s))
 }
 
-fn param_image(state: &StateModel, solved: &Solved, qv: &[Q], p: &[Q], i: usize) -> String {
+fn param_image(state: &StateModel, solved: &Solved, qv: &[Q], p: &[Q], i: usize) -> Image {
     let names = &solved.system.names;
     let name = &state.params[i].name;
     if let Some((c, s)) = trig_pair(state, solved, i) {
         return angle_image(name, &qv[c], &qv[s], &p[c], &p[s])
-            .unwrap_or_else(|| format!("cos -> {}, sin -> {}", p[c], p[s]));
+            .unwrap_or_else(|| Image::CosSin(p[c].clone(), p[s].clone()));
     }
     match state
         .var_index(&VarKind::Param(i))
         .and_then(|v| solved.system.ring_index(v))
     {
         Some(r) => image(names, qv, r, &p[r]),
-        None => name.clone(),
+        None => Image::Signed {
+            name: name.clone(),
+            negative: false,
+        },
     }
 }
 

@@ -4,6 +4,7 @@
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::hermite::{dimension, Quotient};
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::note::Note;
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::identity::IdentitySystem;
 use crate::syntax::ast::Relation;
@@ -56,7 +57,7 @@ pub struct Decision {
     pub verdict: Identifiability,
     pub solutions: Option<u64>,
     pub params: Vec<(Identifiability, Option<u64>)>,
-    pub notes: Vec<String>,
+    pub notes: Vec<Note>,
     pub exact: bool,
     /// Whether the generic point was verified (`None`: no point decided).
     pub verified: Option<bool>,
@@ -68,7 +69,7 @@ pub struct Decision {
     /// For order-limited verdicts, the Taylor order that decided.
     pub order_used: Option<u32>,
     /// The output's symmetries independent at q (see `symmetry`).
-    pub symmetries: Vec<String>,
+    pub symmetries: Vec<crate::analysis::report::Expression>,
     /// Where parts of the region have other counts (see `regions`): the
     /// counts by part, and the parameter whose sign separates them with
     /// the sign of the smaller count.
@@ -76,7 +77,7 @@ pub struct Decision {
 }
 
 impl Decision {
-    pub fn bare(verdict: Identifiability, nparams: usize, note: String) -> Self {
+    pub fn bare(verdict: Identifiability, nparams: usize, note: Note) -> Self {
         Decision {
             verdict,
             solutions: None,

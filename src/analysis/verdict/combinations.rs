@@ -2,7 +2,7 @@
 
 use crate::algebra::QPoly;
 use crate::analysis::form::render::{render_fraction, render_poly_ascending};
-use crate::analysis::report::{Identifiability, ParamReport};
+use crate::analysis::report::{Expression, Identifiability, ParamReport};
 use crate::model::{StateModel, VarKind};
 use num_traits::{Signed, Zero};
 
@@ -15,7 +15,7 @@ pub(crate) fn combinations(
     state: &StateModel,
     outputs: &[(QPoly, QPoly)],
     params: &[ParamReport],
-) -> Vec<String> {
+) -> Vec<Expression> {
     let names = state.var_names();
     let unid: Vec<usize> = params
         .iter()
@@ -35,7 +35,7 @@ pub(crate) fn combinations(
             vs
         })
         .collect();
-    let mut out: Vec<String> = Vec::new();
+    let mut out: Vec<Expression> = Vec::new();
     for (num, den) in outputs {
         let nc = input_coefficients(state, num);
         let dc = input_coefficients(state, den);
@@ -49,6 +49,13 @@ pub(crate) fn combinations(
             if c.is_constant() || !c.vars().iter().any(|v| unid.contains(v)) {
                 continue;
             }
+            let involved = if norm.is_constant() {
+                c.vars()
+            } else {
+                let mut vs = c.vars();
+                vs.extend(norm.vars());
+                vs
+            };
             let text = if norm.is_constant() {
                 let k = norm.constant_term().cloned().unwrap_or_else(Q::zero);
                 let mut p = c.scale(&(Q::from_integer(1.into()) / k));
@@ -63,8 +70,11 @@ pub(crate) fn combinations(
             } else {
                 render_fraction(c, &norm, &names)
             };
-            if !out.contains(&text) {
-                out.push(text);
+            if !out.iter().any(|e| e.text == text) {
+                out.push(Expression {
+                    text,
+                    params: identifiers(&involved, &names),
+                });
             }
         }
     }
@@ -105,4 +115,21 @@ pub fn input_coefficients(state: &StateModel, p: &QPoly) -> Vec<QPoly> {
         .into_values()
         .map(|t| QPoly::from_terms(n, t))
         .collect()
+}
+
+/// The identifiers in the names of `vars` (`phi` in `cos(phi)`).
+fn identifiers(vars: &[usize], names: &[String]) -> Vec<String> {
+    let is_ident = |c: char| c.is_alphanumeric() || c == '_';
+    let mut out: Vec<String> = Vec::new();
+    for &v in vars {
+        for w in names[v]
+            .split(|c: char| !is_ident(c))
+            .filter(|w| !w.is_empty())
+        {
+            if !out.iter().any(|o| o == w) {
+                out.push(w.to_string());
+            }
+        }
+    }
+    out
 }

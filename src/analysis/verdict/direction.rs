@@ -2,6 +2,7 @@
 //! found besides its answer, and the texts of its notes.
 
 use crate::algebra::Budget;
+use crate::analysis::note::Note;
 use crate::analysis::system::generic::is_param_side;
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::verify::genericity::Check;
@@ -57,13 +58,12 @@ pub(crate) fn at_point(
     what: &str,
     p: &[Q],
     check: &Check,
-) -> String {
-    format!(
-        "{} {what} at p = ({}); {}",
+) -> Note {
+    check.to_note(&format!(
+        "{} {what} at p = ({}); ",
         general.name,
         describe_values(special, p),
-        check.note
-    )
+    ))
 }
 
 /// How `general`'s parameters at `point` (the identity system's unknowns)

@@ -2,6 +2,7 @@
 //! give the same output function as a generic point q, counted exactly.
 
 use crate::algebra::{Budget, Exceeded, QPoly, Q};
+use crate::analysis::note::{Note, SliceCount};
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::generic::{input_point, param_point, Rng};
 use crate::analysis::system::identity::{explicit_outputs, identity_system, Side};
@@ -9,8 +10,8 @@ use crate::analysis::system::solved::{Decision, Solved};
 use crate::analysis::system::variables::describe_point;
 use crate::analysis::verdict::implicit_outputs::decide_implicit;
 use crate::analysis::verdict::undecided::{consistency_without_point, unsettled_to_inconclusive};
+use crate::analysis::verify::classes::classify;
 use crate::analysis::verify::classes::Classes;
-use crate::analysis::verify::classes::{classify, NOT_ATTAINED};
 use crate::analysis::verify::genericity::Outcome;
 use crate::analysis::verify::point_check::verify_point;
 use crate::model::{Model, StateModel};
@@ -35,7 +36,7 @@ pub(crate) fn decide_on(
         Err(e) => Decision::bare(
             Identifiability::Inconclusive,
             state.params.len(),
-            format!("analysis stopped: {e}"),
+            Note::stopped(e),
         ),
     }
 }
@@ -51,7 +52,7 @@ fn decide_within(
         let mut d = Decision::bare(
             Identifiability::Inconclusive,
             state.params.len(),
-            completed.note(model).unwrap_or_default(),
+            completed.note(model).unwrap_or_else(|| Note::text("")),
         );
         d.exact = false;
         return Ok(d);
@@ -67,18 +68,9 @@ fn decide_within(
     };
     // A point found special (see `genericity`) is replaced by a new draw.
     const DRAWS: usize = 4;
-    let mut redrawn: Vec<String> = Vec::new();
+    let mut redrawn: Vec<Note> = Vec::new();
     for draw in 1..=DRAWS {
-        let side_u = Side {
-            state,
-            outputs: &outputs,
-            point: None,
-        };
-        let side_q = Side {
-            state,
-            outputs: &outputs,
-            point: Some(&q),
-        };
+        let (side_u, side_q) = Side::against_itself(state, &outputs, &q);
         let system = identity_system(&side_u, &side_q, &u_star);
         let system_notes = system.notes.clone();
         let mut notes = system.notes.clone();
@@ -118,15 +110,15 @@ fn decide_within(
         if redraw && draw < DRAWS {
             if let Some(next) = param_point(state, &u_star, &mut rng) {
                 redrawn = system_notes;
-                redrawn.push(format!(
+                redrawn.push(Note::text(format!(
                     "{seed_note} was special ({}); drawn again",
                     check.note
-                ));
+                )));
                 q = next;
                 continue;
             }
         }
-        notes.push(format!("{seed_note}; {}", check.note));
+        notes.push(check.to_note(&format!("{seed_note}; ")));
         let (mut verdict, mut solutions, mut params) = unsettled_to_inconclusive(
             check.outcome,
             (verdict, solutions, params),
@@ -167,25 +159,23 @@ fn note_counts_on_slice(
     slice: &str,
     counted: Option<&[(Identifiability, Option<u64>)]>,
     params: &[(Identifiability, Option<u64>)],
-    notes: &mut [String],
+    notes: &mut [Note],
 ) {
     for n in notes.iter_mut() {
-        let Some(head) = n.strip_suffix(NOT_ATTAINED) else {
+        let Note::NotAttained {
+            param, slice: on, ..
+        } = n
+        else {
             continue;
         };
         let fewer = counted.and_then(|counted| {
-            let i = state
-                .params
-                .iter()
-                .position(|p| head.starts_with(&format!("{}: ", p.name)))?;
+            let i = state.params.iter().position(|p| &p.name == param)?;
             (counted[i] != params[i]).then(|| counted[i].1.unwrap_or(0))
         });
-        *n = match fewer {
-            Some(v) => format!(
-                "{head}, of which {v} satisfy the sign conditions, on the slice {slice} of S(q)"
-            ),
-            None => format!("{head}; each is attained, on the slice {slice} of S(q)"),
-        };
+        *on = Some(SliceCount {
+            slice: slice.to_string(),
+            fewer,
+        });
     }
 }
 
@@ -204,7 +194,7 @@ fn explore_region(
     found: Classes,
     rng: &mut Rng,
     budget: &Budget,
-) -> Result<((Classes, Parts), String), Exceeded> {
+) -> Result<((Classes, Parts), Note), Exceeded> {
     use crate::analysis::verify::regions::{
         class_of, describe_parts, explore, largest, Exploration, Part, SAMPLES,
     };
@@ -213,7 +203,9 @@ fn explore_region(
         match explore(state, outputs, u_star, &(solutions, &params), rng, budget)? {
             Exploration::Same => (
                 ((verdict, solutions, params), None),
-                format!("{SAMPLES} more points drawn over the region gave the same counts"),
+                Note::text(format!(
+                    "{SAMPLES} more points drawn over the region gave the same counts"
+                )),
             ),
             Exploration::Parts(found, seen) => {
                 let here = Part {
@@ -239,15 +231,18 @@ fn explore_region(
                     }
                 };
                 let parts = Some((text, separated.map(|(i, neg)| (i, sign(neg)))));
-                (((verdict, solutions, params), parts), note)
+                (((verdict, solutions, params), parts), Note::text(note))
             }
-            Exploration::Unsettled(why) => {
+            Exploration::Unsettled { why, limit } => {
                 let unknown = vec![(Identifiability::Inconclusive, None); params.len()];
                 (
                     ((Identifiability::Inconclusive, None, unknown), None),
-                    format!(
-                        "inconclusive: the count may differ between parts of the region: {why}"
-                    ),
+                    Note::Evidence {
+                        text: format!(
+                            "inconclusive: the count may differ between parts of the region: {why}"
+                        ),
+                        limit,
+                    },
                 )
             }
         },

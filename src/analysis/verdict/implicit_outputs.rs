@@ -3,6 +3,7 @@
 //! output surface, order raised until the solution set settles.
 
 use crate::algebra::{Budget, Exceeded};
+use crate::analysis::note::Note;
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::generic::Rng;
 use crate::analysis::system::solved::{Decision, Solved};
@@ -33,7 +34,9 @@ pub(crate) fn decide_implicit(
     let Some(point) = surface_point(model, state, &mut rng) else {
         let mut d = consistency_without_point(state, budget)?;
         if d.verdict == Identifiability::Inconclusive {
-            d.notes = vec!["no rational point (q, u0, y0) on the output surface was found".into()];
+            d.notes = vec![Note::text(
+                "no rational point (q, u0, y0) on the output surface was found",
+            )];
         }
         return Ok(d);
     };
@@ -57,28 +60,25 @@ pub(crate) fn decide_implicit(
         let settled =
             history.len() >= needed && history[history.len() - needed..].iter().all(|h| *h == now);
         if settled {
-            let mut notes = vec![
-                format!(
-                    "order-limited: an output enters non-linearly; Taylor coefficients at a generic point ({}) through order {m} give the same solution set as through order {}",
-                    describe_point(state, &point),
-                    m + 1 - needed as u32
-                ),
-            ];
+            let mut notes = vec![Note::text(format!(
+                "order-limited: an output enters non-linearly; Taylor coefficients at a generic point ({}) through order {m} give the same solution set as through order {}",
+                describe_point(state, &point),
+                m + 1 - needed as u32
+            ))];
             let (mut verdict, mut solutions, mut params) =
                 classify(state, &solved, &point, budget, &mut notes)?;
             let found = (verdict, solutions, params.clone());
             let mut verified = None;
             if let Some(multiples) = confirmed_by_proportional(state, &point, &found, budget)? {
-                notes.push(format!(
+                notes.push(Note::text(format!(
                     "{}: the parameters whose sensor equation is a non-zero multiple of q's (the same output surface, so the same output) give the same answer, and they are a subset of the solutions of any order",
                     CONFIRMED_AT_POINT
-                ));
+                )));
                 let check = verify_squeeze(model, state, &point, m, &solved, &multiples, budget)?;
-                notes.push(format!(
-                    "generic point q = ({}), with (u0, y0) on its output surface; {}",
+                notes.push(check.to_note(&format!(
+                    "generic point q = ({}), with (u0, y0) on its output surface; ",
                     describe_point(state, &point),
-                    check.note
-                ));
+                )));
                 verified = Some(check.outcome == Outcome::Verified);
                 (verdict, solutions, params) = unsettled_to_inconclusive(
                     check.outcome,
@@ -107,10 +107,10 @@ pub(crate) fn decide_implicit(
     let mut d = Decision::bare(
         Identifiability::Inconclusive,
         np,
-        format!(
+        Note::text(format!(
             "order-limited analysis did not settle: the solution set still changed at order {}",
             m0 + EXTRA_ORDERS
-        ),
+        )),
     );
     d.exact = false;
     Ok(d)

@@ -14,6 +14,7 @@
 //! never empty); anything else goes to the full analysis.
 
 use crate::algebra::Budget;
+use crate::analysis::note::Note;
 use crate::analysis::system::generic::{is_input_side, is_param_side};
 use crate::analysis::system::identity::explicit_outputs;
 use crate::model::{Model, StateModel, VarKind};
@@ -178,10 +179,10 @@ fn decided(
         witness: Some(why.clone()),
         exact: true,
         generic_point_verified: None,
-        notes: vec![format!(
+        notes: vec![Note::text(format!(
             "{} and {} cannot reproduce each other for any parameter values: {why}",
             a.name, b.name
-        )],
+        ))],
         internal_error: None,
     })
 }

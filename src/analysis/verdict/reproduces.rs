@@ -3,6 +3,7 @@
 //! of the special state, verified for its whole region.
 
 use crate::algebra::{Exceeded, QPoly};
+use crate::analysis::note::Note;
 use crate::analysis::system::generic::{input_point, param_point, Rng};
 use crate::analysis::system::identity::{
     explicit_outputs, identity_system, parameter_values, parametric_identity_system, Side,
@@ -24,7 +25,7 @@ use crate::model::StateModel;
 /// point of `special`?
 pub(crate) fn reproduces(
     d: &Direction,
-    notes: &mut Vec<String>,
+    notes: &mut Vec<Note>,
     evidence: &mut Evidence,
 ) -> Result<Option<bool>, Exceeded> {
     let Direction {
@@ -43,7 +44,10 @@ pub(crate) fn reproduces(
     let mut rng = Rng::for_task(options.seed, &format!("{}|{}", special.name, general.name));
     let u_s = input_point(special, &mut rng);
     let Some(mut p) = param_point(special, &u_s, &mut rng) else {
-        notes.push(format!("no generic point found for {}", special.name));
+        notes.push(Note::text(format!(
+            "no generic point found for {}",
+            special.name
+        )));
         return Ok(None);
     };
     let u_g = input_point(general, &mut rng);
@@ -65,10 +69,10 @@ pub(crate) fn reproduces(
         let known = param_side_values(special, &p);
         let (found, point) = exists_real(&solved, &known, &mut rng, budget)?;
         if found.is_none() {
-            notes.push(format!(
+            notes.push(Note::text(format!(
                 "could not decide whether {} reproduces {}: the system is positive-dimensional and no real point was found",
                 general.name, special.name
-            ));
+            )));
             return Ok(found);
         }
         let family = parametric_identity_system(&unknown, &fixed, &u_g);
@@ -76,10 +80,10 @@ pub(crate) fn reproduces(
         let mut check = genericity::check(&family, &values, &solved, "p", budget)?;
         if check.outcome == Outcome::Special && draw < DRAWS {
             if let Some(next) = param_point(special, &u_s, &mut rng) {
-                notes.push(format!(
+                notes.push(Note::text(format!(
                     "the point p of {} drawn for {} was special ({}); drawn again",
                     special.name, general.name, check.note
-                ));
+                )));
                 p = next;
                 continue;
             }
@@ -101,14 +105,13 @@ pub(crate) fn reproduces(
         } else {
             "cannot reproduce"
         };
-        notes.push(format!(
-            "{} {what} {} at p = ({}) of seed {}; {}",
+        notes.push(check.to_note(&format!(
+            "{} {what} {} at p = ({}) of seed {}; ",
             general.name,
             special.name,
             describe_values(special, &p),
             options.seed,
-            check.note
-        ));
+        )));
         evidence.verified = Some(check.outcome == Outcome::Verified);
         if found == Some(true) && check.outcome == Outcome::Verified {
             // "Reproduces" must hold over the whole region of `special`,
@@ -118,13 +121,13 @@ pub(crate) fn reproduces(
                 evidence.verified = Some(answer.is_some());
                 return Ok(answer);
             }
-            notes.push(format!(
+            notes.push(Note::text(format!(
                 "{} reproduces {} at each of {} more points drawn over the region of {}",
                 general.name,
                 special.name,
                 crate::analysis::verify::regions::SAMPLES,
                 special.name
-            ));
+            )));
         }
         if found == Some(true) {
             evidence.map = Some(map_evidence(
@@ -148,7 +151,7 @@ pub(crate) fn elsewhere(
     u_s: &[Option<Q>],
     u_g: &[Option<Q>],
     rng: &mut Rng,
-) -> Result<Option<(Option<bool>, String)>, Exceeded> {
+) -> Result<Option<(Option<bool>, Note)>, Exceeded> {
     use genericity::{capped, must_stop};
     let (special, general, budget) = (d.special, d.general, d.budget);
     for _ in 0..crate::analysis::verify::regions::SAMPLES {
@@ -188,18 +191,17 @@ pub(crate) fn elsewhere(
         return Ok(Some(match check.outcome {
             Outcome::Verified => (
                 Some(false),
-                format!(
+                Note::text(format!(
                     "{at}, another part of its region; {}, so not on a part of positive measure",
                     check.note
-                ),
+                )),
             ),
             Outcome::Special => continue,
             _ => (
                 None,
-                format!(
-                    "{at}, and whether that holds on a part of positive measure is unknown: {}",
-                    check.note
-                ),
+                check.to_note(&format!(
+                    "{at}, and whether that holds on a part of positive measure is unknown: "
+                )),
             ),
         }));
     }

@@ -4,6 +4,7 @@
 //! reproduce it for certain.
 
 use crate::algebra::{Budget, Exceeded};
+use crate::analysis::note::Note;
 use crate::analysis::system::generic::Rng;
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::genericity::{self, Check, Outcome};
@@ -29,7 +30,7 @@ pub(crate) const JET_ORDERS: u32 = 2;
 /// through the minimum order + JET_ORDERS is accepted as order-limited.
 pub(crate) fn reproduces_jets(
     d: &Direction,
-    notes: &mut Vec<String>,
+    notes: &mut Vec<Note>,
     evidence: &mut Evidence,
 ) -> Result<Option<bool>, Exceeded> {
     let (model, special, general) = (d.model, d.special, d.general);
@@ -42,10 +43,10 @@ pub(crate) fn reproduces_jets(
         &format!("jets|{}|{}", special.name, general.name),
     );
     let Some(point) = surface_point(model, special, &mut rng) else {
-        notes.push(format!(
+        notes.push(Note::text(format!(
             "no rational point on the output surface of {} was found",
             special.name
-        ));
+        )));
         return Ok(None);
     };
     let k = crate::analysis::system::variables::unknown_vars(general).len();
@@ -60,10 +61,10 @@ pub(crate) fn reproduces_jets(
     for m in 0..=top {
         budget.check()?;
         let Some(jets) = jet_point(model, special, &point, &point, m) else {
-            notes.push(format!(
+            notes.push(Note::text(format!(
                 "the output of {} is singular at the generic point",
                 special.name
-            ));
+            )));
             return Ok(None);
         };
         let Some(sys) = jet_system(model, general, &jets, m) else {
@@ -87,10 +88,10 @@ pub(crate) fn reproduces_jets(
                         tight.max_pairs = tight.max_pairs.min(JET_FAMILY_PAIRS);
                         genericity::check(&family, &values, &solved, "p", &tight)?
                     }
-                    None => Check {
-                        outcome: Outcome::Unverified,
-                        note: "not verified to be generic: no family of the jet system".into(),
-                    },
+                    None => Check::new(
+                        Outcome::Unverified,
+                        "not verified to be generic: no family of the jet system".into(),
+                    ),
                 };
                 let what = format!(
                     "cannot match the Taylor coefficients of {} through order {m}",
@@ -101,10 +102,10 @@ pub(crate) fn reproduces_jets(
                 return Ok(Some(false));
             }
             None if m == top => {
-                notes.push(format!(
+                notes.push(Note::text(format!(
                     "could not decide whether {} matches the Taylor coefficients of {} through order {m}",
                     general.name, special.name
-                ));
+                )));
                 return Ok(None);
             }
             Some(true) if m == top => {
@@ -114,10 +115,10 @@ pub(crate) fn reproduces_jets(
                 if let Some((multiples, x)) =
                     reproduces_for_certain(general, special, &point, &known, &mut rng, budget)?
                 {
-                    notes.push(format!(
+                    notes.push(Note::text(format!(
                         "{} reproduces the output of {} for certain at this point: for some real parameters its sensor equation is a non-zero multiple of that of {} (the same output surface)",
                         general.name, special.name, special.name
-                    ));
+                    )));
                     let check = certain_everywhere(
                         general, special, &point, &known, &multiples, x, budget,
                     )?;
@@ -178,10 +179,10 @@ pub(crate) fn certain_everywhere(
     let Some((family, values)) =
         crate::analysis::system::proportional::proportional_family(general, special, point)
     else {
-        return Ok(Check {
-            outcome: Outcome::Unverified,
-            note: "not verified to be generic: no family of the multiples".into(),
-        });
+        return Ok(Check::new(
+            Outcome::Unverified,
+            "not verified to be generic: no family of the multiples".into(),
+        ));
     };
     let check = genericity::check(&family, &values, multiples, "p", budget)?;
     if check.outcome != Outcome::Verified {

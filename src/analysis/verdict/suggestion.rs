@@ -30,8 +30,9 @@ pub(crate) fn suggest_sign(
         if p.identifiability != Identifiability::Local {
             continue;
         }
-        let negated = format!("-{}", p.name);
-        if p.images.len() + 1 != solutions as usize || p.images.iter().any(|im| *im != negated) {
+        if p.images.len() + 1 != solutions as usize
+            || p.images.iter().any(|im| !im.is(&p.name, true))
+        {
             continue;
         }
         let v = state.var_index(&VarKind::Param(i))?;

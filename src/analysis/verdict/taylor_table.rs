@@ -8,6 +8,7 @@ use crate::algebra::ratfunc::RatFunc;
 use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::analysis::form::io_form::IoForm;
 use crate::analysis::form::taylor::{min_order, taylor_coefficients_within, Coefficient};
+use crate::analysis::note::Note;
 use crate::analysis::report::{TaylorCoefficient, TaylorTable};
 use crate::analysis::system::generic::is_param_side;
 use crate::analysis::system::identity::{push_nonzero, IdentitySystem};
@@ -150,7 +151,7 @@ pub fn taylor_table(
     form: &IoForm,
     decision: &Decision,
     budget: &Budget,
-) -> Result<(TaylorTable, Vec<String>), Exceeded> {
+) -> Result<(TaylorTable, Vec<Note>), Exceeded> {
     let mut notes = Vec::new();
     let mut table = TaylorTable {
         inputs: model.inputs.clone(),
@@ -196,7 +197,9 @@ pub fn taylor_table(
             match at_point(state, &c.value, q, &u0) {
                 Some(v) => valued.push((c, v)),
                 None => {
-                    notes.push("a Taylor coefficient is undefined at the generic point".into());
+                    notes.push(Note::text(
+                        "a Taylor coefficient is undefined at the generic point",
+                    ));
                     return Ok((table, notes));
                 }
             }
@@ -222,9 +225,9 @@ pub fn taylor_table(
                     c
                 })
                 .collect();
-            notes.push(format!(
+            notes.push(Note::text(format!(
                 "the Taylor coefficients through order {top} do not yet give the exact verdict (found from the identity in the inputs)"
-            ));
+            )));
         }
     }
     Ok((table, notes))

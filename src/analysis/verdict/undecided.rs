@@ -6,6 +6,7 @@ use crate::algebra::groebner::groebner_basis;
 use crate::algebra::hermite::dimension;
 use crate::algebra::real_feasibility::{real_feasibility, Feasibility};
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::note::Note;
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::solved::Decision;
 use crate::analysis::system::variables::unknown_vars;
@@ -20,7 +21,7 @@ pub(crate) fn unsettled_to_inconclusive(
     outcome: Outcome,
     found: Classes,
     draws: usize,
-    notes: &mut Vec<String>,
+    notes: &mut Vec<Note>,
 ) -> Classes {
     let (verdict, solutions, params) = found;
     let points = if draws == 1 {
@@ -30,7 +31,7 @@ pub(crate) fn unsettled_to_inconclusive(
     };
     match outcome {
         Outcome::Special => {
-            notes.push(format!("inconclusive: {points} was special"));
+            notes.push(Note::text(format!("inconclusive: {points} was special")));
             (
                 Identifiability::Inconclusive,
                 None,
@@ -38,9 +39,9 @@ pub(crate) fn unsettled_to_inconclusive(
             )
         }
         Outcome::CountOnly => {
-            notes.push(format!(
+            notes.push(Note::text(format!(
                 "the parameters' classes are inconclusive: at {points} they were found at that point only"
-            ));
+            )));
             (
                 verdict,
                 solutions,
@@ -97,10 +98,18 @@ pub(crate) fn consistency_without_point(
         Decision::bare(
             Identifiability::Inconsistent,
             np,
-            format!("the constraints and assumptions admit no real parameter point: {why}"),
+            Note::text(format!(
+                "the constraints and assumptions admit no real parameter point: {why}"
+            )),
         )
     };
-    let inconclusive = |why: String| Ok(Decision::bare(Identifiability::Inconclusive, np, why));
+    let inconclusive = |why: String| {
+        Ok(Decision::bare(
+            Identifiability::Inconclusive,
+            np,
+            Note::text(why),
+        ))
+    };
     match real_feasibility(&h, &positive, &nonzero, k, budget)? {
         Some(Feasibility::Empty) => Ok(inconsistent(
             "proved exactly (the critical points of the distance to a point, which meet every connected component of a real set, include no real one)",

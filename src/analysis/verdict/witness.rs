@@ -170,19 +170,8 @@ fn one_way(
     };
     let gu = outs(gu);
     let _ = outs(gf);
-    let base = identity_system(
-        &Side {
-            state: unknown,
-            outputs: &gu,
-            point: None,
-        },
-        &Side {
-            state: unknown,
-            outputs: &gu,
-            point: Some(&q),
-        },
-        &state_values(unknown, &u0),
-    );
+    let (side_p, side_q) = Side::against_itself(unknown, &gu, &q);
+    let base = identity_system(&side_p, &side_q, &state_values(unknown, &u0));
     // q in the order of the solve ring's unknowns.
     let q_unknowns: Vec<Q> = base.unknowns.iter().map(|&v| q[v].clone()).collect();
     let top = search_top(model, fixed, unknown);

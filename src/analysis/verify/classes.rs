@@ -4,6 +4,7 @@
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::hermite::Quotient;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::note::Note;
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::system::solved::Solved;
@@ -71,12 +72,14 @@ pub fn solutions_persist(
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
     let k = solved.system.nunknowns();
-    let at_q_only = |check: Check| Check {
-        outcome: Outcome::CountOnly,
-        note: format!(
-            "{}; the values of each parameter are counted at q only",
-            check.note
-        ),
+    let at_q_only = |check: Check| {
+        Check::new(
+            Outcome::CountOnly,
+            format!(
+                "{}; the values of each parameter are counted at q only",
+                check.note
+            ),
+        )
     };
     // Only the real solutions that satisfy the signs carry values; one
     // alone gives each parameter one value, the same near q (the check
@@ -130,9 +133,11 @@ pub fn verify_classes_on_a_set(
     let m = solved.system.nvars();
     let n = family.nvars();
     let generators = family.generators();
-    let at_q_only = |check: Check, name: &str| Check {
-        outcome: Outcome::CountOnly,
-        note: format!("{}; the class of {name} is taken at q only", check.note),
+    let at_q_only = |check: Check, name: &str| {
+        Check::new(
+            Outcome::CountOnly,
+            format!("{}; the class of {name} is taken at q only", check.note),
+        )
     };
     for (i, &(class, _)) in params.iter().enumerate() {
         let targets = param_ring_vars(state, &solved.system, i);
@@ -192,7 +197,7 @@ pub fn classify(
     solved: &Solved,
     q: &[Q],
     budget: &Budget,
-    notes: &mut Vec<String>,
+    notes: &mut Vec<Note>,
 ) -> Result<
     (
         Identifiability,
@@ -205,7 +210,9 @@ pub fn classify(
     let mut params = vec![(Identifiability::Inconclusive, None); np];
     let (verdict, solutions) = match solved.dim {
         None => {
-            notes.push("internal error: the identity system has no solution, but q is one".into());
+            notes.push(Note::Internal(
+                "the identity system has no solution, but q is one".into(),
+            ));
             (Identifiability::Inconclusive, None)
         }
         Some(0) => {
@@ -236,7 +243,7 @@ pub fn classify(
                 }
                 let verdict = match real.len() {
                     0 => {
-                        notes.push("internal error: no real solution, but q is one".into());
+                        notes.push(Note::Internal("no real solution, but q is one".into()));
                         (Identifiability::Inconclusive, None)
                     }
                     1 => (Identifiability::Global, Some(1)),
@@ -261,7 +268,7 @@ pub fn classify(
             }
             match k {
                 0 => {
-                    notes.push("internal error: no real solution, but q is one".into());
+                    notes.push(Note::Internal("no real solution, but q is one".into()));
                     (Identifiability::Inconclusive, None)
                 }
                 1 => (Identifiability::Global, Some(1)),
@@ -269,9 +276,9 @@ pub fn classify(
             }
         }
         Some(d) => {
-            notes.push(format!(
+            notes.push(Note::text(format!(
                 "S(q) has dimension {d}; it is infinite over the reals assuming q is a smooth point of it"
-            ));
+            )));
             for (i, slot) in params.iter_mut().enumerate() {
                 *slot = param_by_elimination(state, solved, i, budget, notes)?;
             }
@@ -280,10 +287,6 @@ pub fn classify(
     };
     Ok((verdict, solutions, params))
 }
-
-/// The end of the note on a local parameter of an infinite S(q) counted
-/// from its eliminant.
-pub const NOT_ATTAINED: &str = "; not every one was checked to be attained";
 
 /// A renaming of `n` variables that puts the first `m` but `targets` first,
 /// then `targets` (in order) up to `m`, and keeps the rest.
@@ -309,7 +312,7 @@ fn param_by_elimination(
     solved: &Solved,
     i: usize,
     budget: &Budget,
-    notes: &mut Vec<String>,
+    notes: &mut Vec<Note>,
 ) -> Result<(Identifiability, Option<u64>), Exceeded> {
     let sys = &solved.system;
     let targets = param_ring_vars(state, sys, i);
@@ -340,10 +343,11 @@ fn param_by_elimination(
         0 => (Identifiability::Inconclusive, None),
         1 => (Identifiability::Global, Some(1)),
         c => {
-            notes.push(format!(
-                "{}: {c} real values satisfy its eliminant{NOT_ATTAINED}",
-                state.params[i].name
-            ));
+            notes.push(Note::NotAttained {
+                param: state.params[i].name.clone(),
+                values: c,
+                slice: None,
+            });
             (Identifiability::Local, Some(c))
         }
     })

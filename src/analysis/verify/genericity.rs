@@ -17,6 +17,7 @@
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::hermite::Quotient;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::note::Note;
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::system::solved::Solved;
 use num_traits::Zero;
@@ -207,13 +208,36 @@ pub enum Outcome {
 pub struct Check {
     pub outcome: Outcome,
     pub note: String,
+    /// The limit that stopped the check, when one did.
+    pub limit: Option<Exceeded>,
 }
 
 impl Check {
-    pub(crate) fn unverified(note: String) -> Self {
+    pub(crate) fn new(outcome: Outcome, note: String) -> Self {
         Check {
-            outcome: Outcome::Unverified,
+            outcome,
             note,
+            limit: None,
+        }
+    }
+
+    pub(crate) fn unverified(note: String) -> Self {
+        Check::new(Outcome::Unverified, note)
+    }
+
+    /// Unverified because `limit` stopped it; `note` says where.
+    pub(crate) fn stopped(note: String, limit: Exceeded) -> Self {
+        Check {
+            limit: Some(limit),
+            ..Check::unverified(note)
+        }
+    }
+
+    /// The check as a note of the verdict, after `prefix`.
+    pub(crate) fn to_note(&self, prefix: &str) -> Note {
+        Note::Evidence {
+            text: format!("{prefix}{}", self.note),
+            limit: self.limit.clone(),
         }
     }
 }
@@ -233,9 +257,12 @@ pub fn check(
         Ok(f) => f,
         Err(e) if must_stop(&e) => return Err(e),
         Err(e) => {
-            return Ok(Check::unverified(format!(
+            return Ok(Check::stopped(
+                format!(
                 "not verified to be generic: the Gröbner basis with {point} symbolic stopped ({e})"
-            )))
+            ),
+                e,
+            ))
         }
     };
     let generic = format!(
@@ -243,12 +270,9 @@ pub fn check(
     );
     let leading = match (found, solved.dim) {
         (Fibre::Special, _) => {
-            return Ok(Check {
-                outcome: Outcome::Special,
-                note: format!(
+            return Ok(Check::new(Outcome::Special, format!(
                     "a leading coefficient of the Gröbner basis with {point} symbolic vanishes at {point}"
-                ),
-            })
+                )))
         }
         (Fibre::Empty { witness }, None) => {
             let note = if witness.is_constant() {
@@ -259,10 +283,7 @@ pub fn check(
                     witness.total_degree()
                 )
             };
-            return Ok(Check {
-                outcome: Outcome::Verified,
-                note,
-            });
+            return Ok(Check::new(Outcome::Verified, note));
         }
         (Fibre::Generic { leading }, Some(_)) => leading,
         _ => {
@@ -282,7 +303,7 @@ pub fn check(
             let stable = match real_count_is_stable(quotient, &solved.system.positive, &budget) {
                 Ok(s) => s,
                 Err(e) if must_stop(&e) => return Err(e),
-                Err(e) => return Ok(Check::unverified(format!("not verified: {e}"))),
+                Err(e) => return Ok(Check::stopped(format!("not verified: {e}"), e)),
             };
             let solutions = if d == 1 {
                 "1 complex solution".to_string()
@@ -293,12 +314,9 @@ pub fn check(
                 // A multiple solution or one on a sign boundary: the real
                 // count can change at every neighbour, so the point is
                 // special (SPEC §3), not merely unverified.
-                return Ok(Check {
-                    outcome: Outcome::Special,
-                    note: format!(
+                return Ok(Check::new(Outcome::Special, format!(
                         "{generic} has {solutions}, as {point} has, but a solution at {point} is multiple or on a sign boundary"
-                    ),
-                });
+                    )));
             }
             format!(
                 "{generic} has {solutions}, as {point} has; they are simple and no sign condition vanishes on them, so every {point}' near {point} has as many real ones"
@@ -309,10 +327,7 @@ pub fn check(
         }
         (None, None) => unreachable!("matched above"),
     };
-    Ok(Check {
-        outcome: Outcome::Verified,
-        note,
-    })
+    Ok(Check::new(Outcome::Verified, note))
 }
 
 #[cfg(test)]

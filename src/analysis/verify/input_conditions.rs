@@ -3,6 +3,7 @@
 
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
+use crate::analysis::note::Note;
 use crate::analysis::system::identity::IdentitySystem;
 
 use crate::analysis::verify::genericity::{capped, must_stop, Check};
@@ -65,7 +66,7 @@ pub fn input_point_conditions_hold(
 pub fn with_input_conditions(
     check: Check,
     system: &IdentitySystem,
-    notes: &mut [String],
+    notes: &mut [Note],
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
     match input_point_conditions_hold(system, budget) {
@@ -78,9 +79,12 @@ pub fn with_input_conditions(
             check.note
         ))),
         Err(e) if must_stop(&e) => Err(e),
-        Err(e) => Ok(Check::unverified(format!(
-            "{}; the conditions at the random input point were not checked ({e})",
-            check.note
-        ))),
+        Err(e) => Ok(Check::stopped(
+            format!(
+                "{}; the conditions at the random input point were not checked ({e})",
+                check.note
+            ),
+            e,
+        )),
     }
 }

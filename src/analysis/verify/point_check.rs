@@ -25,16 +25,7 @@ pub fn verify_point(
     findings: &mut crate::analysis::verify::symmetry_check::Findings,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
-    let side_u = Side {
-        state,
-        outputs,
-        point: None,
-    };
-    let side_q = Side {
-        state,
-        outputs,
-        point: Some(q),
-    };
+    let (side_u, side_q) = Side::against_itself(state, outputs, q);
     let family = parametric_identity_system(&side_u, &side_q, u_star);
     let values = parameter_values(state, q);
     if solved.quotient.is_none() {

@@ -199,14 +199,11 @@ pub(crate) fn persisting(
 ) -> Result<Check, Exceeded> {
     let persists = real_map_persists(family, values, solved, known, point, budget)?;
     Ok(if persists {
-        Check {
-            outcome: Outcome::Verified,
-            note: format!("{}; the real solution found is a map from p that solves the system for every p' near p", check.note),
-        }
+        Check::new(Outcome::Verified, format!("{}; the real solution found is a map from p that solves the system for every p' near p", check.note))
     } else {
-        Check {
-            outcome: Outcome::Unverified,
-            note: format!("{}; real points were found at p only", check.note),
-        }
+        Check::new(
+            Outcome::Unverified,
+            format!("{}; real points were found at p only", check.note),
+        )
     })
 }

@@ -46,7 +46,11 @@ pub enum Exploration {
     Parts(Vec<Part>, Vec<(Option<u64>, Vec<Q>)>),
     /// A point gave another count, but could not be checked: the class
     /// is not known for the whole region.
-    Unsettled(String),
+    /// `limit` when that check stopped at one.
+    Unsettled {
+        why: String,
+        limit: Option<Exceeded>,
+    },
 }
 
 /// Draws `SAMPLES` more points of the region of a state and compares
@@ -68,16 +72,7 @@ pub fn explore(
         let Some(q) = param_point(state, u_star, rng) else {
             continue;
         };
-        let side_u = Side {
-            state,
-            outputs,
-            point: None,
-        };
-        let side_q = Side {
-            state,
-            outputs,
-            point: Some(&q),
-        };
+        let (side_u, side_q) = Side::against_itself(state, outputs, &q);
         let system = identity_system(&side_u, &side_q, u_star);
         let step = capped(budget);
         let outcome = Solved::solve(system, &step).and_then(|solved| {
@@ -136,10 +131,13 @@ pub fn explore(
                 Ok(c) => c,
                 Err(e) if must_stop(&e) => return Err(e),
                 Err(e) => {
-                    return Ok(Exploration::Unsettled(format!(
-                        "the point {} gives another count, but its check stopped ({e})",
-                        describe(state, &q)
-                    )))
+                    return Ok(Exploration::Unsettled {
+                        why: format!(
+                            "the point {} gives another count, but its check stopped ({e})",
+                            describe(state, &q)
+                        ),
+                        limit: Some(e),
+                    })
                 }
             },
         };
@@ -154,12 +152,15 @@ pub fn explore(
             }
             Outcome::Special => continue,
             _ => {
-                return Ok(Exploration::Unsettled(format!(
-                    "the point {} gives {} solutions, but {}",
-                    describe(state, &q),
-                    solutions.map_or("other".to_string(), |s| s.to_string()),
-                    check.note
-                )))
+                return Ok(Exploration::Unsettled {
+                    why: format!(
+                        "the point {} gives {} solutions, but {}",
+                        describe(state, &q),
+                        solutions.map_or("other".to_string(), |s| s.to_string()),
+                        check.note
+                    ),
+                    limit: check.limit,
+                })
             }
         }
     }

@@ -72,9 +72,11 @@ pub(crate) fn verify_squeeze(
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
     use crate::analysis::verify::genericity::check;
-    let unverified = |why: &str| Check {
-        outcome: Outcome::Unverified,
-        note: format!("not verified to be generic: {why}"),
+    let unverified = |why: &str| {
+        Check::new(
+            Outcome::Unverified,
+            format!("not verified to be generic: {why}"),
+        )
     };
     let Some((tf, tv)) =
         crate::analysis::system::implicit::implicit_family(model, state, state, point, order)
@@ -111,10 +113,7 @@ pub(crate) fn verify_squeeze(
         "{} (the Taylor system through order {order}, with q, the expansion point (u0, y0) and q's jets there all symbolic); likewise for the multiples of the sensor equation, so the solution set between them has that count too",
         on_taylor.note
     );
-    let both = Check {
-        outcome: Outcome::Verified,
-        note,
-    };
+    let both = Check::new(Outcome::Verified, note);
     if taylor.quotient.as_ref().is_some_and(|q| q.vdim() > 1) {
         return solutions_persist(&tf, &tv, taylor, both, budget);
     }

@@ -47,6 +47,15 @@ impl Symmetry {
         self.moves.iter().find(|(w, _)| *w == v).map(|(_, p)| p)
     }
 
+    /// The group as shown, with the variables it moves.
+    pub fn expression(&self, state: &StateModel) -> crate::analysis::report::Expression {
+        let names = state.var_names();
+        crate::analysis::report::Expression {
+            text: self.describe(state),
+            params: self.moves.iter().map(|(v, _)| names[*v].clone()).collect(),
+        }
+    }
+
     /// The group as text: `v3 -> v3 + s, d -> d + s*n3, a3 -> a3 - s*f3`.
     pub fn describe(&self, state: &StateModel) -> String {
         let names = state.var_names();

@@ -36,7 +36,7 @@ const FALLBACK_PAIRS: u64 = 500;
 #[derive(Default)]
 pub struct Findings {
     /// The groups independent at q, as text.
-    pub symmetries: Vec<String>,
+    pub symmetries: Vec<crate::analysis::report::Expression>,
     /// The slice (as text) on which the unmoved parameters were found to
     /// take as many values as in S(q): each value is then attained.
     pub attained_on: Option<String>,
@@ -77,7 +77,7 @@ pub fn check(
     let k = chosen.len();
     findings
         .symmetries
-        .extend(chosen.iter().map(|g| g.describe(state)));
+        .extend(chosen.iter().map(|g| g.expression(state)));
     if k == 0 || solved.dim != Some(k) || tangent_dimension(&solved.system, q) != Some(k) {
         return Ok(None);
     }
@@ -139,10 +139,7 @@ pub fn check(
         // left get a tighter limit than a whole check.
         let mut tight = budget.clone();
         tight.max_pairs = tight.max_pairs.min(FALLBACK_PAIRS);
-        let check = Check {
-            outcome: Outcome::Verified,
-            note: note.clone(),
-        };
+        let check = Check::new(Outcome::Verified, note.clone());
         let check =
             verify_classes_on_a_set(state, family, values, solved, params, &moved, check, &tight)?;
         if check.outcome == Outcome::Verified {
@@ -165,7 +162,7 @@ fn finish(outcome: Outcome, text: String) -> Check {
         Outcome::CountOnly => format!("verified generic for the count only: {text}"),
         Outcome::Special => text,
     };
-    Check { outcome, note }
+    Check::new(outcome, note)
 }
 
 /// A note of `genericity::check` without its verdict prefix.
@@ -354,7 +351,11 @@ fn check_on_slice(
         if must_stop(&e) {
             Err(e)
         } else {
-            Ok(unverified(format!("the analysis stopped ({e})")))
+            let text = format!("the analysis stopped ({e})");
+            Ok(Check {
+                limit: Some(e),
+                ..unverified(text)
+            })
         }
     };
     let on_slice = match Solved::solve(at_point, &capped(budget)) {
@@ -416,10 +417,7 @@ fn check_on_slice(
             body(&check.note)
         );
         if check.outcome == Outcome::Verified {
-            let check = Check {
-                outcome: Outcome::Verified,
-                note: text,
-            };
+            let check = Check::new(Outcome::Verified, text);
             let check = solutions_persist(&family_on_slice, values, &on_slice, check, budget)?;
             return Ok(finish(check.outcome, check.note));
         }
