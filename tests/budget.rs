@@ -7,7 +7,7 @@
 use contact_lint::algebra::budget::Limit;
 use contact_lint::algebra::Budget;
 use contact_lint::analysis::{analyze, verdict::quick, Identifiability, Options, PairVerdict};
-use contact_lint::diagnostics::{collect, Config};
+use contact_lint::diagnostics::{collect, Config, Rule};
 use contact_lint::model::Model;
 use std::process::Command;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -38,7 +38,7 @@ fn inconclusive(text: &str, options: &Options) -> Vec<String> {
     collect::collect(text, &Config::default(), options)
         .diagnostics
         .into_iter()
-        .filter(|d| d.rule == "analysis-inconclusive")
+        .filter(|d| d.rule == Rule::AnalysisInconclusive)
         .map(|d| d.message)
         .collect()
 }
@@ -345,7 +345,7 @@ fn the_lowering_stops_at_the_file_time_limit() {
             .filter(|d| d.state.as_deref() == Some(name.as_str()))
             .collect();
         assert_eq!(own.len(), 1, "{name}: {own:?}");
-        match own[0].rule {
+        match own[0].rule.name() {
             "unsupported-expression" => {}
             "analysis-inconclusive" => {
                 assert_eq!(

@@ -12,6 +12,7 @@ use contact_lint::analysis::{
 };
 use contact_lint::diagnostics::render_human::{self, HumanStyle};
 use contact_lint::diagnostics::suppress::Suppressions;
+use contact_lint::diagnostics::Rule;
 use contact_lint::diagnostics::{
     collect, config, convert, render_github, render_json, render_sarif, Config, Diagnostic,
     FileDiagnostics, Severity,
@@ -214,20 +215,24 @@ fn report() -> FileReport {
 fn front_end() -> Vec<Diagnostic> {
     vec![
         Diagnostic::new(
-            "syntax-error",
+            Rule::SyntaxError,
             span_of("!!", 0),
             "expected `!=`, `>` or `<`, found `!`",
         )
         .in_state("vertex_on_edge"),
-        Diagnostic::new("unused-sensor", span_of("ω", 0), "sensor ω is never used")
-            .with_help("remove it, or use it in a constraint"),
         Diagnostic::new(
-            "unused-param",
+            Rule::UnusedSensor,
+            span_of("ω", 0),
+            "sensor ω is never used",
+        )
+        .with_help("remove it, or use it in a constraint"),
+        Diagnostic::new(
+            Rule::UnusedParam,
             Span::from(span_of("c\r\n", 0).start..span_of("c\r\n", 0).start + 1),
             "parameter c appears in no constraint",
         )
         .in_state("vertex_on_edge"),
-        Diagnostic::new("undefined-name", span_of("z", 0), "undefined name `z`")
+        Diagnostic::new(Rule::UndefinedName, span_of("z", 0), "undefined name `z`")
             .with_label(span_of("edge_on_vertex", 0), "in this state")
             .with_help("declare it: `param z`")
             .in_state("edge_on_vertex"),
@@ -252,7 +257,7 @@ fn report_conversions() {
         .iter()
         .map(|d| {
             (
-                d.rule,
+                d.rule.name(),
                 &TEXT[d.span.range()],
                 d.message.clone(),
                 d.help.clone(),
@@ -373,7 +378,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
     let ds = convert::from_report(&r, &model(), &tree(vec![]), TEXT);
     let got: Vec<(&str, &str, &str)> = ds
         .iter()
-        .map(|d| (d.rule, &TEXT[d.span.range()], d.message.as_str()))
+        .map(|d| (d.rule.name(), &TEXT[d.span.range()], d.message.as_str()))
         .collect();
     assert_eq!(
         got,
@@ -449,20 +454,20 @@ fn allow_comments_silence_rules_in_their_state_only() {
     let s = Suppressions::of(&file, text);
     assert_eq!(s.problems.len(), 1);
     let p = &s.problems[0];
-    assert_eq!(p.rule, "unknown-rule");
+    assert_eq!(p.rule, Rule::UnknownRule);
     assert_eq!(&text[p.span.range()], "unused-parms");
     assert_eq!(p.message, "unknown rule `unused-parms` in allow comment");
     assert_eq!(p.help.as_deref(), Some("did you mean `unused-param`?"));
 
     let unused = |state: &str| {
         Diagnostic::new(
-            "unused-param",
+            Rule::UnusedParam,
             Span::new(0, 1),
             "parameter c appears in no constraint",
         )
         .in_state(state)
     };
-    let other = Diagnostic::new("undefined-name", Span::new(0, 1), "x").in_state("a");
+    let other = Diagnostic::new(Rule::UndefinedName, Span::new(0, 1), "x").in_state("a");
     let kept = s.apply(vec![unused("a"), unused("b"), other.clone()]);
     assert_eq!(kept, vec![unused("b"), other]);
 }
@@ -496,7 +501,7 @@ fn config_overrides_and_turns_off() {
     );
     assert!(l.problems.is_empty());
     let ds = collect::finish(front_end(), &Suppressions::default(), &l.config);
-    let got: Vec<(&str, Severity)> = ds.iter().map(|d| (d.rule, d.severity)).collect();
+    let got: Vec<(&str, Severity)> = ds.iter().map(|d| (d.rule.name(), d.severity)).collect();
     assert_eq!(
         got,
         vec![
@@ -600,7 +605,7 @@ fn github_snapshot() {
 #[test]
 fn github_escapes_messages_and_properties() {
     let text = "a\n";
-    let d = Diagnostic::new("unused-param", Span::new(0, 1), "100% sure\r\nnext line");
+    let d = Diagnostic::new(Rule::UnusedParam, Span::new(0, 1), "100% sure\r\nnext line");
     let out = render_github::render(&[FileDiagnostics {
         path: "dir,x/a:b.contact",
         text,

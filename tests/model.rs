@@ -3,7 +3,7 @@
 mod common;
 
 use contact_lint::algebra::{MonomialOrder, QPoly};
-use contact_lint::model::{self, Checked, EquationKind, Issue, StateModel, VarKind};
+use contact_lint::model::{self, Checked, Diagnostic, EquationKind, Rule, StateModel, VarKind};
 use contact_lint::syntax::ast::Relation;
 use contact_lint::syntax::{ColumnUnit, LineIndex};
 
@@ -15,7 +15,7 @@ fn check(src: &str) -> Checked {
 
 /// `rule: message @ line:col`, 1-based, columns in characters; then the
 /// state, labels and help, indented.
-fn render(src: &str, issues: &[Issue]) -> String {
+fn render(src: &str, issues: &[Diagnostic]) -> String {
     let idx = LineIndex::new(src);
     let pos = |offset: usize| {
         let lc = idx.line_col(src, offset, ColumnUnit::Char);
@@ -668,7 +668,7 @@ mod random_trees {
                 for a in &s.assumptions {
                     prop_assert_eq!(a.poly.nvars(), s.nvars());
                 }
-                prop_assert!(c.issues.iter().all(|i| !i.rule.is_empty()));
+                prop_assert!(c.issues.iter().all(|i| Rule::from_name(i.rule.name()) == Some(i.rule)));
             }
         }
     }
@@ -763,7 +763,9 @@ fn files_checked_on_the_callers_thread_fit_a_default_stack() {
         // The file is checked in full: only lints of unused names remain.
         let issues = checked.unwrap_or_else(|_| panic!("check failed on {:.60}...", text));
         assert!(
-            issues.iter().all(|i| i.rule.starts_with("unused")),
+            issues
+                .iter()
+                .all(|i| matches!(i.rule, Rule::UnusedParam | Rule::UnusedSensor)),
             "{:?} in {:.200}...",
             issues.iter().map(|i| i.rule).collect::<Vec<_>>(),
             text

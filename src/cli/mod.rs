@@ -46,7 +46,7 @@ fn explain(name: &str) -> i32 {
         None => {
             let mut list = String::new();
             for r in rules::RULES {
-                list.push_str(&format!("  {:<26} {}\n", r.name, r.summary));
+                list.push_str(&format!("  {:<26} {}\n", r.rule, r.summary));
             }
             eprint!("contact-lint: unknown rule `{name}`. The rules are:\n{list}");
             2

@@ -4,11 +4,10 @@
 
 use super::config::Config;
 use super::convert;
-use super::diagnostic::{Diagnostic, Severity};
-use super::rules;
 use super::suppress::Suppressions;
 use crate::algebra::Budget;
 use crate::analysis::{self, FileReport, Options};
+use crate::model::diagnostic::{Diagnostic, Rule, Severity};
 use crate::model::{self, Checked, Model};
 use crate::syntax::{self, Parse, Span};
 
@@ -48,7 +47,7 @@ pub fn front_end(text: &str, budget: &Budget) -> (Parse, Checked, Vec<Diagnostic
         .iter()
         .map(convert::from_syntax_error)
         .collect();
-    diagnostics.extend(checked.issues.iter().map(convert::from_issue));
+    diagnostics.extend(checked.issues.iter().cloned());
     drop_follow_on(&parse, text, &mut diagnostics);
     (parse, checked, diagnostics)
 }
@@ -81,8 +80,8 @@ pub fn drop_follow_on(parse: &Parse, text: &str, diagnostics: &mut Vec<Diagnosti
             return true;
         };
         let within = match (d.rule, &d.state) {
-            ("unused-sensor", _) => None,
-            ("unused-param", Some(state)) => match state_span(state) {
+            (Rule::UnusedSensor, _) => None,
+            (Rule::UnusedParam, Some(state)) => match state_span(state) {
                 Some(span) => Some(span),
                 None => return true,
             },
@@ -168,7 +167,7 @@ pub fn analyzable(parse: &Parse, checked: &Checked, front: &[Diagnostic]) -> Opt
     let mut bad_states = std::collections::BTreeSet::new();
     for d in front
         .iter()
-        .filter(|d| rules::default_severity(d.rule) == Severity::Error)
+        .filter(|d| d.rule.default_severity() == Severity::Error)
     {
         let owner = d.state.clone().or_else(|| {
             state_spans
@@ -204,7 +203,7 @@ pub fn finish(
     diagnostics.extend(suppressions.problems.iter().cloned());
     let mut diagnostics = config.apply(suppressions.apply(diagnostics));
     diagnostics.sort_by(|a, b| {
-        (a.span.start, a.span.end, a.rule).cmp(&(b.span.start, b.span.end, b.rule))
+        (a.span.start, a.span.end, a.rule.name()).cmp(&(b.span.start, b.span.end, b.rule.name()))
     });
     diagnostics
 }
@@ -224,7 +223,7 @@ pub fn collect_bytes(bytes: &[u8], config: &Config, options: &Options) -> Collec
             let text = String::from_utf8_lossy(bytes).into_owned();
             let end = text[at..].chars().next().map_or(at, |c| at + c.len_utf8());
             let d = Diagnostic::new(
-                "syntax-error",
+                Rule::SyntaxError,
                 Span::new(at, end),
                 format!("invalid UTF-8 at byte {at}"),
             )
@@ -247,14 +246,14 @@ fn collect_with(
         let report = analysis::analyze(&model, &fresh(options));
         let unused: Vec<Span> = diagnostics
             .iter()
-            .filter(|d| d.rule == "unused-param")
+            .filter(|d| d.rule == Rule::UnusedParam)
             .map(|d| d.span)
             .collect();
         // An unused parameter is trivially unidentifiable: say it once.
         diagnostics.extend(
             convert::from_report(&report, &model, &parse.file, &text)
                 .into_iter()
-                .filter(|d| !(d.rule == "unidentifiable-param" && unused.contains(&d.span))),
+                .filter(|d| !(d.rule == Rule::UnidentifiableParam && unused.contains(&d.span))),
         );
         report
     });

@@ -10,8 +10,8 @@
 //! `invalid-config` diagnostics on the TOML file; the valid entries still
 //! apply.
 
-use super::diagnostic::{Diagnostic, Severity};
 use super::rules;
+use crate::model::diagnostic::{Diagnostic, Rule, Severity};
 use crate::syntax::Span;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -30,7 +30,7 @@ pub enum RuleLevel {
 pub struct Config {
     /// The file it was read from (`None`: defaults, no file found).
     pub path: Option<PathBuf>,
-    pub levels: BTreeMap<&'static str, RuleLevel>,
+    pub levels: BTreeMap<Rule, RuleLevel>,
 }
 
 /// A configuration file with what was understood of it and its problems.
@@ -48,7 +48,7 @@ impl Config {
     pub fn apply(&self, diagnostics: Vec<Diagnostic>) -> Vec<Diagnostic> {
         diagnostics
             .into_iter()
-            .filter_map(|mut d| match self.levels.get(d.rule) {
+            .filter_map(|mut d| match self.levels.get(&d.rule) {
                 Some(RuleLevel::Off) => None,
                 Some(RuleLevel::At(s)) => {
                     d.severity = *s;
@@ -101,7 +101,7 @@ pub fn load(path: &Path) -> std::io::Result<Loaded> {
 pub fn parse(text: &str) -> Loaded {
     let mut config = Config::default();
     let mut problems = Vec::new();
-    let problem = |span: Span, message: String| Diagnostic::new("invalid-config", span, message);
+    let problem = |span: Span, message: String| Diagnostic::new(Rule::InvalidConfig, span, message);
 
     let top: BTreeMap<Spanned<String>, Spanned<toml::Value>> = match toml::from_str(text) {
         Ok(t) => t,
@@ -159,12 +159,12 @@ pub fn parse(text: &str) -> Loaded {
             };
             match level {
                 Some(level) => {
-                    config.levels.insert(rule.name, level);
+                    config.levels.insert(rule.rule, level);
                 }
                 None => problems.push(
                     problem(
                         value.span().into(),
-                        format!("invalid level {} for rule `{}`", value.get_ref(), rule.name),
+                        format!("invalid level {} for rule `{}`", value.get_ref(), rule.rule),
                     )
                     .with_help("use one of \"error\", \"warning\", \"info\", \"hint\", \"off\""),
                 ),
@@ -222,10 +222,13 @@ mod tests {
         let l = parse("[rules]\nunused-param = \"error\"\nunused-sensor = \"off\"\n");
         assert!(l.problems.is_empty(), "{:?}", l.problems);
         assert_eq!(
-            l.config.levels.get("unused-param"),
+            l.config.levels.get(&Rule::UnusedParam),
             Some(&RuleLevel::At(Severity::Error))
         );
-        assert_eq!(l.config.levels.get("unused-sensor"), Some(&RuleLevel::Off));
+        assert_eq!(
+            l.config.levels.get(&Rule::UnusedSensor),
+            Some(&RuleLevel::Off)
+        );
     }
 
     #[test]

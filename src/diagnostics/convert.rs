@@ -1,27 +1,17 @@
 //! Turns what the layers report (syntax errors, model issues, analysis
 //! verdicts) into `Diagnostic`s at their rules' default severities.
 
-use super::diagnostic::{Diagnostic, Edit, Fix};
 use crate::analysis::present::note_text::joined;
 use crate::analysis::{FileReport, Identifiability, PairVerdict, StateReport};
-use crate::model::{Issue, Model, StateModel};
+use crate::model::diagnostic::{Diagnostic, Edit, Fix, Rule};
+use crate::model::{Model, StateModel};
 use crate::syntax::{ast, LineIndex, Span, SyntaxError};
 
 pub fn from_syntax_error(error: &SyntaxError) -> Diagnostic {
-    let mut d = Diagnostic::new("syntax-error", error.span, error.message.clone());
+    let mut d = Diagnostic::new(Rule::SyntaxError, error.span, error.message.clone());
     if !error.expected.is_empty() && !error.message.contains("expected") {
         d.help = Some(format!("expected {}", error.expected.join(", ")));
     }
-    d
-}
-
-pub fn from_issue(issue: &Issue) -> Diagnostic {
-    let mut d = Diagnostic::new(issue.rule, issue.span, issue.message.clone());
-    for l in &issue.labels {
-        d = d.with_label(l.span, l.message.clone());
-    }
-    d.help = issue.help.clone();
-    d.state = issue.state.clone();
     d
 }
 
@@ -62,7 +52,7 @@ pub fn from_report(
             PairVerdict::Indistinguishable => {
                 for (this, other) in [(sa, sb), (sb, sa)] {
                     let mut d = Diagnostic::new(
-                        "indistinguishable-states",
+                        Rule::IndistinguishableStates,
                         this.name_span,
                         format!(
                             "states {} and {} are indistinguishable: each reproduces every output of the other",
@@ -86,9 +76,10 @@ pub fn from_report(
                 for (this, other, role) in
                     [(ss, sg, "the general state"), (sg, ss, "the special state")]
                 {
-                    let mut d = Diagnostic::new("nested-states", this.name_span, message.clone())
-                        .with_label(other.name_span, format!("{} ({role})", other.name))
-                        .in_state(this.name.clone());
+                    let mut d =
+                        Diagnostic::new(Rule::NestedStates, this.name_span, message.clone())
+                            .with_label(other.name_span, format!("{} ({role})", other.name))
+                            .in_state(this.name.clone());
                     d.help = witness.clone();
                     out.push(d);
                 }
@@ -101,7 +92,7 @@ pub fn from_report(
                 };
                 out.push(
                     Diagnostic::new(
-                        "analysis-inconclusive",
+                        Rule::AnalysisInconclusive,
                         sa.name_span,
                         format!("could not decide whether {a} and {b} are distinguishable{why}"),
                     )
@@ -117,7 +108,7 @@ pub fn from_report(
 /// A panic in the analysis of `what` (a bug, caught by `analysis::guard`).
 fn internal_error(span: Span, what: String, message: &str) -> Diagnostic {
     Diagnostic::new(
-        "internal-error",
+        Rule::InternalError,
         span,
         format!("internal error while analysing {what}: {message}"),
     )
@@ -145,7 +136,7 @@ fn state_diagnostics(
     match sr.identifiability {
         Identifiability::Inconsistent => {
             let mut d = Diagnostic::new(
-                "inconsistent-constraints",
+                Rule::InconsistentConstraints,
                 sm.name_span,
                 format!("state {name} is inconsistent: no real parameter values satisfy its constraints and assumptions"),
             )
@@ -168,7 +159,7 @@ fn state_diagnostics(
                 joined(&sr.notes, "; ")
             };
             let mut d = Diagnostic::new(
-                "analysis-inconclusive",
+                Rule::AnalysisInconclusive,
                 sm.name_span,
                 format!("identifiability of state {name} is inconclusive: {why}"),
             )
@@ -208,7 +199,7 @@ fn state_diagnostics(
                     message.push_str(", ");
                     message.push_str(&maps.join(", "));
                 }
-                let mut d = Diagnostic::new("local-identifiability", param.span, message)
+                let mut d = Diagnostic::new(Rule::LocalIdentifiability, param.span, message)
                     .in_state(name.clone());
                 if let Some(map) = sr.solution_maps.first() {
                     d.help = Some(format!("the other solution: {map}"));
@@ -224,7 +215,7 @@ fn state_diagnostics(
             }
             Identifiability::Unidentifiable => {
                 let mut d = Diagnostic::new(
-                    "unidentifiable-param",
+                    Rule::UnidentifiableParam,
                     param.span,
                     format!("parameter {} is not identifiable from the sensors", pr.name),
                 )

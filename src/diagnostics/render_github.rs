@@ -1,8 +1,8 @@
 //! `check --format github`: GitHub Actions workflow commands, one line per
 //! diagnostic, which GitHub shows as annotations on the pull request.
 
-use super::diagnostic::Severity;
 use super::position::{FileDiagnostics, Located};
+use crate::model::diagnostic::Severity;
 
 /// Percent-encodes what would end or corrupt a command's message.
 pub fn escape_data(s: &str) -> String {
@@ -38,7 +38,7 @@ pub fn render(files: &[FileDiagnostics]) -> String {
                 s.column,
                 e.line,
                 e.column,
-                escape_property(d.rule),
+                escape_property(d.rule.name()),
                 escape_data(&message)
             ));
         }

@@ -3,8 +3,8 @@
 //! a summary line.
 
 #[cfg(not(feature = "fancy"))]
-use super::diagnostic::Severity;
-use super::diagnostic::{Counts, Diagnostic};
+use crate::model::diagnostic::Severity;
+use crate::model::diagnostic::{Counts, Diagnostic};
 use crate::syntax::{ColumnUnit, LineIndex};
 
 /// How to draw.

@@ -9,8 +9,8 @@
 //!  "summary": {"errors": 0, "warnings": 1, "infos": 0, "hints": 0, "files": 1}}
 //! ```
 
-use super::diagnostic::{Counts, Diagnostic};
 use super::position::{FileDiagnostics, Located, Position};
+use crate::model::diagnostic::{Counts, Diagnostic};
 use serde_json::{json, Value};
 
 pub const SCHEMA: &str = "contact-lint/check/v1";
@@ -42,7 +42,7 @@ pub fn diagnostic_json(d: &Diagnostic, at: &Located) -> Value {
         json!({"title": f.title, "edits": edits})
     });
     json!({
-        "rule": d.rule,
+        "rule": d.rule.name(),
         "severity": d.severity.as_str(),
         "message": d.message,
         "state": d.state,

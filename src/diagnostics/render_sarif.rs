@@ -2,9 +2,9 @@
 //! catalogue in the driver, 1-based regions with columns in Unicode scalar
 //! values.
 
-use super::diagnostic::{Diagnostic, Severity};
 use super::position::{FileDiagnostics, Located};
 use super::rules::{self, RULES};
+use crate::model::diagnostic::{Diagnostic, Severity};
 use crate::syntax::Span;
 use serde_json::{json, Value};
 
@@ -42,12 +42,12 @@ fn result(d: &Diagnostic, uri: &str, at: &Located) -> Value {
         text.push_str(&format!("\nhelp: {h}"));
     }
     let mut r = json!({
-        "ruleId": d.rule,
+        "ruleId": d.rule.name(),
         "level": level(d.severity),
         "message": {"text": text},
         "locations": [location(d.span)],
     });
-    if let Some(i) = RULES.iter().position(|rule| rule.name == d.rule) {
+    if let Some(i) = RULES.iter().position(|rule| rule.rule == d.rule) {
         r["ruleIndex"] = json!(i);
     }
     if !d.labels.is_empty() {
@@ -83,11 +83,11 @@ pub fn render(files: &[FileDiagnostics]) -> String {
         .iter()
         .map(|r| {
             json!({
-                "id": r.name,
+                "id": r.rule.name(),
                 "shortDescription": {"text": r.summary},
                 "fullDescription": {"text": r.explanation},
                 "help": {"text": rules::explain(r)},
-                "defaultConfiguration": {"level": level(r.default_severity)},
+                "defaultConfiguration": {"level": level(r.rule.default_severity())},
             })
         })
         .collect();

@@ -1,27 +1,23 @@
 //! The rule catalogue: every rule's stable name, default severity, summary
 //! and explanation (used by `contact-lint explain RULE` and editor hovers).
 
-use super::severity::Severity;
+use crate::model::diagnostic::Rule;
 
 /// Where the project lives; SARIF's `informationUri`.
 pub const HOMEPAGE: &str = "https://github.com/contact-lint/contact-lint";
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Rule {
-    pub name: &'static str,
-    pub default_severity: Severity,
+pub struct RuleInfo {
+    pub rule: Rule,
     /// One line, no final period.
     pub summary: &'static str,
     /// Why it matters and what to do, with an example `.contact` snippet.
     pub explanation: &'static str,
 }
 
-use Severity::{Error, Warning};
-
-pub const RULES: &[Rule] = &[
-    Rule {
-        name: "syntax-error",
-        default_severity: Error,
+pub const RULES: &[RuleInfo] = &[
+    RuleInfo {
+        rule: Rule::SyntaxError,
         summary: "the text is not valid .contact syntax",
         explanation: "\
 The parser could not read this part of the file. Parsing recovers at the next
@@ -38,9 +34,8 @@ Example:
     }
 ",
     },
-    Rule {
-        name: "undefined-name",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::UndefinedName,
         summary: "a name is used but never declared",
         explanation: "\
 Every name in an expression must be a sensor, a `const`, a `let`, or a
@@ -57,9 +52,8 @@ Example:
     }
 ",
     },
-    Rule {
-        name: "duplicate-name",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::DuplicateName,
         summary: "a name is declared twice in the same scope",
         explanation: "\
 Sensors, consts, top-level lets and states share one namespace; the params and
@@ -74,9 +68,8 @@ Example:
     }
 ",
     },
-    Rule {
-        name: "wrong-role",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::WrongRole,
         summary: "a name is used in a role it cannot play",
         explanation: "\
 `input` and `output` list sensors; a parameter, const or state cannot be an
@@ -90,9 +83,8 @@ Example:
     output f, g     // `g` is a const, not a sensor
 ",
     },
-    Rule {
-        name: "unused-param",
-        default_severity: Warning,
+    RuleInfo {
+        rule: Rule::UnusedParam,
         summary: "a parameter appears in no constraint",
         explanation: "\
 A parameter that no constraint mentions cannot be identified from any data,
@@ -106,9 +98,8 @@ Example:
     }
 ",
     },
-    Rule {
-        name: "unused-sensor",
-        default_severity: Warning,
+    RuleInfo {
+        rule: Rule::UnusedSensor,
         summary: "a sensor appears in no state's constraints",
         explanation: "\
 A declared sensor that no constraint uses carries no information about any
@@ -121,9 +112,8 @@ Example:
     output f
 ",
     },
-    Rule {
-        name: "missing-io",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::MissingIo,
         summary: "inputs or outputs are missing, or a sensor is neither",
         explanation: "\
 The analysis writes the outputs as functions of the inputs, so the file needs
@@ -136,9 +126,8 @@ Example:
     output ry           // `rx` is neither an input nor an output
 ",
     },
-    Rule {
-        name: "output-not-determined",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::OutputNotDetermined,
         summary: "the constraints do not determine an output",
         explanation: "\
 Each output must be determined by the state's sensor constraints: the
@@ -157,9 +146,8 @@ Example:
     }
 ",
     },
-    Rule {
-        name: "unsupported-expression",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::UnsupportedExpression,
         summary: "an expression the analysis cannot handle",
         explanation: "\
 Exponents must be non-negative integer literals; `sin`, `cos` and `tan` take an
@@ -174,9 +162,8 @@ Example:
     }
 ",
     },
-    Rule {
-        name: "let-cycle",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::LetCycle,
         summary: "a `let` refers to itself, directly or through others",
         explanation: "\
 `let` names are expanded before the analysis, so they may not depend on
@@ -188,9 +175,8 @@ Example:
     let b = 2*a     // `a` -> `b` -> `a`
 ",
     },
-    Rule {
-        name: "inconsistent-constraints",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::InconsistentConstraints,
         summary: "no real parameter values satisfy the constraints and assumptions",
         explanation: "\
 The parameter-only constraints H(p) = 0 together with the `assume` conditions
@@ -205,9 +191,8 @@ Example:
     }
 ",
     },
-    Rule {
-        name: "unidentifiable-param",
-        default_severity: Warning,
+    RuleInfo {
+        rule: Rule::UnidentifiableParam,
         summary: "a parameter cannot be recovered from the sensors",
         explanation: "\
 Infinitely many values of this parameter give exactly the same sensor data.
@@ -225,9 +210,8 @@ Example (the preload and rest position only enter through `f0 - k*x0`):
     }
 ",
     },
-    Rule {
-        name: "local-identifiability",
-        default_severity: Warning,
+    RuleInfo {
+        rule: Rule::LocalIdentifiability,
         summary: "a parameter is identifiable only up to finitely many values",
         explanation: "\
 Finitely many (more than one) values of the parameter give the same sensor
@@ -247,9 +231,8 @@ Example (the normal and the offset are determined up to a common sign):
     }
 ",
     },
-    Rule {
-        name: "indistinguishable-states",
-        default_severity: Warning,
+    RuleInfo {
+        rule: Rule::IndistinguishableStates,
         summary: "two states can reproduce each other's sensor data",
         explanation: "\
 For generic parameters, each of the two states can produce every output of the
@@ -267,9 +250,8 @@ Example (a preload only shifts the rest position):
     }
 ",
     },
-    Rule {
-        name: "nested-states",
-        default_severity: Warning,
+    RuleInfo {
+        rule: Rule::NestedStates,
         summary: "one state can reproduce every output of the other, not conversely",
         explanation: "\
 Every output of the special state can be produced by the general one, so data
@@ -287,9 +269,8 @@ Example (a free line through the origin is a special case of a free line):
     }
 ",
     },
-    Rule {
-        name: "analysis-inconclusive",
-        default_severity: Warning,
+    RuleInfo {
+        rule: Rule::AnalysisInconclusive,
         summary: "the analysis hit a limit before reaching a verdict",
         explanation: "\
 Every analysis runs under a budget of time and size. When a limit is hit the
@@ -308,9 +289,8 @@ Example (a large system that may exceed the default time limit):
     }
 ",
     },
-    Rule {
-        name: "internal-error",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::InternalError,
         summary: "the analysis of a state or a pair failed with a bug in contact-lint",
         explanation: "\
 The analysis of this state (or pair of states) stopped on an internal
@@ -327,9 +307,8 @@ Example (any state can hit it; the message names the state and the cause):
     }
 ",
     },
-    Rule {
-        name: "unknown-rule",
-        default_severity: Warning,
+    RuleInfo {
+        rule: Rule::UnknownRule,
         summary: "an `allow(...)` comment names a rule that does not exist",
         explanation: "\
 `// contact-lint: allow(rule-name, ...)` on the line before a state silences
@@ -344,9 +323,8 @@ Example:
     }
 ",
     },
-    Rule {
-        name: "invalid-config",
-        default_severity: Error,
+    RuleInfo {
+        rule: Rule::InvalidConfig,
         summary: "`contact-lint.toml` has an entry that is not understood",
         explanation: "\
 `contact-lint.toml` (found by walking up from the checked file's directory)
@@ -363,31 +341,35 @@ Example:
     },
 ];
 
-/// The rule with this name.
-pub fn rule(name: &str) -> Option<&'static Rule> {
-    RULES.iter().find(|r| r.name == name)
+/// The catalogue entry of `rule`.
+pub fn info(rule: Rule) -> &'static RuleInfo {
+    RULES
+        .iter()
+        .find(|r| r.rule == rule)
+        .expect("every rule is in the catalogue (see the test)")
 }
 
-/// The default severity of a rule; `Error` for a name not in the catalogue
-/// (a bug in the producing layer should not pass silently).
-pub fn default_severity(name: &str) -> Severity {
-    rule(name).map_or(Severity::Error, |r| r.default_severity)
+/// The rule with this name.
+pub fn rule(name: &str) -> Option<&'static RuleInfo> {
+    Rule::from_name(name).map(info)
 }
 
 /// The rule names, in catalogue order.
 pub fn names() -> impl Iterator<Item = &'static str> {
-    RULES.iter().map(|r| r.name)
+    RULES.iter().map(|r| r.rule.name())
 }
 
 /// The text printed by `contact-lint explain RULE`.
-pub fn explain(rule: &Rule) -> String {
-    let mut summary = rule.summary.to_string();
+pub fn explain(info: &RuleInfo) -> String {
+    let mut summary = info.summary.to_string();
     if let Some(first) = summary.get(..1) {
         summary.replace_range(..1, &first.to_uppercase());
     }
     format!(
         "{} ({} by default)\n\n{summary}.\n\n{}",
-        rule.name, rule.default_severity, rule.explanation
+        info.rule,
+        info.rule.default_severity(),
+        info.explanation
     )
 }
 
@@ -396,23 +378,32 @@ mod tests {
     use super::*;
 
     #[test]
-    fn names_are_unique_and_kebab_case() {
-        let mut seen = std::collections::HashSet::new();
+    fn the_catalogue_has_every_rule_once_in_order() {
+        let listed: Vec<Rule> = RULES.iter().map(|r| r.rule).collect();
+        assert_eq!(listed, Rule::ALL);
+    }
+
+    #[test]
+    fn names_are_kebab_case_and_explained() {
         for r in RULES {
-            assert!(seen.insert(r.name), "duplicate rule {}", r.name);
-            assert!(r.name.chars().all(|c| c.is_ascii_lowercase() || c == '-'));
+            let name = r.rule.name();
+            assert!(name.chars().all(|c| c.is_ascii_lowercase() || c == '-'));
+            assert_eq!(Rule::from_name(name), Some(r.rule));
             assert!(!r.summary.ends_with('.'));
-            assert!(
-                r.explanation.contains("Example"),
-                "{} has no example",
-                r.name
-            );
+            assert!(r.explanation.contains("Example"), "{name} has no example");
         }
     }
 
     #[test]
-    fn unknown_rule_defaults_to_error() {
-        assert_eq!(default_severity("no-such-rule"), Severity::Error);
-        assert_eq!(default_severity("unused-param"), Severity::Warning);
+    fn default_severities() {
+        assert_eq!(
+            Rule::UnusedParam.default_severity(),
+            crate::model::Severity::Warning
+        );
+        assert_eq!(
+            Rule::SyntaxError.default_severity(),
+            crate::model::Severity::Error
+        );
+        assert_eq!(Rule::from_name("no-such-rule"), None);
     }
 }

@@ -2,8 +2,8 @@
 //! on the line before a `state` (other comment-only lines may sit between)
 //! silences those rules for that state's diagnostics.
 
-use super::diagnostic::Diagnostic;
 use super::{config, rules};
+use crate::model::diagnostic::{Diagnostic, Rule};
 use crate::syntax::{ast, ColumnUnit, LineIndex, Span};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -12,7 +12,7 @@ const MARKER: &str = "contact-lint:";
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Suppressions {
     /// State name -> the rules allowed in it.
-    pub allowed: BTreeMap<String, BTreeSet<&'static str>>,
+    pub allowed: BTreeMap<String, BTreeSet<Rule>>,
     /// `unknown-rule` diagnostics for names that are not rules.
     pub problems: Vec<Diagnostic>,
 }
@@ -50,11 +50,11 @@ impl Suppressions {
                 let span = Span::new(comment.span.start + start, comment.span.start + end);
                 match rules::rule(name) {
                     Some(rule) => {
-                        entry.insert(rule.name);
+                        entry.insert(rule.rule);
                     }
                     None => out.problems.push(
                         Diagnostic::new(
-                            "unknown-rule",
+                            Rule::UnknownRule,
                             span,
                             format!("unknown rule `{name}` in allow comment"),
                         )
@@ -75,7 +75,7 @@ impl Suppressions {
                 !d.state
                     .as_ref()
                     .and_then(|s| self.allowed.get(s))
-                    .is_some_and(|rules| rules.contains(d.rule))
+                    .is_some_and(|rules| rules.contains(&d.rule))
             })
             .collect()
     }

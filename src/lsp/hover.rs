@@ -5,7 +5,7 @@ use super::results::Results;
 use super::snapshot::Snapshot;
 use super::symbols::SymbolKind;
 use crate::analysis::{Identifiability, ParamReport, StateReport, TaylorTable};
-use crate::diagnostics::{rules, Diagnostic};
+use crate::diagnostics::{rules, Diagnostic, Rule};
 use crate::syntax::ast::{Item, Member};
 use crate::syntax::Span;
 use std::fmt::Write;
@@ -26,7 +26,7 @@ pub fn hover(
     offset: usize,
 ) -> Option<HoverText> {
     let subject = subject_hover(snap, results, offset);
-    let mut explained: Vec<&str> = Vec::new();
+    let mut explained: Vec<Rule> = Vec::new();
     let mut notes = String::new();
     let mut span = subject.as_ref().map(|h| h.span);
     for d in diagnostics {
@@ -35,13 +35,11 @@ pub fn hover(
         }
         explained.push(d.rule);
         span.get_or_insert(d.span);
-        let Some(rule) = rules::rule(d.rule) else {
-            continue;
-        };
+        let rule = rules::info(d.rule);
         let _ = write!(
             notes,
             "\n\n---\n\n**{}** ({}): {}\n\n{}",
-            rule.name,
+            rule.rule,
             d.severity,
             rule.summary,
             rule.explanation.trim_end()

@@ -3,8 +3,8 @@
 //! undetermined outputs. They also find which symbols a state uses and
 //! which occur under a trig function (the ring of the lowering).
 
-use super::issue::Issue;
 use super::names::{suggest, Def, Globals, Resolved, StateScope, Sym, FUNCTIONS};
+use crate::model::diagnostic::{Diagnostic, Rule};
 use crate::syntax::ast::{self, ExprKind, Member};
 use std::collections::{HashMap, HashSet};
 
@@ -50,7 +50,7 @@ pub(crate) struct Walker<'g, 'a> {
     pub g: &'g Globals<'a>,
     pub scope: Option<&'g StateScope<'a>>,
     pub state: Option<&'a str>,
-    pub issues: &'g mut Vec<Issue>,
+    pub issues: &'g mut Vec<Diagnostic>,
     pub top: &'g mut TopSummaries,
     pub local: HashMap<Def, Summary>,
     stack: Vec<Def>,
@@ -62,7 +62,7 @@ impl<'g, 'a> Walker<'g, 'a> {
         g: &'g Globals<'a>,
         scope: Option<&'g StateScope<'a>>,
         state: Option<&'a str>,
-        issues: &'g mut Vec<Issue>,
+        issues: &'g mut Vec<Diagnostic>,
         top: &'g mut TopSummaries,
     ) -> Self {
         Walker {
@@ -77,7 +77,7 @@ impl<'g, 'a> Walker<'g, 'a> {
         }
     }
 
-    fn report(&mut self, issue: Issue) {
+    fn report(&mut self, issue: Diagnostic) {
         let issue = match self.state {
             Some(s) => issue.in_state(s),
             None => issue,
@@ -94,8 +94,8 @@ impl<'g, 'a> Walker<'g, 'a> {
                 if FUNCTIONS.contains(&func.name.as_str()) {
                     self.walk(arg, true, out);
                 } else {
-                    let mut issue = Issue::new(
-                        "unsupported-expression",
+                    let mut issue = Diagnostic::new(
+                        Rule::UnsupportedExpression,
                         func.span,
                         match self.g.resolve(&func.name, self.scope) {
                             Resolved::Undefined => format!(
@@ -142,8 +142,8 @@ impl<'g, 'a> Walker<'g, 'a> {
             Resolved::State(i) => {
                 let decl = self.g.states[i].name.span;
                 self.report(
-                    Issue::new(
-                        "wrong-role",
+                    Diagnostic::new(
+                        Rule::WrongRole,
                         id.span,
                         format!("`{}` is a state, not a value", id.name),
                     )
@@ -153,8 +153,8 @@ impl<'g, 'a> Walker<'g, 'a> {
             }
             Resolved::Function => {
                 self.report(
-                    Issue::new(
-                        "wrong-role",
+                    Diagnostic::new(
+                        Rule::WrongRole,
                         id.span,
                         format!("`{}` is a function, not a value", id.name),
                     )
@@ -164,8 +164,8 @@ impl<'g, 'a> Walker<'g, 'a> {
             }
             Resolved::Undefined => {
                 let candidates = self.g.value_names(self.scope);
-                let mut issue = Issue::new(
-                    "undefined-name",
+                let mut issue = Diagnostic::new(
+                    Rule::UndefinedName,
                     id.span,
                     format!("undefined name `{}`", id.name),
                 );
@@ -197,8 +197,8 @@ impl<'g, 'a> Walker<'g, 'a> {
         }
         if self.stack.len() >= super::limits::MAX_LET_DEPTH {
             let name = self.g.def_name(def, self.scope);
-            self.report(Issue::new(
-                "unsupported-expression",
+            self.report(Diagnostic::new(
+                Rule::UnsupportedExpression,
                 name.span,
                 format!(
                     "lets nested too deeply (more than {} levels)",
@@ -225,8 +225,8 @@ impl<'g, 'a> Walker<'g, 'a> {
                 ),
             };
             self.report(
-                Issue::new(
-                    "unsupported-expression",
+                Diagnostic::new(
+                    Rule::UnsupportedExpression,
                     c.value.span,
                     format!(
                         "the value of const `{}` is not constant: it uses {what}",
@@ -282,7 +282,7 @@ impl<'g, 'a> Walker<'g, 'a> {
                 if all_lets { "lets" } else { "definitions" }
             )
         };
-        let mut issue = Issue::new("let-cycle", names[0].span, message);
+        let mut issue = Diagnostic::new(Rule::LetCycle, names[0].span, message);
         for (i, n) in names.iter().enumerate() {
             let next = names[(i + 1) % names.len()];
             issue = issue.with_label(n.span, format!("`{}` uses `{}`", n.name, next.name));
@@ -305,7 +305,7 @@ pub(crate) struct StatePlan<'a> {
 
 /// Computes the summaries of all top-level lets and consts, reporting the
 /// problems in them once.
-pub(crate) fn check_top<'a>(g: &Globals<'a>, issues: &mut Vec<Issue>) -> TopSummaries {
+pub(crate) fn check_top<'a>(g: &Globals<'a>, issues: &mut Vec<Diagnostic>) -> TopSummaries {
     let mut top = TopSummaries::default();
     let mut w = Walker::new(g, None, None, issues, &mut top);
     for i in 0..g.consts.len() {
@@ -322,7 +322,7 @@ pub(crate) fn check_state<'a>(
     g: &Globals<'a>,
     top: &mut TopSummaries,
     state: &'a ast::StateDecl,
-    issues: &mut Vec<Issue>,
+    issues: &mut Vec<Diagnostic>,
 ) -> StatePlan<'a> {
     let before = issues.len();
     let scope = super::names::collect_scope(g, state, issues);
@@ -357,8 +357,8 @@ pub(crate) fn check_state<'a>(
     for (i, p) in scope.params.iter().enumerate() {
         if !constraints.used.contains(&Sym::Param(i)) {
             issues.push(
-                Issue::new(
-                    "unused-param",
+                Diagnostic::new(
+                    Rule::UnusedParam,
                     p.span,
                     format!("parameter `{}` is not used in any constraint", p.name),
                 )
@@ -400,10 +400,10 @@ pub(crate) fn output_not_determined(
     g: &Globals<'_>,
     output: usize,
     state: &ast::StateDecl,
-) -> Issue {
+) -> Diagnostic {
     let y = &g.sensors[g.outputs[output]].name;
-    Issue::new(
-        "output-not-determined",
+    Diagnostic::new(
+        Rule::OutputNotDetermined,
         state.name.span,
         format!(
             "output `{y}` is not determined by the constraints of state `{}`",
@@ -415,18 +415,22 @@ pub(crate) fn output_not_determined(
 }
 
 /// The rules whose problems stop a state from being lowered.
-pub(crate) fn is_error(rule: &str) -> bool {
-    !matches!(rule, "unused-param" | "unused-sensor")
+pub(crate) fn is_error(rule: Rule) -> bool {
+    !matches!(rule, Rule::UnusedParam | Rule::UnusedSensor)
 }
 
 /// File-level checks: every sensor used and given a role, and at least one
 /// input and one output.
-pub(crate) fn check_io(g: &Globals<'_>, used_sensors: &HashSet<usize>, issues: &mut Vec<Issue>) {
+pub(crate) fn check_io(
+    g: &Globals<'_>,
+    used_sensors: &HashSet<usize>,
+    issues: &mut Vec<Diagnostic>,
+) {
     let anchor = g.sensor_statements.first().copied().unwrap_or_default();
     if g.input_statements.is_empty() {
         issues.push(
-            Issue::new(
-                "missing-io",
+            Diagnostic::new(
+                Rule::MissingIo,
                 anchor,
                 "no `input` statement: the inputs of the model are not declared",
             )
@@ -435,8 +439,8 @@ pub(crate) fn check_io(g: &Globals<'_>, used_sensors: &HashSet<usize>, issues: &
     }
     if g.output_statements.is_empty() {
         issues.push(
-            Issue::new(
-                "missing-io",
+            Diagnostic::new(
+                Rule::MissingIo,
                 anchor,
                 "no `output` statement: the outputs of the model are not declared",
             )
@@ -449,8 +453,8 @@ pub(crate) fn check_io(g: &Globals<'_>, used_sensors: &HashSet<usize>, issues: &
         }
         if g.input_index(k).is_none() && g.output_index(k).is_none() {
             issues.push(
-                Issue::new(
-                    "missing-io",
+                Diagnostic::new(
+                    Rule::MissingIo,
                     s.span,
                     format!("sensor `{}` is neither an input nor an output", s.name),
                 )
@@ -458,8 +462,8 @@ pub(crate) fn check_io(g: &Globals<'_>, used_sensors: &HashSet<usize>, issues: &
             );
         }
         if !used_sensors.contains(&k) {
-            issues.push(Issue::new(
-                "unused-sensor",
+            issues.push(Diagnostic::new(
+                Rule::UnusedSensor,
                 s.span,
                 format!("sensor `{}` is not used in any constraint", s.name),
             ));

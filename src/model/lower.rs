@@ -8,11 +8,11 @@
 //! of exhausting memory.
 
 use super::checks::{output_not_determined, StatePlan};
-use super::issue::Issue;
 use super::lowered::{Assumption, Equation, EquationKind, Param, StateModel, Var, VarKind};
 use super::names::{Def, Globals, Resolved, StateScope, Sym};
 use super::trig::{self, AngleTerm, MAX_ANGLE_MULTIPLE};
 use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
+use crate::model::diagnostic::{Diagnostic, Rule};
 use crate::syntax::ast::{self, BinOp, ExprKind, Member, Relation};
 use crate::syntax::Span;
 use num_rational::BigRational;
@@ -85,7 +85,7 @@ pub(crate) struct Lowerer<'g, 'a> {
     /// The state's name and span (issues inside it carry its name).
     state: Option<(&'a str, Span)>,
     memo: HashMap<Def, Option<Frac>>,
-    pub issues: Vec<Issue>,
+    pub issues: Vec<Diagnostic>,
     /// Non-constant divisors (primitive), in order of occurrence.
     pub implicit: Vec<(QPoly, Span)>,
     work: usize,
@@ -125,7 +125,7 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         }
     }
 
-    fn report(&mut self, issue: Issue) {
+    fn report(&mut self, issue: Diagnostic) {
         let issue = match self.state {
             Some((name, span)) if span.start <= issue.span.start && issue.span.end <= span.end => {
                 issue.in_state(name)
@@ -136,7 +136,7 @@ impl<'g, 'a> Lowerer<'g, 'a> {
     }
 
     fn unsupported(&mut self, span: Span, message: impl Into<String>) {
-        self.report(Issue::new("unsupported-expression", span, message));
+        self.report(Diagnostic::new(Rule::UnsupportedExpression, span, message));
     }
 
     fn stopped_at(&mut self, span: Span, e: Exceeded) {
@@ -144,8 +144,8 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             .state
             .map_or(String::new(), |(name, _)| format!(" of state `{name}`"));
         self.report(
-            Issue::new(
-                "analysis-inconclusive",
+            Diagnostic::new(
+                Rule::AnalysisInconclusive,
                 span,
                 format!("the expressions{state} were not expanded: {e}; the state is not analysed"),
             )
@@ -157,8 +157,8 @@ impl<'g, 'a> Lowerer<'g, 'a> {
 
     fn too_large(&mut self, span: Span) {
         self.report(
-            Issue::new(
-                "unsupported-expression",
+            Diagnostic::new(
+                Rule::UnsupportedExpression,
                 span,
                 format!(
                     "expression too large after expansion (more than {MAX_TERMS} terms or degree above {MAX_DEGREE})"
@@ -284,8 +284,8 @@ impl<'g, 'a> Lowerer<'g, 'a> {
     fn divide(&mut self, a: &Frac, b: &Frac, divisor: &ast::Expr, span: Span) -> Option<Frac> {
         if b.num.is_zero() {
             let literal = matches!(strip_parens(divisor).kind, ExprKind::Number(_));
-            self.report(Issue::new(
-                "unsupported-expression",
+            self.report(Diagnostic::new(
+                Rule::UnsupportedExpression,
                 divisor.span,
                 if literal {
                     "division by zero"
@@ -460,8 +460,8 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         }
         if q.is_negative() {
             self.report(
-                Issue::new(
-                    "unsupported-expression",
+                Diagnostic::new(
+                    Rule::UnsupportedExpression,
                     rhs.span,
                     format!("the exponent `{q}` is negative"),
                 )
@@ -527,8 +527,8 @@ impl<'g, 'a> Lowerer<'g, 'a> {
     fn angle(&mut self, func: &ast::Ident, arg: &ast::Expr, f: &Frac) -> Option<Vec<AngleTerm>> {
         let not_linear = |me: &mut Self| {
             me.report(
-                Issue::new(
-                    "unsupported-expression",
+                Diagnostic::new(
+                    Rule::UnsupportedExpression,
                     arg.span,
                     format!(
                         "unsupported argument of `{}`: it must be an integer linear combination of parameters and sensors",
@@ -559,8 +559,8 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             if let VarKind::Output(_) = self.ring.vars[v].kind {
                 let name = self.ring.vars[v].name.clone();
                 self.report(
-                    Issue::new(
-                        "unsupported-expression",
+                    Diagnostic::new(
+                        Rule::UnsupportedExpression,
                         arg.span,
                         format!("output `{name}` cannot appear under `{}`", func.name),
                     )
@@ -747,7 +747,7 @@ pub(crate) fn build_ring(g: &Globals<'_>, plan: &StatePlan<'_>) -> Ring {
 
 /// Lowers the consts once at file level (a ring without variables), so
 /// that problems in them are reported once.
-pub(crate) fn check_consts(g: &Globals<'_>, tainted: &[bool], budget: &Budget) -> Vec<Issue> {
+pub(crate) fn check_consts(g: &Globals<'_>, tainted: &[bool], budget: &Budget) -> Vec<Diagnostic> {
     let ring = Ring::default();
     let mut l = Lowerer::new(g, None, &ring, None, budget);
     for (i, &bad) in tainted.iter().enumerate() {
@@ -765,7 +765,7 @@ pub(crate) fn lower_state<'a>(
     plan: &StatePlan<'a>,
     state: &'a ast::StateDecl,
     budget: &Budget,
-) -> (Option<StateModel>, Vec<Issue>) {
+) -> (Option<StateModel>, Vec<Diagnostic>) {
     let ring = build_ring(g, plan);
     let n = ring.nvars();
     let mut l = Lowerer::new(
@@ -865,8 +865,8 @@ pub(crate) fn lower_state<'a>(
             .map(|&s| format!("`{}`", g.sensors[s].name))
             .collect();
         l.issues.push(
-            Issue::new(
-                "output-not-determined",
+            Diagnostic::new(
+                Rule::OutputNotDetermined,
                 state.name.span,
                 format!(
                     "the constraints of state `{}` do not determine the outputs {}: they are dependent in the outputs",
@@ -922,7 +922,7 @@ fn angle_used_algebraically(
     angle_params: &[(usize, Span)],
     equations: &[Equation],
     assumptions: &[Assumption],
-) -> Option<Issue> {
+) -> Option<Diagnostic> {
     angle_params.iter().find_map(|&(v, call)| {
         let plain = equations
             .iter()
@@ -931,8 +931,8 @@ fn angle_used_algebraically(
             .find(|(p, _)| p.uses_var(v))?;
         let name = &ring.vars[v].name;
         Some(
-            Issue::new(
-                "unsupported-expression",
+            Diagnostic::new(
+                Rule::UnsupportedExpression,
                 call,
                 format!(
                     "parameter `{name}` is used both as an angle (under sin/cos) and algebraically; its sine and cosine would be analysed as unknowns independent of `{name}`, which gives wrong verdicts"

@@ -4,14 +4,16 @@
 //! Depends on `syntax` (the tree) and `algebra` (the polynomial type).
 
 pub mod checks;
-pub mod issue;
+pub mod diagnostic;
 pub mod limits;
 pub mod lower;
 pub mod lowered;
 pub mod names;
+pub mod rule;
+pub mod severity;
 pub mod trig;
 
-pub use issue::{Issue, Label};
+pub use diagnostic::{Diagnostic, Label, Rule, Severity};
 pub use lowered::{Assumption, Equation, EquationKind, Model, Param, StateModel, Var, VarKind};
 
 use crate::syntax::ast;
@@ -22,7 +24,7 @@ use crate::syntax::ast;
 #[derive(Clone, Debug, Default)]
 pub struct Checked {
     pub model: Model,
-    pub issues: Vec<Issue>,
+    pub issues: Vec<Diagnostic>,
 }
 
 /// Resolves names, runs the checks and lowers every state that is sound.
@@ -131,7 +133,7 @@ fn check_on_this_thread(file: &ast::File, budget: &crate::algebra::Budget) -> Ch
 
     let mut seen = std::collections::HashSet::new();
     issues.retain(|i| seen.insert((i.rule, i.span, i.message.clone())));
-    issues.sort_by_key(|i| (i.span.start, i.span.end, i.rule));
+    issues.sort_by_key(|i| (i.span.start, i.span.end, i.rule.name()));
     Checked { model, issues }
 }
 

@@ -5,7 +5,7 @@
 //! and may be used before they are declared. Inside a state, parameters and
 //! state-level lets come first; they may not reuse a top-level name.
 
-use super::issue::Issue;
+use crate::model::diagnostic::{Diagnostic, Rule};
 use crate::syntax::ast::{self, Ident, Item, Member, NameListKind};
 use crate::syntax::Span;
 use std::collections::{HashMap, HashSet};
@@ -160,9 +160,9 @@ pub(crate) struct StateScope<'a> {
     pub names: HashMap<&'a str, (LocalKind, usize)>,
 }
 
-fn duplicate(name: &Ident, first: Span, what: &str) -> Issue {
-    Issue::new(
-        "duplicate-name",
+fn duplicate(name: &Ident, first: Span, what: &str) -> Diagnostic {
+    Diagnostic::new(
+        Rule::DuplicateName,
         name.span,
         format!("`{}` is already declared as {what}", name.name),
     )
@@ -171,7 +171,10 @@ fn duplicate(name: &Ident, first: Span, what: &str) -> Issue {
 
 /// Collects the top-level declarations, reporting duplicates and misused
 /// `input`/`output` names.
-pub(crate) fn collect_globals<'a>(file: &'a ast::File, issues: &mut Vec<Issue>) -> Globals<'a> {
+pub(crate) fn collect_globals<'a>(
+    file: &'a ast::File,
+    issues: &mut Vec<Diagnostic>,
+) -> Globals<'a> {
     let mut g = Globals::default();
     let mut declare = |g: &mut Globals<'a>, id: &'a Ident, kind: TopKind, index: usize| {
         if let Some(first) = g.names.get(id.name.as_str()) {
@@ -226,7 +229,7 @@ pub(crate) fn collect_globals<'a>(file: &'a ast::File, issues: &mut Vec<Issue>) 
 }
 
 /// Resolves the `input` and `output` lists to sensors.
-fn collect_io<'a>(file: &'a ast::File, g: &mut Globals<'a>, issues: &mut Vec<Issue>) {
+fn collect_io<'a>(file: &'a ast::File, g: &mut Globals<'a>, issues: &mut Vec<Diagnostic>) {
     // Where each sensor was first listed, and as what.
     let mut listed: HashMap<usize, (NameListKind, Span)> = HashMap::new();
     for item in &file.items {
@@ -241,8 +244,8 @@ fn collect_io<'a>(file: &'a ast::File, g: &mut Globals<'a>, issues: &mut Vec<Iss
                 Some(r) if r.kind == TopKind::Sensor => r.index,
                 Some(r) => {
                     issues.push(
-                        Issue::new(
-                            "wrong-role",
+                        Diagnostic::new(
+                            Rule::WrongRole,
                             id.span,
                             format!(
                                 "`{}` is {}, not a sensor: only sensors can be {role}s",
@@ -255,8 +258,8 @@ fn collect_io<'a>(file: &'a ast::File, g: &mut Globals<'a>, issues: &mut Vec<Iss
                     continue;
                 }
                 None => {
-                    let mut issue = Issue::new(
-                        "undefined-name",
+                    let mut issue = Diagnostic::new(
+                        Rule::UndefinedName,
                         id.span,
                         format!("undefined name `{}`", id.name),
                     );
@@ -272,8 +275,8 @@ fn collect_io<'a>(file: &'a ast::File, g: &mut Globals<'a>, issues: &mut Vec<Iss
             match listed.get(&sensor) {
                 Some(&(kind, first)) if kind == list.kind => {
                     issues.push(
-                        Issue::new(
-                            "duplicate-name",
+                        Diagnostic::new(
+                            Rule::DuplicateName,
                             id.span,
                             format!("`{}` is already listed as an {role}", id.name),
                         )
@@ -282,8 +285,8 @@ fn collect_io<'a>(file: &'a ast::File, g: &mut Globals<'a>, issues: &mut Vec<Iss
                 }
                 Some(&(kind, first)) => {
                     issues.push(
-                        Issue::new(
-                            "wrong-role",
+                        Diagnostic::new(
+                            Rule::WrongRole,
                             id.span,
                             format!("`{}` is both an input and an output", id.name),
                         )
@@ -307,7 +310,7 @@ fn collect_io<'a>(file: &'a ast::File, g: &mut Globals<'a>, issues: &mut Vec<Iss
 pub(crate) fn collect_scope<'a>(
     g: &Globals<'a>,
     state: &'a ast::StateDecl,
-    issues: &mut Vec<Issue>,
+    issues: &mut Vec<Diagnostic>,
 ) -> StateScope<'a> {
     let mut scope = StateScope::default();
     for member in &state.members {

@@ -29,7 +29,7 @@ pub fn handle(view: &View, uri: &Uri, range: Range) -> CodeActionResponse {
             ));
         }
         if let Some(state) = &d.state {
-            if let Some(edit) = actions::allow_rule(&view.snap, state, d.rule) {
+            if let Some(edit) = actions::allow_rule(&view.snap, state, d.rule.name()) {
                 out.push(convert::quick_fix(
                     uri,
                     format!("Allow `{}` in state `{state}`", d.rule),

@@ -1,14 +1,10 @@
-//! The one diagnostic type. Plain data: the terminal renderers and the LSP
-//! conversion (in `lsp/`) read it; nothing here knows either.
+//! The one diagnostic type, from the model's checks up. Plain data: the
+//! terminal renderers and the LSP conversion (in `lsp/`) read it; nothing
+//! here knows either.
 
-pub use super::severity::Severity;
+pub use super::rule::Rule;
+pub use crate::model::severity::Severity;
 use crate::syntax::Span;
-
-impl std::fmt::Display for Severity {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
 
 /// A secondary place that explains the problem.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -34,8 +30,7 @@ pub struct Fix {
 
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Diagnostic {
-    /// The rule's stable name (see `rules::RULES`).
-    pub rule: &'static str,
+    pub rule: Rule,
     pub severity: Severity,
     pub message: String,
     /// Byte span into the file's text.
@@ -49,11 +44,10 @@ pub struct Diagnostic {
 
 impl Diagnostic {
     /// A diagnostic at the rule's default severity.
-    pub fn new(rule: &'static str, span: Span, message: impl Into<String>) -> Self {
-        let severity = super::rules::default_severity(rule);
+    pub fn new(rule: Rule, span: Span, message: impl Into<String>) -> Self {
         Diagnostic {
             rule,
-            severity,
+            severity: rule.default_severity(),
             message: message.into(),
             span,
             labels: Vec::new(),

@@ -1,4 +1,4 @@
-//! How serious a diagnostic is: a leaf, so that the rules' table and the
+//! How serious a diagnostic is: a leaf, so that the rules and the
 //! diagnostic type both use it.
 
 /// How serious a diagnostic is. Ordered from least to most severe.
@@ -30,5 +30,11 @@ impl Severity {
             "error" => Some(Severity::Error),
             _ => None,
         }
+    }
+}
+
+impl std::fmt::Display for Severity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
     }
 }
