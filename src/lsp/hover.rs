@@ -263,7 +263,7 @@ fn taylor_hover(name: &str, kind: SymbolKind, only: Option<&str>, results: &Resu
     }
     for r in states {
         let _ = write!(s, "\n\n*state `{}`*", r.name);
-        taylor_table(
+        write_taylor_table(
             &mut s,
             &r.taylor,
             (kind == SymbolKind::Output).then_some(name),
@@ -284,7 +284,7 @@ fn coefficient_label(index: &[u32]) -> String {
     }
 }
 
-fn taylor_table(s: &mut String, t: &TaylorTable, output: Option<&str>) {
+fn write_taylor_table(s: &mut String, t: &TaylorTable, output: Option<&str>) {
     let _ = write!(
         s,
         "\n\ninputs ({}), minimum order m = {} (eq. 14), order used {}",

@@ -54,35 +54,13 @@ pub fn pairs(model: &Model, options: &Options, cache: &Cache) -> Vec<PairReport>
 /// The Taylor coefficient table of state `i` through the minimum order of
 /// eq. (14), for hovers when the analysis report carries none. `None` when
 /// the state has no input-output form or the budget ran out.
-pub fn taylor_table(model: &Model, i: usize, budget: &Budget) -> Option<analysis::TaylorTable> {
+pub fn table_at_min_order(
+    model: &Model,
+    i: usize,
+    budget: &Budget,
+) -> Option<analysis::TaylorTable> {
     use crate::analysis::{form::io_form, form::taylor};
     let state = model.states.get(i)?;
     let form = io_form::input_output_form_within(model, state, budget).ok()?;
-    let beta = state
-        .equations
-        .iter()
-        .filter(|e| e.kind == crate::model::EquationKind::Param)
-        .count();
-    let m = taylor::min_order(
-        model.outputs.len(),
-        model.inputs.len(),
-        state.params.len(),
-        beta,
-    );
-    let coefficients = taylor::taylor_coefficients_within(model, state, &form, m, budget).ok()?;
-    Some(analysis::TaylorTable {
-        inputs: model.inputs.clone(),
-        outputs: model.outputs.clone(),
-        min_order: m,
-        order_used: m,
-        coefficients: coefficients
-            .into_iter()
-            .map(|c| analysis::TaylorCoefficient {
-                output: model.outputs.get(c.output).cloned().unwrap_or_default(),
-                index: c.index,
-                value: c.text,
-                decisive: false,
-            })
-            .collect(),
-    })
+    taylor::taylor_table(model, state, &form, None, budget).ok()
 }

@@ -229,12 +229,24 @@ fn coefficients(
 }
 
 /// The number of parameter-only equations of a state (the paper's β).
-pub fn param_equation_count(state: &StateModel) -> usize {
+fn param_equation_count(state: &StateModel) -> usize {
     state
         .equations
         .iter()
         .filter(|e| e.kind == EquationKind::Param)
         .count()
+}
+
+/// The minimum order of a state (eq. 14): its parameters (an angle is one,
+/// however many of cos and sin it uses) less its parameter constraints.
+/// The one recipe every stage uses.
+pub fn state_min_order(model: &Model, state: &StateModel) -> u32 {
+    min_order(
+        model.outputs.len(),
+        model.inputs.len(),
+        state.params.len(),
+        param_equation_count(state),
+    )
 }
 
 /// The report's Taylor table of a state: [`min_order`] and the
@@ -247,12 +259,7 @@ pub fn taylor_table(
     order: Option<u32>,
     budget: &Budget,
 ) -> Result<TaylorTable, Exceeded> {
-    let m0 = min_order(
-        model.outputs.len(),
-        model.inputs.len(),
-        state.params.len(),
-        param_equation_count(state),
-    );
+    let m0 = state_min_order(model, state);
     let order = order.unwrap_or(m0);
     let coefficients = taylor_coefficients_within(model, state, form, order, budget)?
         .into_iter()

@@ -8,7 +8,6 @@ use crate::analysis::report::Identifiability;
 use crate::analysis::system::generic::Rng;
 use crate::analysis::system::solved::{Decision, Solved};
 use crate::analysis::system::variables::describe_point;
-use crate::analysis::system::variables::unknown_vars;
 use crate::analysis::verdict::undecided::{consistency_without_point, unsettled_to_inconclusive};
 use crate::analysis::verify::classes::classify;
 use crate::analysis::verify::genericity::Outcome;
@@ -27,7 +26,7 @@ pub(crate) fn decide_implicit(
     options: &Options,
     budget: &Budget,
 ) -> Result<Decision, Exceeded> {
-    use crate::analysis::form::taylor::min_order;
+    use crate::analysis::form::taylor::state_min_order;
     use crate::analysis::system::{implicit::implicit_system, surface::surface_point};
     let np = state.params.len();
     let mut rng = Rng::for_task(options.seed, &format!("implicit|{}", state.name));
@@ -40,9 +39,7 @@ pub(crate) fn decide_implicit(
         }
         return Ok(d);
     };
-    let k = unknown_vars(state).len();
-    let beta = crate::analysis::system::generic::param_equations(state).len();
-    let m0 = min_order(model.outputs.len(), model.inputs.len(), k, beta);
+    let m0 = state_min_order(model, state);
     const EXTRA_ORDERS: u32 = 4;
     // A positive-dimensional set must persist over three orders, a finite
     // count over two, before it is taken as the answer.

@@ -49,10 +49,7 @@ pub(crate) fn reproduces_jets(
         )));
         return Ok(None);
     };
-    let k = crate::analysis::system::variables::unknown_vars(general).len();
-    let beta = crate::analysis::system::generic::param_equations(general).len();
-    let m0 =
-        crate::analysis::form::taylor::min_order(model.outputs.len(), model.inputs.len(), k, beta);
+    let m0 = crate::analysis::form::taylor::state_min_order(model, general);
     let known = param_side_values(special, &point);
     // Lower orders are cheap and may already prove a mismatch; the answer
     // "reproduces" comes from the top order (its equations include all

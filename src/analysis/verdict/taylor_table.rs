@@ -7,7 +7,7 @@
 use crate::algebra::ratfunc::RatFunc;
 use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::analysis::form::io_form::IoForm;
-use crate::analysis::form::taylor::{min_order, taylor_coefficients_within, Coefficient};
+use crate::analysis::form::taylor::{state_min_order, taylor_coefficients_within, Coefficient};
 use crate::analysis::note::Note;
 use crate::analysis::report::{TaylorCoefficient, TaylorTable};
 use crate::analysis::system::generic::is_param_side;
@@ -162,13 +162,7 @@ pub fn taylor_table(
         return Ok((table, notes));
     };
     let sys = &solved.system;
-    let beta = crate::analysis::system::generic::param_equations(state).len();
-    let m0 = min_order(
-        model.outputs.len(),
-        model.inputs.len(),
-        sys.nunknowns(),
-        beta,
-    );
+    let m0 = state_min_order(model, state);
     table.min_order = m0;
     let Some(q) = &decision.q else {
         return Ok((table, notes));

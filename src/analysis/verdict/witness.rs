@@ -8,14 +8,14 @@ use crate::algebra::real_roots::count_real_roots;
 use crate::algebra::univariate::UPoly;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::form::io_form::{input_output_form_within, IoFormError};
-use crate::analysis::form::taylor::{min_order, taylor_values_within, Coefficient};
+use crate::analysis::form::taylor::{state_min_order, taylor_values_within, Coefficient};
 use crate::analysis::system::generic::{param_point, Rng};
 use crate::analysis::system::identity::{identity_system, IdentitySystem, Side};
 use crate::analysis::system::solved::Solved;
 use crate::analysis::system::variables::InputKey;
 use crate::analysis::verdict::taylor_table::{at_point, coefficient_name, coefficient_system};
 use crate::analysis::Options;
-use crate::model::{Model, StateModel, VarKind};
+use crate::model::{Model, StateModel};
 use num_traits::Zero;
 use std::collections::HashMap;
 
@@ -219,16 +219,7 @@ fn one_way(
 /// The highest order the search for a witness goes to: one past the larger
 /// of the two states' minimum orders (eq. 14, counting their parameters).
 fn search_top(model: &Model, fixed: &StateModel, unknown: &StateModel) -> u32 {
-    let order = |s: &StateModel| {
-        let params = s
-            .vars
-            .iter()
-            .filter(|v| matches!(v.kind, VarKind::Param(_)))
-            .count();
-        let beta = crate::analysis::system::generic::param_equations(s).len();
-        min_order(model.outputs.len(), model.inputs.len(), params, beta)
-    };
-    order(fixed).max(order(unknown)) + 1
+    state_min_order(model, fixed).max(state_min_order(model, unknown)) + 1
 }
 
 /// Whether one coefficient equation (with H and the unknown state's

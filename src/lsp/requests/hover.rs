@@ -46,7 +46,7 @@ async fn with_taylor_tables(
             .filter(|x| x.taylor.coefficients.is_empty())
         {
             let i = model.states.iter().position(|st| st.name == report.name)?;
-            if let Some(t) = run::taylor_table(model, i, &budget) {
+            if let Some(t) = run::table_at_min_order(model, i, &budget) {
                 report.taylor = t;
             }
         }
