@@ -31,7 +31,12 @@ pub enum Command {
     /// computer algebra system.
     Export(ExportArgs),
     /// Run the language server on stdin/stdout.
-    Lsp,
+    Lsp {
+        /// Accepted and ignored: stdio is the only transport, but LSP client
+        /// libraries (vscode-languageclient) append this flag.
+        #[arg(long)]
+        stdio: bool,
+    },
 }
 
 #[derive(Debug, Args)]

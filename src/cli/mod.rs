@@ -33,7 +33,7 @@ pub fn run(args: Vec<std::ffi::OsString>) -> i32 {
         Command::Analyze(a) => analyze::run(&a),
         Command::Explain { rule } => explain(&rule),
         Command::Export(a) => export(&a),
-        Command::Lsp => crate::lsp::serve_stdio(),
+        Command::Lsp { .. } => crate::lsp::serve_stdio(),
     }
 }
 
