@@ -1,11 +1,13 @@
 -- contact-lint for Neovim (0.7 or later): `*.contact` files get the
 -- `contact` filetype, and every such buffer is attached to one
--- `contact-lint lsp` server per root directory.
+-- `contact-lint lsp` server per root directory. On Neovim 0.11+ this goes
+-- through `vim.lsp.config`/`vim.lsp.enable`; before, `vim.lsp.start_client`.
 --
 -- Use: copy this file to ~/.config/nvim/lua/contact-lint.lua and add
 -- `require('contact-lint')` to init.lua, or `:luafile` it. Set
 -- `vim.g.contact_lint_cmd = {'/path/to/contact-lint', 'lsp'}` first if the
--- binary is not on PATH.
+-- binary is not on PATH. Colours come from syntax/contact.vim (add this
+-- folder to 'runtimepath') or from nvim-treesitter with queries/contact/.
 
 local M = {}
 local clients = {} -- root directory -> client id
@@ -45,6 +47,16 @@ function M.attach(buf)
 end
 
 local group = vim.api.nvim_create_augroup('contact-lint', { clear = true })
+-- The current API (0.11+): Neovim finds the root and attaches by itself.
+local modern = vim.lsp.config ~= nil and vim.lsp.enable ~= nil
+if modern then
+  vim.lsp.config('contact-lint', {
+    cmd = vim.g.contact_lint_cmd or { 'contact-lint', 'lsp' },
+    filetypes = { 'contact' },
+    root_markers = { 'contact-lint.toml', '.git' },
+  })
+  vim.lsp.enable('contact-lint')
+end
 vim.api.nvim_create_autocmd({ 'BufRead', 'BufNewFile' }, {
   group = group,
   pattern = '*.contact',
@@ -59,7 +71,9 @@ vim.api.nvim_create_autocmd('FileType', {
   group = group,
   pattern = 'contact',
   callback = function(args)
-    M.attach(args.buf)
+    if not modern then
+      M.attach(args.buf)
+    end
   end,
 })
 

@@ -1,0 +1,2 @@
+" *.contact files are contact-lint models.
+autocmd BufRead,BufNewFile *.contact setfiletype contact

@@ -1,0 +1,3 @@
+; A state's body folds; so does a constraint written over several lines.
+(state_body) @fold
+(constraint) @fold
