@@ -346,41 +346,83 @@ fn a_query_naming_an_unknown_node_fails_to_compile() {
     assert!(Query::new(&language(), "(call nope: (identifier)) @x").is_err());
 }
 
-/// The highlight query colours what it should on the paper's model: each
-/// keyword, number and comment, with the standard capture names.
-#[test]
-fn highlights_capture_keywords_numbers_comments_and_declarations() {
+/// Each node's winning capture under `query`: captures of a node come in
+/// pattern order and the last one wins (tree-sitter-highlight 0.25, Neovim,
+/// Helix 25.07+). `tree-sitter test` checks the grammar's own file with the
+/// real highlighter (test/highlight/).
+fn winning_captures(
+    query_text: &str,
+    text: &str,
+) -> std::collections::BTreeMap<(usize, usize), String> {
+    use tree_sitter::StreamingIterator;
     let lang = language();
-    let example = std::fs::read_to_string(root().join("examples/peg_in_hole.contact")).unwrap();
     let mut parser = Parser::new();
     parser.set_language(&lang).unwrap();
-    let tree = parser.parse(&example, None).unwrap();
-    let query = Query::new(&lang, tree_sitter_contact::HIGHLIGHTS_QUERY).unwrap();
+    let tree = parser.parse(text, None).unwrap();
+    let query = Query::new(&lang, query_text).unwrap();
     let mut cursor = tree_sitter::QueryCursor::new();
-    // First capture of each node wins (tree-sitter-highlight's rule).
     let mut seen = std::collections::BTreeMap::new();
-    let mut captures = cursor.captures(&query, tree.root_node(), example.as_bytes());
-    use tree_sitter::StreamingIterator;
+    let mut captures = cursor.captures(&query, tree.root_node(), text.as_bytes());
     while let Some((m, i)) = captures.next() {
         let c = m.captures[*i];
-        seen.entry((c.node.start_byte(), c.node.end_byte()))
-            .or_insert_with(|| query.capture_names()[c.index as usize].to_string());
+        let name = &query.capture_names()[c.index as usize];
+        // Neovim's `@spell` marks text to spell-check; it is no colour.
+        if *name == "spell" {
+            continue;
+        }
+        seen.insert(
+            (c.node.start_byte(), c.node.end_byte()),
+            query.capture_names()[c.index as usize].to_string(),
+        );
     }
-    let at = |needle: &str| {
-        let start = example.find(needle).unwrap();
-        seen.iter()
-            .find(|((s, _), _)| *s == start)
-            .map(|(_, name)| name.as_str())
-            .unwrap_or("none")
-            .to_string()
-    };
-    assert_eq!(at("sensor"), "keyword");
-    assert_eq!(at("constraint"), "keyword");
-    assert_eq!(at("// Planar"), "comment");
-    assert_eq!(at("\"a vertex"), "string");
-    assert_eq!(at("vertex_on_edge"), "type");
-    assert_eq!(at("cos("), "function.builtin");
-    assert_eq!(at("p1, p2 "), "variable.parameter");
-    let two = example.find("p1^2").unwrap() + 3;
-    assert_eq!(seen[&(two, two + 1)], "number");
+    seen
+}
+
+/// The highlight queries (the grammar's, Helix's and nvim-treesitter's)
+/// colour the paper's model as they should: keywords, numbers, comments,
+/// strings, declarations and the built-in functions, each with the capture
+/// names of its host.
+#[test]
+fn highlights_capture_keywords_numbers_comments_and_declarations() {
+    let example = std::fs::read_to_string(root().join("examples/peg_in_hole.contact")).unwrap();
+    let read = |p: &str| std::fs::read_to_string(root().join(p)).unwrap();
+    for (file, query, number, keyword) in [
+        (
+            "grammar",
+            tree_sitter_contact::HIGHLIGHTS_QUERY.to_string(),
+            "number",
+            "keyword",
+        ),
+        (
+            "helix",
+            read("editors/helix/runtime/queries/contact/highlights.scm"),
+            "constant.numeric",
+            "keyword.storage.type",
+        ),
+        (
+            "neovim",
+            read("editors/neovim/queries/contact/highlights.scm"),
+            "number",
+            "keyword",
+        ),
+    ] {
+        let seen = winning_captures(&query, &example);
+        let at = |needle: &str| {
+            let start = example.find(needle).unwrap();
+            seen.iter()
+                .find(|((s, _), _)| *s == start)
+                .map_or("none", |(_, name)| name.as_str())
+                .to_string()
+        };
+        assert_eq!(at("sensor"), keyword, "{file}");
+        assert!(at("constraint").starts_with("keyword"), "{file}");
+        assert_eq!(at("// Planar"), "comment", "{file}");
+        assert_eq!(at("\"a vertex"), "string", "{file}");
+        assert_eq!(at("vertex_on_edge"), "type", "{file}");
+        assert_eq!(at("cos("), "function.builtin", "{file}");
+        assert_eq!(at("p1, p2 "), "variable.parameter", "{file}");
+        assert_eq!(at("rx, ry"), "variable", "{file}");
+        let two = example.find("p1^2").unwrap() + 3;
+        assert_eq!(seen[&(two, two + 1)], number, "{file}");
+    }
 }

@@ -1,9 +1,21 @@
-; Highlights for tree-sitter's own highlighter: the first pattern that
-; matches a node wins, so specific patterns come before the catch-all.
+; Highlights with tree-sitter's standard capture names. When several
+; patterns match one node, the LAST one wins (tree-sitter-highlight 0.25,
+; Neovim, Helix 25.07+), so the catch-all comes first.
 
-(comment) @comment
-(string) @string
-[(number) (zero)] @number
+(identifier) @variable
+
+(state_declaration name: (identifier) @type)
+(const_declaration name: (identifier) @constant)
+(param_declaration name: (identifier) @variable.parameter)
+
+(call function: (identifier) @function)
+; The only functions of the language.
+((call function: (identifier) @function.builtin)
+  (#match? @function.builtin "^(sin|cos|tan)$"))
+
+[ "+" "-" "*" "/" "^" "=" "!=" ">" "<" ] @operator
+[ "(" ")" "{" "}" ] @punctuation.bracket
+"," @punctuation.delimiter
 
 [
   "sensor"
@@ -17,21 +29,6 @@
   "assume"
 ] @keyword
 
-[ "+" "-" "*" "/" "^" "=" "!=" ">" "<" ] @operator
-[ "(" ")" "{" "}" ] @punctuation.bracket
-"," @punctuation.delimiter
-
-; The only functions of the language.
-((call function: (identifier) @function.builtin)
-  (#match? @function.builtin "^(sin|cos|tan)$"))
-(call function: (identifier) @function)
-
-(state_declaration name: (identifier) @type)
-(const_declaration name: (identifier) @constant)
-(param_declaration name: (identifier) @variable.parameter)
-(sensor_declaration name: (identifier) @variable)
-(input_declaration name: (identifier) @variable)
-(output_declaration name: (identifier) @variable)
-(let_declaration name: (identifier) @variable)
-
-(identifier) @variable
+[(number) (zero)] @number
+(string) @string
+(comment) @comment

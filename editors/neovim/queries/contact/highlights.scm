@@ -1,4 +1,4 @@
-; nvim-treesitter highlights: there the LAST matching pattern wins, so the
+; nvim-treesitter highlights: the LAST matching pattern wins, so the
 ; catch-all comes first. Same patterns as
 ; grammar/tree-sitter-contact/queries/highlights.scm.
 

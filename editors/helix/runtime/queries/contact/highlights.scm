@@ -1,10 +1,20 @@
-; Helix highlights (its capture names; the first pattern that matches a
-; node wins, so the catch-all comes last). Same patterns as
-; grammar/tree-sitter-contact/queries/highlights.scm.
+; Helix highlights (its capture names). Helix 25.07+ lets the LAST matching
+; pattern win, as tree-sitter-highlight does, so the catch-all comes first.
+; Same patterns as grammar/tree-sitter-contact/queries/highlights.scm.
 
-(comment) @comment
-(string) @string
-[(number) (zero)] @constant.numeric
+(identifier) @variable
+
+(state_declaration name: (identifier) @type)
+(const_declaration name: (identifier) @constant)
+(param_declaration name: (identifier) @variable.parameter)
+
+(call function: (identifier) @function)
+((call function: (identifier) @function.builtin)
+  (#match? @function.builtin "^(sin|cos|tan)$"))
+
+[ "+" "-" "*" "/" "^" "=" "!=" ">" "<" ] @operator
+[ "(" ")" "{" "}" ] @punctuation.bracket
+"," @punctuation.delimiter
 
 [
   "sensor"
@@ -24,16 +34,6 @@
   "assume"
 ] @keyword
 
-[ "+" "-" "*" "/" "^" "=" "!=" ">" "<" ] @operator
-[ "(" ")" "{" "}" ] @punctuation.bracket
-"," @punctuation.delimiter
-
-((call function: (identifier) @function.builtin)
-  (#match? @function.builtin "^(sin|cos|tan)$"))
-(call function: (identifier) @function)
-
-(state_declaration name: (identifier) @type)
-(const_declaration name: (identifier) @constant)
-(param_declaration name: (identifier) @variable.parameter)
-
-(identifier) @variable
+[(number) (zero)] @constant.numeric
+(string) @string
+(comment) @comment
