@@ -348,7 +348,7 @@ fn a_query_naming_an_unknown_node_fails_to_compile() {
 
 /// Each node's winning capture under `query`: captures of a node come in
 /// pattern order and the last one wins (tree-sitter-highlight 0.25, Neovim,
-/// Helix 25.07+). `tree-sitter test` checks the grammar's own file with the
+/// Helix 24.03+). `tree-sitter test` checks the grammar's own file with the
 /// real highlighter (test/highlight/).
 fn winning_captures(
     query_text: &str,

@@ -113,3 +113,27 @@ test('the manifest contributes the grammar and matches the client library', () =
   assert.deepStrictEqual(settings['contact-lint.trace.server'].enum, ['off', 'messages', 'verbose']);
   assert.ok(manifest.contributes.commands.some((c) => c.command === 'contact-lint.restartServer'));
 });
+
+// `.ci/run` packages the extension before the tests: the .vsix holds the
+// bundle, the grammar and the manifest, and no node_modules.
+test('the packaged .vsix is small and holds what the manifest names', (t) => {
+  const vsix = path.join(__dirname, '..', 'contact-lint.vsix');
+  if (!fs.existsSync(vsix)) {
+    t.skip('no contact-lint.vsix (npx vsce package --out contact-lint.vsix)');
+    return;
+  }
+  const bytes = fs.readFileSync(vsix);
+  assert.ok(bytes.length < 200 * 1024, `${bytes.length} bytes`);
+  // Zip entries keep their names in clear in the central directory.
+  const names = bytes.toString('latin1');
+  for (const entry of [
+    'extension/package.json',
+    'extension/dist/extension.js',
+    'extension/syntaxes/contact.tmLanguage.json',
+    'extension/language-configuration.json',
+    'extension/LICENSE.txt',
+  ]) {
+    assert.ok(names.includes(entry), `missing ${entry}`);
+  }
+  assert.ok(!names.includes('node_modules/'), 'node_modules packaged');
+});

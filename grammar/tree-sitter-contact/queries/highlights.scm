@@ -1,6 +1,6 @@
 ; Highlights with tree-sitter's standard capture names. When several
 ; patterns match one node, the LAST one wins (tree-sitter-highlight 0.25,
-; Neovim, Helix 25.07+), so the catch-all comes first.
+; Neovim, Helix 24.03+), so the catch-all comes first.
 
 (identifier) @variable
 

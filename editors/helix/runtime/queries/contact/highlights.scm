@@ -1,4 +1,4 @@
-; Helix highlights (its capture names). Helix 25.07+ lets the LAST matching
+; Helix highlights (its capture names). Helix (24.03+) lets the LAST matching
 ; pattern win, as tree-sitter-highlight does, so the catch-all comes first.
 ; Same patterns as grammar/tree-sitter-contact/queries/highlights.scm.
 
