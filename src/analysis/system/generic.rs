@@ -14,50 +14,10 @@
 use crate::algebra::{Monomial, QPoly};
 use crate::model::{StateModel, VarKind};
 use crate::syntax::ast::Relation;
-use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
 
 use crate::algebra::Q;
-
-/// A deterministic generator (SplitMix64): the same seed gives the same
-/// points on every platform.
-#[derive(Clone, Debug)]
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-    /// A generator for one named task, derived from the run's seed.
-    pub fn for_task(seed: u64, task: &str) -> Self {
-        // FNV-1a of the task name, mixed into the seed.
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        for b in task.bytes() {
-            h ^= b as u64;
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-        Rng(seed ^ h)
-    }
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    pub fn below(&mut self, n: u64) -> u64 {
-        self.next_u64() % n
-    }
-    /// A non-zero rational a/b with |a| <= 97, 1 <= b <= 13: small, so the
-    /// exact computations stay small, but drawn from about 1,600 values,
-    /// so that two coordinates coincide by chance rarely.
-    pub fn rational(&mut self) -> Q {
-        let a = self.below(194) as i64 - 97;
-        let a = if a >= 0 { a + 1 } else { a };
-        let b = self.below(13) as i64 + 1;
-        Q::new(BigInt::from(a), BigInt::from(b))
-    }
-}
+pub use crate::analysis::system::rng::Rng;
 
 /// Whether a variable of the state's ring is on the parameter side (a
 /// parameter or a trig function of one) or on the input side.
@@ -314,9 +274,8 @@ fn attempt(
                 den: a,
             }
         } else {
-            // No linear variable: a quadric, solved numerically.
-            let e = eqs.iter().find(|e| e.total_degree() == 2)?.clone();
-            let pts = quadric_point(&e, rng)?;
+            // No linear variable (see `nonlinear_point`).
+            let pts = nonlinear_point(&eqs, rng)?;
             let mut first = None;
             for (v, val) in pts {
                 let s = Step {
@@ -395,6 +354,19 @@ fn rational_sqrt(x: &Q) -> Option<Q> {
     } else {
         None
     }
+}
+
+/// Values for the variables of one equation none of them enters linearly:
+/// a quadric's from a rational point of it, else a variable of degree 2
+/// whose discriminant is made a square (see `square_root_point`).
+fn nonlinear_point(eqs: &[QPoly], rng: &mut Rng) -> Option<Vec<(usize, Q)>> {
+    eqs.iter()
+        .find(|e| e.total_degree() == 2)
+        .and_then(|e| quadric_point(e, rng))
+        .or_else(|| {
+            eqs.iter()
+                .find_map(|e| crate::analysis::system::square_root_point::square_root_point(e, rng))
+        })
 }
 
 /// A random rational point of the quadric `e = 0` (all its variables

@@ -11,6 +11,8 @@ pub mod implied;
 pub mod jets;
 pub mod maps;
 pub mod proportional;
+pub mod rng;
 pub mod solved;
+pub mod square_root_point;
 pub mod surface;
 pub mod variables;
