@@ -6,7 +6,7 @@
 //! from any reduced Gröbner basis (grevlex) and uses only linear algebra
 //! over Q, so every count is exact.
 
-use crate::algebra::real_roots::real_roots;
+use crate::algebra::real_roots::{real_roots, RealRoot};
 use crate::algebra::univariate::UPoly;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use num_traits::{One, Signed, Zero};
@@ -21,40 +21,10 @@ pub fn dimension(gb: &[QPoly], order: &MonomialOrder, nvars: usize) -> Option<us
     usize::try_from(d).ok()
 }
 
-/// A largest independent set of variables modulo the leading monomials.
-pub fn max_independent(leads: &[Vec<usize>], nvars: usize) -> Vec<usize> {
-    fn rec(
-        v: usize,
-        nvars: usize,
-        chosen: &mut Vec<bool>,
-        count: usize,
-        best: &mut Vec<usize>,
-        leads: &[Vec<usize>],
-    ) {
-        if count + (nvars - v) <= best.len() {
-            return;
-        }
-        if v == nvars {
-            *best = (0..nvars).filter(|&i| chosen[i]).collect();
-            return;
-        }
-        chosen[v] = true;
-        let ok = leads.iter().all(|s| !s.iter().all(|&i| chosen[i]));
-        if ok {
-            rec(v + 1, nvars, chosen, count + 1, best, leads);
-        }
-        chosen[v] = false;
-        rec(v + 1, nvars, chosen, count, best, leads);
-    }
-    let mut best = Vec::new();
-    let mut chosen = vec![false; nvars];
-    rec(0, nvars, &mut chosen, 0, &mut best, leads);
-    best
-}
-
-/// The quotient algebra Q[x]/I of a zero-dimensional ideal, with what
-/// Hermite's forms need: the products and traces of its basis.
-pub struct Quotient {
+/// The quotient algebra Q[x]/I of a zero-dimensional ideal (`algebra::
+/// quotient::Quotient`) with what Hermite's forms need: the products and
+/// traces of its basis.
+pub struct TracedQuotient {
     algebra: crate::algebra::quotient::Quotient,
     nvars: usize,
     /// Coordinates of NF(b_i * b_j), row-major (i, j).
@@ -63,7 +33,7 @@ pub struct Quotient {
     traces: Vec<Q>,
 }
 
-impl Quotient {
+impl TracedQuotient {
     /// `None` unless the ideal (reduced basis `gb` for `order`) is
     /// zero-dimensional and not the unit ideal.
     pub fn new(
@@ -71,7 +41,7 @@ impl Quotient {
         order: &MonomialOrder,
         nvars: usize,
         budget: &Budget,
-    ) -> Result<Option<Quotient>, Exceeded> {
+    ) -> Result<Option<TracedQuotient>, Exceeded> {
         if dimension(gb, order, nvars) != Some(0) {
             return Ok(None);
         }
@@ -79,7 +49,7 @@ impl Quotient {
         else {
             return Ok(None);
         };
-        let mut q = Quotient {
+        let mut q = TracedQuotient {
             algebra,
             nvars,
             products: Vec::new(),
@@ -233,33 +203,33 @@ impl Quotient {
         f: &QPoly,
         positive: &[QPoly],
         budget: &Budget,
-    ) -> Result<Vec<RealValue>, Exceeded> {
+    ) -> Result<Vec<RealRoot>, Exceeded> {
         let mu = self.value_polynomial(f, budget)?;
-        let roots = isolate_real_roots(&mu, budget)?;
+        let mut roots = real_roots(&mu, budget)?;
+        // Rational roots exactly: nicer to print and to compare.
+        for r in &mut roots {
+            r.settle_rational(budget)?;
+        }
         let mut mats: Vec<Matrix> = positive
             .iter()
             .map(|g| self.mult_matrix(g, budget))
             .collect::<Result<_, _>>()?;
         let one = QPoly::from_i64(self.nvars, 1);
         let mut out = Vec::new();
-        for r in roots.iter().cloned() {
+        for r in roots.iter() {
             budget.check()?;
-            let attained = match &r {
-                RealValue::Exact(v) => {
-                    // Points where f = v: f - v vanishes, so count points
-                    // where (f - v)^2 is not positive... use the interval
-                    // trick with a tiny interval instead.
+            // Points where f lies in an open interval isolating the value
+            // (around a rational value, one holding no other root).
+            let (lo, hi) = match r.as_rational() {
+                Some(v) => {
                     let eps = gap_around(&roots, v);
-                    let lo = v - &eps;
-                    let hi = v + &eps;
-                    self.attained_in(f, &lo, &hi, &one, &mut mats, budget)?
+                    (v - &eps, v + &eps)
                 }
-                RealValue::Interval(lo, hi) => {
-                    self.attained_in(f, lo, hi, &one, &mut mats, budget)?
-                }
+                None => (r.interval().lo.clone(), r.interval().hi.clone()),
             };
+            let attained = self.attained_in(f, &lo, &hi, &one, &mut mats, budget)?;
             if attained {
-                out.push(r);
+                out.push(r.clone());
             }
         }
         Ok(out)
@@ -282,23 +252,6 @@ impl Quotient {
         mats.pop();
         mats.pop();
         Ok(n? > 0)
-    }
-}
-
-/// A real algebraic value: exact when rational, else an open interval
-/// containing exactly one root of its value polynomial.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum RealValue {
-    Exact(Q),
-    Interval(Q, Q),
-}
-
-impl RealValue {
-    pub fn contains(&self, x: &Q) -> bool {
-        match self {
-            RealValue::Exact(v) => v == x,
-            RealValue::Interval(a, b) => a < x && x < b,
-        }
     }
 }
 
@@ -396,36 +349,16 @@ fn inertia(mut h: Matrix, budget: &Budget) -> Result<(usize, usize), Exceeded> {
     Ok((pos, neg))
 }
 
-// ---- univariate polynomials, through algebra::real_roots ----
-
-/// The real roots of `p`, ascending: exact rationals where known, otherwise
-/// open intervals each holding exactly one root.
-pub fn isolate_real_roots(p: &UPoly, budget: &Budget) -> Result<Vec<RealValue>, Exceeded> {
-    let mut roots = real_roots(p, budget)?;
-    let mut out = Vec::with_capacity(roots.len());
-    for r in &mut roots {
-        // Rational roots exactly: nicer to print and to compare.
-        out.push(match r.settle_rational(budget)? {
-            true => RealValue::Exact(r.as_rational().expect("settled").clone()),
-            false => RealValue::Interval(r.interval().lo.clone(), r.interval().hi.clone()),
-        });
-    }
-    Ok(out)
-}
-
 /// A positive gap g such that (v - g, v + g) holds no root of `roots` other
 /// than the exact root v (half the distance to the nearest other root's
 /// isolating interval).
-fn gap_around(roots: &[RealValue], v: &Q) -> Q {
+fn gap_around(roots: &[RealRoot], v: &Q) -> Q {
     let two = Q::from_integer(2.into());
     roots
         .iter()
-        .filter(|r| **r != RealValue::Exact(v.clone()))
+        .filter(|r| r.as_rational() != Some(v))
         .map(|r| {
-            let (lo, hi) = match r {
-                RealValue::Exact(x) => (x, x),
-                RealValue::Interval(lo, hi) => (lo, hi),
-            };
+            let (lo, hi) = (&r.interval().lo, &r.interval().hi);
             if hi < v {
                 v - hi
             } else {
@@ -446,6 +379,10 @@ mod tests {
         QPoly::q_var(n, i)
     }
 
+    fn rationals(roots: &[RealRoot]) -> Vec<Option<Q>> {
+        roots.iter().map(|r| r.as_rational().cloned()).collect()
+    }
+
     #[test]
     fn counts_real_points_with_signs() {
         // x^2 - 2 = 0, y^2 + 1 = 0 has no real point; x^2 - 2, y - x has 2.
@@ -455,19 +392,22 @@ mod tests {
         let one = QPoly::from_i64(2, 1);
         let f = &x(2, 0).pow(2) - &two;
         let g = groebner_basis(&[f.clone(), &x(2, 1).pow(2) + &one], &o, &b).unwrap();
-        let qt = Quotient::new(&g, &o, 2, &b).unwrap().unwrap();
+        let qt = TracedQuotient::new(&g, &o, 2, &b).unwrap().unwrap();
         assert_eq!(qt.vdim(), 4);
         assert_eq!(qt.count_real(&[], &b).unwrap(), 0);
         let g = groebner_basis(&[f, &x(2, 1) - &x(2, 0)], &o, &b).unwrap();
-        let qt = Quotient::new(&g, &o, 2, &b).unwrap().unwrap();
+        let qt = TracedQuotient::new(&g, &o, 2, &b).unwrap().unwrap();
         assert_eq!(qt.count_real(&[], &b).unwrap(), 2);
         assert_eq!(qt.count_real(&[x(2, 1)], &b).unwrap(), 1);
         assert_eq!(qt.count_real(&[x(2, 1), x(2, 0).neg()], &b).unwrap(), 0);
         let vals = qt.real_values(&x(2, 0).pow(2), &[], &b).unwrap();
-        assert_eq!(vals, vec![RealValue::Exact(q(2))]);
+        assert_eq!(rationals(&vals), vec![Some(q(2))]);
         let vals = qt.real_values(&x(2, 0), &[], &b).unwrap();
         assert_eq!(vals.len(), 2);
-        assert!(vals.iter().all(|v| !v.contains(&q(0))));
+        assert!(vals
+            .iter()
+            .all(|v| v.as_rational().is_none()
+                && !(v.interval().lo < q(0) && q(0) < v.interval().hi)));
     }
 
     #[test]
@@ -478,11 +418,11 @@ mod tests {
         let one = QPoly::from_i64(1, 1);
         let f = &(&x(1, 0) - &one).pow(3) * &(&x(1, 0) + &one.scale(&q(2)));
         let g = groebner_basis(&[f], &o, &b).unwrap();
-        let qt = Quotient::new(&g, &o, 1, &b).unwrap().unwrap();
+        let qt = TracedQuotient::new(&g, &o, 1, &b).unwrap().unwrap();
         assert_eq!(qt.vdim(), 4);
         assert_eq!(qt.count_real(&[], &b).unwrap(), 2);
         assert_eq!(qt.count_real(&[x(1, 0)], &b).unwrap(), 1);
-        let r = isolate_real_roots(
+        let r = real_roots(
             &UPoly::from_coeffs(vec![q(-2), q(3), q(0), q(-1)]).squarefree_part(),
             &b,
         )
@@ -492,10 +432,10 @@ mod tests {
         let mu = qt.value_polynomial(&x(1, 0), &b).unwrap();
         assert_eq!(mu, UPoly::from_coeffs(vec![q(-2), q(1), q(1)]));
         let vals = qt.real_values(&x(1, 0), &[], &b).unwrap();
-        assert_eq!(vals, vec![RealValue::Exact(q(-2)), RealValue::Exact(q(1))]);
+        assert_eq!(rationals(&vals), vec![Some(q(-2)), Some(q(1))]);
         assert_eq!(
-            qt.real_values(&x(1, 0), &[x(1, 0)], &b).unwrap(),
-            vec![RealValue::Exact(q(1))]
+            rationals(&qt.real_values(&x(1, 0), &[x(1, 0)], &b).unwrap()),
+            vec![Some(q(1))]
         );
     }
 

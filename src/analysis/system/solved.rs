@@ -2,7 +2,7 @@
 //! drawn from it (see `classes` for the counts).
 
 use crate::algebra::groebner::groebner_basis;
-use crate::algebra::hermite::{dimension, Quotient};
+use crate::algebra::hermite::{dimension, TracedQuotient};
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::note::Note;
 use crate::analysis::report::Identifiability;
@@ -18,7 +18,7 @@ pub struct Solved {
     pub gb: Vec<QPoly>,
     /// `None` for the unit ideal.
     pub dim: Option<usize>,
-    pub quotient: Option<Quotient>,
+    pub quotient: Option<TracedQuotient>,
     /// Every solution as an exact point, once found (see
     /// `maps::all_solutions_exact`); kept so the solution maps reuse it.
     pub points: std::sync::OnceLock<Option<Vec<Vec<Q>>>>,
@@ -30,7 +30,7 @@ impl Solved {
         let gb = groebner_basis(&system.generators(), &MonomialOrder::Grevlex, budget)?;
         let dim = dimension(&gb, &MonomialOrder::Grevlex, n);
         let quotient = if dim == Some(0) {
-            Quotient::new(&gb, &MonomialOrder::Grevlex, n, budget)?
+            TracedQuotient::new(&gb, &MonomialOrder::Grevlex, n, budget)?
         } else {
             None
         };

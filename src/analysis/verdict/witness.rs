@@ -63,7 +63,9 @@ fn positive_dimensional_mod_p(
     if leads.iter().any(|s| s.is_empty()) {
         return Ok(false);
     }
-    Ok(!crate::algebra::hermite::max_independent(&leads, n).is_empty())
+    // Positive-dimensional exactly when some variable is independent: no
+    // leading monomial is a pure power of it.
+    Ok((0..n).any(|v| !leads.iter().any(|s| s.as_slice() == [v])))
 }
 
 /// Whether `sys` (at most one coefficient equation, with H and the

@@ -2,7 +2,7 @@
 //! parameter's values, and the checks that they hold near q.
 
 use crate::algebra::groebner::groebner_basis;
-use crate::algebra::hermite::Quotient;
+use crate::algebra::hermite::TracedQuotient;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::note::Note;
 use crate::analysis::report::Identifiability;
@@ -335,7 +335,7 @@ fn param_by_elimination(
     if elim.is_empty() {
         return Ok((Identifiability::Unidentifiable, None));
     }
-    let Some(quotient) = Quotient::new(&elim, &MonomialOrder::Grevlex, t, budget)? else {
+    let Some(quotient) = TracedQuotient::new(&elim, &MonomialOrder::Grevlex, t, budget)? else {
         return Ok((Identifiability::Unidentifiable, None));
     };
     let count = quotient.count_real(&[], budget)?;

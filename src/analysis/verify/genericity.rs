@@ -15,7 +15,7 @@
 //! through q, so q is verified to be generic rather than assumed to be.
 
 use crate::algebra::groebner::groebner_basis;
-use crate::algebra::hermite::Quotient;
+use crate::algebra::hermite::TracedQuotient;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::note::Note;
 use crate::analysis::system::identity::IdentitySystem;
@@ -171,7 +171,7 @@ pub fn leading_of(gb: &[QPoly], n: usize) -> Vec<Vec<u32>> {
 /// continuously, a simple real one stays real (its conjugate is itself),
 /// a non-real one stays non-real, and strict signs persist.
 pub fn real_count_is_stable(
-    quotient: &Quotient,
+    quotient: &TracedQuotient,
     positive: &[QPoly],
     budget: &Budget,
 ) -> Result<bool, Exceeded> {

@@ -4,7 +4,7 @@
 //! the whole family.
 
 use crate::algebra::groebner::groebner_basis;
-use crate::algebra::hermite::{max_independent, Quotient};
+use crate::algebra::hermite::TracedQuotient;
 use crate::algebra::real_feasibility::real_feasibility;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::system::generic::{find_point, Conditions, Rng};
@@ -65,7 +65,7 @@ pub fn exists_real(
                     gens.push(&QPoly::q_var(n, v) - &QPoly::constant(n, rng.rational()));
                 }
                 let gb = groebner_basis(&gens, &MonomialOrder::Grevlex, budget)?;
-                if let Some(q) = Quotient::new(&gb, &MonomialOrder::Grevlex, n, budget)? {
+                if let Some(q) = TracedQuotient::new(&gb, &MonomialOrder::Grevlex, n, budget)? {
                     if q.count_real(&system.positive, budget)? > 0 {
                         return Ok((Some(true), None));
                     }
@@ -99,13 +99,9 @@ pub fn exists_real(
 /// monomials: fixing them leaves finitely many solutions.
 pub(crate) fn free_variables(solved: &Solved) -> Vec<usize> {
     let n = solved.system.nvars();
-    let leads: Vec<Vec<usize>> = solved
-        .gb
-        .iter()
-        .filter_map(|p| p.leading_term(&MonomialOrder::Grevlex))
-        .map(|(m, _)| (0..n).filter(|&v| m.0[v] > 0).collect())
-        .collect();
-    max_independent(&leads, n)
+    crate::algebra::ideal::dimension(&solved.gb, n, &MonomialOrder::Grevlex)
+        .1
+        .unwrap_or_default()
 }
 
 /// A real solution of a positive-dimensional system whose every
