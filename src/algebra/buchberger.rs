@@ -323,6 +323,18 @@ pub fn remainder<F: Field>(f: &Poly<F>, g: &[Poly<F>], order: &MonomialOrder) ->
     remainder_within(f, g, order, &Budget::unlimited()).expect("an unlimited budget")
 }
 
+/// The non-zero polynomials of `g`, sorted for `order` and made monic.
+fn monic_sorted<F: Field>(g: &[Poly<F>], order: &MonomialOrder) -> Vec<SortedPoly<F>> {
+    g.iter()
+        .filter(|p| !p.is_zero())
+        .map(|p| {
+            let mut p = SortedPoly::from_poly(p, order);
+            p.make_monic();
+            p
+        })
+        .collect()
+}
+
 /// `remainder` within a budget.
 pub fn remainder_within<F: Field>(
     f: &Poly<F>,
@@ -330,14 +342,7 @@ pub fn remainder_within<F: Field>(
     order: &MonomialOrder,
     budget: &Budget,
 ) -> Result<Poly<F>, Exceeded> {
-    let mut monic: Vec<SortedPoly<F>> = g
-        .iter()
-        .filter(|p| !p.is_zero())
-        .map(|p| SortedPoly::from_poly(p, order))
-        .collect();
-    for p in &mut monic {
-        p.make_monic();
-    }
+    let monic = monic_sorted(g, order);
     let reducers = Reducers::new(monic.iter().collect());
     let r = normal_form(
         SortedPoly::from_poly(f, order).terms,
@@ -357,14 +362,7 @@ pub fn is_groebner_basis_of<F: Field>(
     order: &MonomialOrder,
     budget: &Budget,
 ) -> Result<bool, Exceeded> {
-    let mut basis: Vec<SortedPoly<F>> = g
-        .iter()
-        .filter(|p| !p.is_zero())
-        .map(|p| SortedPoly::from_poly(p, order))
-        .collect();
-    for p in &mut basis {
-        p.make_monic();
-    }
+    let basis = monic_sorted(g, order);
     let reducers = Reducers::new(basis.iter().collect());
     for f in inputs {
         budget.check()?;

@@ -57,13 +57,13 @@ impl<F: Field> Poly<F> {
         let mut map: HashMap<Monomial, F> = HashMap::new();
         for (m, c) in terms {
             debug_assert_eq!(m.nvars(), nvars);
-            match map.get_mut(&m) {
-                Some(acc) => *acc = acc.add(&c),
-                None => {
-                    map.insert(m, c);
-                }
-            }
+            accumulate(&mut map, m, c);
         }
+        Self::from_map(nvars, map)
+    }
+
+    /// The polynomial of summed terms: zeros dropped, sorted.
+    fn from_map(nvars: usize, map: HashMap<Monomial, F>) -> Self {
         let mut terms: Vec<(Monomial, F)> = map.into_iter().filter(|(_, c)| !c.is_zero()).collect();
         terms.sort_by(|a, b| b.0.cmp(&a.0));
         Poly { nvars, terms }
@@ -199,22 +199,10 @@ impl<F: Field> Poly<F> {
         let mut map: HashMap<Monomial, F> = HashMap::with_capacity(self.len() * other.len());
         for (ma, ca) in &self.terms {
             for (mb, cb) in &other.terms {
-                let m = ma.mul(mb);
-                let c = ca.mul(cb);
-                match map.get_mut(&m) {
-                    Some(acc) => *acc = acc.add(&c),
-                    None => {
-                        map.insert(m, c);
-                    }
-                }
+                accumulate(&mut map, ma.mul(mb), ca.mul(cb));
             }
         }
-        let mut terms: Vec<(Monomial, F)> = map.into_iter().filter(|(_, c)| !c.is_zero()).collect();
-        terms.sort_by(|a, b| b.0.cmp(&a.0));
-        Poly {
-            nvars: self.nvars,
-            terms,
-        }
+        Self::from_map(self.nvars, map)
     }
 
     pub fn mul_term(&self, m: &Monomial, c: &F) -> Self {
@@ -582,6 +570,16 @@ impl<F: Field> std::ops::Neg for &Poly<F> {
     type Output = Poly<F>;
     fn neg(self) -> Poly<F> {
         Poly::neg(self)
+    }
+}
+
+/// Adds `c` to the coefficient of `m` in `map`.
+fn accumulate<F: Field>(map: &mut HashMap<Monomial, F>, m: Monomial, c: F) {
+    match map.get_mut(&m) {
+        Some(acc) => *acc = acc.add(&c),
+        None => {
+            map.insert(m, c);
+        }
     }
 }
 

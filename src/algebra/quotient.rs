@@ -146,22 +146,7 @@ impl Krylov {
         self.count += 1;
         let mut combo = vec![Q::zero(); k + 1];
         combo[k] = Q::one();
-        for (pivot, row, rc) in &self.rows {
-            if v[*pivot].is_zero() {
-                continue;
-            }
-            let a = v[*pivot].clone();
-            for (x, r) in v.iter_mut().zip(row) {
-                if !r.is_zero() {
-                    *x -= &a * r;
-                }
-            }
-            for (x, r) in combo.iter_mut().zip(rc) {
-                if !r.is_zero() {
-                    *x -= &a * r;
-                }
-            }
-        }
+        self.reduce(&mut v, &mut combo);
         match v.iter().position(|x| !x.is_zero()) {
             None => Some(UPoly::from_coeffs(combo)),
             Some(p) => {
@@ -180,7 +165,16 @@ impl Krylov {
 
     /// Writes `v` as a combination of the powers pushed so far, if possible.
     fn express(&self, mut v: Vec<Q>) -> Option<UPoly> {
-        let mut expr = vec![Q::zero(); self.count];
+        let mut minus = vec![Q::zero(); self.count];
+        self.reduce(&mut v, &mut minus);
+        v.iter()
+            .all(|x| x.is_zero())
+            .then(|| UPoly::from_coeffs(minus.into_iter().map(|x| -x).collect()))
+    }
+
+    /// Reduces `v` by the rows, subtracting from `combo` the combinations
+    /// of powers that were taken off.
+    fn reduce(&self, v: &mut [Q], combo: &mut [Q]) {
         for (pivot, row, rc) in &self.rows {
             if v[*pivot].is_zero() {
                 continue;
@@ -191,15 +185,12 @@ impl Krylov {
                     *x -= &a * r;
                 }
             }
-            for (x, r) in expr.iter_mut().zip(rc) {
+            for (x, r) in combo.iter_mut().zip(rc) {
                 if !r.is_zero() {
-                    *x += &a * r;
+                    *x -= &a * r;
                 }
             }
         }
-        v.iter()
-            .all(|x| x.is_zero())
-            .then(|| UPoly::from_coeffs(expr))
     }
 }
 
