@@ -364,7 +364,10 @@ fn nonlinear_point(eqs: &[QPoly], rng: &mut Rng) -> Option<Vec<(usize, Q)>> {
         .find(|e| e.total_degree() == 2)
         .and_then(|e| quadric_point(e, rng))
         .or_else(|| {
+            // The simplest equations only (they come sorted by size): a
+            // system with no rational point should not cost every pair.
             eqs.iter()
+                .take(2)
                 .find_map(|e| crate::analysis::system::square_root_point::square_root_point(e, rng))
         })
 }

@@ -26,7 +26,7 @@ pub(crate) fn square_root_point(e: &QPoly, rng: &mut Rng) -> Option<Vec<(usize, 
             others.iter().map(|&w| Some(w)).collect()
         };
         for w in choices {
-            for _ in 0..4 {
+            for _ in 0..2 {
                 if let Some(point) = try_pair(e, v, w, &others, rng) {
                     return Some(vars.iter().map(|&x| (x, point[x].clone())).collect());
                 }
