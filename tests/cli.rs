@@ -421,6 +421,41 @@ fn analyze_json_has_the_spec_shape() {
 }
 
 #[test]
+fn an_undecided_state_is_not_headed_order_limited() {
+    // A state stopped by the time limit was never analysed to any order;
+    // an order-limited one (round_hole's arc) still says so.
+    let dir = scratch("undecided-heading");
+    // Curved states take far longer than 1 ms to decide.
+    write(
+        &dir,
+        "a.contact",
+        include_str!("../examples/arc_ellipse_line.contact"),
+    );
+    let o = run_in(&dir, &["analyze", "--timeout", "0.001", "a.contact"], None);
+    let out = stdout(&o);
+    let headings: Vec<&str> = out.lines().filter(|l| l.starts_with("  state ")).collect();
+    assert!(
+        headings.iter().any(|l| l.contains(": inconclusive (")),
+        "{out}"
+    );
+    assert!(
+        headings.iter().all(|l| !l.contains("order-limited")),
+        "{out}"
+    );
+    write(
+        &dir,
+        "b.contact",
+        include_str!("../examples/round_hole.contact"),
+    );
+    let o = run_in(&dir, &["analyze", "b.contact"], None);
+    assert!(
+        stdout(&o).contains("global (1 solution, order-limited)"),
+        "{}",
+        stdout(&o)
+    );
+}
+
+#[test]
 fn analyze_reports_errors_with_exit_1() {
     let dir = scratch("analyze-errors");
     write(&dir, "a.contact", UNDEFINED);

@@ -135,6 +135,15 @@ pub struct StateReport {
     pub internal_error: Option<String>,
 }
 
+impl StateReport {
+    /// Whether the verdict rests on Taylor coefficients through a finite
+    /// order: a decided verdict that is not exact. An undecided state is
+    /// not order-limited, whatever stopped it.
+    pub fn order_limited(&self) -> bool {
+        !self.exact && self.identifiability != Identifiability::Inconclusive
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PairVerdict {
     Distinguishable,

@@ -153,7 +153,11 @@ pub fn text_report(f: &Linted) -> String {
             s.parts
                 .clone()
                 .unwrap_or_else(|| count(s.solutions, "solution")),
-            if s.exact { "" } else { ", order-limited" }
+            if s.order_limited() {
+                ", order-limited"
+            } else {
+                ""
+            }
         );
         for p in &s.params {
             let images: Vec<String> = p

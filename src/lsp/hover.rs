@@ -220,7 +220,7 @@ fn state_summary(s: &mut String, r: &StateReport) {
     if let Some(parts) = &r.parts {
         let _ = write!(s, ": {parts}");
     }
-    if !r.exact {
+    if r.order_limited() {
         s.push_str(" — order-limited");
     }
     if !r.params.is_empty() {
