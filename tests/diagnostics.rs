@@ -17,7 +17,7 @@ use contact_lint::diagnostics::{
     collect, config, convert, render_github, render_json, render_sarif, Config, Diagnostic,
     FileDiagnostics, Severity,
 };
-use contact_lint::model::{Model, Param, StateModel};
+use contact_lint::model::{Model, Param, StateModel, StateParts};
 use contact_lint::syntax::ast::{self, Expr, ExprKind, Ident};
 use contact_lint::syntax::Span;
 
@@ -58,7 +58,7 @@ fn ident(name: &str, n: usize) -> Ident {
 }
 
 fn state_model(name: &str, params: &[&str]) -> StateModel {
-    StateModel {
+    StateModel::new(StateParts {
         name: name.to_string(),
         doc: None,
         name_span: span_of(name, 0),
@@ -74,7 +74,7 @@ fn state_model(name: &str, params: &[&str]) -> StateModel {
         equations: vec![],
         assumptions: vec![],
         trig_identities: vec![],
-    }
+    })
 }
 
 /// The parts of the tree the diagnostics layer reads: the first state with

@@ -6,7 +6,7 @@
 mod common;
 
 use contact_lint::algebra::{Budget, QPoly, Q};
-use contact_lint::analysis::system::generic::{input_point, is_param_side, param_point, Rng};
+use contact_lint::analysis::system::generic::{input_point, param_point, Rng};
 use contact_lint::analysis::verify::symmetry::{find, Symmetry};
 use contact_lint::model::{EquationKind, Model, StateModel};
 use proptest::prelude::*;
@@ -44,7 +44,7 @@ fn keeps_outputs(
         let at = |p: &[Q]| -> Vec<Q> {
             (0..st.nvars())
                 .map(|v| {
-                    if is_param_side(st, v) {
+                    if st.is_param_side(v) {
                         p[v].clone()
                     } else {
                         u[v].clone().unwrap_or_default()

@@ -6,7 +6,9 @@ use contact_lint::algebra::ratfunc::RatFunc;
 use contact_lint::algebra::QPoly;
 use contact_lint::analysis::form::io_form::{input_output_form, render, IoFormError};
 use contact_lint::analysis::form::trig_form::TrigPairs;
-use contact_lint::model::{Equation, EquationKind, Model, Param, StateModel, Var, VarKind};
+use contact_lint::model::{
+    Equation, EquationKind, Model, Param, StateModel, StateParts, Var, VarKind,
+};
 use contact_lint::syntax::Span;
 
 // ---------------------------------------------------------------------------
@@ -171,7 +173,7 @@ fn state_from(
             _ => None,
         })
         .collect();
-    StateModel {
+    StateModel::new(StateParts {
         name: name.into(),
         doc: None,
         name_span: Span::default(),
@@ -187,7 +189,7 @@ fn state_from(
         equations,
         assumptions: Vec::new(),
         trig_identities,
-    }
+    })
 }
 
 fn model(inputs: &[&str], outputs: &[&str], states: Vec<StateModel>) -> Model {

@@ -8,7 +8,9 @@
 //! of exhausting memory.
 
 use super::checks::{output_not_determined, StatePlan};
-use super::lowered::{Assumption, Equation, EquationKind, Param, StateModel, Var, VarKind};
+use super::lowered::{
+    Assumption, Equation, EquationKind, Param, StateModel, StateParts, Var, VarKind,
+};
 use super::names::{Def, Globals, Resolved, StateScope, Sym};
 use super::trig::{self, AngleTerm, MAX_ANGLE_MULTIPLE};
 use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
@@ -899,7 +901,7 @@ pub(crate) fn lower_state<'a>(
             span: p.span,
         })
         .collect();
-    let model = StateModel {
+    let model = StateModel::new(StateParts {
         name: state.name.name.clone(),
         doc: state.doc.as_ref().map(|(d, _)| d.clone()),
         name_span: state.name.span,
@@ -909,7 +911,7 @@ pub(crate) fn lower_state<'a>(
         equations,
         assumptions,
         trig_identities,
-    };
+    });
     (Some(model), issues)
 }
 

@@ -114,7 +114,9 @@ pub struct Assumption {
 }
 
 /// One contact state, lowered. Every polynomial of the state lives in the
-/// ring whose variables are `vars` (same indices).
+/// ring whose variables are `vars` (same indices). Built by
+/// `StateModel::new` (or `with_assumption`, `with_param_equations`), which
+/// derive its `StateFacts`; the public fields are for reading.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct StateModel {
     pub name: String,
@@ -132,9 +134,102 @@ pub struct StateModel {
     pub assumptions: Vec<Assumption>,
     /// `cos(x)^2 + sin(x)^2 - 1` for each trig pair.
     pub trig_identities: Vec<QPoly>,
+    facts: StateFacts,
+}
+
+/// The parts of a state, from which `StateModel::new` derives the rest.
+#[derive(Clone, Debug, Default)]
+pub struct StateParts {
+    pub name: String,
+    pub doc: Option<String>,
+    pub name_span: Span,
+    pub span: Span,
+    pub params: Vec<Param>,
+    pub vars: Vec<Var>,
+    pub equations: Vec<Equation>,
+    pub assumptions: Vec<Assumption>,
+    pub trig_identities: Vec<QPoly>,
 }
 
 impl StateModel {
+    pub fn new(parts: StateParts) -> StateModel {
+        let facts = StateFacts::of(
+            &parts.vars,
+            &parts.equations,
+            &parts.assumptions,
+            &parts.trig_identities,
+        );
+        StateModel {
+            name: parts.name,
+            doc: parts.doc,
+            name_span: parts.name_span,
+            span: parts.span,
+            params: parts.params,
+            vars: parts.vars,
+            equations: parts.equations,
+            assumptions: parts.assumptions,
+            trig_identities: parts.trig_identities,
+            facts,
+        }
+    }
+    /// The same state with one more assumption.
+    pub fn with_assumption(&self, assumption: Assumption) -> StateModel {
+        let mut s = self.clone();
+        s.assumptions.push(assumption);
+        s.refreshed()
+    }
+    /// The same state with more parameter-only equations.
+    pub fn with_equations(&self, equations: impl IntoIterator<Item = Equation>) -> StateModel {
+        let mut s = self.clone();
+        s.equations.extend(equations);
+        s.refreshed()
+    }
+    fn refreshed(mut self) -> StateModel {
+        self.facts = StateFacts::of(
+            &self.vars,
+            &self.equations,
+            &self.assumptions,
+            &self.trig_identities,
+        );
+        self
+    }
+    /// The facts, checked against the fields in debug builds: a field
+    /// changed in place (not through the constructors) would leave them
+    /// stale.
+    fn facts(&self) -> &StateFacts {
+        debug_assert!(
+            self.facts
+                == StateFacts::of(
+                    &self.vars,
+                    &self.equations,
+                    &self.assumptions,
+                    &self.trig_identities
+                ),
+            "state {}: facts stale after an in-place change",
+            self.name
+        );
+        &self.facts
+    }
+    /// Whether variable `v` is on the parameter side (a parameter or a trig
+    /// function of one).
+    pub fn is_param_side(&self, v: usize) -> bool {
+        self.facts().param_side[v]
+    }
+    /// Whether variable `v` is on the input side (an input or a trig
+    /// function of one).
+    pub fn is_input_side(&self, v: usize) -> bool {
+        self.facts().input_side[v]
+    }
+    /// The unknowns of the state: its parameter-side variables, leaving out
+    /// the plain variable of a parameter that only occurs under sin/cos.
+    pub fn unknowns(&self) -> &[usize] {
+        &self.facts().unknowns
+    }
+    /// The parameter-only equations: H and the trig identities of
+    /// parameter angles.
+    pub fn param_equations(&self) -> &[QPoly] {
+        &self.facts().param_equations
+    }
     pub fn nvars(&self) -> usize {
         self.vars.len()
     }
@@ -173,5 +268,68 @@ impl StateModel {
             );
         }
         s
+    }
+}
+
+/// Facts about a state's variables that every stage asks for, derived
+/// once when the state is built instead of on each visit.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
+pub struct StateFacts {
+    /// Per variable: a parameter, or `cos`/`sin` of one.
+    pub(crate) param_side: Vec<bool>,
+    /// Per variable: an input, or `cos`/`sin` of one.
+    pub(crate) input_side: Vec<bool>,
+    /// The parameter-side variables, leaving out the plain variable of a
+    /// parameter that occurs only under sin/cos.
+    pub(crate) unknowns: Vec<usize>,
+    /// H and the trig identities of parameter angles.
+    pub(crate) param_equations: Vec<QPoly>,
+}
+
+impl StateFacts {
+    pub(crate) fn of(
+        vars: &[Var],
+        equations: &[Equation],
+        assumptions: &[Assumption],
+        trig_identities: &[QPoly],
+    ) -> StateFacts {
+        let side = |v: usize, of: fn(&VarKind) -> bool| match &vars[v].kind {
+            VarKind::Cos(j) | VarKind::Sin(j) => of(&vars[*j].kind),
+            k => of(k),
+        };
+        let param_side: Vec<bool> = (0..vars.len())
+            .map(|v| side(v, |k| matches!(k, VarKind::Param(_))))
+            .collect();
+        let input_side: Vec<bool> = (0..vars.len())
+            .map(|v| side(v, |k| matches!(k, VarKind::Input(_))))
+            .collect();
+        let used = |v: usize| {
+            equations.iter().any(|e| e.poly.uses_var(v))
+                || assumptions.iter().any(|a| a.poly.uses_var(v))
+        };
+        let has_trig = |v: usize| {
+            vars.iter()
+                .any(|w| matches!(w.kind, VarKind::Cos(j) | VarKind::Sin(j) if j == v))
+        };
+        let unknowns = (0..vars.len())
+            .filter(|&v| param_side[v] && (used(v) || !has_trig(v)))
+            .collect();
+        let mut param_equations: Vec<QPoly> = equations
+            .iter()
+            .filter(|e| e.kind == EquationKind::Param)
+            .map(|e| e.poly.clone())
+            .collect();
+        param_equations.extend(
+            trig_identities
+                .iter()
+                .filter(|t| t.vars().iter().all(|&v| param_side[v]))
+                .cloned(),
+        );
+        StateFacts {
+            param_side,
+            input_side,
+            unknowns,
+            param_equations,
+        }
     }
 }

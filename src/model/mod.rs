@@ -14,7 +14,9 @@ pub mod severity;
 pub mod trig;
 
 pub use diagnostic::{Diagnostic, Label, Rule, Severity};
-pub use lowered::{Assumption, Equation, EquationKind, Model, Param, StateModel, Var, VarKind};
+pub use lowered::{
+    Assumption, Equation, EquationKind, Model, Param, StateModel, StateParts, Var, VarKind,
+};
 
 use crate::syntax::ast;
 

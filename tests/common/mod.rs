@@ -5,7 +5,7 @@
 
 use contact_lint::algebra::{QPoly, Q};
 use contact_lint::model::{
-    Assumption, Equation, EquationKind, Model, Param, StateModel, Var, VarKind,
+    Assumption, Equation, EquationKind, Model, Param, StateModel, StateParts, Var, VarKind,
 };
 use contact_lint::syntax::ast::Relation;
 use contact_lint::syntax::Span;
@@ -213,7 +213,7 @@ pub fn state(
         })
         .collect();
     let _ = (n, Q::default());
-    StateModel {
+    StateModel::new(StateParts {
         name: name.to_string(),
         doc: None,
         name_span: Span::default(),
@@ -229,7 +229,7 @@ pub fn state(
         equations,
         assumptions,
         trig_identities,
-    }
+    })
 }
 
 /// The paper's two states (peg_in_hole.contact), built by hand.

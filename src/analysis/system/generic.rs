@@ -19,41 +19,6 @@ use num_traits::{One, Signed, Zero};
 use crate::algebra::Q;
 pub use crate::analysis::system::rng::Rng;
 
-/// Whether a variable of the state's ring is on the parameter side (a
-/// parameter or a trig function of one) or on the input side.
-pub fn is_param_side(state: &StateModel, v: usize) -> bool {
-    match &state.vars[v].kind {
-        VarKind::Param(_) => true,
-        VarKind::Cos(j) | VarKind::Sin(j) => matches!(state.vars[*j].kind, VarKind::Param(_)),
-        _ => false,
-    }
-}
-
-pub fn is_input_side(state: &StateModel, v: usize) -> bool {
-    match &state.vars[v].kind {
-        VarKind::Input(_) => true,
-        VarKind::Cos(j) | VarKind::Sin(j) => matches!(state.vars[*j].kind, VarKind::Input(_)),
-        _ => false,
-    }
-}
-
-/// The parameter-only equations of a state: H and the trig identities of
-/// parameter angles.
-pub fn param_equations(state: &StateModel) -> Vec<QPoly> {
-    let mut h: Vec<QPoly> = state
-        .equations
-        .iter()
-        .filter(|e| e.kind == crate::model::EquationKind::Param)
-        .map(|e| e.poly.clone())
-        .collect();
-    for t in &state.trig_identities {
-        if t.vars().iter().all(|&v| is_param_side(state, v)) {
-            h.push(t.clone());
-        }
-    }
-    h
-}
-
 /// A generic input point: a random rational for each input and a rational
 /// point of the unit circle for each (cos, sin) pair of an input. Values
 /// for the other variables are `None`.
@@ -66,7 +31,7 @@ pub fn input_point(state: &StateModel, rng: &mut Rng) -> Vec<Option<Q>> {
     }
     for (v, var) in state.vars.iter().enumerate() {
         if let VarKind::Cos(j) = var.kind {
-            if !is_input_side(state, v) {
+            if !state.is_input_side(v) {
                 continue;
             }
             let t = rng.rational();
@@ -481,8 +446,8 @@ fn line_coeffs(e: &QPoly, base: &[Q], dir: &[Q]) -> (Q, Q) {
 /// the input point `u`.
 pub fn param_point(state: &StateModel, u: &[Option<Q>], rng: &mut Rng) -> Option<Vec<Q>> {
     let n = state.nvars();
-    let unknown: Vec<bool> = (0..n).map(|v| is_param_side(state, v)).collect();
-    let h = param_equations(state);
+    let unknown: Vec<bool> = (0..n).map(|v| state.is_param_side(v)).collect();
+    let h = state.param_equations();
     let conds = Conditions::of_state(state);
     // Conditions that mention inputs are checked with u filled in.
     let mut fixed: Vec<Option<Q>> = vec![None; n];
@@ -491,7 +456,7 @@ pub fn param_point(state: &StateModel, u: &[Option<Q>], rng: &mut Rng) -> Option
             fixed[v] = Some(u[v].clone().unwrap_or_else(Q::zero));
         }
     }
-    find_point(&h, &conds, &unknown, &fixed, rng, 40).map(|mut p| {
+    find_point(h, &conds, &unknown, &fixed, rng, 40).map(|mut p| {
         for v in 0..n {
             if !unknown[v] {
                 p[v] = Q::zero();

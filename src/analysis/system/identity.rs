@@ -12,14 +12,13 @@
 use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
 use crate::analysis::form::io_form::IoFormError;
 use crate::analysis::note::Note;
-use crate::analysis::system::generic::{is_param_side, param_equations};
 use crate::model::{Model, StateModel};
 use crate::syntax::ast::Relation;
 use num_traits::{One, Zero};
 use std::collections::BTreeMap;
 
 use crate::algebra::Q;
-use crate::analysis::system::variables::{input_key, unknown_vars, InputKey};
+use crate::analysis::system::variables::{input_key, InputKey};
 
 /// Marks the notes of conditions at the input point as checked, once
 /// `input_conditions::input_point_conditions_hold` has.
@@ -166,17 +165,14 @@ pub fn parametric_identity_system(
     fixed: &Side<'_>,
     u_star: &[Option<Q>],
 ) -> IdentitySystem {
-    let fixed_vars = unknown_vars(fixed.state);
-    build(unknown, fixed, u_star, Some(&fixed_vars))
+    let fixed_vars = fixed.state.unknowns();
+    build(unknown, fixed, u_star, Some(fixed_vars))
 }
 
 /// The values, at a point of the fixed state, of the parameters of
 /// `parametric_identity_system`.
 pub fn parameter_values(fixed: &StateModel, point: &[Q]) -> Vec<Q> {
-    unknown_vars(fixed)
-        .iter()
-        .map(|&v| point[v].clone())
-        .collect()
+    fixed.unknowns().iter().map(|&v| point[v].clone()).collect()
 }
 
 fn build(
@@ -229,7 +225,7 @@ impl<'a> Ring<'a> {
         u_star: &'a [Option<Q>],
         symbolic: Option<&'a [usize]>,
     ) -> Self {
-        let unknowns = unknown_vars(t);
+        let unknowns = t.unknowns();
         let k = unknowns.len();
         // Symbolic fixed parameters sit after the unknowns while the
         // coefficients are collected.
@@ -263,7 +259,7 @@ impl<'a> Ring<'a> {
             fixed_point: fixed.point,
             symbolic,
             u_star,
-            unknowns,
+            unknowns: unknowns.to_vec(),
             k,
             kq,
             kc,
@@ -282,7 +278,7 @@ impl<'a> Ring<'a> {
         for v in 0..st.nvars() {
             if let Some(key) = input_key(st, v) {
                 keep[v] = Some(kc + self.keys.iter().position(|x| *x == key).unwrap());
-            } else if is_param_side(st, v) {
+            } else if st.is_param_side(v) {
                 match (fixed_side, self.symbolic, self.fixed_point) {
                     (true, Some(fv), _) => match fv.iter().position(|&w| w == v) {
                         Some(i) => keep[v] = Some(k + i),
@@ -329,7 +325,7 @@ impl<'a> Ring<'a> {
     }
 
     fn involves_inputs(&self, p: &QPoly) -> bool {
-        p.vars().iter().any(|&v| !is_param_side(self.t, v))
+        p.vars().iter().any(|&v| !self.t.is_param_side(v))
     }
 
     /// A polynomial of `t` in the unknowns only, the inputs at u*; a note
@@ -394,7 +390,7 @@ impl<'a> Ring<'a> {
                     } else {
                         small
                     };
-                    if a.poly.vars().iter().all(|&v| is_param_side(self.t, v)) {
+                    if a.poly.vars().iter().all(|&v| self.t.is_param_side(v)) {
                         if !small.is_constant() {
                             c.positive.push(small.clone());
                         }
@@ -455,8 +451,8 @@ impl<'a> Ring<'a> {
                 }
             }
         }
-        for h in param_equations(self.t) {
-            let small = self.to_small(&h, &mut notes, "H");
+        for h in self.t.param_equations() {
+            let small = self.to_small(h, &mut notes, "H");
             let p = lift(&small);
             if !p.is_zero() && !equations.contains(&p) {
                 equations.push(p);
@@ -482,7 +478,7 @@ impl<'a> Ring<'a> {
                     None => values[v] = Some(QPoly::zero(n)),
                 }
             }
-            for h in param_equations(fs) {
+            for h in fs.param_equations() {
                 let p = h.substitute(&values, &keep, n).primitive();
                 if !p.is_zero() && !equations.contains(&p) {
                     equations.push(p);

@@ -10,9 +10,7 @@
 //! passes through the same point with the same derivatives.
 
 use crate::algebra::QPoly;
-use crate::analysis::system::generic::{is_param_side, param_equations};
 use crate::analysis::system::identity::{push_nonzero, push_sign, IdentitySystem};
-use crate::analysis::system::variables::unknown_vars;
 use crate::model::{Model, StateModel};
 use crate::syntax::ast::Relation;
 use num_traits::{One, Zero};
@@ -68,7 +66,7 @@ pub fn jet_system(
 /// Every D^α F with the sensor values and jets substituted: equations in
 /// the state's unknown parameters.
 fn system_for(state: &StateModel, d: &Derived, values: &[Option<Q>]) -> Option<IdentitySystem> {
-    let k = unknown_vars(state).len();
+    let k = state.unknowns().len();
     let value = |v: usize| QPoly::constant(k, values[v].clone().unwrap_or_else(Q::zero));
     Some(assemble(state, d, k, &value))
 }
@@ -86,7 +84,7 @@ fn assemble(
     let total = d.jets.total;
     let (jets, outs, fs, derived) = (&d.jets, &d.outs, &d.fs, &d.derived);
     let lift = |p: &QPoly| p.rename_vars(&(0..n).collect::<Vec<_>>(), total);
-    let unknowns = unknown_vars(state);
+    let unknowns = state.unknowns();
     let k = unknowns.len();
     let subst = |f: &QPoly| -> QPoly {
         let mut vals: Vec<Option<QPoly>> = vec![None; total];
@@ -94,7 +92,7 @@ fn assemble(
         for v in 0..total {
             if let Some(i) = unknowns.iter().position(|&w| w == v) {
                 keep[v] = Some(i);
-            } else if v < n && is_param_side(state, v) {
+            } else if v < n && state.is_param_side(v) {
                 vals[v] = Some(QPoly::zero(width));
             } else {
                 vals[v] = Some(sensor(v));
@@ -115,8 +113,8 @@ fn assemble(
         }
     }
     let coefficient_count = equations.len();
-    for h in param_equations(state) {
-        let p = subst(&lift(&h));
+    for h in state.param_equations() {
+        let p = subst(&lift(h));
         if !p.is_zero() && !equations.contains(&p) {
             equations.push(p);
         }
@@ -125,7 +123,7 @@ fn assemble(
     let mut positive: Vec<QPoly> = Vec::new();
     for a in &state.assumptions {
         let p = subst(&lift(&a.poly));
-        let param_only = a.poly.vars().iter().all(|&v| is_param_side(state, v));
+        let param_only = a.poly.vars().iter().all(|&v| state.is_param_side(v));
         match a.relation {
             Relation::Positive | Relation::Negative if param_only => {
                 push_sign(&mut nonzero, &mut positive, p, a.relation)
@@ -153,7 +151,7 @@ fn assemble(
     // The symbols (named by the caller).
     names.extend((k..width).map(|i| format!("t{}", i - k + 1)));
     IdentitySystem {
-        unknowns,
+        unknowns: unknowns.to_vec(),
         names,
         equations: equations.iter().map(up).collect(),
         nonzero: nonzero.iter().map(up).collect(),
@@ -201,8 +199,8 @@ pub fn implicit_family(
     let du = derive_all(model, unknown, order)?;
     let df = derive_all(model, fixed, order)?;
     let values = jet_values(fixed, &df, point, point)?;
-    let ku = unknown_vars(unknown).len();
-    let fixed_unknowns = unknown_vars(fixed);
+    let ku = unknown.unknowns().len();
+    let fixed_unknowns = fixed.unknowns();
     let kf = fixed_unknowns.len();
     // Symbols: fixed's unknowns, the sensor side by name, then z'.
     let side_f = sensor_side(fixed, &df);
@@ -247,7 +245,7 @@ pub fn implicit_family(
     for a in &df.jets.alphas {
         constraints.extend(df.derived[a].iter().map(&on_fixed));
     }
-    constraints.extend(param_equations(fixed).iter().map(|h| on_fixed(&lift(h))));
+    constraints.extend(fixed.param_equations().iter().map(|h| on_fixed(&lift(h))));
     let jac: Vec<Vec<QPoly>> = df
         .fs
         .iter()

@@ -20,7 +20,6 @@ use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly, Q};
 use crate::analysis::form::expr_text::{poly_text, Names};
 use crate::analysis::form::trig_form::reduce_sin_squares;
 use crate::analysis::note::Note;
-use crate::analysis::system::generic::{is_input_side, is_param_side, param_equations};
 use crate::model::{Equation, EquationKind, Model, StateModel};
 use std::borrow::Cow;
 use std::collections::BTreeMap;
@@ -100,9 +99,9 @@ pub fn complete<'a>(
     }
     let implied = implied_constraints(state, &sensor, budget)?;
     // Already implied by H (and idempotent on a completed state).
-    let h = param_equations(state);
+    let h = state.param_equations();
     let order = MonomialOrder::Grevlex;
-    let h_basis = groebner_basis(&h, &order, budget)?;
+    let h_basis = groebner_basis(h, &order, budget)?;
     let mut new = Vec::new();
     for g in &implied {
         budget.check()?;
@@ -129,8 +128,7 @@ pub fn complete<'a>(
     } else {
         implied
     };
-    let mut completed = state.clone();
-    completed.equations.extend(added.iter().map(|p| Equation {
+    let completed = state.with_equations(added.iter().map(|p| Equation {
         poly: p.clone(),
         kind: EquationKind::Param,
         span,
@@ -155,12 +153,12 @@ fn implied_constraints(
     let mut polys: Vec<QPoly> = sensor.iter().map(|e| e.poly.clone()).collect();
     polys.extend(state.trig_identities.iter().cloned());
     let keep: Vec<usize> = (0..n)
-        .filter(|&v| is_param_side(state, v) || is_input_side(state, v))
+        .filter(|&v| state.is_param_side(v) || state.is_input_side(v))
         .collect();
     let eliminant = eliminate(&polys, &keep, budget)?;
     let input_pairs: Vec<(usize, usize)> = crate::analysis::form::trig_form::sensor_pairs(state)
         .into_iter()
-        .filter(|&(c, _)| is_input_side(state, c))
+        .filter(|&(c, _)| state.is_input_side(c))
         .collect();
     let mut coefficients: Vec<QPoly> = Vec::new();
     for g in &eliminant {
@@ -169,7 +167,7 @@ fn implied_constraints(
         // Group the terms by their input-side monomial.
         let mut by_input: BTreeMap<Vec<u32>, Vec<(Monomial, Q)>> = BTreeMap::new();
         for (m, c) in g.terms() {
-            let (inputs, params) = split(m, |v| is_input_side(state, v));
+            let (inputs, params) = split(m, |v| state.is_input_side(v));
             by_input
                 .entry(inputs)
                 .or_default()
@@ -185,7 +183,7 @@ fn implied_constraints(
     if coefficients.is_empty() {
         return Ok(Vec::new());
     }
-    coefficients.extend(param_equations(state));
+    coefficients.extend_from_slice(state.param_equations());
     groebner_basis(&coefficients, &MonomialOrder::Grevlex, budget)
 }
 
@@ -200,16 +198,16 @@ fn undetermined_on(model: &Model, state: &StateModel, budget: &Budget) -> Result
         Err(_) => return Ok(false),
     };
     let n = state.nvars();
-    let h = param_equations(state);
+    let h = state.param_equations();
     let mut by_input: BTreeMap<Vec<u32>, QPoly> = BTreeMap::new();
     for (m, c) in form.jacobian_det.terms() {
-        let (inputs, params) = split(m, |v| !is_param_side(state, v));
+        let (inputs, params) = split(m, |v| !state.is_param_side(v));
         let term = QPoly::from_terms(n, [(params, c.clone())]);
         let slot = by_input.entry(inputs).or_insert_with(|| QPoly::zero(n));
         *slot = slot.add(&term);
     }
     for c in by_input.values() {
-        if !in_radical(&h, c, budget)? {
+        if !in_radical(h, c, budget)? {
             return Ok(false);
         }
     }

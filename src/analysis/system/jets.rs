@@ -3,7 +3,6 @@
 //! implicit differentiation of the sensor equations, through a given order.
 
 use crate::algebra::QPoly;
-use crate::analysis::system::generic::is_param_side;
 use crate::model::{Model, StateModel, VarKind};
 use num_traits::Zero;
 use std::collections::HashMap;
@@ -231,7 +230,7 @@ pub(crate) fn jet_values(
     let total = jets.total;
     let mut values: Vec<Option<Q>> = vec![None; total];
     for v in 0..n {
-        values[v] = Some(if is_param_side(state, v) {
+        values[v] = Some(if state.is_param_side(v) {
             q[v].clone()
         } else {
             point[v].clone()

@@ -12,10 +12,8 @@
 
 use crate::algebra::{Monomial, QPoly};
 use crate::analysis::form::trig_form::{reduce_sin_squares, sensor_pairs};
-use crate::analysis::system::generic::{is_param_side, param_equations};
 use crate::analysis::system::identity::{push_nonzero, push_sign, IdentitySystem};
 use crate::analysis::system::jets::sensor_key;
-use crate::analysis::system::variables::unknown_vars;
 use crate::model::{EquationKind, StateModel};
 use crate::syntax::ast::Relation;
 use num_traits::Zero;
@@ -65,7 +63,7 @@ fn coefficients(state: &StateModel) -> Option<BTreeMap<Key, QPoly>> {
 /// of `width` variables, its unknowns from `offset` on (other variables
 /// to 0).
 fn into_ring(state: &StateModel, width: usize, offset: usize) -> impl Fn(&QPoly) -> QPoly {
-    let unknowns = unknown_vars(state);
+    let unknowns = state.unknowns();
     let keep: Vec<Option<usize>> = (0..state.nvars())
         .map(|v| unknowns.iter().position(|&w| w == v).map(|i| offset + i))
         .collect();
@@ -85,7 +83,7 @@ pub fn proportional_system(
     fixed: &StateModel,
     q: &[Q],
 ) -> Option<IdentitySystem> {
-    let k = unknown_vars(unknown).len();
+    let k = unknown.unknowns().len();
     let cb: BTreeMap<Key, QPoly> = coefficients(fixed)?
         .into_iter()
         .map(|(key, c)| (key, QPoly::constant(k, c.eval(q))))
@@ -101,8 +99,8 @@ pub fn proportional_family(
     fixed: &StateModel,
     q: &[Q],
 ) -> Option<(IdentitySystem, Vec<Q>)> {
-    let ku = unknown_vars(unknown).len();
-    let fixed_unknowns = unknown_vars(fixed);
+    let ku = unknown.unknowns().len();
+    let fixed_unknowns = fixed.unknowns();
     let width = ku + fixed_unknowns.len();
     // The parameter side of `fixed`'s ring into the symbols.
     let on_q = into_ring(fixed, width, ku);
@@ -110,7 +108,7 @@ pub fn proportional_family(
         .into_iter()
         .map(|(key, c)| (key, on_q(&c)))
         .collect();
-    let h: Vec<QPoly> = param_equations(fixed).iter().map(on_q).collect();
+    let h: Vec<QPoly> = fixed.param_equations().iter().map(on_q).collect();
     let values: Vec<Q> = fixed_unknowns.iter().map(|&v| q[v].clone()).collect();
     let mut at = vec![Q::zero(); ku];
     at.extend(values.iter().cloned());
@@ -140,12 +138,12 @@ fn build(
     if unknown
         .assumptions
         .iter()
-        .any(|a| a.poly.vars().iter().any(|&v| !is_param_side(unknown, v)))
+        .any(|a| a.poly.vars().iter().any(|&v| !unknown.is_param_side(v)))
     {
         return None;
     }
     let ca = coefficients(unknown)?;
-    let unknowns = unknown_vars(unknown);
+    let unknowns = unknown.unknowns();
     let k = unknowns.len();
     let (key0, c0) = cb.iter().find(|(_, c)| !c.eval(at).is_zero())?;
     // The parameter side of `unknown`'s ring into the unknowns.
@@ -162,7 +160,7 @@ fn build(
             equations.push(e.primitive());
         }
     }
-    equations.extend(param_equations(unknown).iter().map(&small));
+    equations.extend(unknown.param_equations().iter().map(&small));
     equations.extend(extra.into_iter().filter(|e| !e.is_zero()));
     let mut nonzero: Vec<QPoly> = Vec::new();
     let mut positive: Vec<QPoly> = Vec::new();
@@ -201,7 +199,7 @@ fn build(
     );
     let coefficient_count = equations.len();
     Some(IdentitySystem {
-        unknowns,
+        unknowns: unknowns.to_vec(),
         names,
         equations: equations.iter().map(&lift).collect(),
         nonzero: nonzero.iter().map(&lift).collect(),

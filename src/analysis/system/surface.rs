@@ -4,9 +4,7 @@
 //! rank).
 
 use crate::algebra::QPoly;
-use crate::analysis::system::generic::{
-    find_point, is_input_side, is_param_side, param_equations, Conditions, Rng,
-};
+use crate::analysis::system::generic::{find_point, Conditions, Rng};
 use crate::model::{EquationKind, Model, StateModel, VarKind};
 use num_traits::{One, Zero};
 
@@ -117,7 +115,7 @@ pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option
         .filter_map(|j| state.var_index(&VarKind::Output(j)))
         .collect();
     let unknown: Vec<bool> = (0..n)
-        .map(|v| is_param_side(state, v) || is_input_side(state, v) || outs.contains(&v))
+        .map(|v| state.is_param_side(v) || state.is_input_side(v) || outs.contains(&v))
         .collect();
     let fixed: Vec<Option<Q>> = (0..n)
         .map(|v| if unknown[v] { None } else { Some(Q::zero()) })
@@ -128,9 +126,9 @@ pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option
         .map(|f| outs.iter().map(|&y| f.derivative(y)).collect())
         .collect();
     let mut eqs = sensor;
-    eqs.extend(param_equations(state));
+    eqs.extend_from_slice(state.param_equations());
     for t in &state.trig_identities {
-        if !t.vars().iter().all(|&v| is_param_side(state, v)) {
+        if !t.vars().iter().all(|&v| state.is_param_side(v)) {
             eqs.push(t.clone());
         }
     }

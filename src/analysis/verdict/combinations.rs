@@ -92,17 +92,11 @@ pub fn input_coefficients(state: &StateModel, p: &QPoly) -> Vec<QPoly> {
         Default::default();
     for (m, c) in p.terms() {
         let key: Vec<u32> = (0..n)
-            .map(|v| {
-                if crate::analysis::system::generic::is_input_side(state, v) {
-                    m.0[v]
-                } else {
-                    0
-                }
-            })
+            .map(|v| if state.is_input_side(v) { m.0[v] } else { 0 })
             .collect();
         let mut rest = m.0.clone();
         for (v, e) in rest.iter_mut().enumerate() {
-            if crate::analysis::system::generic::is_input_side(state, v) {
+            if state.is_input_side(v) {
                 *e = 0;
             }
         }

@@ -3,7 +3,6 @@
 
 use crate::algebra::Budget;
 use crate::analysis::note::Note;
-use crate::analysis::system::generic::is_param_side;
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::verify::genericity::Check;
 use crate::analysis::Options;
@@ -37,14 +36,15 @@ pub(crate) struct Evidence {
 /// The values of a state's parameter-side variables at a point.
 pub(crate) fn param_side_values(state: &StateModel, point: &[Q]) -> Vec<Q> {
     (0..state.nvars())
-        .filter(|&v| is_param_side(state, v))
+        .filter(|&v| state.is_param_side(v))
         .map(|v| point[v].clone())
         .collect()
 }
 
 /// `name = value` for each parameter-side unknown of a state at a point.
 pub(crate) fn describe_values(state: &StateModel, point: &[Q]) -> String {
-    crate::analysis::system::variables::unknown_vars(state)
+    state
+        .unknowns()
         .iter()
         .map(|&v| format!("{} = {}", state.vars[v].name, point[v]))
         .collect::<Vec<_>>()
@@ -78,7 +78,7 @@ pub(crate) fn describe_correspondence(
 ) -> Option<String> {
     use num_traits::{Signed, Zero};
     let side: Vec<usize> = (0..special.nvars())
-        .filter(|&v| is_param_side(special, v))
+        .filter(|&v| special.is_param_side(v))
         .collect();
     let mut parts = Vec::new();
     for (r, value) in point.iter().enumerate().take(sys.nunknowns()) {

@@ -15,7 +15,6 @@
 
 use crate::algebra::Budget;
 use crate::analysis::note::Note;
-use crate::analysis::system::generic::{is_input_side, is_param_side};
 use crate::analysis::system::identity::explicit_outputs;
 use crate::model::{Model, StateModel, VarKind};
 use num_rational::BigRational;
@@ -61,9 +60,9 @@ pub fn fingerprint(model: &Model, state: &StateModel, budget: &Budget) -> Option
                 if e == 0 {
                     continue;
                 }
-                if is_param_side(state, v) {
+                if state.is_param_side(v) {
                     constant = false;
-                } else if is_input_side(state, v) {
+                } else if state.is_input_side(v) {
                     let (side, j) = match state.vars[v].kind {
                         VarKind::Input(j) => (0, j),
                         VarKind::Cos(x) => (1, input_of(state, x)?),

@@ -59,14 +59,12 @@ pub(crate) fn suggest_sign(
 
 /// The state with `assume p_i > 0` (or `< 0`) added, `v` its variable.
 pub(crate) fn with_sign(state: &StateModel, i: usize, v: usize, rel: Relation) -> StateModel {
-    let mut s = state.clone();
-    s.assumptions.push(Assumption {
+    state.with_assumption(Assumption {
         poly: QPoly::q_var(state.nvars(), v),
         relation: rel,
         span: state.params[i].span,
         implicit: false,
-    });
-    s
+    })
 }
 
 pub(crate) fn suggestion(

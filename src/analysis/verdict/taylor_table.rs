@@ -10,7 +10,6 @@ use crate::analysis::form::io_form::IoForm;
 use crate::analysis::form::taylor::{state_min_order, taylor_coefficients_within, Coefficient};
 use crate::analysis::note::Note;
 use crate::analysis::report::{TaylorCoefficient, TaylorTable};
-use crate::analysis::system::generic::is_param_side;
 use crate::analysis::system::identity::{push_nonzero, IdentitySystem};
 use crate::analysis::system::solved::{Decision, Solved};
 use crate::analysis::system::variables::{input_key, InputKey};
@@ -62,7 +61,7 @@ pub fn at_u0_unknown(
 pub fn at_point(state: &StateModel, r: &RatFunc, q: &[Q], u0: &HashMap<InputKey, Q>) -> Option<Q> {
     let point: Vec<Q> = (0..state.nvars())
         .map(|v| {
-            if is_param_side(state, v) {
+            if state.is_param_side(v) {
                 q[v].clone()
             } else {
                 input_key(state, v)

@@ -9,7 +9,6 @@ use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::note::Note;
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::solved::Decision;
-use crate::analysis::system::variables::unknown_vars;
 use crate::analysis::verify::classes::Classes;
 use crate::analysis::verify::genericity::Outcome;
 use crate::model::StateModel;
@@ -59,7 +58,7 @@ pub(crate) fn consistency_without_point(
     budget: &Budget,
 ) -> Result<Decision, Exceeded> {
     let np = state.params.len();
-    let unknowns = unknown_vars(state);
+    let unknowns = state.unknowns();
     let k = unknowns.len();
     let mut values: Vec<Option<QPoly>> = vec![None; state.nvars()];
     let mut keep: Vec<Option<usize>> = vec![None; state.nvars()];
@@ -71,10 +70,7 @@ pub(crate) fn consistency_without_point(
     }
     let param_only = |p: &QPoly| p.vars().iter().all(|v| unknowns.contains(v));
     let small = |p: &QPoly| p.substitute(&values, &keep, k);
-    let h: Vec<QPoly> = crate::analysis::system::generic::param_equations(state)
-        .iter()
-        .map(small)
-        .collect();
+    let h: Vec<QPoly> = state.param_equations().to_vec().iter().map(small).collect();
     let nonzero: Vec<QPoly> = state
         .assumptions
         .iter()

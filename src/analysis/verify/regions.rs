@@ -285,7 +285,8 @@ pub fn describe_parts(
 }
 
 fn describe(state: &StateModel, q: &[Q]) -> String {
-    crate::analysis::system::variables::unknown_vars(state)
+    state
+        .unknowns()
         .iter()
         .map(|&v| format!("{} = {}", state.vars[v].name, q[v]))
         .collect::<Vec<_>>()

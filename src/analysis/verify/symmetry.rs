@@ -15,7 +15,6 @@ use crate::algebra::buchberger::remainder_within;
 use crate::algebra::groebner::groebner_basis;
 use crate::algebra::modular::rational_reconstruction;
 use crate::algebra::{Budget, Exceeded, Monomial, MonomialOrder, QPoly};
-use crate::analysis::system::variables::unknown_vars;
 use crate::model::{EquationKind, StateModel, VarKind};
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -107,7 +106,9 @@ pub fn tidy(
         .collect();
     let mut multipliers: Vec<QPoly> = vec![QPoly::from_i64(n, 1)];
     multipliers.extend(
-        unknown_vars(state)
+        state
+            .unknowns()
+            .to_vec()
             .into_iter()
             .filter(|v| !moved.contains(v))
             .map(|v| QPoly::q_var(n, v)),
@@ -231,7 +232,7 @@ pub fn find(
     budget: &Budget,
 ) -> Result<Vec<Symmetry>, Exceeded> {
     let n = state.nvars();
-    let unknowns = unknown_vars(state);
+    let unknowns = state.unknowns();
     let movable: Vec<usize> = unknowns
         .iter()
         .copied()
