@@ -35,7 +35,7 @@ fn paper_state_1_has_two_solutions_related_by_sign() {
     );
     assert_eq!(r.solution_maps, vec!["p1 -> -p1, p2 -> -p2, p5 -> -p5"]);
     let s = r.suggestion.expect("a checked sign assumption");
-    assert_eq!(s.text, "assume p1 > 0");
+    assert_eq!(s.text(), "assume p1 > 0");
 }
 
 #[test]
@@ -209,9 +209,10 @@ fn every_offered_sign_fix_makes_its_state_global() {
         for (state, r) in m.states.iter().zip(&report.states) {
             let Some(fix) = &r.suggestion else { continue };
             offered += 1;
-            // Insert the assumption as the state's first member.
+            // Insert the assumptions as the state's first members.
             let open = text[state.name_span.end..].find('{').unwrap() + state.name_span.end + 1;
-            let fixed = format!("{}\n    {}\n{}", &text[..open], fix.text, &text[open..]);
+            let lines = fix.assumptions.join("\n    ");
+            let fixed = format!("{}\n    {lines}\n{}", &text[..open], &text[open..]);
             let m2 = parse_model(&fixed);
             let again = contact_lint::analysis::analyze(
                 &m2,
@@ -227,7 +228,7 @@ fn every_offered_sign_fix_makes_its_state_global() {
                 "{}: {} with `{}`",
                 path.display(),
                 state.name,
-                fix.text
+                fix.text()
             );
         }
     }
@@ -368,7 +369,7 @@ fn unidentifiable_states_report_combinations() {
     let r = state_report(&m, &m.states[1], &options());
     assert_eq!(r.solution_maps, vec!["k -> -k, n1 -> -n1, n2 -> -n2"]);
     assert_eq!(
-        r.suggestion.map(|s| s.text).as_deref(),
+        r.suggestion.map(|s| s.text()).as_deref(),
         Some("assume k > 0")
     );
     let m = load("normal_or_angle.contact");
@@ -680,4 +681,25 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
 
 fn texts<T: ToString>(items: &[T]) -> Vec<String> {
     items.iter().map(ToString::to_string).collect()
+}
+
+/// Four solutions (±w1, ±w2): no one sign separates q from all of them
+/// (`w1 > 0` leaves w2 -> -w2), both together do. The fix names both, and
+/// each parameter's help lists only the solutions that move it.
+#[test]
+fn two_sign_flips_get_one_combined_fix() {
+    let path = format!(
+        "{}/examples/square_root_stiffness.contact",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let m = parse_model(&std::fs::read_to_string(path).unwrap());
+    let report = analyze(&m, &options());
+    let r = &report.states[0];
+    assert_eq!(r.solutions, Some(4));
+    let fix = r.suggestion.as_ref().expect("a combined sign fix");
+    assert_eq!(fix.assumptions, vec!["assume w1 > 0", "assume w2 > 0"]);
+    let w1 = &r.params[0];
+    let images: Vec<String> = w1.distinct_images().iter().map(|i| i.to_string()).collect();
+    assert_eq!(images, vec!["-w1"], "each image once");
+    assert_eq!(r.maps_moving(w1), vec!["w1 -> -w1", "w1 -> -w1, w2 -> -w2"]);
 }

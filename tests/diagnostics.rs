@@ -183,7 +183,7 @@ fn report() -> FileReport {
     first.solutions = Some(2);
     first.solution_maps = vec!["p1 -> -p1, p2 -> -p2, p5 -> -p5".into()];
     first.suggestion = Some(SuggestedAssumption {
-        text: "assume p1 > 0".into(),
+        assumptions: vec!["assume p1 > 0".into()],
         fixes: vec!["p5".into()],
     });
     let mut second = state_report(
@@ -339,7 +339,7 @@ fn fix_on_a_one_line_state_goes_before_the_brace() {
     };
     let mut sm = state_model("vertex_on_edge", &[]);
     sm.name_span = Span::new(6, 7);
-    let fix = convert::assume_fix("assume a > 0", &sm, &file, text).unwrap();
+    let fix = convert::assume_fix(&["assume a > 0".to_string()], &sm, &file, text).unwrap();
     assert_eq!(fix.edits[0].span, Span::new(close.start, close.start));
     assert_eq!(fix.edits[0].new_text, "assume a > 0 ");
 }

@@ -150,7 +150,7 @@ fn counts_that_differ_between_parts_take_the_largest() {
             "seed {seed}"
         );
         let fix = s.suggestion.as_ref().expect("a checked fix");
-        assert_eq!(fix.text, "assume q2 > 0", "seed {seed}");
+        assert_eq!(fix.text(), "assume q2 > 0", "seed {seed}");
     }
 }
 

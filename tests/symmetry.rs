@@ -183,3 +183,18 @@ proptest! {
         }
     }
 }
+
+/// A parameter named `s` (and one named `t`): the group's own parameter
+/// takes the next free name, so the shift cannot read as one by the
+/// parameter `s`.
+#[test]
+fn the_group_parameter_is_not_named_like_a_model_symbol() {
+    let m = parse_model(
+        "sensor x, f\ninput x\noutput f\nstate spring {\n    param s, x0, t\n    constraint f = s*(x - x0) + t\n    assume s != 0\n}\n",
+    );
+    let st = &m.states[0];
+    let out = outputs(&m, st).expect("explicit outputs");
+    let found = find(st, &out, &Budget::unlimited()).unwrap();
+    let texts: Vec<String> = found.iter().map(|g| g.describe(st)).collect();
+    assert_eq!(texts[0], "x0 -> x0 + s1, t -> t + s1*s", "{texts:?}");
+}

@@ -88,13 +88,21 @@ pub struct OutputForm {
     pub explicit: bool,
 }
 
-/// A sign assumption that was checked to make the state global.
+/// Sign assumptions that were checked, together, to make the state global.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SuggestedAssumption {
-    /// The text to add, e.g. `assume p1 > 0`.
-    pub text: String,
+    /// The lines to add, e.g. `assume p1 > 0` (several when one sign is
+    /// not enough: `assume u1 > 0` and `assume R > 0`).
+    pub assumptions: Vec<String>,
     /// The parameters it makes global.
     pub fixes: Vec<String>,
+}
+
+impl SuggestedAssumption {
+    /// The lines as one text: `assume u1 > 0; assume R > 0`.
+    pub fn text(&self) -> String {
+        self.assumptions.join("; ")
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -135,7 +143,35 @@ pub struct StateReport {
     pub internal_error: Option<String>,
 }
 
+impl ParamReport {
+    /// The other values this parameter takes, each once, leaving out the
+    /// solutions that keep it (`u1 -> -u1`, not `-u1 | -u1` when two
+    /// solutions negate it).
+    pub fn distinct_images(&self) -> Vec<&Image> {
+        let mut out: Vec<&Image> = Vec::new();
+        for im in &self.images {
+            if !im.is(&self.name, false) && !out.contains(&im) {
+                out.push(im);
+            }
+        }
+        out
+    }
+}
+
 impl StateReport {
+    /// The solution maps that move parameter `param` (`images` of each
+    /// parameter are parallel to `solution_maps`).
+    pub fn maps_moving(&self, param: &ParamReport) -> Vec<&str> {
+        if param.images.len() != self.solution_maps.len() {
+            return self.solution_maps.iter().map(String::as_str).collect();
+        }
+        self.solution_maps
+            .iter()
+            .zip(&param.images)
+            .filter(|(_, im)| !im.is(&param.name, false))
+            .map(|(m, _)| m.as_str())
+            .collect()
+    }
     /// Whether the verdict rests on Taylor coefficients through a finite
     /// order: a decided verdict that is not exact. An undecided state is
     /// not order-limited, whatever stopped it.

@@ -122,7 +122,7 @@ fn state_json(s: &StateReport) -> Value {
         "solution_maps": s.solution_maps,
         "combinations": texts(&s.combinations),
         "symmetries": texts(&s.symmetries),
-        "suggestion": s.suggestion.as_ref().map(|g| json!({"text": g.text, "fixes": g.fixes})),
+        "suggestion": s.suggestion.as_ref().map(|g| json!({"text": g.text(), "assumptions": g.assumptions, "fixes": g.fixes})),
         "parts": s.parts,
         "notes": texts(&s.notes),
     })
@@ -161,9 +161,8 @@ pub fn text_report(f: &Linted) -> String {
         );
         for p in &s.params {
             let images: Vec<String> = p
-                .images
+                .distinct_images()
                 .iter()
-                .filter(|im| !im.is(&p.name, false))
                 .map(ToString::to_string)
                 .collect();
             let images = if images.is_empty() {
@@ -192,7 +191,7 @@ pub fn text_report(f: &Linted) -> String {
             let _ = writeln!(out, "    outputs unchanged along: {g}");
         }
         if let Some(g) = &s.suggestion {
-            let _ = writeln!(out, "    suggestion: {}", g.text);
+            let _ = writeln!(out, "    suggestion: {}", g.text());
         }
         let t = &s.taylor;
         if !t.coefficients.is_empty() {

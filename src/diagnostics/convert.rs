@@ -178,7 +178,7 @@ fn state_diagnostics(
     let fix = sr
         .suggestion
         .as_ref()
-        .and_then(|s| assume_fix(&s.text, sm, file, text));
+        .and_then(|s| assume_fix(&s.assumptions, sm, file, text));
     for pr in &sr.params {
         let Some(param) = sm.params.iter().find(|p| p.name == pr.name) else {
             continue;
@@ -190,9 +190,8 @@ fn state_diagnostics(
                     message.push_str(&format!(": {n} values"));
                 }
                 let maps: Vec<String> = pr
-                    .images
+                    .distinct_images()
                     .iter()
-                    .filter(|im| !im.is(&pr.name, false))
                     .map(|im| format!("{} -> {im}", pr.name))
                     .collect();
                 if !maps.is_empty() {
@@ -201,8 +200,10 @@ fn state_diagnostics(
                 }
                 let mut d = Diagnostic::new(Rule::LocalIdentifiability, param.span, message)
                     .in_state(name.clone());
-                if let Some(map) = sr.solution_maps.first() {
-                    d.help = Some(format!("the other solution: {map}"));
+                match sr.maps_moving(pr).as_slice() {
+                    [] => {}
+                    [map] => d.help = Some(format!("the other solution: {map}")),
+                    maps => d.help = Some(format!("the other solutions: {}", maps.join("; "))),
                 }
                 let fixes_this = sr
                     .suggestion
@@ -250,9 +251,12 @@ fn state_diagnostics(
     }
 }
 
-/// The edit that inserts `line` (e.g. `assume p1 > 0`) as the last member of
-/// the state, indented like the members above it.
-pub fn assume_fix(line: &str, sm: &StateModel, file: &ast::File, text: &str) -> Option<Fix> {
+/// The edit that inserts `lines` (e.g. `assume p1 > 0`) as the last
+/// members of the state, indented like the members above them.
+pub fn assume_fix(lines: &[String], sm: &StateModel, file: &ast::File, text: &str) -> Option<Fix> {
+    if lines.is_empty() {
+        return None;
+    }
     let decl = file.items.iter().find_map(|item| match item {
         ast::Item::State(s) if s.name.span == sm.name_span => Some(s),
         _ => None,
@@ -269,20 +273,24 @@ pub fn assume_fix(line: &str, sm: &StateModel, file: &ast::File, text: &str) -> 
         _ => "\n",
     };
     let edit = if before_close.trim().is_empty() {
-        // `}` starts its line: insert a whole line before it.
+        // `}` starts its line: insert whole lines before it.
         let indent = member_indent(decl, text, &index).unwrap_or_else(|| "    ".to_string());
         Edit {
             span: Span::new(line_range.start, line_range.start),
-            new_text: format!("{indent}{line}{newline}"),
+            new_text: lines
+                .iter()
+                .map(|l| format!("{indent}{l}{newline}"))
+                .collect(),
         }
     } else {
         Edit {
             span: Span::new(close.start, close.start),
-            new_text: format!("{line} "),
+            new_text: lines.iter().map(|l| format!("{l} ")).collect(),
         }
     };
+    let quoted: Vec<String> = lines.iter().map(|l| format!("`{l}`")).collect();
     Some(Fix {
-        title: format!("add `{line}`"),
+        title: format!("add {}", quoted.join(" and ")),
         edits: vec![edit],
     })
 }

@@ -141,8 +141,9 @@ fn param_hover(name: &str, state: &str, results: &Results) -> String {
         return s;
     };
     s += &class_text(p.identifiability, p.values);
-    if !p.images.is_empty() {
-        let images: Vec<String> = p.images.iter().map(|i| format!("`{i}`")).collect();
+    let distinct = p.distinct_images();
+    if !distinct.is_empty() {
+        let images: Vec<String> = distinct.iter().map(|i| format!("`{i}`")).collect();
         let _ = write!(s, "\n\nother values: {}", images.join(", "));
     }
     if !report.solution_maps.is_empty() {
@@ -240,7 +241,17 @@ fn state_summary(s: &mut String, r: &StateReport) {
         let _ = write!(s, "\n\noutputs unchanged along: `{g}`");
     }
     if let Some(sugg) = &r.suggestion {
-        let _ = write!(s, "\n\nsuggestion: `{}` makes it global", sugg.text);
+        let lines: Vec<String> = sugg.assumptions.iter().map(|a| format!("`{a}`")).collect();
+        let _ = write!(
+            s,
+            "\n\nsuggestion: {} {} global",
+            lines.join(" and "),
+            if lines.len() == 1 {
+                "makes it"
+            } else {
+                "make it"
+            }
+        );
     }
     for n in &r.notes {
         let _ = write!(s, "\n\nnote: {n}");

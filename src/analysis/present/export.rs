@@ -92,8 +92,23 @@ fn build(
     })
 }
 
-/// Variable names both systems accept: ASCII letters and digits (and `_`
-/// where Singular reads it), starting with a letter, unique.
+/// Names a variable may not take in either script: Singular's reserved
+/// names (`reservedNameList()`), the global symbols Macaulay2 defines at
+/// start-up, and the script's own `R`, `I`, `J`. Sorted; one per line.
+const RESERVED: &str = include_str!("reserved_names.txt");
+
+/// Whether `name` is taken by Singular, Macaulay2 or the script.
+pub fn is_reserved(name: &str) -> bool {
+    RESERVED
+        .lines()
+        .collect::<Vec<_>>()
+        .binary_search(&name)
+        .is_ok()
+}
+
+/// Variable names both systems accept: ASCII letters and digits, starting
+/// with a letter, none of them reserved (`R` becomes `Rv`: a parameter
+/// named like the ring would break the script), unique.
 fn ascii_names(names: &[String]) -> Vec<String> {
     let mut out: Vec<String> = Vec::new();
     for (i, n) in names.iter().enumerate() {
@@ -110,7 +125,7 @@ fn ascii_names(names: &[String]) -> Vec<String> {
         if !s.starts_with(|c: char| c.is_ascii_alphabetic()) || s.chars().all(|c| c == 'X') {
             s = format!("v{i}{s}");
         }
-        while out.contains(&s) {
+        while out.contains(&s) || is_reserved(&s) {
             s.push('v');
         }
         out.push(s);

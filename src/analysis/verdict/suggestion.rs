@@ -13,7 +13,9 @@ use num_traits::Signed;
 use crate::algebra::Q;
 
 /// For a local state, a sign assumption on one parameter that makes it
-/// global, checked by re-deciding the state with the assumption added.
+/// global, or else one sign for each of several parameters together
+/// (`assume u1 > 0` and `assume R > 0` for four solutions `±u1, ±R`),
+/// checked by re-deciding the state with the assumptions added.
 pub(crate) fn suggest_sign(
     model: &Model,
     state: &StateModel,
@@ -26,35 +28,98 @@ pub(crate) fn suggest_sign(
     // parameter to its negative: then its sign separates q from all of them
     // wherever q lies, not only at the point drawn. The re-decision below
     // confirms it at a fresh point satisfying the assumption.
-    for (i, p) in params.iter().enumerate() {
-        if p.identifiability != Identifiability::Local {
-            continue;
-        }
+    let signed: Vec<(usize, usize)> = params
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.identifiability == Identifiability::Local)
+        .filter_map(|(i, _)| state.var_index(&VarKind::Param(i)).map(|v| (i, v)))
+        .filter(|&(_, v)| state.equations.iter().any(|e| e.poly.uses_var(v)))
+        .collect();
+    for &(i, v) in &signed {
+        let p = &params[i];
         if p.images.len() + 1 != solutions as usize
             || p.images.iter().any(|im| !im.is(&p.name, true))
         {
             continue;
         }
-        let v = state.var_index(&VarKind::Param(i))?;
-        if !state.equations.iter().any(|e| e.poly.uses_var(v)) {
-            continue;
-        }
         for rel in [Relation::Positive, Relation::Negative] {
-            if let Some(global) = known.and_then(|(solved, q)| global_with_sign(solved, q, v, rel))
-            {
-                if global {
-                    return Some(suggestion(params, p, rel));
-                }
-                continue;
-            }
-            let s = with_sign(state, i, v, rel);
-            let d = decide(model, &s, options);
-            if d.verdict == Identifiability::Global {
-                return Some(suggestion(params, p, rel));
+            if global_with(model, state, options, known, &[(i, v, rel)]) {
+                return Some(suggestion(params, &[(i, rel)]));
             }
         }
     }
+    // Several signs: each solution must negate some of these parameters
+    // and keep or negate the others, so that fixing all their signs leaves
+    // q alone; tried with every sign positive, then with q's signs.
+    let flipped: Vec<(usize, usize)> = signed
+        .into_iter()
+        .filter(|&(i, _)| {
+            let p = &params[i];
+            p.images.len() + 1 == solutions as usize
+                && p.images
+                    .iter()
+                    .all(|im| im.is(&p.name, true) || im.is(&p.name, false))
+        })
+        .collect();
+    if flipped.len() < 2 || flipped.len() > 4 {
+        return None;
+    }
+    let separates = (0..solutions as usize - 1).all(|k| {
+        flipped
+            .iter()
+            .any(|&(i, _)| params[i].images[k].is(&params[i].name, true))
+    });
+    if !separates {
+        return None;
+    }
+    let mut tries: Vec<Vec<Relation>> = vec![vec![Relation::Positive; flipped.len()]];
+    if let Some((_, q)) = known {
+        let own: Vec<Relation> = flipped
+            .iter()
+            .map(|&(_, v)| {
+                if q[v].is_negative() {
+                    Relation::Negative
+                } else {
+                    Relation::Positive
+                }
+            })
+            .collect();
+        if !tries.contains(&own) {
+            tries.push(own);
+        }
+    }
+    for rels in tries {
+        let signs: Vec<(usize, usize, Relation)> = flipped
+            .iter()
+            .zip(&rels)
+            .map(|(&(i, v), &rel)| (i, v, rel))
+            .collect();
+        if global_with(model, state, options, known, &signs) {
+            let chosen: Vec<(usize, Relation)> = signs.iter().map(|&(i, _, r)| (i, r)).collect();
+            return Some(suggestion(params, &chosen));
+        }
+    }
     None
+}
+
+/// Whether the state is global with the sign assumptions `signs` (param
+/// index, variable, relation), from the known exact solutions when they
+/// decide it and else by deciding the restricted state again.
+fn global_with(
+    model: &Model,
+    state: &StateModel,
+    options: &Options,
+    known: Option<(&Solved, &[Q])>,
+    signs: &[(usize, usize, Relation)],
+) -> bool {
+    if let Some(global) = known.and_then(|(solved, q)| global_with_signs(solved, q, signs)) {
+        return global;
+    }
+    let mut s = state.clone();
+    for &(i, v, rel) in signs {
+        s = with_sign(&s, i, v, rel);
+    }
+    decide(model, &s, options).verdict == Identifiability::Global
 }
 
 /// The state with `assume p_i > 0` (or `< 0`) added, `v` its variable.
@@ -67,10 +132,10 @@ pub(crate) fn with_sign(state: &StateModel, i: usize, v: usize, rel: Relation) -
     })
 }
 
+/// The suggestion of the signs `signs` (param index, relation).
 pub(crate) fn suggestion(
     params: &[ParamReport],
-    p: &ParamReport,
-    rel: Relation,
+    signs: &[(usize, Relation)],
 ) -> SuggestedAssumption {
     let fixes = params
         .iter()
@@ -78,30 +143,40 @@ pub(crate) fn suggestion(
         .map(|p| p.name.clone())
         .collect();
     SuggestedAssumption {
-        text: format!("assume {} {} 0", p.name, rel.symbol()),
+        assumptions: signs
+            .iter()
+            .map(|&(i, rel)| format!("assume {} {} 0", params[i].name, rel.symbol()))
+            .collect(),
         fixes,
     }
 }
 
-/// The decision with `assume x > 0` (or `< 0`) added, for parameter
-/// variable `v`, without recomputing: when the generic point q already has
-/// that sign it is a generic point of the restricted state too (the
-/// assumption is an open condition), and its S(q) is the known exact
-/// solutions that keep the sign. `None` when that shortcut does not apply.
-fn global_with_sign(solved: &Solved, q: &[Q], v: usize, rel: Relation) -> Option<bool> {
-    let r = solved.system.ring_index(v)?;
-    let sign_ok = |x: &Q| match rel {
+/// The decision with `assume x > 0` (or `< 0`) added for each parameter
+/// variable `v` of `signs`, without recomputing: when the generic point q
+/// already has those signs it is a generic point of the restricted state
+/// too (the assumptions are open conditions), and its S(q) is the known
+/// exact solutions that keep the signs. `None` when that shortcut does not
+/// apply.
+fn global_with_signs(solved: &Solved, q: &[Q], signs: &[(usize, usize, Relation)]) -> Option<bool> {
+    let sign_ok = |x: &Q, rel: Relation| match rel {
         Relation::Positive => x.is_positive(),
         Relation::Negative => x.is_negative(),
         _ => false,
     };
-    if !sign_ok(q.get(v)?) {
-        return None;
+    let mut rings = Vec::new();
+    for &(_, v, rel) in signs {
+        if !sign_ok(q.get(v)?, rel) {
+            return None;
+        }
+        rings.push((solved.system.ring_index(v)?, rel));
     }
     let points = solved.points.get()?.as_ref()?;
     let kept = points
         .iter()
-        .filter(|p| crate::analysis::system::maps::satisfies_signs(solved, p) && sign_ok(&p[r]))
+        .filter(|p| {
+            crate::analysis::system::maps::satisfies_signs(solved, p)
+                && rings.iter().all(|&(r, rel)| sign_ok(&p[r], rel))
+        })
         .count();
     Some(kept == 1)
 }

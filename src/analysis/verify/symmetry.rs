@@ -55,9 +55,11 @@ impl Symmetry {
         }
     }
 
-    /// The group as text: `v3 -> v3 + s, d -> d + s*n3, a3 -> a3 - s*f3`.
+    /// The group as text: `v3 -> v3 + s, d -> d + s*n3, a3 -> a3 - s*f3`,
+    /// with the group's parameter named by `group_parameter`.
     pub fn describe(&self, state: &StateModel) -> String {
         let names = state.var_names();
+        let s = group_parameter(state);
         let one = Q::from_integer(1.into());
         self.moves
             .iter()
@@ -69,19 +71,32 @@ impl Symmetry {
                         let sign = if c == &one { '+' } else { '-' };
                         let m = QPoly::monomial(m.clone(), one.clone());
                         return if m.is_constant() {
-                            format!("{name} -> {name} {sign} s")
+                            format!("{name} -> {name} {sign} {s}")
                         } else {
                             let text = m.display_with(&names, &MonomialOrder::Grevlex);
-                            format!("{name} -> {name} {sign} s*{text}")
+                            format!("{name} -> {name} {sign} {s}*{text}")
                         };
                     }
                 }
                 let text = vel.display_with(&names, &MonomialOrder::Grevlex);
-                format!("{name} -> {name} + s*({text})")
+                format!("{name} -> {name} + {s}*({text})")
             })
             .collect::<Vec<_>>()
             .join(", ")
     }
+}
+
+/// The name of a group's parameter: `s`, or the first of `t`, `s1`, `s2`,
+/// ... that no variable of the state is called (`d1 -> d1 + s` would read
+/// as a shift by the parameter `s`).
+pub fn group_parameter(state: &StateModel) -> String {
+    let taken = |n: &str| state.vars.iter().any(|v| v.name == n);
+    ["s", "t"]
+        .into_iter()
+        .map(String::from)
+        .chain((1..).map(|i| format!("s{i}")))
+        .find(|n| !taken(n))
+        .expect("an unused name")
 }
 
 /// Rewrites groups (independent at some point, in that order) into a nicer

@@ -82,8 +82,9 @@ pub fn check(
         return Ok(None);
     }
     let groups: Vec<String> = chosen.iter().map(|g| g.describe(state)).collect();
+    let s = symmetry::group_parameter(state);
     let mut note = format!(
-        "the outputs do not change along {} for any s (checked with s symbolic), and these groups span the tangent space of S(q) at q, of dimension {k}",
+        "the outputs do not change along {} for any {s} (checked with {s} symbolic), and these groups span the tangent space of S(q) at q, of dimension {k}",
         groups
             .iter()
             .map(|g| format!("({g})"))
