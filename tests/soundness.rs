@@ -221,3 +221,19 @@ fn extra_sensor_equations_restrict_the_region() {
         assert_eq!(pair("degenerate", "line"), PairVerdict::Inconclusive);
     }
 }
+
+#[test]
+fn reproducing_with_real_points_at_p_only_is_checked_elsewhere() {
+    for seed in 1..=50 {
+        let r = report("square_gain.contact", seed);
+        assert!(
+            matches!(
+                &r.pairs[0].verdict,
+                PairVerdict::Nested { special, general } if special == "squared" && general == "free"
+            ) || r.pairs[0].verdict == PairVerdict::Inconclusive,
+            "seed {seed}: {:?} {:?}",
+            r.pairs[0].verdict,
+            r.pairs[0].notes
+        );
+    }
+}

@@ -113,14 +113,18 @@ pub(crate) fn reproduces(
             options.seed,
         )));
         evidence.verified = Some(check.outcome == Outcome::Verified);
-        if found == Some(true) && check.outcome == Outcome::Verified {
+        if found == Some(true) {
             // "Reproduces" must hold over the whole region of `special`,
-            // not only near p: a part where it fails disproves it.
+            // not only near p: a part where it fails disproves it. Also
+            // when real points were found at p only (`y = c*x` against
+            // `y = u^2*x`: real for c > 0 alone), or the seed decides.
             if let Some((answer, note)) = elsewhere(d, &gs, &gg, &u_s, &u_g, &mut rng)? {
                 notes.push(note);
                 evidence.verified = Some(answer.is_some());
                 return Ok(answer);
             }
+        }
+        if found == Some(true) && check.outcome == Outcome::Verified {
             notes.push(Note::text(format!(
                 "{} reproduces {} at each of {} more points drawn over the region of {}",
                 general.name,
