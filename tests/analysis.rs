@@ -703,3 +703,30 @@ fn two_sign_flips_get_one_combined_fix() {
     assert_eq!(images, vec!["-w1"], "each image once");
     assert_eq!(r.maps_moving(w1), vec!["w1 -> -w1", "w1 -> -w1, w2 -> -w2"]);
 }
+
+/// `y^2 = mu^2*x^2 + 1`: the output surface is fixed by mu^2, so mu has two
+/// values (mu -> -mu), order-limited. The squeeze's families are checked
+/// against their own fibres at the point: a Taylor system built at the
+/// point drops the condition 2*y0 != 0 (constant there), the family keeps
+/// it with y0 symbolic, and comparing the two staircases once reported
+/// "internal error: the fibre at q disagrees with the family's basis".
+#[test]
+fn a_curved_state_with_a_constant_jacobian_is_verified() {
+    let m = parse_model(
+        "sensor x, y\ninput x\noutput y\nstate hyperbola {\n    param mu\n    constraint y^2 = mu^2*x^2 + 1\n}\n",
+    );
+    for seed in [1, 2, 3] {
+        let report = analyze(&m, &Options { seed, ..options() });
+        let r = &report.states[0];
+        assert_eq!(r.identifiability, Identifiability::Local, "seed {seed}");
+        assert_eq!(r.solutions, Some(2));
+        assert_eq!(r.params[0].values, Some(2));
+        assert_eq!(
+            r.generic_point_verified,
+            Some(true),
+            "seed {seed}: {:?}",
+            r.notes
+        );
+        assert!(!r.exact, "order-limited");
+    }
+}

@@ -3,8 +3,9 @@
 //! a superset; when both give the same answer, and both are verified
 //! generic, so is S(q) between them.
 
-use crate::algebra::{Budget, Exceeded};
+use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::analysis::report::Identifiability;
+use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::classes::{classify, solutions_persist};
 use crate::analysis::verify::genericity::{Check, Outcome};
@@ -52,9 +53,6 @@ pub(crate) fn confirmed_by_proportional(
     }
 }
 
-/// Critical pairs allowed to the Taylor system's family.
-const TAYLOR_FAMILY_PAIRS: u64 = 600;
-
 /// For an order-limited verdict confirmed at its point: both systems of
 /// the squeeze are checked like an explicit S(q), each as the fibre of
 /// its family over the point (for the Taylor one, q, u0, y0 and q's jets
@@ -71,7 +69,7 @@ pub(crate) fn verify_squeeze(
     multiples: &Solved,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
-    use crate::analysis::verify::genericity::check;
+    use crate::analysis::verify::genericity::{check, must_stop};
     let unverified = |why: &str| {
         Check::new(
             Outcome::Unverified,
@@ -88,11 +86,36 @@ pub(crate) fn verify_squeeze(
     else {
         return Ok(unverified("no family of the multiples over the point"));
     };
-    // The arcs' families need about 200 pairs; a larger one (the
-    // ellipse's) gives up sooner than a whole check would.
-    let mut tight = budget.clone();
-    tight.max_pairs = tight.max_pairs.min(TAYLOR_FAMILY_PAIRS);
-    let on_taylor = check(&tf, &tv, taylor, "q", &tight)?;
+    // The families' bases are capped like every check (`capped`): the
+    // arcs' need about 200 pairs, a cylinder's about 1000; an ellipse's
+    // more than the cap, and it stays unverified.
+    // Each family is checked against its own fibre at the point, which
+    // must give the answer of the system solved there.
+    let mut fibres = Vec::new();
+    for (family, values, solved, what, budget) in [
+        (&tf, &tv, taylor, "the Taylor system", budget),
+        (&pf, &pv, multiples, "the multiples", budget),
+    ] {
+        match as_fibre(family, values, solved, point, budget) {
+            Ok(Some(fibre)) => fibres.push(fibre),
+            Ok(None) => {
+                return Ok(unverified(&format!(
+                    "the family of {what} has another solution set at the point"
+                )))
+            }
+            Err(e) if must_stop(&e) => return Err(e),
+            Err(e) => {
+                return Ok(Check::stopped(
+                    format!(
+                        "not verified to be generic: the fibre of {what}'s family stopped ({e})"
+                    ),
+                    e,
+                ))
+            }
+        }
+    }
+    let (taylor, multiples) = (&fibres[0], &fibres[1]);
+    let on_taylor = check(&tf, &tv, taylor, "q", budget)?;
     if on_taylor.outcome != Outcome::Verified {
         return Ok(Check {
             note: format!("{} (the Taylor system)", on_taylor.note),
@@ -118,4 +141,57 @@ pub(crate) fn verify_squeeze(
         return solutions_persist(&tf, &tv, taylor, both, budget);
     }
     Ok(both)
+}
+
+/// The fibre of `family` at `values`, solved, when it has the dimension and
+/// real count of `solved` (the system built at the point, whose parameter
+/// point is `point`); `None` when it does not. Its exact solutions are
+/// found as for `solved`, for the maps of `solutions_persist`.
+fn as_fibre(
+    family: &IdentitySystem,
+    values: &[Q],
+    solved: &Solved,
+    point: &[Q],
+    budget: &Budget,
+) -> Result<Option<Solved>, Exceeded> {
+    use crate::analysis::system::maps::{all_solutions_exact, q_values};
+    let fibre = Solved::solve(fibre_system(family, values), budget)?;
+    let same = fibre.dim == solved.dim && fibre.count_real(budget)? == solved.count_real(budget)?;
+    if same && fibre.quotient.is_some() {
+        all_solutions_exact(&fibre, &q_values(&fibre, point), budget)?;
+    }
+    Ok(same.then_some(fibre))
+}
+
+/// The fibre of a parametric system at `values` of its trailing
+/// `parameters` variables, as a system of its own in the unknowns and
+/// the z's: the same ring as the family's fibre, so the two staircases
+/// compare (a system built at the point may drop a condition that is
+/// constant there, and with it a z).
+fn fibre_system(family: &IdentitySystem, values: &[Q]) -> IdentitySystem {
+    let n = family.nvars();
+    let m = n - family.parameters;
+    let vals: Vec<Option<QPoly>> = (0..n)
+        .map(|v| (v >= m).then(|| QPoly::constant(m, values[v - m].clone())))
+        .collect();
+    let keep: Vec<Option<usize>> = (0..n).map(|v| (v < m).then_some(v)).collect();
+    let at = |p: &QPoly| p.substitute(&vals, &keep, m);
+    let mut equations: Vec<QPoly> = Vec::new();
+    for e in family.equations.iter().map(at) {
+        if !e.is_zero() && !equations.contains(&e) {
+            equations.push(e);
+        }
+    }
+    IdentitySystem {
+        unknowns: family.unknowns.clone(),
+        names: family.names[..m].to_vec(),
+        equations,
+        nonzero: family.nonzero.iter().map(at).collect(),
+        positive: family.positive.iter().map(at).collect(),
+        notes: family.notes.clone(),
+        coefficient_count: family.coefficient_count,
+        input_conditions: Vec::new(),
+        plain_nonzero: family.plain_nonzero.iter().map(at).collect(),
+        parameters: 0,
+    }
 }
