@@ -438,8 +438,12 @@ fn an_undecided_state_is_not_headed_order_limited() {
         headings.iter().any(|l| l.contains(": inconclusive (")),
         "{out}"
     );
+    // A state that finished within the limit may be order-limited; one
+    // that did not must not say so.
     assert!(
-        headings.iter().all(|l| !l.contains("order-limited")),
+        headings
+            .iter()
+            .all(|l| !(l.contains(": inconclusive (") && l.contains("order-limited"))),
         "{out}"
     );
     write(

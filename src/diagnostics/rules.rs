@@ -271,15 +271,29 @@ Example (a free line through the origin is a special case of a free line):
     },
     RuleInfo {
         rule: Rule::AnalysisInconclusive,
-        summary: "the analysis hit a limit before reaching a verdict",
+        summary: "the analysis could not reach a verdict it could check",
         explanation: "\
-Every analysis runs under a budget of time and size. When a limit is hit the
-verdict is `inconclusive` and the diagnostic names the limit; nothing is
-guessed: the time of one state or pair (`--timeout`), of the whole file
-(`--file-timeout`), the size of one polynomial or table, the live memory
-(`--max-memory`), or a cancelled edit in the editor. Raise the limit, or
-simplify the state (fewer parameters, lower degrees, fewer trigonometric
-terms).
+A verdict is stated only when it was computed and checked; otherwise it is
+`inconclusive`, and the diagnostic says why. What helps depends on the
+reason:
+
+- A limit was hit (the diagnostic names it): the time of one state or pair
+  (`--timeout`), of the whole file (`--file-timeout`), the size of one
+  polynomial or table, the live memory (`--max-memory`), or a cancelled edit
+  in the editor. Raise the limit, or simplify the state (fewer parameters,
+  lower degrees, fewer trigonometric terms).
+- No generic point was found (\"no rational point ... was found\"): the
+  constraints or assumptions leave no rational parameter point the search
+  could reach, or an output surface with no rational point near the ones
+  tried. A higher limit does not help; writing a constraint so that some
+  symbol enters linearly, or stating its sign, usually does.
+- Every point drawn was special (a multiple solution, a sign boundary, a
+  vanishing leading coefficient): the verdict differs between parts of the
+  region, or the region is thin. `--seed` draws other points; an `assume`
+  that names the intended part decides it.
+- An order-limited analysis did not settle (an output enters non-linearly
+  and the Taylor solution set still changed at the last order tried): the
+  model is outside what the tool can decide by its coefficients.
 
 Example (a large system that may exceed the default time limit):
 
