@@ -730,3 +730,20 @@ fn a_curved_state_with_a_constant_jacobian_is_verified() {
         assert!(!r.exact, "order-limited");
     }
 }
+
+/// y = (k*x - k*v1 + d)/k = x - v1 + d/k: the coefficient of x over the
+/// denominator is k/k = 1, no combination; the constant term gives
+/// (d - k*v1)/k, the one identifiable combination.
+#[test]
+fn a_coefficient_equal_to_the_denominator_is_no_combination() {
+    let m = parse_model(
+        "sensor x, y\ninput x\noutput y\nstate cancel {\n    param k, v1, d\n    constraint y = (k*x - k*v1 + d)/k\n    assume k != 0\n}\n",
+    );
+    let report = analyze(&m, &options());
+    let texts: Vec<&str> = report.states[0]
+        .combinations
+        .iter()
+        .map(|c| c.text.as_str())
+        .collect();
+    assert_eq!(texts, vec!["(d - k*v1)/k"]);
+}

@@ -613,3 +613,48 @@ fn parameter_both_angle_and_coefficient_gets_no_verdict() {
         );
     }
 }
+
+/// The text report gives each verification in one line and says once per
+/// file what "verified generic" means; `--verbose` gives every argument.
+#[test]
+fn verifications_are_one_line_unless_verbose() {
+    let dir = scratch("brief-notes");
+    write(
+        &dir,
+        "a.contact",
+        include_str!("../examples/peg_in_hole.contact"),
+    );
+    let brief = stdout(&run_in(&dir, &["analyze", "a.contact"], None));
+    let lines: Vec<&str> = brief
+        .lines()
+        .filter(|l| l.contains("drawn with seed") || l.contains("of seed"))
+        .collect();
+    assert_eq!(lines.len(), 4, "two states and two directions: {brief}");
+    assert!(
+        lines.iter().all(|l| l.ends_with("verified generic")),
+        "{brief}"
+    );
+    assert_eq!(brief.matches("Kalkbrener").count(), 1, "{brief}");
+    let full = stdout(&run_in(&dir, &["analyze", "--verbose", "a.contact"], None));
+    // The states' checks cite Kalkbrener; the pairs' found no solution.
+    assert_eq!(
+        full.matches("Kalkbrener's specialisation theorem").count(),
+        2,
+        "{full}"
+    );
+    assert_eq!(
+        full.matches("the system has no solution for any p").count(),
+        2,
+        "{full}"
+    );
+    // The JSON keeps the whole argument.
+    let json = stdout(&run_in(
+        &dir,
+        &["analyze", "--format", "json", "a.contact"],
+        None,
+    ));
+    assert_eq!(
+        json.matches("Kalkbrener's specialisation theorem").count(),
+        2
+    );
+}

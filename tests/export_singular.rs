@@ -10,8 +10,8 @@ use contact_lint::model::Model;
 use std::io::Write;
 use std::process::{Command, Stdio};
 
-fn singular_available() -> bool {
-    Command::new("Singular")
+fn available(program: &str) -> bool {
+    Command::new(program)
         .arg("--version")
         .stdout(Stdio::null())
         .stderr(Stdio::null())
@@ -19,7 +19,16 @@ fn singular_available() -> bool {
         .is_ok()
 }
 
-fn run_singular(script: &str) -> Vec<i64> {
+fn singular_available() -> bool {
+    available("Singular")
+}
+
+fn macaulay2_available() -> bool {
+    available("M2")
+}
+
+/// What Singular prints for `script`.
+fn singular_stdout(script: &str) -> String {
     let mut child = Command::new("Singular")
         .arg("-q")
         .stdin(Stdio::piped())
@@ -30,12 +39,38 @@ fn run_singular(script: &str) -> Vec<i64> {
     stdin.write_all(script.as_bytes()).unwrap();
     stdin.write_all(b"quit;\n").unwrap();
     drop(stdin);
-    let out = child.wait_with_output().unwrap();
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .filter_map(|l| l.trim().parse().ok())
-        .collect()
+    String::from_utf8(child.wait_with_output().unwrap().stdout).unwrap()
+}
+
+/// What Macaulay2 prints for `script`, run from a file by `M2 --script`.
+fn macaulay2_stdout(script: &str, name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("contact-lint-m2-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.m2"));
+    std::fs::write(&path, format!("{script}exit 0\n")).unwrap();
+    let out = Command::new("M2")
+        .arg("--script")
+        .arg(&path)
+        .output()
+        .expect("M2 starts");
+    let _ = std::fs::remove_file(&path);
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// The integers printed, one per line.
+fn numbers(out: &str) -> Vec<i64> {
+    out.lines().filter_map(|l| l.trim().parse().ok()).collect()
+}
+
+fn run_singular(script: &str) -> Vec<i64> {
+    numbers(&singular_stdout(script))
+}
+
+fn run_macaulay2(script: &str) -> Vec<i64> {
+    numbers(&macaulay2_stdout(
+        script,
+        &format!("export-{}", script.len()),
+    ))
 }
 
 fn load(file: &str) -> Model {
@@ -85,33 +120,6 @@ fn paper_state_1_exports_the_known_ideal() {
         s.contains("R = QQ[p1, p2, p3, p4, p5, z1, MonomialOrder => GRevLex];"),
         "{s}"
     );
-}
-
-fn macaulay2_available() -> bool {
-    Command::new("M2")
-        .arg("--version")
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-        .is_ok()
-}
-
-fn run_macaulay2(script: &str) -> Vec<i64> {
-    let dir = std::env::temp_dir().join(format!("contact-lint-m2-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!("export-{}.m2", script.len()));
-    std::fs::write(&path, format!("{script}exit 0\n")).unwrap();
-    let out = Command::new("M2")
-        .arg("--script")
-        .arg(&path)
-        .output()
-        .expect("M2 starts");
-    let _ = std::fs::remove_file(&path);
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .filter_map(|l| l.trim().parse().ok())
-        .collect()
 }
 
 /// Parameters named like each system's ring, ideals, commands and
@@ -186,17 +194,7 @@ fn the_reserved_names_cover_the_installed_systems() {
     if singular_available() {
         let script =
             "list L = reservedNameList(); int k; for (k = 1; k <= size(L); k++) { print(L[k]); }\n";
-        let mut child = Command::new("Singular")
-            .arg("-q")
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let mut stdin = child.stdin.take().unwrap();
-        stdin.write_all(script.as_bytes()).unwrap();
-        stdin.write_all(b"quit;\n").unwrap();
-        drop(stdin);
-        let out = String::from_utf8(child.wait_with_output().unwrap().stdout).unwrap();
+        let out = singular_stdout(script);
         let names: Vec<&str> = out.lines().map(str::trim).collect();
         assert!(names.len() > 200, "{out}");
         let missing: Vec<&&str> = names.iter().filter(|n| !is_reserved(n)).collect();
@@ -204,16 +202,7 @@ fn the_reserved_names_cover_the_installed_systems() {
     }
     if macaulay2_available() {
         let script = "scan(sort select(flatten apply(dictionaryPath, d -> keys d), s -> match(\"^[A-Za-z][A-Za-z0-9]*$\", s)), s -> print s)\n";
-        let dir = std::env::temp_dir().join(format!("contact-lint-m2-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("symbols.m2");
-        std::fs::write(&path, format!("{script}exit 0\n")).unwrap();
-        let out = Command::new("M2")
-            .arg("--script")
-            .arg(&path)
-            .output()
-            .unwrap();
-        let out = String::from_utf8(out.stdout).unwrap();
+        let out = macaulay2_stdout(script, "symbols");
         let names: Vec<&str> = out.lines().map(str::trim).collect();
         assert!(names.len() > 1000, "{out}");
         let missing: Vec<&&str> = names.iter().filter(|n| !is_reserved(n)).collect();

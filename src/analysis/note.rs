@@ -27,6 +27,14 @@ pub enum Note {
     OrderLimited(OrderLimit),
     /// The note of one state of a pair.
     OfState { state: String, note: Box<Note> },
+    /// The check of a generic point: `text` the whole argument, `brief` it
+    /// in one line (`verified generic`, `not verified: <limit>`), for the
+    /// terminal report; `limit` when a limit stopped the check.
+    Verification {
+        brief: String,
+        text: String,
+        limit: Option<Exceeded>,
+    },
     /// How the verdict was reached, in words; `limit` when a check
     /// described in it stopped at a limit.
     Evidence {
@@ -107,7 +115,7 @@ impl Note {
     pub fn limit(&self) -> Option<&Exceeded> {
         match self {
             Note::Stopped { limit, .. } => Some(limit),
-            Note::Evidence { limit, .. } => limit.as_ref(),
+            Note::Evidence { limit, .. } | Note::Verification { limit, .. } => limit.as_ref(),
             Note::OfState { note, .. } => note.limit(),
             _ => None,
         }
@@ -117,6 +125,16 @@ impl Note {
     /// file's time, the process's memory): such a result is not final.
     pub fn is_fatal(&self) -> bool {
         self.limit().is_some_and(Exceeded::is_fatal)
+    }
+
+    /// The note in one line where it has a short form (a verification),
+    /// else `None`.
+    pub fn brief(&self) -> Option<String> {
+        match self {
+            Note::Verification { brief, .. } => Some(brief.clone()),
+            Note::OfState { state, note } => note.brief().map(|b| format!("{state}: {b}")),
+            _ => None,
+        }
     }
 
     pub fn of_state(self, state: &str) -> Note {

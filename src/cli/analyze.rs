@@ -21,7 +21,7 @@ pub fn run(a: &AnalyzeArgs) -> i32 {
         AnalyzeFormat::Text => {
             let mut out = String::new();
             for f in &session.files {
-                out.push_str(&text_report(f));
+                out.push_str(&text_report(f, a.verbose));
             }
             out.push_str(&super::check::human(
                 &session.outputs(),
@@ -136,8 +136,21 @@ fn count(n: Option<u64>, what: &str) -> String {
     }
 }
 
-/// The human-readable report of one file (before its diagnostics).
-pub fn text_report(f: &Linted) -> String {
+/// What "verified generic" means, said once per file in the brief report.
+const VERIFIED_GENERIC: &str = "verified generic: the system was also solved with the point symbolic (a Gröbner basis, block order (p, z) > q); no leading coefficient vanishes at the point drawn, so by Kalkbrener's specialisation theorem every point of the region off a proper algebraic subset has the same count (or dimension) of solutions, real counts stable near it; where there is no solution, the system with the point symbolic has none for any point, or implies a polynomial in the point alone that does not vanish there, so none off its zero set either. `--verbose` gives each argument in full";
+
+/// A note as the text report shows it: in one line where it has a short
+/// form, unless `verbose`.
+fn note_line(n: &crate::analysis::Note, verbose: bool) -> String {
+    match n.brief() {
+        Some(b) if !verbose => b,
+        _ => n.to_string(),
+    }
+}
+
+/// The human-readable report of one file (before its diagnostics); each
+/// verification in one line unless `verbose`.
+pub fn text_report(f: &Linted, verbose: bool) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "{}", f.name);
     let Some(report) = &f.collected.report else {
@@ -213,7 +226,7 @@ pub fn text_report(f: &Linted) -> String {
             }
         }
         for n in &s.notes {
-            let _ = writeln!(out, "    note: {n}");
+            let _ = writeln!(out, "    note: {}", note_line(n, verbose));
         }
     }
     for p in &report.pairs {
@@ -228,8 +241,17 @@ pub fn text_report(f: &Linted) -> String {
             let _ = writeln!(out, "    witness: {w}");
         }
         for n in &p.notes {
-            let _ = writeln!(out, "    note: {n}");
+            let _ = writeln!(out, "    note: {}", note_line(n, verbose));
         }
+    }
+    let briefed = report
+        .states
+        .iter()
+        .flat_map(|s| &s.notes)
+        .chain(report.pairs.iter().flat_map(|p| &p.notes))
+        .any(|n| n.brief().is_some());
+    if briefed && !verbose {
+        let _ = writeln!(out, "  {VERIFIED_GENERIC}");
     }
     out.push('\n');
     out

@@ -75,6 +75,10 @@ pub struct AnalyzeArgs {
     pub paths: Vec<PathBuf>,
     #[arg(long, value_enum, default_value_t = AnalyzeFormat::Text)]
     pub format: AnalyzeFormat,
+    /// Each verification's argument in full (the text report gives one
+    /// line per check, and what "verified generic" means once per file).
+    #[arg(short, long)]
+    pub verbose: bool,
     #[command(flatten)]
     pub analysis: AnalysisArgs,
 }

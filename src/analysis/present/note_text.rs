@@ -74,7 +74,7 @@ impl fmt::Display for Note {
             Note::Internal(message) => write!(f, "internal error: {message}"),
             Note::OrderLimited(o) => o.fmt(f),
             Note::OfState { state, note } => write!(f, "{state}: {note}"),
-            Note::Evidence { text, .. } => f.write_str(text),
+            Note::Evidence { text, .. } | Note::Verification { text, .. } => f.write_str(text),
         }
     }
 }

@@ -49,6 +49,12 @@ pub(crate) fn combinations(
             if c.is_constant() || !c.vars().iter().any(|v| unid.contains(v)) {
                 continue;
             }
+            // Common factors cancelled: `c/c` is no combination, and
+            // `(-c*v1)/c` reads `-v1`.
+            let (c, norm) = &cancelled(c, &norm);
+            if c.is_constant() {
+                continue;
+            }
             let involved = if norm.is_constant() {
                 c.vars()
             } else {
@@ -68,7 +74,7 @@ pub(crate) fn combinations(
                 }
                 render_poly_ascending(&p, &names)
             } else {
-                render_fraction(c, &norm, &names)
+                render_fraction(c, norm, &names)
             };
             if !out.iter().any(|e| e.text == text) {
                 out.push(Expression {
@@ -79,6 +85,23 @@ pub(crate) fn combinations(
         }
     }
     out
+}
+
+/// `c / norm` with their common factor cancelled (the gcd within a short
+/// time; uncancelled if it runs out).
+fn cancelled(c: &QPoly, norm: &QPoly) -> (QPoly, QPoly) {
+    use crate::algebra::gcd::{exact_division, gcd_within};
+    let budget = crate::algebra::Budget::with_time(std::time::Duration::from_millis(200));
+    let Ok(g) = gcd_within(c, norm, &budget) else {
+        return (c.clone(), norm.clone());
+    };
+    if g.is_constant() {
+        return (c.clone(), norm.clone());
+    }
+    match (exact_division(c, &g), exact_division(norm, &g)) {
+        (Some(a), Some(b)) => (a, b),
+        _ => (c.clone(), norm.clone()),
+    }
 }
 
 /// The coefficients of `p` with respect to the input-side monomials, in the

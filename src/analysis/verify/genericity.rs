@@ -235,7 +235,18 @@ impl Check {
 
     /// The check as a note of the verdict, after `prefix`.
     pub(crate) fn to_note(&self, prefix: &str) -> Note {
-        Note::Evidence {
+        let brief = match (&self.outcome, &self.limit) {
+            (Outcome::Verified, _) => "verified generic".to_string(),
+            (Outcome::CountOnly, _) => {
+                "the count verified generic, the parameters' values found at the point only"
+                    .to_string()
+            }
+            (Outcome::Special, _) => "the point is special (`--verbose` says why)".to_string(),
+            (Outcome::Unverified, Some(limit)) => format!("not verified: {limit}"),
+            (Outcome::Unverified, None) => "not verified (`--verbose` says why)".to_string(),
+        };
+        Note::Verification {
+            brief: format!("{prefix}{brief}"),
             text: format!("{prefix}{}", self.note),
             limit: self.limit.clone(),
         }
