@@ -658,3 +658,27 @@ fn verifications_are_one_line_unless_verbose() {
         2
     );
 }
+
+/// A mistyped subcommand is not taken for a path: no run of `check`, a
+/// "did you mean" on stderr, exit 2. A file of that name is still a path.
+#[test]
+fn a_mistyped_subcommand_gets_a_suggestion() {
+    let dir = scratch("did-you-mean");
+    write(&dir, "a.contact", CLEAN);
+    let o = run_in(&dir, &["anlyze", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stdout(&o), "", "nothing was checked");
+    assert!(
+        stderr(&o).contains(
+            "`anlyze` is neither a command nor a file or directory; did you mean `analyze`?"
+        ),
+        "{}",
+        stderr(&o)
+    );
+    write(&dir, "chek", CLEAN);
+    let o = run_in(&dir, &["chek"], None);
+    assert!(!stderr(&o).contains("did you mean"), "{}", stderr(&o));
+    // Far from every command: a missing path, as before.
+    let o = run_in(&dir, &["nonexistent.contact"], None);
+    assert!(!stderr(&o).contains("did you mean"), "{}", stderr(&o));
+}

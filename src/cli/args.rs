@@ -161,6 +161,44 @@ fn parse_bytes(text: &str) -> Result<u64, String> {
 pub const SUBCOMMANDS: &[&str] = &["check", "analyze", "explain", "export", "lsp", "help"];
 
 /// Inserts `check` when the first argument is a path (or a `check` option).
+/// The subcommand a mistyped first argument was meant to be: one that is
+/// no path, no flag and within two edits of a subcommand (`anlyze`).
+pub fn mistyped_subcommand(args: &[std::ffi::OsString]) -> Option<&'static str> {
+    let first = args.get(1)?.to_str()?;
+    if first.starts_with('-')
+        || SUBCOMMANDS.contains(&first)
+        || std::path::Path::new(first).exists()
+    {
+        return None;
+    }
+    SUBCOMMANDS
+        .iter()
+        .map(|c| (edit_distance(first, c), *c))
+        .filter(|&(d, _)| d <= 2)
+        .min()
+        .map(|(_, c)| c)
+}
+
+/// Levenshtein distance over characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let here = row[j + 1];
+            row[j + 1] = if ca == *cb {
+                prev
+            } else {
+                1 + prev.min(row[j]).min(row[j + 1])
+            };
+            prev = here;
+        }
+    }
+    row[b.len()]
+}
+
 pub fn with_default_command(mut args: Vec<std::ffi::OsString>) -> Vec<std::ffi::OsString> {
     if let Some(first) = args.get(1).and_then(|a| a.to_str().map(str::to_string)) {
         let is_global_flag = matches!(first.as_str(), "-h" | "--help" | "-V" | "--version");

@@ -21,6 +21,13 @@ pub fn main() -> i32 {
 
 /// Runs the CLI with these arguments (the first is the program name).
 pub fn run(args: Vec<std::ffi::OsString>) -> i32 {
+    if let Some(meant) = args::mistyped_subcommand(&args) {
+        let first = args[1].to_string_lossy();
+        eprintln!(
+            "contact-lint: `{first}` is neither a command nor a file or directory; did you mean `{meant}`?"
+        );
+        return 2;
+    }
     let cli = match Cli::try_parse_from(args::with_default_command(args)) {
         Ok(cli) => cli,
         Err(e) => {
