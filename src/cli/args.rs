@@ -173,30 +173,10 @@ pub fn mistyped_subcommand(args: &[std::ffi::OsString]) -> Option<&'static str> 
     }
     SUBCOMMANDS
         .iter()
-        .map(|c| (edit_distance(first, c), *c))
+        .map(|c| (crate::diagnostics::config::edit_distance(first, c), *c))
         .filter(|&(d, _)| d <= 2)
         .min()
         .map(|(_, c)| c)
-}
-
-/// Levenshtein distance over characters.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let here = row[j + 1];
-            row[j + 1] = if ca == *cb {
-                prev
-            } else {
-                1 + prev.min(row[j]).min(row[j + 1])
-            };
-            prev = here;
-        }
-    }
-    row[b.len()]
 }
 
 pub fn with_default_command(mut args: Vec<std::ffi::OsString>) -> Vec<std::ffi::OsString> {
