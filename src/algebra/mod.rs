@@ -24,6 +24,7 @@ pub mod reader;
 pub mod gcd;
 pub mod hermite;
 pub mod ideal;
+pub mod matrix;
 pub mod modular_gcd;
 pub mod quotient;
 pub mod ratfunc;

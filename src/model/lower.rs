@@ -13,6 +13,7 @@ use super::lowered::{
 };
 use super::names::{Def, Globals, Resolved, StateScope, Sym};
 use super::trig::{self, AngleTerm, MAX_ANGLE_MULTIPLE};
+use crate::algebra::matrix::rank;
 use crate::algebra::{Budget, Exceeded, Monomial, QPoly};
 use crate::model::diagnostic::{Diagnostic, Rule};
 use crate::syntax::ast::{self, BinOp, ExprKind, Member, Relation};
@@ -660,30 +661,6 @@ fn jacobian_has_full_rank(ring: &Ring, equations: &[Equation]) -> bool {
         }
     }
     false
-}
-
-/// The rank of a matrix over Q (Gaussian elimination).
-fn rank(mut m: Vec<Vec<BigRational>>) -> usize {
-    let cols = m.first().map_or(0, |r| r.len());
-    let mut r = 0;
-    for c in 0..cols {
-        let Some(p) = (r..m.len()).find(|&i| !m[i][c].is_zero()) else {
-            continue;
-        };
-        m.swap(r, p);
-        for i in r + 1..m.len() {
-            if m[i][c].is_zero() {
-                continue;
-            }
-            let f = &m[i][c] / &m[r][c];
-            let (top, rest) = m.split_at_mut(i);
-            for (x, pivot) in rest[0][c..cols].iter_mut().zip(&top[r][c..cols]) {
-                *x -= &f * pivot;
-            }
-        }
-        r += 1;
-    }
-    r
 }
 
 /// One more than the 64-bit words of the largest coefficient.
