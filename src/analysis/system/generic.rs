@@ -108,13 +108,45 @@ pub fn find_point(
     // one of them does (the constraints force a 0, a ±1 or equal values)
     // is a plain point taken, and its checks decide whether it is special.
     let strict = attempts.div_ceil(2).max(1);
+    let scale = Q::from_integer(1.into());
     for k in 0..attempts {
-        if let Some(p) = attempt(equations, unknown, fixed, rng, n) {
+        if let Some(p) = attempt(equations, unknown, fixed, rng, n, &scale) {
             if equations.iter().all(|e| e.eval(&p).is_zero())
                 && conditions.hold_at(&p)
                 && (k >= strict || looks_generic(&p, unknown))
             {
                 return Some(p);
+            }
+        }
+    }
+    None
+}
+
+/// `find_point`, and when no draw of the usual size works, smaller ones:
+/// a sign condition may need them (p*A^2 + q*B^2 = 1 with p, q > 0 has a
+/// solved p > 0 only where q*B^2 < 1).
+pub fn find_point_or_smaller(
+    equations: &[QPoly],
+    conditions: &Conditions,
+    unknown: &[bool],
+    fixed: &[Option<Q>],
+    rng: &mut Rng,
+    attempts: usize,
+) -> Option<Vec<Q>> {
+    if let Some(p) = find_point(equations, conditions, unknown, fixed, rng, attempts) {
+        return Some(p);
+    }
+    let n = unknown.len();
+    for scale in [16, 256] {
+        let scale = Q::new(1.into(), scale.into());
+        for _ in 0..attempts {
+            if let Some(p) = attempt(equations, unknown, fixed, rng, n, &scale) {
+                if equations.iter().all(|e| e.eval(&p).is_zero())
+                    && conditions.hold_at(&p)
+                    && looks_generic(&p, unknown)
+                {
+                    return Some(p);
+                }
             }
         }
     }
@@ -178,6 +210,7 @@ fn attempt(
     fixed: &[Option<Q>],
     rng: &mut Rng,
     n: usize,
+    scale: &Q,
 ) -> Option<Vec<Q>> {
     let mut steps: Vec<Step> = Vec::new();
     let mut dens: Vec<QPoly> = Vec::new();
@@ -278,7 +311,7 @@ fn attempt(
         .collect();
     for v in 0..n {
         if unknown[v] && !solved[v] {
-            point[v] = rng.rational();
+            point[v] = rng.rational() * scale;
         }
     }
     for s in steps.iter().rev() {

@@ -4,7 +4,7 @@
 //! rank).
 
 use crate::algebra::QPoly;
-use crate::analysis::system::generic::{find_point, Conditions, Rng};
+use crate::analysis::system::generic::{find_point_or_smaller, Conditions, Rng};
 use crate::model::{EquationKind, Model, StateModel, VarKind};
 use num_traits::{One, Zero};
 
@@ -134,5 +134,5 @@ pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option
     }
     let mut conds = Conditions::of_state(state);
     conds.nonzero.push(full_rank_condition(&jac, n));
-    find_point(&eqs, &conds, &unknown, &fixed, rng, 40)
+    find_point_or_smaller(&eqs, &conds, &unknown, &fixed, rng, 40)
 }
