@@ -167,7 +167,10 @@ fn pairs_with_non_linear_outputs_compare_jets() {
             general: "ellipse".into()
         }
     );
-    assert!(!nested.exact);
+    // Each circle and ellipse equation is an irreducible conic (rank 3),
+    // so both directions are decided by the multiples: exact.
+    assert!(nested.exact);
+    assert_eq!(nested.generic_point_verified, Some(true));
     assert_eq!(
         nested.witness.as_deref(),
         Some("ellipse reproduces arc with a = a, b = b, c = 1, r = r")
@@ -375,9 +378,11 @@ fn unidentifiable_states_report_combinations() {
     let m = load("normal_or_angle.contact");
     let r = state_report(&m, &m.states[1], &options());
     assert_eq!(r.solution_maps, vec!["phi -> phi + pi, d -> -d"]);
+    // The circle is an irreducible conic: exact, with the Taylor table
+    // through the minimum order.
     let m = load("round_hole.contact");
     let r = state_report(&m, &m.states[0], &options());
-    assert!(!r.exact);
+    assert!(r.exact);
     assert_eq!(r.taylor.order_used, 2);
 }
 
@@ -613,9 +618,16 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
             .map(ToString::to_string)
             .any(|n| n.starts_with(CONFIRMED_AT_POINT))
     };
-    // A circle (and an axis-aligned ellipse) is determined by its arc:
-    // the multiples of the equation give the one solution the Taylor
-    // coefficients give, so no order can change it.
+    let exact_note = |r: &contact_lint::analysis::StateReport| {
+        r.notes.iter().map(ToString::to_string).any(|n| {
+            n.starts_with("exact: the sensor equation at the point is irreducible over the complex numbers (its quadric has rank 3)")
+        })
+    };
+    // A circle (and an axis-aligned ellipse) is an irreducible conic: a
+    // point gives its output exactly when its equation is a multiple of
+    // the generic one, so the multiples decide, exactly, and their family
+    // over q verifies the point (the ellipse's Taylor family was beyond
+    // the check's budget).
     for (file, i) in [
         ("round_hole.contact", 0),
         ("arc_ellipse_line.contact", 0),
@@ -623,41 +635,39 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
     ] {
         let m = load(file);
         let r = state_report(&m, &m.states[i], &options());
-        assert!(!r.exact, "still order-limited, as SPEC §3 asks");
+        assert!(r.exact, "{file} {}: {:?}", r.name, r.notes);
         assert_eq!(r.identifiability, Identifiability::Global);
-        assert!(confirmed(&r), "{file} {}: {:?}", r.name, r.notes);
-        // The two circles' points are generic, too (the ellipse's family
-        // is beyond the check's budget).
-        let expected = if r.name == "ellipse" {
-            Some(false)
-        } else {
-            Some(true)
-        };
-        assert_eq!(r.generic_point_verified, expected, "{:?}", r.notes);
+        assert!(exact_note(&r), "{file} {}: {:?}", r.name, r.notes);
+        assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
     }
+    // y^2 = m^2*x^2 is two lines (rank 2), so the criterion does not
+    // apply: order-limited, confirmed by the multiples (m -> ±m) at the
+    // point and squeezed between them and the Taylor system.
+    let m = load("squared_curves.contact");
+    let r = state_report(&m, &m.states[1], &options());
+    assert_eq!(r.name, "squared_line");
+    assert!(!r.exact, "still order-limited, as SPEC §3 asks");
+    assert!(confirmed(&r), "{:?}", r.notes);
+    assert!(!exact_note(&r));
+    assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
     // The ellipse with c = 1 is the circle, at every point of the arc off
     // a proper algebraic subset (the multiples' family over the arc's
-    // parameters keeps its fibre).
+    // parameters keeps its fibre); the arc is no ellipse's multiple.
     let m = load("arc_ellipse_line.contact");
     let r = analyze(&m, &options());
+    let notes: Vec<String> = r.pairs[0].notes.iter().map(ToString::to_string).collect();
     assert!(
-        r.pairs[0]
-            .notes
+        notes
             .iter()
-            .map(ToString::to_string)
-            .any(|n| n.starts_with("ellipse reproduces the output of arc for certain")),
-        "{:?}",
-        r.pairs[0].notes
-    );
-    assert!(
-        r.pairs[0]
-            .notes
-            .iter()
-            .map(ToString::to_string)
             .any(|n| n.starts_with("ellipse reproduces arc for certain at p")
                 && n.contains("verified generic")),
-        "{:?}",
-        r.pairs[0].notes
+        "{notes:?}"
+    );
+    assert!(
+        notes.iter().any(|n| n.starts_with(
+            "arc cannot make its sensor equation a non-zero multiple of that of ellipse at p"
+        ) && n.contains("verified generic")),
+        "{notes:?}"
     );
     // A line matches neither curve's Taylor coefficients, and the
     // mismatch holds off a proper algebraic subset (the jet system's
@@ -727,7 +737,9 @@ fn a_curved_state_with_a_constant_jacobian_is_verified() {
             "seed {seed}: {:?}",
             r.notes
         );
-        assert!(!r.exact, "order-limited");
+        // y^2 - mu^2*x^2 - 1 has a quadric of rank 3: irreducible, so
+        // the multiples (mu -> ±mu) are the exact solution set.
+        assert!(r.exact, "{:?}", r.notes);
     }
 }
 
@@ -746,4 +758,35 @@ fn a_coefficient_equal_to_the_denominator_is_no_combination() {
         .map(|c| c.text.as_str())
         .collect();
     assert_eq!(texts, vec!["(d - k*v1)/k"]);
+}
+
+/// An ellipse with unknown centre and axes, p*(x - a)^2 + q*(y - b)^2 = 1
+/// with p, q > 0 (no rational point drawn at the usual size: its positive
+/// p needs q*(y - b)^2 < 1). Hand derivation: the equation is a conic of
+/// rank 3, irreducible, so the same output means a multiple; the x^2
+/// coefficient fixes the multiple p'/p, the x and y terms give a' = a and
+/// b' = b, the y^2 term q' = q, the constant p' = p: global, exact. The
+/// five-coefficient conic reproduces it (divide by minus the constant) and
+/// it does not reproduce the conic (an x*y term): nested, exact.
+#[test]
+fn an_ellipse_of_unknown_centre_and_axes_is_decided_exactly() {
+    let m = parse_model(
+        "sensor x, y\ninput x\noutput y\nstate axes {\n    param a, b, p, q\n    constraint p*(x - a)^2 + q*(y - b)^2 = 1\n    assume p > 0\n    assume q > 0\n}\nstate conic {\n    param c1, c2, c3, c4, c5\n    constraint c1*x^2 + c2*x*y + c3*y^2 + c4*x + c5*y = 1\n}\n",
+    );
+    let report = analyze(&m, &options());
+    for s in &report.states {
+        assert_eq!(s.identifiability, Identifiability::Global, "{}", s.name);
+        assert!(s.exact, "{}: {:?}", s.name, s.notes);
+        assert_eq!(s.generic_point_verified, Some(true), "{:?}", s.notes);
+    }
+    let pair = &report.pairs[0];
+    assert_eq!(
+        pair.verdict,
+        PairVerdict::Nested {
+            special: "axes".into(),
+            general: "conic".into()
+        }
+    );
+    assert!(pair.exact);
+    assert_eq!(pair.generic_point_verified, Some(true), "{:?}", pair.notes);
 }

@@ -423,7 +423,7 @@ fn analyze_json_has_the_spec_shape() {
 #[test]
 fn an_undecided_state_is_not_headed_order_limited() {
     // A state stopped by the time limit was never analysed to any order;
-    // an order-limited one (round_hole's arc) still says so.
+    // an order-limited one (squared_curves' two lines) still says so.
     let dir = scratch("undecided-heading");
     // Curved states take far longer than 1 ms to decide.
     write(
@@ -449,11 +449,11 @@ fn an_undecided_state_is_not_headed_order_limited() {
     write(
         &dir,
         "b.contact",
-        include_str!("../examples/round_hole.contact"),
+        include_str!("../examples/squared_curves.contact"),
     );
     let o = run_in(&dir, &["analyze", "b.contact"], None);
     assert!(
-        stdout(&o).contains("global (1 solution, order-limited)"),
+        stdout(&o).contains("local (2 solutions, order-limited)"),
         "{}",
         stdout(&o)
     );

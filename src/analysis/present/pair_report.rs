@@ -88,7 +88,7 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
                         b.name, a.name, a.name, b.name
                     )
                 })
-            }),
+            }).or_else(|| mismatch(&ev_ab, a, b).zip(mismatch(&ev_ba, b, a)).map(|(x, y)| format!("{x}; {y}"))),
         ),
         // `b` reproduces `a`'s outputs: `a` is the special case.
         Ok((Some(true), Some(false))) => (
@@ -130,4 +130,22 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         notes,
         internal_error: None,
     }
+}
+
+/// Why `general` does not reproduce `special`, from one direction's
+/// evidence: the order of the Taylor coefficients it cannot match, or the
+/// multiples of the sensor equation it cannot make.
+fn mismatch(e: &Evidence, special: &StateModel, general: &StateModel) -> Option<String> {
+    if let Some(m) = e.failed_at {
+        return Some(format!(
+            "no parameters of {} match the Taylor coefficients of {} through order {m}",
+            general.name, special.name
+        ));
+    }
+    e.no_multiple.then(|| {
+        format!(
+            "no parameters of {} make its sensor equation a non-zero multiple of that of {}",
+            general.name, special.name
+        )
+    })
 }

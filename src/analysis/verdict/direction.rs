@@ -31,6 +31,9 @@ pub(crate) struct Evidence {
     pub(crate) failed_at: Option<u32>,
     /// Whether the point of the special state was verified generic.
     pub(crate) verified: Option<bool>,
+    /// No parameters made the general state's sensor equation a multiple
+    /// of the special one's (the exact criterion decided "no").
+    pub(crate) no_multiple: bool,
 }
 
 /// The values of a state's parameter-side variables at a point.

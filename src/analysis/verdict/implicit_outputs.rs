@@ -11,8 +11,9 @@ use crate::analysis::system::variables::describe_point;
 use crate::analysis::verdict::undecided::{consistency_without_point, unsettled_to_inconclusive};
 use crate::analysis::verify::classes::classify;
 use crate::analysis::verify::genericity::Outcome;
+use crate::analysis::verify::irreducible::multiples_are_exact;
 use crate::analysis::verify::squeeze::{
-    confirmed_by_proportional, verify_squeeze, CONFIRMED_AT_POINT,
+    confirmed_by_proportional, verify_multiples, verify_squeeze, CONFIRMED_AT_POINT,
 };
 use crate::analysis::Options;
 use crate::model::{Model, StateModel};
@@ -40,6 +41,11 @@ pub(crate) fn decide_implicit(
         return Ok(d);
     };
     let m0 = state_min_order(model, state);
+    if let Some(why) = multiples_are_exact(state, state, &point) {
+        if let Some(d) = decide_by_multiples(state, &point, &why, m0, budget)? {
+            return Ok(d);
+        }
+    }
     const EXTRA_ORDERS: u32 = 4;
     // A positive-dimensional set must persist over three orders, a finite
     // count over two, before it is taken as the answer.
@@ -111,4 +117,47 @@ pub(crate) fn decide_implicit(
     );
     d.exact = false;
     Ok(d)
+}
+
+/// The verdict of a state whose sensor equation passes the exact
+/// criterion at its point (see `irreducible`): its solution set is that of
+/// the multiples, decided without Taylor coefficients. `None` when the
+/// multiples' system cannot be built.
+fn decide_by_multiples(
+    state: &StateModel,
+    point: &[crate::algebra::Q],
+    why: &str,
+    order: u32,
+    budget: &Budget,
+) -> Result<Option<Decision>, Exceeded> {
+    use crate::analysis::system::proportional::proportional_system;
+    let Some(system) = proportional_system(state, state, point) else {
+        return Ok(None);
+    };
+    let solved = Solved::solve(system, budget)?;
+    let mut notes = vec![Note::text(format!("exact: {why}"))];
+    let (verdict, solutions, params) = classify(state, &solved, point, budget, &mut notes)?;
+    let check = verify_multiples(state, point, &solved, budget)?;
+    notes.push(check.to_note(&format!(
+        "generic point q = ({}), with (u0, y0) on its output surface; ",
+        describe_point(state, point),
+    )));
+    let verified = Some(check.outcome == Outcome::Verified);
+    let (verdict, solutions, params) =
+        unsettled_to_inconclusive(check.outcome, (verdict, solutions, params), 1, &mut notes);
+    Ok(Some(Decision {
+        verdict,
+        solutions,
+        params,
+        notes,
+        exact: true,
+        verified,
+        solved: Some(solved),
+        q: Some(point.to_vec()),
+        u_star: Vec::new(),
+        outputs: None,
+        order_used: Some(order),
+        symmetries: Vec::new(),
+        parts: None,
+    }))
 }

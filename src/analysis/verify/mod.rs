@@ -6,6 +6,7 @@
 pub mod classes;
 pub mod genericity;
 pub mod input_conditions;
+pub mod irreducible;
 pub mod persistence;
 pub mod point_check;
 pub mod real_points;

@@ -143,6 +143,47 @@ pub(crate) fn verify_squeeze(
     Ok(both)
 }
 
+/// For a verdict decided exactly by the multiples (see `irreducible`):
+/// their family over q keeps the fibre found at the point (Kalkbrener),
+/// and with more than one solution each is a map from the point that
+/// solves the family.
+pub(crate) fn verify_multiples(
+    state: &StateModel,
+    point: &[Q],
+    multiples: &Solved,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    use crate::analysis::verify::genericity::{check, must_stop};
+    let unverified = |why: String| Check::new(Outcome::Unverified, why);
+    let Some((family, values)) =
+        crate::analysis::system::proportional::proportional_family(state, state, point)
+    else {
+        return Ok(unverified(
+            "not verified to be generic: no family of the multiples over the point".into(),
+        ));
+    };
+    let fibre = match as_fibre(&family, &values, multiples, point, budget) {
+        Ok(Some(fibre)) => fibre,
+        Ok(None) => {
+            return Ok(unverified(
+                "not verified to be generic: the family of the multiples has another solution set at the point".into(),
+            ))
+        }
+        Err(e) if must_stop(&e) => return Err(e),
+        Err(e) => {
+            return Ok(Check::stopped(
+                format!("not verified to be generic: the fibre of the multiples' family stopped ({e})"),
+                e,
+            ))
+        }
+    };
+    let on = check(&family, &values, &fibre, "q", budget)?;
+    if on.outcome == Outcome::Verified && fibre.quotient.as_ref().is_some_and(|q| q.vdim() > 1) {
+        return solutions_persist(&family, &values, &fibre, on, budget);
+    }
+    Ok(on)
+}
+
 /// The fibre of `family` at `values`, solved, when it has the dimension and
 /// real count of `solved` (the system built at the point, whose parameter
 /// point is `point`); `None` when it does not. Its exact solutions are
