@@ -103,23 +103,17 @@ pub fn find_point(
     rng: &mut Rng,
     attempts: usize,
 ) -> Option<Vec<Q>> {
-    let n = unknown.len();
     // Draws that look special come first to be refused; only when every
     // one of them does (the constraints force a 0, a ±1 or equal values)
     // is a plain point taken, and its checks decide whether it is special.
     let strict = attempts.div_ceil(2).max(1);
-    let scale = Q::from_integer(1.into());
-    for k in 0..attempts {
-        if let Some(p) = attempt(equations, unknown, fixed, rng, n, &scale) {
-            if equations.iter().all(|e| e.eval(&p).is_zero())
-                && conditions.hold_at(&p)
-                && (k >= strict || looks_generic(&p, unknown))
-            {
-                return Some(p);
-            }
-        }
-    }
-    None
+    let search = Search {
+        equations,
+        conditions,
+        unknown,
+        fixed,
+    };
+    search.draws(rng, attempts, strict, &Q::from_integer(1.into()))
 }
 
 /// `find_point`, and when no draw of the usual size works, smaller ones:
@@ -136,21 +130,39 @@ pub fn find_point_or_smaller(
     if let Some(p) = find_point(equations, conditions, unknown, fixed, rng, attempts) {
         return Some(p);
     }
-    let n = unknown.len();
-    for scale in [16, 256] {
+    let search = Search {
+        equations,
+        conditions,
+        unknown,
+        fixed,
+    };
+    [16, 256].into_iter().find_map(|scale| {
         let scale = Q::new(1.into(), scale.into());
-        for _ in 0..attempts {
-            if let Some(p) = attempt(equations, unknown, fixed, rng, n, &scale) {
-                if equations.iter().all(|e| e.eval(&p).is_zero())
-                    && conditions.hold_at(&p)
-                    && looks_generic(&p, unknown)
-                {
-                    return Some(p);
-                }
-            }
-        }
+        search.draws(rng, attempts, attempts, &scale)
+    })
+}
+
+/// What a point search looks for.
+struct Search<'a> {
+    equations: &'a [QPoly],
+    conditions: &'a Conditions,
+    unknown: &'a [bool],
+    fixed: &'a [Option<Q>],
+}
+
+impl Search<'_> {
+    /// Up to `attempts` draws with free values scaled by `scale`; the
+    /// first `strict` must also look generic.
+    fn draws(&self, rng: &mut Rng, attempts: usize, strict: usize, scale: &Q) -> Option<Vec<Q>> {
+        let n = self.unknown.len();
+        (0..attempts).find_map(|k| {
+            let p = attempt(self.equations, self.unknown, self.fixed, rng, n, scale)?;
+            (self.equations.iter().all(|e| e.eval(&p).is_zero())
+                && self.conditions.hold_at(&p)
+                && (k >= strict || looks_generic(&p, self.unknown)))
+            .then_some(p)
+        })
     }
-    None
 }
 
 /// Whether no chosen coordinate is 0 or ±1 and no two have the same
