@@ -230,9 +230,17 @@ fn reproducing_with_real_points_at_p_only_is_checked_elsewhere() {
             matches!(
                 &r.pairs[0].verdict,
                 PairVerdict::Nested { special, general } if special == "squared" && general == "free"
-            ) || r.pairs[0].verdict == PairVerdict::Inconclusive,
+            ),
             "seed {seed}: {:?} {:?}",
             r.pairs[0].verdict,
+            r.pairs[0].notes
+        );
+        // The line a + s = u^2*r^2 of real solutions is no map from p, but
+        // its slice s = 0 is a finite family with a real solution, verified.
+        assert_eq!(
+            r.pairs[0].generic_point_verified,
+            Some(true),
+            "seed {seed}: {:?}",
             r.pairs[0].notes
         );
     }

@@ -341,6 +341,39 @@ pub fn check(
     Ok(Check::new(Outcome::Verified, note))
 }
 
+/// The fibre of a parametric system at `values` of its trailing
+/// `parameters` variables, as a system of its own in the unknowns and
+/// the z's: the same ring as the family's fibre, so the two staircases
+/// compare (a system built at the point may drop a condition that is
+/// constant there, and with it a z).
+pub(crate) fn fibre_system(family: &IdentitySystem, values: &[Q]) -> IdentitySystem {
+    let n = family.nvars();
+    let m = n - family.parameters;
+    let vals: Vec<Option<QPoly>> = (0..n)
+        .map(|v| (v >= m).then(|| QPoly::constant(m, values[v - m].clone())))
+        .collect();
+    let keep: Vec<Option<usize>> = (0..n).map(|v| (v < m).then_some(v)).collect();
+    let at = |p: &QPoly| p.substitute(&vals, &keep, m);
+    let mut equations: Vec<QPoly> = Vec::new();
+    for e in family.equations.iter().map(at) {
+        if !e.is_zero() && !equations.contains(&e) {
+            equations.push(e);
+        }
+    }
+    IdentitySystem {
+        unknowns: family.unknowns.clone(),
+        names: family.names[..m].to_vec(),
+        equations,
+        nonzero: family.nonzero.iter().map(at).collect(),
+        positive: family.positive.iter().map(at).collect(),
+        notes: family.notes.clone(),
+        coefficient_count: family.coefficient_count,
+        input_conditions: Vec::new(),
+        plain_nonzero: family.plain_nonzero.iter().map(at).collect(),
+        parameters: 0,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -174,12 +174,69 @@ pub(crate) fn real_map_persists(
             return Ok(true);
         }
     }
-    match map_solution(solved, known, budget)? {
-        Some(x) => {
-            crate::analysis::verify::persistence::map_persists(family, &x, values, true, budget)
+    if let Some(x) = map_solution(solved, known, budget)? {
+        if crate::analysis::verify::persistence::map_persists(family, &x, values, true, budget)? {
+            return Ok(true);
         }
-        None => Ok(false),
     }
+    sliced_persists(family, values, budget)
+}
+
+/// Real solutions near every p' near p without a map from p: the
+/// solution set cut by its free unknowns fixed at constants (0, 1, -1,
+/// 2, -2, 1/2, not values of p) is a family of its own; when its fibre at
+/// p is finite with a real solution satisfying the signs and the check
+/// verifies it, every p' near p has as many real solutions on that slice
+/// (simple, no sign condition vanishing), hence in the whole set.
+fn sliced_persists(
+    family: &IdentitySystem,
+    values: &[Q],
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    use crate::analysis::verify::genericity::{capped, fibre_system, must_stop};
+    const MAX_FREE: usize = 2;
+    let budget = capped(budget);
+    let whole = match Solved::solve(fibre_system(family, values), &budget) {
+        Ok(s) => s,
+        Err(e) if must_stop(&e) => return Err(e),
+        Err(_) => return Ok(false),
+    };
+    let free = free_variables(&whole);
+    let k = family.nunknowns();
+    if free.is_empty() || free.len() > MAX_FREE || free.iter().any(|&v| v >= k) {
+        return Ok(false);
+    }
+    let n = family.nvars();
+    let constants: Vec<Q> = [(0, 1), (1, 1), (-1, 1), (2, 1), (-2, 1), (1, 2)]
+        .iter()
+        .map(|&(a, b)| Q::new(a.into(), b.into()))
+        .collect();
+    let combos = constants.len().pow(free.len() as u32);
+    for c in 0..combos {
+        budget.check()?;
+        let mut sliced = family.clone();
+        let mut rest = c;
+        for &v in &free {
+            let value = &constants[rest % constants.len()];
+            rest /= constants.len();
+            sliced
+                .equations
+                .push(&QPoly::q_var(n, v) - &QPoly::constant(n, value.clone()));
+        }
+        let at = match Solved::solve(fibre_system(&sliced, values), &budget) {
+            Ok(s) => s,
+            Err(e) if must_stop(&e) => return Err(e),
+            Err(_) => continue,
+        };
+        if at.dim != Some(0) || at.count_real(&budget)?.unwrap_or(0) == 0 {
+            continue;
+        }
+        let check = genericity::check(&sliced, values, &at, "p", &budget)?;
+        if check.outcome == Outcome::Verified {
+            return Ok(true);
+        }
+    }
+    Ok(false)
 }
 
 /// A verified check of a positive-dimensional system, kept verified when

@@ -3,12 +3,12 @@
 //! a superset; when both give the same answer, and both are verified
 //! generic, so is S(q) between them.
 
-use crate::algebra::{Budget, Exceeded, QPoly};
+use crate::algebra::{Budget, Exceeded};
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::classes::{classify, solutions_persist};
-use crate::analysis::verify::genericity::{Check, Outcome};
+use crate::analysis::verify::genericity::{fibre_system, Check, Outcome};
 use crate::model::{Model, StateModel};
 
 use crate::algebra::Q;
@@ -202,37 +202,4 @@ fn as_fibre(
         all_solutions_exact(&fibre, &q_values(&fibre, point), budget)?;
     }
     Ok(same.then_some(fibre))
-}
-
-/// The fibre of a parametric system at `values` of its trailing
-/// `parameters` variables, as a system of its own in the unknowns and
-/// the z's: the same ring as the family's fibre, so the two staircases
-/// compare (a system built at the point may drop a condition that is
-/// constant there, and with it a z).
-fn fibre_system(family: &IdentitySystem, values: &[Q]) -> IdentitySystem {
-    let n = family.nvars();
-    let m = n - family.parameters;
-    let vals: Vec<Option<QPoly>> = (0..n)
-        .map(|v| (v >= m).then(|| QPoly::constant(m, values[v - m].clone())))
-        .collect();
-    let keep: Vec<Option<usize>> = (0..n).map(|v| (v < m).then_some(v)).collect();
-    let at = |p: &QPoly| p.substitute(&vals, &keep, m);
-    let mut equations: Vec<QPoly> = Vec::new();
-    for e in family.equations.iter().map(at) {
-        if !e.is_zero() && !equations.contains(&e) {
-            equations.push(e);
-        }
-    }
-    IdentitySystem {
-        unknowns: family.unknowns.clone(),
-        names: family.names[..m].to_vec(),
-        equations,
-        nonzero: family.nonzero.iter().map(at).collect(),
-        positive: family.positive.iter().map(at).collect(),
-        notes: family.notes.clone(),
-        coefficient_count: family.coefficient_count,
-        input_conditions: Vec::new(),
-        plain_nonzero: family.plain_nonzero.iter().map(at).collect(),
-        parameters: 0,
-    }
 }
