@@ -790,3 +790,33 @@ fn an_ellipse_of_unknown_centre_and_axes_is_decided_exactly() {
     assert!(pair.exact);
     assert_eq!(pair.generic_point_verified, Some(true), "{:?}", pair.notes);
 }
+
+/// SPEC §3: a verdict whose point could not be verified generic is
+/// inconclusive with its reason, never stated. The tilted cam's verdict
+/// at its point is local with 4 solutions (derived in the file); its
+/// check is beyond the size limit, so it must say inconclusive, or, if a
+/// faster check verifies it one day, local with 4.
+#[test]
+fn an_unverified_point_states_no_verdict() {
+    let m = parse_model(include_str!("data/curved/tilted_cam.contact"));
+    for seed in [1, 2] {
+        let report = analyze(&m, &Options { seed, ..options() });
+        let s = &report.states[0];
+        match s.identifiability {
+            Identifiability::Inconclusive => {
+                let notes: Vec<String> = s.notes.iter().map(ToString::to_string).collect();
+                assert!(
+                    notes
+                        .iter()
+                        .any(|n| n.contains("could not be verified generic")),
+                    "seed {seed}: {notes:?}"
+                );
+            }
+            Identifiability::Local => {
+                assert_eq!(s.solutions, Some(4), "seed {seed}");
+                assert_eq!(s.generic_point_verified, Some(true), "seed {seed}");
+            }
+            other => panic!("seed {seed}: {other:?} {:?}", s.notes),
+        }
+    }
+}

@@ -413,6 +413,16 @@ fn nested_pairs_and_inconclusive_verdicts() {
         ds[2].labels[0].message,
         "edge_on_vertex (the special state)"
     );
+    // A size limit of the algebra cannot be raised from the command line,
+    // a time limit can: each help says what helps.
+    assert_eq!(
+        ds[0].help.as_deref(),
+        Some("simplify the state (fewer parameters): the checks' size limits are fixed, so a higher `--timeout` does not help")
+    );
+    assert_eq!(
+        ds[3].help.as_deref(),
+        Some("raise the limit (`--timeout`, `--file-timeout`, `--max-memory`) or simplify the states")
+    );
 }
 
 fn comment(text: &str, needle: &str) -> (String, ast::Comment) {

@@ -90,15 +90,20 @@ pub fn from_report(
                 } else {
                     format!(": {}", joined(&pr.notes, "; "))
                 };
-                out.push(
-                    Diagnostic::new(
-                        Rule::AnalysisInconclusive,
-                        sa.name_span,
-                        format!("could not decide whether {a} and {b} are distinguishable{why}"),
-                    )
-                    .with_label(sb.name_span, format!("{b} declared here"))
-                    .in_state(a.clone()),
-                );
+                let mut d = Diagnostic::new(
+                    Rule::AnalysisInconclusive,
+                    sa.name_span,
+                    format!("could not decide whether {a} and {b} are distinguishable{why}"),
+                )
+                .with_label(sb.name_span, format!("{b} declared here"))
+                .in_state(a.clone());
+                // A pair's notes without a limit (no point on a surface)
+                // get no help, as before; one with a limit gets the state's.
+                if pr.notes.iter().any(|n| n.limit().is_some()) {
+                    d.help =
+                        inconclusive_help(&pr.notes).map(|h| h.replace("the state", "the states"));
+                }
+                out.push(d);
             }
         }
     }
@@ -164,13 +169,7 @@ fn state_diagnostics(
                 format!("identifiability of state {name} is inconclusive: {why}"),
             )
             .in_state(name.clone());
-            // Raising a limit helps only where one stopped the analysis.
-            if sr.notes.is_empty() || sr.notes.iter().any(|n| n.limit().is_some()) {
-                d.help = Some(
-                    "raise the limit (`--timeout`, `--file-timeout`, `--max-memory`) or simplify the state"
-                        .into(),
-                );
-            }
+            d.help = inconclusive_help(&sr.notes);
             out.push(d);
         }
         _ => {}
@@ -312,4 +311,27 @@ fn member_indent(decl: &ast::StateDecl, text: &str, index: &LineIndex) -> Option
         .take_while(|c| *c == ' ' || *c == '\t')
         .collect();
     Some(indent)
+}
+
+/// What helps an inconclusive state: raising a limit helps only where one
+/// the user can raise stopped it (time, memory); the checks' size limits
+/// (critical pairs, terms, degree) are fixed, so only a simpler state does.
+fn inconclusive_help(notes: &[crate::analysis::Note]) -> Option<String> {
+    use crate::algebra::Limit;
+    let limits: Vec<&Limit> = notes
+        .iter()
+        .filter_map(|n| n.limit())
+        .map(|e| &e.limit)
+        .collect();
+    let raisable = |l: &&Limit| matches!(l, Limit::Time(_) | Limit::FileTime(_) | Limit::Memory(_));
+    if notes.is_empty() || limits.iter().any(raisable) {
+        return Some(
+            "raise the limit (`--timeout`, `--file-timeout`, `--max-memory`) or simplify the state"
+                .into(),
+        );
+    }
+    (!limits.is_empty()).then(|| {
+        "simplify the state (fewer parameters): the checks' size limits are fixed, so a higher `--timeout` does not help"
+            .into()
+    })
 }

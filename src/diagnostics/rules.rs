@@ -291,6 +291,12 @@ reason:
   vanishing leading coefficient): the verdict differs between parts of the
   region, or the region is thin. `--seed` draws other points; an `assume`
   that names the intended part decides it.
+- The point drawn could not be verified generic (\"could not be verified
+  generic, so the verdict found there (...) is not stated\"): the verdict
+  at the point is known, but the check that it holds over the region (the
+  system solved with the point symbolic) stopped at its size limit, which
+  the note names. The verdict found there is in the note; fewer
+  parameters in the state may bring the check within the limit.
 - An order-limited analysis did not settle (an output enters non-linearly
   and the Taylor solution set still changed at the last order tried): the
   model is outside what the tool can decide by its coefficients.

@@ -120,7 +120,7 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         (Some(x), Some(y)) if verdict != PairVerdict::Inconclusive => Some(x && y),
         _ => None,
     };
-    PairReport {
+    let report = PairReport {
         order_limits,
         states: [a.name.clone(), b.name.clone()],
         verdict,
@@ -129,7 +129,25 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         generic_point_verified,
         notes,
         internal_error: None,
+    };
+    unverified_to_inconclusive(report)
+}
+
+/// SPEC §3: a verdict whose points could not be verified is not stated;
+/// the directions' notes say why.
+fn unverified_to_inconclusive(mut r: PairReport) -> PairReport {
+    if r.generic_point_verified != Some(false) || r.verdict == PairVerdict::Inconclusive {
+        return r;
     }
+    r.notes.push(Note::text(format!(
+        "inconclusive: a point drawn could not be verified generic, so the verdict found there ({}) is not stated",
+        r.verdict.as_str()
+    )));
+    r.verdict = PairVerdict::Inconclusive;
+    r.witness = None;
+    r.order_limits.clear();
+    r.exact = true;
+    r
 }
 
 /// Why `general` does not reproduce `special`, from one direction's

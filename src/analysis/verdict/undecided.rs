@@ -47,6 +47,19 @@ pub(crate) fn unsettled_to_inconclusive(
                 vec![(Identifiability::Inconclusive, None); params.len()],
             )
         }
+        // SPEC §3: a verdict whose point could not be verified is not
+        // stated; the check's note above says why.
+        Outcome::Unverified if verdict != Identifiability::Inconclusive => {
+            notes.push(Note::text(format!(
+                "inconclusive: {points} could not be verified generic, so the verdict found there ({}) is not stated",
+                verdict.as_str()
+            )));
+            (
+                Identifiability::Inconclusive,
+                None,
+                vec![(Identifiability::Inconclusive, None); params.len()],
+            )
+        }
         _ => (verdict, solutions, params),
     }
 }
