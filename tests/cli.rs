@@ -223,13 +223,12 @@ fn invalid_utf8_is_a_syntax_error_at_the_first_bad_byte() {
 }
 
 #[test]
-fn empty_file_reports_missing_io() {
+fn an_empty_file_reports_nothing_in_json_either() {
     let dir = scratch("empty");
     write(&dir, "empty.contact", "");
     let o = run_in(&dir, &["check", "--format", "json", "empty.contact"], None);
-    assert_eq!(o.status.code(), Some(1));
-    let rules: Vec<String> = rules_of(&json(&o)).into_iter().map(|r| r.0).collect();
-    assert_eq!(rules, vec!["missing-io", "missing-io"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(rules_of(&json(&o)).is_empty());
 }
 
 #[test]
@@ -681,4 +680,42 @@ fn a_mistyped_subcommand_gets_a_suggestion() {
     // Far from every command: a missing path, as before.
     let o = run_in(&dir, &["nonexistent.contact"], None);
     assert!(!stderr(&o).contains("did you mean"), "{}", stderr(&o));
+}
+
+#[test]
+fn no_file_checked_prints_no_summary_and_warns_of_an_empty_directory() {
+    let dir = scratch("nothing-checked");
+    // A missing path: the error on stderr, exit 2, and no "0 files".
+    let o = run_in(&dir, &["check", "nonexist.contact"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("nonexist.contact: no such file or directory"));
+    assert_eq!(stdout(&o), "", "no summary beside the error");
+    // A directory without `.contact` files: a warning, exit 0.
+    std::fs::create_dir_all(dir.join("empty")).unwrap();
+    let o = run_in(&dir, &["check", "empty"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(
+        stderr(&o).contains("warning: no `.contact` files found"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(stdout(&o), "");
+}
+
+#[test]
+fn an_empty_or_comment_only_file_has_no_diagnostics() {
+    // A new file in an editor is not red before anything is typed.
+    let dir = scratch("empty-file");
+    write(&dir, "new.contact", "");
+    write(&dir, "notes.contact", "// to be written\n");
+    for name in ["new.contact", "notes.contact"] {
+        let o = run_in(&dir, &["check", name], None);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", stdout(&o));
+        assert_eq!(stdout(&o), "0 warnings, 0 errors in 1 file\n", "{name}");
+    }
+    // Once something is written, a missing `input` is reported as before.
+    write(&dir, "half.contact", "sensor a\n");
+    let o = run_in(&dir, &["check", "half.contact"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stdout(&o).contains("no `input` statement"));
 }

@@ -11,6 +11,9 @@ pub fn run(a: &CheckArgs) -> i32 {
     for f in &session.failures {
         eprintln!("contact-lint: {f}");
     }
+    if session.files.is_empty() && session.failures.is_empty() {
+        eprintln!("contact-lint: warning: no `.contact` files found");
+    }
     let outputs = session.outputs();
     let text = match a.format {
         CheckFormat::Human => human(&outputs, &session, &terminal_style()),
@@ -51,7 +54,11 @@ pub fn human(outputs: &[FileDiagnostics], session: &Session, style: &HumanStyle)
         ));
         counts.merge(Counts::of(f.diagnostics));
     }
-    out.push_str(&render_human::summary_line(counts, session.files.len()));
-    out.push('\n');
+    // With no file checked, the warning or the read errors on stderr say
+    // it all; "0 warnings, 0 errors in 0 files" beside them only confuses.
+    if !session.files.is_empty() {
+        out.push_str(&render_human::summary_line(counts, session.files.len()));
+        out.push('\n');
+    }
     out
 }

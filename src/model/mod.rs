@@ -102,7 +102,11 @@ fn check_on_this_thread(file: &ast::File, budget: &crate::algebra::Budget) -> Ch
             }
         }
     }
-    checks::check_io(&g, &used_sensors, &mut issues);
+    // A file with nothing in it yet (a new file in the editor, or only
+    // comments) lacks its inputs and outputs for no fault of its own.
+    if !file.items.is_empty() {
+        checks::check_io(&g, &used_sensors, &mut issues);
+    }
     // Without inputs or outputs there is nothing to analyse.
     let io_missing = g.inputs.is_empty() || g.outputs.is_empty();
 
