@@ -100,8 +100,7 @@ pub fn from_report(
                 // A pair's notes without a limit (no point on a surface)
                 // get no help, as before; one with a limit gets the state's.
                 if pr.notes.iter().any(|n| n.limit().is_some()) {
-                    d.help =
-                        inconclusive_help(&pr.notes).map(|h| h.replace("the state", "the states"));
+                    d.help = inconclusive_help(&pr.notes, "the states");
                 }
                 out.push(d);
             }
@@ -169,7 +168,7 @@ fn state_diagnostics(
                 format!("identifiability of state {name} is inconclusive: {why}"),
             )
             .in_state(name.clone());
-            d.help = inconclusive_help(&sr.notes);
+            d.help = inconclusive_help(&sr.notes, "the state");
             out.push(d);
         }
         _ => {}
@@ -316,7 +315,7 @@ fn member_indent(decl: &ast::StateDecl, text: &str, index: &LineIndex) -> Option
 /// What helps an inconclusive state: raising a limit helps only where one
 /// the user can raise stopped it (time, memory); the checks' size limits
 /// (critical pairs, terms, degree) are fixed, so only a simpler state does.
-fn inconclusive_help(notes: &[crate::analysis::Note]) -> Option<String> {
+fn inconclusive_help(notes: &[crate::analysis::Note], what: &str) -> Option<String> {
     use crate::algebra::Limit;
     let limits: Vec<&Limit> = notes
         .iter()
@@ -325,13 +324,11 @@ fn inconclusive_help(notes: &[crate::analysis::Note]) -> Option<String> {
         .collect();
     let raisable = |l: &&Limit| matches!(l, Limit::Time(_) | Limit::FileTime(_) | Limit::Memory(_));
     if notes.is_empty() || limits.iter().any(raisable) {
-        return Some(
-            "raise the limit (`--timeout`, `--file-timeout`, `--max-memory`) or simplify the state"
-                .into(),
-        );
+        return Some(format!(
+            "raise the limit (`--timeout`, `--file-timeout`, `--max-memory`) or simplify {what}"
+        ));
     }
     (!limits.is_empty()).then(|| {
-        "simplify the state (fewer parameters): the checks' size limits are fixed, so a higher `--timeout` does not help"
-            .into()
+        format!("simplify {what} (fewer parameters): the checks' size limits are fixed, so a higher `--timeout` does not help")
     })
 }

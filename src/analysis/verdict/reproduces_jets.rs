@@ -159,6 +159,26 @@ pub(crate) fn reproduces_for_certain(
     rng: &mut Rng,
     budget: &Budget,
 ) -> Result<Option<(Solved, Option<Vec<Q>>)>, Exceeded> {
+    Ok(
+        match solve_multiples(general, special, point, known, rng, budget)? {
+            Some((solved, Some(true), x)) => Some((solved, x)),
+            _ => None,
+        },
+    )
+}
+
+/// The multiples' system of `general` against `special` at `point`,
+/// solved within the checks' cap, with whether it has a real solution
+/// (and one found); `None` when it cannot be built or its solving stopped.
+#[allow(clippy::type_complexity)]
+fn solve_multiples(
+    general: &StateModel,
+    special: &StateModel,
+    point: &[Q],
+    known: &[Q],
+    rng: &mut Rng,
+    budget: &Budget,
+) -> Result<Option<(Solved, Option<bool>, Option<Vec<Q>>)>, Exceeded> {
     use crate::analysis::verify::genericity::{capped, must_stop};
     let Some(system) =
         crate::analysis::system::proportional::proportional_system(general, special, point)
@@ -169,8 +189,7 @@ pub(crate) fn reproduces_for_certain(
     let outcome = Solved::solve(system, &budget)
         .and_then(|s| exists_real(&s, known, rng, &budget).map(|found| (s, found)));
     match outcome {
-        Ok((solved, (Some(true), x))) => Ok(Some((solved, x))),
-        Ok(_) => Ok(None),
+        Ok((solved, (found, x))) => Ok(Some((solved, found, x))),
         Err(e) if must_stop(&e) => Err(e),
         Err(_) => Ok(None),
     }
@@ -234,22 +253,10 @@ fn by_multiples(
     known: &[Q],
     rng: &mut Rng,
 ) -> Result<Option<ByMultiples>, Exceeded> {
-    use crate::analysis::system::proportional::proportional_system;
-    use crate::analysis::verify::genericity::{capped, must_stop};
     let (general, special, budget) = (d.general, d.special, d.budget);
-    let Some(system) = proportional_system(general, special, point) else {
+    let Some((solved, found, x)) = solve_multiples(general, special, point, known, rng, budget)?
+    else {
         return Ok(None);
-    };
-    let small = capped(budget);
-    // No complex solution needs no search for a real one.
-    let outcome = Solved::solve(system, &small).and_then(|s| match s.dim {
-        None => Ok((s, (Some(false), None))),
-        Some(_) => exists_real(&s, known, rng, &small).map(|found| (s, found)),
-    });
-    let (solved, (found, x)) = match outcome {
-        Ok(v) => v,
-        Err(e) if must_stop(&e) => return Err(e),
-        Err(_) => return Ok(None),
     };
     match found {
         Some(true) => {
