@@ -820,3 +820,49 @@ fn an_unverified_point_states_no_verdict() {
         }
     }
 }
+
+/// An angle output (compliant_wrist.contact, derived in its header): the
+/// verdicts are those of the angle, its own Taylor coefficients are
+/// reported (dphi/dtau = 1/(w*cos(phi0 - beta)) by hand), and a tilt
+/// known only up to pi gets the angle fix `assume cos(beta) > 0`.
+#[test]
+fn an_angle_output_is_decided_through_its_cosine_and_sine() {
+    let m = load("compliant_wrist.contact");
+    assert_eq!(m.outputs, ["cos(phi)", "sin(phi)"]);
+    let report = analyze(&m, &options());
+    for s in &report.states {
+        assert_eq!(
+            s.generic_point_verified,
+            Some(true),
+            "{}: {:?}",
+            s.name,
+            s.notes
+        );
+    }
+    for p in &report.pairs {
+        assert_eq!(
+            p.generic_point_verified,
+            Some(true),
+            "{:?}: {:?}",
+            p.states,
+            p.notes
+        );
+    }
+    let wrist = &report.states[0];
+    let slope = wrist
+        .taylor
+        .coefficients
+        .iter()
+        .find(|c| c.output == "phi" && c.index == [1])
+        .expect("phi's first coefficient");
+    assert_eq!(
+        slope.value,
+        "1/(w*cos(beta)*cos(phi0) + w*sin(beta)*sin(phi0))"
+    );
+    // One output function between the two: two parameters need order 1.
+    assert_eq!(wrist.taylor.min_order, 1);
+    let tilted = report.states.iter().find(|s| s.name == "tilted").unwrap();
+    assert_eq!(tilted.identifiability, Identifiability::Local);
+    let fix = tilted.suggestion.as_ref().expect("a fix for beta");
+    assert_eq!(fix.assumptions, ["assume cos(beta) > 0"]);
+}

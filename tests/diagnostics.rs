@@ -119,6 +119,7 @@ fn model() -> Model {
         sensors: vec!["rx".into(), "ry".into(), "θ".into(), "ω".into()],
         inputs: vec!["θ".into(), "rx".into()],
         outputs: vec!["ry".into()],
+        angles: vec![],
         states: vec![
             state_model("vertex_on_edge", &["p1", "p2", "p5", "c"]),
             state_model("edge_on_vertex", &["q1", "q2", "q5"]),

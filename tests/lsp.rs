@@ -857,3 +857,35 @@ async fn the_output_hover_names_the_expansion_point_apart_from_parameters() {
     assert!(value.contains("k*x_0"), "{value}");
     assert!(!value.contains("k*x0 + k*x0"), "{value}");
 }
+
+/// The hover of an angle output shows the angle's own Taylor coefficients
+/// (compliant_wrist.contact: dphi/dtau = 1/(w*cos(phi0 - beta)) by hand).
+#[tokio::test]
+async fn the_hover_of_an_angle_output_shows_the_angles_coefficients() {
+    const URI: &str = "file:///tmp/wrist/compliant_wrist.contact";
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/compliant_wrist.contact"
+    ))
+    .unwrap();
+    let mut c = Client::new();
+    c.initialize_with(json!({}), json!({"analysisEvents": true}))
+        .await;
+    c.open(URI, 1, &text).await;
+    c.analysis_finished(1).await;
+    let (line, col) = find(&text, "output phi", 0);
+    let hover = c
+        .request("textDocument/hover", doc_position(URI, line, col + 7))
+        .await
+        .unwrap();
+    let value = hover["contents"]["value"]
+        .as_str()
+        .unwrap_or("")
+        .to_string();
+    assert!(
+        value.contains(
+            "| `α = (1)` | `phi` | `1/(w*cos(beta)*cos(phi0) + w*sin(beta)*sin(phi0))` | ✓ |"
+        ),
+        "{value}"
+    );
+}

@@ -445,6 +445,56 @@ fn unsupported_expressions() {
     ));
 }
 
+/// An output under `cos`/`sin` is an angle output: its cosine and sine
+/// become two outputs of the file, tied by cos^2 + sin^2 = 1 in each state
+/// that uses it; written bare in any state, or not at all, it is an error
+/// there (a value and its cosine cannot both be outputs).
+#[test]
+fn an_output_under_sin_or_cos_is_an_angle_output() {
+    let src = "sensor x, phi, z\ninput x\noutput phi, z\n\
+               state tilt { param w, b\n constraint w*sin(phi - b) = x\n constraint z = w*x }\n\
+               state bare { param k\n constraint phi = k*x\n constraint z = x }\n\
+               state absent { param k\n constraint z = k*x }\n\
+               state twice { param k\n constraint cos(2*phi) = k*x\n constraint z = x }";
+    let c = check(src);
+    assert_eq!(c.model.outputs, ["cos(phi)", "sin(phi)", "z"]);
+    assert_eq!(c.model.angles.len(), 1);
+    assert_eq!((c.model.angles[0].cos, c.model.angles[0].sin), (0, 1));
+    insta::assert_snapshot!(render(src, &c.issues), @r"
+    unsupported-expression: output `phi` is measured as an angle (the file takes its `cos` or `sin`), so it cannot also appear outside `cos`/`sin` @ 8:2
+        in state bare
+        help: write this constraint with `cos(phi)` and `sin(phi)`; an angle's value and its cosine cannot both be outputs of polynomial constraints
+    output-not-determined: output `phi` is not determined by the constraints of state `absent` @ 10:7
+        in state absent
+        help: add a constraint that involves `phi`
+    ");
+    assert_eq!(c.model.skipped, ["bare", "absent"]);
+    // tilt: its equation and the circle, both sensor equations.
+    let tilt = state(&c, "tilt");
+    let names = tilt.var_names();
+    let texts: Vec<String> = tilt
+        .equations
+        .iter()
+        .map(|e| {
+            e.poly
+                .display_with(&names, &contact_lint::algebra::MonomialOrder::Lex)
+        })
+        .collect();
+    assert!(
+        texts.iter().any(|t| t == "cos(phi)^2 + sin(phi)^2 - 1"),
+        "{texts:?}"
+    );
+    assert_eq!(tilt.equations.len(), 3, "{texts:?}");
+    // cos(2*phi) = c^2 - s^2 by the double-angle formula.
+    let twice = state(&c, "twice");
+    let names = twice.var_names();
+    let first = twice.equations[0]
+        .poly
+        .display_with(&names, &contact_lint::algebra::MonomialOrder::Lex);
+    // cos(2*phi) - k*x = 0, made primitive (leading term positive).
+    assert_eq!(first, "k*x - cos(phi)^2 + sin(phi)^2");
+}
+
 #[test]
 fn let_cycles() {
     let src = "sensor theta, y\ninput theta\noutput y\nlet a = b + 1\nlet b = 2*a\nlet c = c\n\

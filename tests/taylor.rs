@@ -199,6 +199,7 @@ fn model(inputs: &[&str], outputs: &[&str], states: Vec<StateModel>) -> Model {
         sensors,
         inputs: inputs.iter().map(|s| s.to_string()).collect(),
         outputs: outputs.iter().map(|s| s.to_string()).collect(),
+        angles: vec![],
         states,
         skipped: Vec::new(),
         point_names: Vec::new(),

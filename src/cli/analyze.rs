@@ -64,6 +64,8 @@ fn file_json(f: &Linted) -> Value {
         "analyzed": f.collected.report.is_some(),
         "inputs": model.inputs,
         "outputs": model.outputs,
+        // An angle output is the pair `cos(phi)`, `sin(phi)` of `outputs`.
+        "angles": model.angles.iter().map(|a| &a.name).collect::<Vec<_>>(),
         "states": report.states.iter().map(state_json).collect::<Vec<_>>(),
         "skipped_states": skipped,
         "pairs": report.pairs.iter().map(|p| {

@@ -9,7 +9,7 @@
 
 use super::checks::{output_not_determined, StatePlan};
 use super::lowered::{
-    Assumption, Equation, EquationKind, Param, StateModel, StateParts, Var, VarKind,
+    AngleOutput, Assumption, Equation, EquationKind, Param, StateModel, StateParts, Var, VarKind,
 };
 use super::names::{Def, Globals, Resolved, StateScope, Sym};
 use super::trig::{self, AngleTerm, MAX_ANGLE_MULTIPLE};
@@ -74,7 +74,7 @@ impl Ring {
     /// Whether a variable is a sensor signal (or its cosine or sine).
     fn is_sensor_var(&self, v: usize) -> bool {
         match self.vars[v].kind {
-            VarKind::Input(_) | VarKind::Output(_) => true,
+            VarKind::Input(_) | VarKind::Output(_) | VarKind::Angle { .. } => true,
             VarKind::Param(_) => false,
             VarKind::Cos(x) | VarKind::Sin(x) => self.is_sensor_var(x),
         }
@@ -100,6 +100,8 @@ pub(crate) struct Lowerer<'g, 'a> {
     depth: usize,
     /// Parameters under a trig function, with the call's span.
     pub angle_params: Vec<(usize, Span)>,
+    /// Angle outputs under a trig function, with the call's span.
+    pub angle_outputs: Vec<(usize, Span)>,
 }
 
 const TRIG_HELP: &str = "write e.g. `sin(2*theta + phi)`; `sin(theta/2)`, `sin(theta^2)` and `sin(1)` cannot be expanded into polynomials";
@@ -125,6 +127,7 @@ impl<'g, 'a> Lowerer<'g, 'a> {
             stopped: false,
             depth: 0,
             angle_params: Vec::new(),
+            angle_outputs: Vec::new(),
         }
     }
 
@@ -488,8 +491,10 @@ impl<'g, 'a> Lowerer<'g, 'a> {
         let f = self.expr(arg)?;
         let angle = self.angle(func, arg, &f)?;
         for v in f.num.vars() {
-            if matches!(self.ring.vars[v].kind, VarKind::Param(_)) {
-                self.angle_params.push((v, call));
+            match self.ring.vars[v].kind {
+                VarKind::Param(_) => self.angle_params.push((v, call)),
+                VarKind::Angle { .. } => self.angle_outputs.push((v, call)),
+                _ => {}
             }
         }
         let n = self.nvars();
@@ -555,20 +560,13 @@ impl<'g, 'a> Lowerer<'g, 'a> {
                 not_linear(self);
                 return None;
             };
-            if matches!(self.ring.vars[v].kind, VarKind::Cos(_) | VarKind::Sin(_)) {
+            // An output variable here is an angle's cosine or sine (any
+            // output under `cos`/`sin` is an angle): `cos(cos(phi))`.
+            if matches!(
+                self.ring.vars[v].kind,
+                VarKind::Cos(_) | VarKind::Sin(_) | VarKind::Output(_)
+            ) {
                 not_linear(self);
-                return None;
-            }
-            if let VarKind::Output(_) = self.ring.vars[v].kind {
-                let name = self.ring.vars[v].name.clone();
-                self.report(
-                    Diagnostic::new(
-                        Rule::UnsupportedExpression,
-                        arg.span,
-                        format!("output `{name}` cannot appear under `{}`", func.name),
-                    )
-                    .with_help("the constraints must be polynomial in the outputs; make the angle an input"),
-                );
                 return None;
             }
             let k = c.to_integer();
@@ -681,8 +679,67 @@ fn strip_parens(e: &ast::Expr) -> &ast::Expr {
     }
 }
 
-/// The ring of a state: params, inputs, outputs, then `cos`/`sin` pairs.
-pub(crate) fn build_ring(g: &Globals<'_>, plan: &StatePlan<'_>) -> Ring {
+/// Where each output (`Globals::outputs`) goes in `Model::outputs`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum OutputSlot {
+    Plain(usize),
+    /// An output some state uses under `cos`/`sin`: its cosine and sine.
+    Angle {
+        cos: usize,
+        sin: usize,
+    },
+}
+
+/// The outputs' slots: an output that any state uses under `cos`/`sin` is
+/// an angle in every state (the states' outputs must be the same
+/// functions to be compared), the rest are plain.
+pub(crate) fn output_slots(g: &Globals<'_>, plans: &[StatePlan<'_>]) -> Vec<OutputSlot> {
+    let mut next = 0;
+    g.outputs
+        .iter()
+        .map(|&s| {
+            let angle = plans.iter().any(|p| p.trig.contains(&Sym::Sensor(s)));
+            next += 1 + usize::from(angle);
+            if angle {
+                OutputSlot::Angle {
+                    cos: next - 2,
+                    sin: next - 1,
+                }
+            } else {
+                OutputSlot::Plain(next - 1)
+            }
+        })
+        .collect()
+}
+
+/// `Model::outputs` and `Model::angles` from the slots.
+pub(crate) fn output_names(
+    g: &Globals<'_>,
+    slots: &[OutputSlot],
+) -> (Vec<String>, Vec<AngleOutput>) {
+    let mut names = Vec::new();
+    let mut angles = Vec::new();
+    for (&s, slot) in g.outputs.iter().zip(slots) {
+        let name = &g.sensors[s].name;
+        match *slot {
+            OutputSlot::Plain(_) => names.push(name.clone()),
+            OutputSlot::Angle { cos, sin } => {
+                names.push(format!("cos({name})"));
+                names.push(format!("sin({name})"));
+                angles.push(AngleOutput {
+                    name: name.clone(),
+                    cos,
+                    sin,
+                });
+            }
+        }
+    }
+    (names, angles)
+}
+
+/// The ring of a state: params, inputs, outputs (an angle output as its
+/// placeholder, then its cosine and sine), then `cos`/`sin` pairs.
+pub(crate) fn build_ring(g: &Globals<'_>, plan: &StatePlan<'_>, slots: &[OutputSlot]) -> Ring {
     let mut ring = Ring::default();
     for (i, p) in plan.scope.params.iter().enumerate() {
         ring.sym_var.insert(Sym::Param(i), ring.vars.len());
@@ -698,17 +755,39 @@ pub(crate) fn build_ring(g: &Globals<'_>, plan: &StatePlan<'_>) -> Ring {
             kind: VarKind::Input(k),
         });
     }
-    for (k, &s) in g.outputs.iter().enumerate() {
-        ring.sym_var.insert(Sym::Sensor(s), ring.vars.len());
-        ring.vars.push(Var {
-            name: g.sensors[s].name.clone(),
-            kind: VarKind::Output(k),
-        });
+    for (&s, slot) in g.outputs.iter().zip(slots) {
+        let x = ring.vars.len();
+        let name = g.sensors[s].name.clone();
+        ring.sym_var.insert(Sym::Sensor(s), x);
+        match *slot {
+            OutputSlot::Plain(k) => ring.vars.push(Var {
+                name,
+                kind: VarKind::Output(k),
+            }),
+            OutputSlot::Angle { cos, sin } => {
+                ring.vars.push(Var {
+                    name: name.clone(),
+                    kind: VarKind::Angle { cos, sin },
+                });
+                ring.vars.push(Var {
+                    name: format!("cos({name})"),
+                    kind: VarKind::Output(cos),
+                });
+                ring.vars.push(Var {
+                    name: format!("sin({name})"),
+                    kind: VarKind::Output(sin),
+                });
+                ring.trig.insert(x, (x + 1, x + 2));
+            }
+        }
     }
     for sym in &plan.trig {
         let Some(&x) = ring.sym_var.get(sym) else {
             continue;
         };
+        if ring.trig.contains_key(&x) {
+            continue;
+        }
         let name = ring.vars[x].name.clone();
         let c = ring.vars.len();
         ring.vars.push(Var {
@@ -742,10 +821,11 @@ pub(crate) fn check_consts(g: &Globals<'_>, tainted: &[bool], budget: &Budget) -
 pub(crate) fn lower_state<'a>(
     g: &Globals<'a>,
     plan: &StatePlan<'a>,
+    slots: &[OutputSlot],
     state: &'a ast::StateDecl,
     budget: &Budget,
 ) -> (Option<StateModel>, Vec<Diagnostic>) {
-    let ring = build_ring(g, plan);
+    let ring = build_ring(g, plan, slots);
     let n = ring.nvars();
     let mut l = Lowerer::new(
         g,
@@ -817,11 +897,34 @@ pub(crate) fn lower_state<'a>(
         }
     }
     if ok {
-        for (k, _) in g.outputs.iter().enumerate() {
+        if let Some(issue) = angle_output_used_algebraically(&ring, &equations, &assumptions) {
+            l.issues.push(issue.in_state(&state.name.name));
+            ok = false;
+        }
+    }
+    // An angle's cosine and sine lie on the unit circle: one more sensor
+    // equation, spanned by the first `cos`/`sin` of it.
+    for (x, var) in ring.vars.iter().enumerate() {
+        if let VarKind::Angle { .. } = var.kind {
+            if let Some(&(_, call)) = l.angle_outputs.iter().find(|(v, _)| *v == x) {
+                equations.push(Equation {
+                    poly: trig::identity(n, x + 1, x + 2),
+                    kind: EquationKind::Sensor,
+                    span: call,
+                });
+            }
+        }
+    }
+    if ok {
+        for (k, slot) in slots.iter().enumerate() {
+            let first = match *slot {
+                OutputSlot::Plain(j) => j,
+                OutputSlot::Angle { cos, .. } => cos,
+            };
             let v = ring
                 .vars
                 .iter()
-                .position(|var| var.kind == VarKind::Output(k));
+                .position(|var| var.kind == VarKind::Output(first));
             let determined = v.is_some_and(|v| equations.iter().any(|e| e.poly.uses_var(v)));
             if !determined {
                 l.issues.push(output_not_determined(g, k, state));
@@ -921,6 +1024,39 @@ fn angle_used_algebraically(
             .with_help(
                 "use a separate angle parameter (e.g. `param phi` and `sin(phi)`) if the angle is its own quantity; a parameter that is both an angle and a coefficient cannot be analysed",
             ),
+        )
+    })
+}
+
+/// An angle output written outside `cos`/`sin` in this state: its plain
+/// value and its cosine and sine cannot both be outputs.
+fn angle_output_used_algebraically(
+    ring: &Ring,
+    equations: &[Equation],
+    assumptions: &[Assumption],
+) -> Option<Diagnostic> {
+    ring.vars.iter().enumerate().find_map(|(x, var)| {
+        let VarKind::Angle { .. } = var.kind else {
+            return None;
+        };
+        let span = equations
+            .iter()
+            .map(|e| (&e.poly, e.span))
+            .chain(assumptions.iter().map(|a| (&a.poly, a.span)))
+            .find(|(p, _)| p.uses_var(x))?
+            .1;
+        let name = &var.name;
+        Some(
+            Diagnostic::new(
+                Rule::UnsupportedExpression,
+                span,
+                format!(
+                    "output `{name}` is measured as an angle (the file takes its `cos` or `sin`), so it cannot also appear outside `cos`/`sin`"
+                ),
+            )
+            .with_help(format!(
+                "write this constraint with `cos({name})` and `sin({name})`; an angle's value and its cosine cannot both be outputs of polynomial constraints"
+            )),
         )
     })
 }

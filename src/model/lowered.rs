@@ -10,8 +10,12 @@ pub struct Model {
     pub sensors: Vec<String>,
     /// The inputs u1..un in the order of the `input` statement(s).
     pub inputs: Vec<String>,
-    /// The outputs y1..ym in the order of the `output` statement(s).
+    /// The outputs y1..ym in the order of the `output` statement(s); an
+    /// angle output (see `angles`) is two of them, `cos(phi)` and `sin(phi)`.
     pub outputs: Vec<String>,
+    /// The outputs measured as angles: each occurs only under `cos`/`sin`,
+    /// and its cosine and sine are two outputs tied by cos² + sin² = 1.
+    pub angles: Vec<AngleOutput>,
     /// The states that lowered cleanly, in source order.
     pub states: Vec<StateModel>,
     /// Names of states left out because of errors in them.
@@ -22,9 +26,32 @@ pub struct Model {
     pub point_names: Vec<String>,
 }
 
+/// An output that the file uses only under `cos`/`sin`: the cosine and sine
+/// determine the angle's path (and its Taylor coefficients past the first)
+/// as the angle determines them, so identifiability and distinguishability
+/// from the two are those from the angle.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct AngleOutput {
+    /// The sensor's name, `phi`.
+    pub name: String,
+    /// Its cosine's and its sine's index in `Model::outputs`.
+    pub cos: usize,
+    pub sin: usize,
+}
+
 impl Model {
-    /// The name of sensor `sensor`'s value at the expansion point.
+    /// The name of sensor `sensor`'s value at the expansion point; for the
+    /// output `cos(phi)` of an angle, `cos(phi0)`.
     pub fn point_name(&self, sensor: &str) -> String {
+        for f in ["cos", "sin"] {
+            let angle = sensor
+                .strip_prefix(f)
+                .and_then(|r| r.strip_prefix('('))
+                .and_then(|r| r.strip_suffix(')'));
+            if let Some(angle) = angle.filter(|a| self.sensors.iter().any(|s| s == a)) {
+                return format!("{f}({})", self.point_name(angle));
+            }
+        }
         self.sensors
             .iter()
             .position(|s| s == sensor)
@@ -74,6 +101,10 @@ pub enum VarKind {
     Cos(usize),
     /// `sin(x)` of the variable with index `.0`.
     Sin(usize),
+    /// An angle output `phi` itself: in no polynomial (the file uses it
+    /// only under `cos`/`sin`); its cosine and sine are the outputs with
+    /// these indices, the variables right after it.
+    Angle { cos: usize, sin: usize },
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]

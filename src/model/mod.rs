@@ -15,7 +15,8 @@ pub mod trig;
 
 pub use diagnostic::{Diagnostic, Label, Rule, Severity};
 pub use lowered::{
-    Assumption, Equation, EquationKind, Model, Param, StateModel, StateParts, Var, VarKind,
+    AngleOutput, Assumption, Equation, EquationKind, Model, Param, StateModel, StateParts, Var,
+    VarKind,
 };
 
 use crate::syntax::ast;
@@ -110,6 +111,8 @@ fn check_on_this_thread(file: &ast::File, budget: &crate::algebra::Budget) -> Ch
     // Without inputs or outputs there is nothing to analyse.
     let io_missing = g.inputs.is_empty() || g.outputs.is_empty();
 
+    let slots = lower::output_slots(&g, &plans);
+    let (outputs, angles) = lower::output_names(&g, &slots);
     let mut model = Model {
         sensors: g.sensors.iter().map(|s| s.name.clone()).collect(),
         inputs: g
@@ -117,11 +120,8 @@ fn check_on_this_thread(file: &ast::File, budget: &crate::algebra::Budget) -> Ch
             .iter()
             .map(|&s| g.sensors[s].name.clone())
             .collect(),
-        outputs: g
-            .outputs
-            .iter()
-            .map(|&s| g.sensors[s].name.clone())
-            .collect(),
+        outputs,
+        angles,
         ..Model::default()
     };
     model.point_names = lowered::point_names(&model.sensors, &declared_names(file));
@@ -129,7 +129,7 @@ fn check_on_this_thread(file: &ast::File, budget: &crate::algebra::Budget) -> Ch
         let duplicate_state = g.duplicated.contains(state.name.name.as_str());
         // A state with errors is still lowered, for the problems only the
         // lowering finds (exponents, trig arguments, sizes).
-        let (lowered, found) = lower::lower_state(&g, plan, state, &budget.restart_task());
+        let (lowered, found) = lower::lower_state(&g, plan, &slots, state, &budget.restart_task());
         issues.extend(found);
         match lowered {
             Some(m) if !(plan.tainted || io_missing || duplicate_state) => model.states.push(m),

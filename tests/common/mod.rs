@@ -135,10 +135,26 @@ pub fn model(inputs: &[&str], outputs: &[&str]) -> Model {
             .collect(),
         inputs: inputs.iter().map(|s| s.to_string()).collect(),
         outputs: outputs.iter().map(|s| s.to_string()).collect(),
+        angles: vec![],
         states: vec![],
         skipped: vec![],
         point_names: vec![],
     }
+}
+
+/// A model whose one output is the angle `angle`: its outputs are
+/// `cos(angle)` and `sin(angle)`.
+pub fn angle_model(inputs: &[&str], angle: &str) -> Model {
+    let (c, s) = (format!("cos({angle})"), format!("sin({angle})"));
+    let mut m = model(inputs, &[&c, &s]);
+    m.sensors = inputs.iter().map(|s| s.to_string()).collect();
+    m.sensors.push(angle.to_string());
+    m.angles = vec![contact_lint::model::AngleOutput {
+        name: angle.to_string(),
+        cos: 0,
+        sin: 1,
+    }];
+    m
 }
 
 /// `sensor_eqs` and `param_eqs` are `lhs - rhs` texts; `assume` pairs of
@@ -166,6 +182,16 @@ pub fn state(
         });
     }
     for (i, y) in model.outputs.iter().enumerate() {
+        // An angle output's own variable comes right before its cosine.
+        if let Some(a) = model.angles.iter().find(|a| a.cos == i) {
+            vars.push(Var {
+                name: a.name.clone(),
+                kind: VarKind::Angle {
+                    cos: a.cos,
+                    sin: a.sin,
+                },
+            });
+        }
         vars.push(Var {
             name: y.clone(),
             kind: VarKind::Output(i),
@@ -408,6 +434,86 @@ pub fn hand_built(file: &str) -> Model {
             ];
             m
         }
+        // w*sin(phi - beta) = tau by the angle-difference formula, and the
+        // circle of phi's cosine and sine (compliant_wrist.contact).
+        "compliant_wrist.contact" => {
+            let mut m = angle_model(&["tau"], "phi");
+            let wrist = "w*cos(beta)*sin(phi) - w*sin(beta)*cos(phi) - tau";
+            let circle = "cos(phi)^2 + sin(phi)^2 - 1";
+            m.states = vec![
+                state(
+                    &m,
+                    "wrist",
+                    &["w", "beta"],
+                    &["beta"],
+                    &[wrist, circle],
+                    &[],
+                    &[],
+                ),
+                state(
+                    &m,
+                    "wrist_up",
+                    &["w", "beta"],
+                    &["beta"],
+                    &[wrist, circle],
+                    &[],
+                    &[("w", Positive)],
+                ),
+                state(
+                    &m,
+                    "wrist_level",
+                    &["w"],
+                    &[],
+                    &["w*sin(phi) - tau", circle],
+                    &[],
+                    &[],
+                ),
+                state(
+                    &m,
+                    "tilted",
+                    &["beta"],
+                    &["beta"],
+                    &["cos(beta)*sin(phi) - sin(beta)*cos(phi)", circle],
+                    &[],
+                    &[],
+                ),
+            ];
+            m
+        }
+        "hinged_link.contact" => {
+            let mut m = angle_model(&["x"], "phi");
+            let circle = "cos(phi)^2 + sin(phi)^2 - 1";
+            m.states = vec![
+                state(
+                    &m,
+                    "link",
+                    &["a", "h"],
+                    &[],
+                    &["h*sin(phi) - (a - x)*cos(phi)", circle],
+                    &[],
+                    &[],
+                ),
+                state(
+                    &m,
+                    "link_at_unit_height",
+                    &["a"],
+                    &[],
+                    &["sin(phi) - (a - x)*cos(phi)", circle],
+                    &[],
+                    &[],
+                ),
+                state(
+                    &m,
+                    "link_over_origin",
+                    &["h"],
+                    &[],
+                    &["h*sin(phi) + x*cos(phi)", circle],
+                    &[],
+                    &[],
+                ),
+            ];
+            m
+        }
         "round_hole.contact" => {
             let mut m = model(&["rx"], &["ry"]);
             m.states = vec![state(
@@ -483,4 +589,6 @@ pub const EXAMPLES: &[&str] = &[
     "round_hole.contact",
     "snap_fit.contact",
     "oblique_spring.contact",
+    "compliant_wrist.contact",
+    "hinged_link.contact",
 ];

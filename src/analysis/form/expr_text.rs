@@ -53,6 +53,7 @@ impl Names {
                 VarKind::Output(i) => sensor(model.outputs.get(i).unwrap_or(&var.name)),
                 VarKind::Cos(x) => format!("cos({})", base(model, state, x, at_point)),
                 VarKind::Sin(x) => format!("sin({})", base(model, state, x, at_point)),
+                VarKind::Angle { .. } => sensor(&var.name),
             }
         }
         let names = (0..state.vars.len())

@@ -17,7 +17,7 @@ use crate::analysis::form::io_form::{denominator_hints, partial_through_trig, Io
 use crate::analysis::form::poly_matrix::det;
 use crate::analysis::form::trig_form::TrigPairs;
 use crate::analysis::report::{TaylorCoefficient, TaylorTable};
-use crate::model::{EquationKind, Model, StateModel};
+use crate::model::{EquationKind, Model, StateModel, VarKind};
 use std::collections::HashMap;
 
 /// One Taylor coefficient.
@@ -228,6 +228,80 @@ fn coefficients(
     Ok(out)
 }
 
+/// The Taylor coefficients of each angle output itself through `order`,
+/// from its cosine c and sine s: ∂_j phi = c ∂_j s - s ∂_j c (c² + s² = 1
+/// on the output surface), and higher orders by the same derivations; the
+/// zeroth is the angle at the point, `phi0`. Reduced modulo c² + s² = 1,
+/// which the derivations keep (they solve the derivative of c² + s² = 1
+/// along with F's). None marked decisive.
+pub fn angle_coefficients(
+    model: &Model,
+    state: &StateModel,
+    form: &IoForm,
+    order: u32,
+    budget: &Budget,
+) -> Result<Vec<TaylorCoefficient>, Exceeded> {
+    let trig = TrigPairs::of(state).unwrap_or_default();
+    let n = state.nvars();
+    let derivs = input_derivations(state, form, &trig);
+    let names = Names::at_point(model, state);
+    let mut out = Vec::new();
+    for angle in &model.angles {
+        let (Some(c), Some(s), Some(x)) = (
+            state.var_index(&VarKind::Output(angle.cos)),
+            state.var_index(&VarKind::Output(angle.sin)),
+            state.var_index(&VarKind::Angle {
+                cos: angle.cos,
+                sin: angle.sin,
+            }),
+        ) else {
+            continue;
+        };
+        let mut pairs = trig.pairs().to_vec();
+        pairs.push((c, s, x));
+        let circle = TrigPairs::new(pairs);
+        let (fc, fs) = (
+            Frac::from_poly(QPoly::q_var(n, c)),
+            Frac::from_poly(QPoly::q_var(n, s)),
+        );
+        let mut table: HashMap<Vec<u32>, Frac> = HashMap::new();
+        for alpha in multi_indices(form.input_vars.len(), order) {
+            budget.check()?;
+            let Some(j) = alpha.iter().position(|&a| a > 0) else {
+                out.push(TaylorCoefficient {
+                    output: angle.name.clone(),
+                    index: alpha,
+                    value: model.point_name(&angle.name),
+                    decisive: false,
+                });
+                continue;
+            };
+            let mut parent = alpha.clone();
+            parent[j] -= 1;
+            let value = match table.get(&parent) {
+                Some(f) => derivs[j].apply(f),
+                None => fc
+                    .mul(&derivs[j].apply(&fs))
+                    .add(&fs.mul(&derivs[j].apply(&fc)).neg()),
+            }
+            .normalize(&circle);
+            budget.check_terms(value.num().len() as u64)?;
+            let rat = value.to_ratfunc_within(&circle, budget)?;
+            let mut hints: Vec<QPoly> =
+                value.den_factors().iter().map(|(f, _)| f.clone()).collect();
+            hints.extend(denominator_hints(form));
+            out.push(TaylorCoefficient {
+                output: angle.name.clone(),
+                index: alpha.clone(),
+                value: ratfunc_text(&rat, &names, &hints),
+                decisive: false,
+            });
+            table.insert(alpha, value);
+        }
+    }
+    Ok(out)
+}
+
 /// The number of parameter-only equations of a state (the paper's β).
 fn param_equation_count(state: &StateModel) -> usize {
     state
@@ -241,8 +315,9 @@ fn param_equation_count(state: &StateModel) -> usize {
 /// however many of cos and sin it uses) less its parameter constraints.
 /// The one recipe every stage uses.
 pub fn state_min_order(model: &Model, state: &StateModel) -> u32 {
+    // An angle's cosine and sine are one output function between them.
     min_order(
-        model.outputs.len(),
+        model.outputs.len() - model.angles.len(),
         model.inputs.len(),
         state.params.len(),
         param_equation_count(state),
@@ -261,15 +336,17 @@ pub fn taylor_table(
 ) -> Result<TaylorTable, Exceeded> {
     let m0 = state_min_order(model, state);
     let order = order.unwrap_or(m0);
-    let coefficients = taylor_coefficients_within(model, state, form, order, budget)?
-        .into_iter()
-        .map(|c| TaylorCoefficient {
-            output: model.outputs.get(c.output).cloned().unwrap_or_default(),
-            index: c.index,
-            value: c.text,
-            decisive: false,
-        })
-        .collect();
+    let mut coefficients: Vec<TaylorCoefficient> =
+        taylor_coefficients_within(model, state, form, order, budget)?
+            .into_iter()
+            .map(|c| TaylorCoefficient {
+                output: model.outputs.get(c.output).cloned().unwrap_or_default(),
+                index: c.index,
+                value: c.text,
+                decisive: false,
+            })
+            .collect();
+    coefficients.extend(angle_coefficients(model, state, form, order, budget)?);
     Ok(TaylorTable {
         inputs: model.inputs.clone(),
         outputs: model.outputs.clone(),

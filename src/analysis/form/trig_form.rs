@@ -92,6 +92,28 @@ pub fn sensor_pairs(state: &StateModel) -> Vec<(usize, usize)> {
         .collect()
 }
 
+/// The `(cos var, sin var)` of each angle output in a state's ring: the
+/// two output variables right after the angle's own.
+pub fn angle_output_pairs(state: &StateModel) -> Vec<(usize, usize)> {
+    (0..state.nvars())
+        .filter(|&x| matches!(state.vars[x].kind, VarKind::Angle { .. }))
+        .map(|x| (x + 1, x + 2))
+        .collect()
+}
+
+/// Whether `p` is (a multiple of) the circle cos^2 + sin^2 - 1 of one of
+/// the state's angle outputs.
+pub fn is_angle_circle(state: &StateModel, p: &QPoly) -> bool {
+    angle_output_pairs(state).into_iter().any(|(c, s)| {
+        let n = state.nvars();
+        let circle = QPoly::q_var(n, c)
+            .mul(&QPoly::q_var(n, c))
+            .add(&QPoly::q_var(n, s).mul(&QPoly::q_var(n, s)))
+            .sub(&QPoly::from_i64(n, 1));
+        p.primitive() == circle.primitive()
+    })
+}
+
 /// The normal form of `p` modulo cos^2 + sin^2 = 1 for each `(cos var,
 /// sin var)` pair: every sin^2 replaced by 1 - cos^2, so no sin^2 is left.
 pub fn reduce_sin_squares(p: &QPoly, pairs: &[(usize, usize)]) -> QPoly {

@@ -69,7 +69,10 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
         if let (Some(v), Identifiability::Local) = (v, d.verdict) {
             let s = with_sign(state, i, v, rel);
             if decide_on(model, &s, options, &budget).verdict == Identifiability::Global {
-                report.suggestion = Some(suggestion(&report.params, &[(i, rel)]));
+                report.suggestion = Some(suggestion(
+                    &report.params,
+                    &[(state.params[i].name.clone(), rel)],
+                ));
             }
         }
     }

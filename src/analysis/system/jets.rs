@@ -123,7 +123,8 @@ pub fn sensor_key(state: &StateModel, v: usize) -> Option<SensorKey> {
         }
         VarKind::Cos(w) => plain(w).map(SensorKey::Cos),
         VarKind::Sin(w) => plain(w).map(SensorKey::Sin),
-        VarKind::Param(_) => None,
+        // In no polynomial: its cosine and sine are outputs of their own.
+        VarKind::Param(_) | VarKind::Angle { .. } => None,
     }
 }
 

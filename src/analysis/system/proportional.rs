@@ -11,7 +11,9 @@
 //! equations are c_β(p)·c_0(q) − c_0(p)·c_β(q) = 0 and c_0(p) ≠ 0.
 
 use crate::algebra::{Monomial, QPoly};
-use crate::analysis::form::trig_form::{reduce_sin_squares, sensor_pairs};
+use crate::analysis::form::trig_form::{
+    angle_output_pairs, is_angle_circle, reduce_sin_squares, sensor_pairs,
+};
 use crate::analysis::system::identity::{push_nonzero, push_sign, IdentitySystem};
 use crate::analysis::system::jets::sensor_key;
 use crate::model::{EquationKind, StateModel};
@@ -26,18 +28,22 @@ type Key = Vec<(String, u32)>;
 
 /// The state's single sensor equation as coefficients (polynomials in the
 /// parameter side) of its sensor-side monomials; `None` when the state
-/// has several sensor equations.
+/// has several sensor equations. An angle output's circle is not counted:
+/// the equation is taken modulo it (F_A ≡ λ·F_B modulo the circle still
+/// gives the same zero set on it), as modulo the inputs' identities.
 fn coefficients(state: &StateModel) -> Option<BTreeMap<Key, QPoly>> {
     let mut sensor = state
         .equations
         .iter()
-        .filter(|e| e.kind == EquationKind::Sensor);
+        .filter(|e| e.kind == EquationKind::Sensor && !is_angle_circle(state, &e.poly));
     let f = sensor.next()?;
     if sensor.next().is_some() {
         return None;
     }
     let n = state.nvars();
-    let f = reduce_sin_squares(&f.poly, &sensor_pairs(state));
+    let mut pairs = sensor_pairs(state);
+    pairs.extend(angle_output_pairs(state));
+    let f = reduce_sin_squares(&f.poly, &pairs);
     let mut out: BTreeMap<Key, QPoly> = BTreeMap::new();
     for (m, c) in f.terms() {
         let mut key: Key = Vec::new();

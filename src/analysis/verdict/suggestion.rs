@@ -2,6 +2,7 @@
 //! deciding the state again with it.
 
 use crate::algebra::QPoly;
+use crate::analysis::note::Image;
 use crate::analysis::report::{Identifiability, ParamReport, SuggestedAssumption};
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verdict::identifiability::decide;
@@ -44,9 +45,12 @@ pub(crate) fn suggest_sign(
         }
         for rel in [Relation::Positive, Relation::Negative] {
             if global_with(model, state, options, known, &[(i, v, rel)]) {
-                return Some(suggestion(params, &[(i, rel)]));
+                return Some(suggestion(params, &[(p.name.clone(), rel)]));
             }
         }
+    }
+    if let Some(s) = suggest_angle_sign(model, state, options, params, solutions, known) {
+        return Some(s);
     }
     // Several signs: each solution must negate some of these parameters
     // and keep or negate the others, so that fixing all their signs leaves
@@ -95,8 +99,47 @@ pub(crate) fn suggest_sign(
             .map(|(&(i, v), &rel)| (i, v, rel))
             .collect();
         if global_with(model, state, options, known, &signs) {
-            let chosen: Vec<(usize, Relation)> = signs.iter().map(|&(i, _, r)| (i, r)).collect();
+            let chosen: Vec<(String, Relation)> = signs
+                .iter()
+                .map(|&(i, _, r)| (params[i].name.clone(), r))
+                .collect();
             return Some(suggestion(params, &chosen));
+        }
+    }
+    None
+}
+
+/// For a local angle parameter whose other solutions all turn it by pi
+/// (`beta + pi`) or reflect it (`pi - beta`), both of which change the
+/// sign of its cosine: `assume cos(beta) > 0` (or `< 0`), checked like the
+/// other signs.
+fn suggest_angle_sign(
+    model: &Model,
+    state: &StateModel,
+    options: &Options,
+    params: &[ParamReport],
+    solutions: u64,
+    known: Option<(&Solved, &[Q])>,
+) -> Option<SuggestedAssumption> {
+    for (i, p) in params.iter().enumerate() {
+        let flips_cos =
+            |im: &Image| matches!(im, Image::Turned(n) | Image::Reflected(n) if *n == p.name);
+        if p.identifiability != Identifiability::Local
+            || p.images.len() + 1 != solutions as usize
+            || !p.images.iter().all(flips_cos)
+        {
+            continue;
+        }
+        let Some(x) = state.var_index(&VarKind::Param(i)) else {
+            continue;
+        };
+        let Some(c) = state.var_index(&VarKind::Cos(x)) else {
+            continue;
+        };
+        for rel in [Relation::Positive, Relation::Negative] {
+            if global_with(model, state, options, known, &[(i, c, rel)]) {
+                return Some(suggestion(params, &[(format!("cos({})", p.name), rel)]));
+            }
         }
     }
     None
@@ -132,10 +175,11 @@ pub(crate) fn with_sign(state: &StateModel, i: usize, v: usize, rel: Relation) -
     })
 }
 
-/// The suggestion of the signs `signs` (param index, relation).
+/// The suggestion of the signs `signs` (what is signed: a parameter, or
+/// `cos(beta)` of an angle; the relation).
 pub(crate) fn suggestion(
     params: &[ParamReport],
-    signs: &[(usize, Relation)],
+    signs: &[(String, Relation)],
 ) -> SuggestedAssumption {
     let fixes = params
         .iter()
@@ -145,7 +189,7 @@ pub(crate) fn suggestion(
     SuggestedAssumption {
         assumptions: signs
             .iter()
-            .map(|&(i, rel)| format!("assume {} {} 0", params[i].name, rel.symbol()))
+            .map(|(what, rel)| format!("assume {what} {} 0", rel.symbol()))
             .collect(),
         fixes,
     }

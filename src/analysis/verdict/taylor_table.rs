@@ -7,7 +7,9 @@
 use crate::algebra::ratfunc::RatFunc;
 use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::analysis::form::io_form::IoForm;
-use crate::analysis::form::taylor::{state_min_order, taylor_coefficients_within, Coefficient};
+use crate::analysis::form::taylor::{
+    angle_coefficients, state_min_order, taylor_coefficients_within, Coefficient,
+};
 use crate::analysis::note::Note;
 use crate::analysis::report::{TaylorCoefficient, TaylorTable};
 use crate::analysis::system::identity::{push_nonzero, IdentitySystem};
@@ -171,6 +173,11 @@ pub fn taylor_table(
         let coeffs = taylor_coefficients_within(model, state, form, m, budget)?;
         table.order_used = m;
         table.coefficients = render(model, &coeffs, m);
+        // An angle's own coefficients say what its cosine's and sine's did.
+        for mut c in angle_coefficients(model, state, form, m, budget)? {
+            c.decisive = true;
+            table.coefficients.push(c);
+        }
         return Ok((table, notes));
     }
     let u0 = input_values(state, &decision.u_star);

@@ -16,10 +16,20 @@
 //! multiples' system (`proportional`), and no Taylor order is involved.
 //! Irreducibility and the degree are open conditions on q: they hold at
 //! every q' off a proper algebraic subset when they hold at q.
+//!
+//! An angle output's cosine c and sine s lie on the circle, which
+//! t ↦ ((1 − t²)/(1 + t²), 2t/(1 + t²)) parametrises but for one point,
+//! a local diffeomorphism elsewhere. With d the degree of F in (c, s),
+//! G = (1 + t²)^d·F((1 − t²)/(1 + t²), 2t/(1 + t²)) is a polynomial whose
+//! zero set is F's surface in these coordinates, so the criterion applies
+//! to G. And G_p = λ·G_q exactly when F_p − λ·F_q vanishes on the circle,
+//! i.e. is a multiple of c² + s² − 1 (its ideal is prime): the multiples'
+//! system, which compares F modulo the circle, is still the exact one.
 
 use crate::algebra::gcd::gcd;
 use crate::algebra::matrix::rank;
 use crate::algebra::{Monomial, QPoly, Q};
+use crate::analysis::form::trig_form::{angle_output_pairs, is_angle_circle};
 use crate::analysis::system::jets::{sensor_key, SensorKey};
 use crate::analysis::system::surface::sensor_equations;
 use crate::model::StateModel;
@@ -29,11 +39,17 @@ use num_traits::Zero;
 /// is a polynomial in the sensors (no cos or sin of an input, whose
 /// identity would make the ring a quotient).
 fn sensor_equation(state: &StateModel) -> Option<(QPoly, Vec<usize>)> {
-    let mut equations = sensor_equations(state);
+    let mut equations: Vec<QPoly> = sensor_equations(state)
+        .into_iter()
+        .filter(|f| !is_angle_circle(state, f))
+        .collect();
     if equations.len() != 1 {
         return None;
     }
-    let f = equations.pop()?;
+    let mut f = equations.pop()?;
+    for (c, s) in angle_output_pairs(state) {
+        f = half_angle(&f, c, s);
+    }
     let mut sensors = Vec::new();
     for v in f.vars() {
         if state.is_param_side(v) {
@@ -45,6 +61,44 @@ fn sensor_equation(state: &StateModel) -> Option<(QPoly, Vec<usize>)> {
         }
     }
     Some((f, sensors))
+}
+
+/// The degree of `f` in an angle's cosine and sine together.
+fn circle_degree(f: &QPoly, c: usize, s: usize) -> u32 {
+    f.terms()
+        .iter()
+        .map(|(m, _)| m.0[c] + m.0[s])
+        .max()
+        .unwrap_or(0)
+}
+
+/// `(1 + t²)^d·f((1 − t²)/(1 + t²), 2t/(1 + t²))` for the cosine `c` and
+/// sine `s` of an angle, `t` taking `c`'s variable and `s` left out, `d`
+/// the degree of `f` in them.
+fn half_angle(f: &QPoly, c: usize, s: usize) -> QPoly {
+    let n = f.nvars();
+    let d = circle_degree(f, c, s);
+    let t = QPoly::q_var(n, c);
+    let one = QPoly::from_i64(n, 1);
+    let t2 = t.mul(&t);
+    let (cos_num, sin_num, den) = (
+        one.sub(&t2),
+        t.scale(&Q::from_integer(2.into())),
+        one.add(&t2),
+    );
+    let mut out = QPoly::zero(n);
+    for (m, coef) in f.terms() {
+        let (i, j) = (m.0[c], m.0[s]);
+        let mut rest = m.clone();
+        rest.0[c] = 0;
+        rest.0[s] = 0;
+        let term = QPoly::monomial(rest, coef.clone())
+            .mul(&cos_num.pow(i))
+            .mul(&sin_num.pow(j))
+            .mul(&den.pow(d - i - j));
+        out = out.add(&term);
+    }
+    out
 }
 
 /// The total degree of `f` in the `sensors`, whatever its parameters.
@@ -156,6 +210,19 @@ pub(crate) fn multiples_are_exact(
     special: &StateModel,
     point: &[Q],
 ) -> Option<String> {
+    // The half-angle forms compare as the multiples do only with one d.
+    let degrees = |st: &StateModel| -> Vec<u32> {
+        let eq = sensor_equations(st)
+            .into_iter()
+            .find(|f| !is_angle_circle(st, f));
+        angle_output_pairs(st)
+            .into_iter()
+            .map(|(c, s)| eq.as_ref().map_or(0, |f| circle_degree(f, c, s)))
+            .collect()
+    };
+    if degrees(special) != degrees(general) {
+        return None;
+    }
     let (fs, ss) = sensor_equation(special)?;
     let (fg, sg) = sensor_equation(general)?;
     let at_q = at_point(&fs, &ss, point);
@@ -163,8 +230,22 @@ pub(crate) fn multiples_are_exact(
     if sensor_degree(&fg, &sg) > degree || degree < sensor_degree(&fs, &ss) {
         return None;
     }
-    let names: Vec<String> = ss.iter().map(|&v| special.vars[v].name.clone()).collect();
+    // An angle's cosine variable stands for t = tan(phi/2) in G.
+    let half = |v: usize| {
+        angle_output_pairs(special)
+            .into_iter()
+            .find(|&(c, _)| c == v)
+            .map(|_| format!("tan({}/2)", special.vars[v - 1].name))
+    };
+    let names: Vec<String> = ss
+        .iter()
+        .map(|&v| half(v).unwrap_or_else(|| special.vars[v].name.clone()))
+        .collect();
     let why = irreducible(&at_q, &names)?;
+    let why = match ss.iter().find_map(|&v| half(v)) {
+        Some(t) => format!("written in {t}: {why}"),
+        None => why,
+    };
     if general.name == special.name {
         return Some(format!(
             "the sensor equation at the point is irreducible over the complex numbers ({why}), so the parameters that give its output are exactly those whose sensor equation is a non-zero multiple of it, at every order"

@@ -137,7 +137,8 @@ pub(crate) fn verify_squeeze(
         on_taylor.note
     );
     let both = Check::new(Outcome::Verified, note);
-    if taylor.quotient.as_ref().is_some_and(|q| q.vdim() > 1) {
+    // Each parameter's values too (one solution: q's own, at once).
+    if taylor.quotient.is_some() {
         return solutions_persist(&tf, &tv, taylor, both, budget);
     }
     Ok(both)
@@ -178,7 +179,7 @@ pub(crate) fn verify_multiples(
         }
     };
     let on = check(&family, &values, &fibre, "q", budget)?;
-    if on.outcome == Outcome::Verified && fibre.quotient.as_ref().is_some_and(|q| q.vdim() > 1) {
+    if on.outcome == Outcome::Verified && fibre.quotient.is_some() {
         return solutions_persist(&family, &values, &fibre, on, budget);
     }
     Ok(on)
