@@ -243,7 +243,8 @@ pub fn denominator_hints(form: &IoForm) -> Vec<QPoly> {
 }
 
 /// The form as `.contact` text, one line per output (`ry = (...)/p2`) when
-/// explicit, one equation per line (`F(p, u, y) = 0`) when implicit.
+/// explicit, one equation per line (`F(p, u, y) = 0`) when implicit; an
+/// angle output's circle, which every such state has, is left out.
 pub fn render(model: &Model, state: &StateModel, form: &IoForm) -> Vec<String> {
     let names = Names::plain(model, state);
     match &form.explicit {
@@ -258,6 +259,7 @@ pub fn render(model: &Model, state: &StateModel, form: &IoForm) -> Vec<String> {
         None => form
             .equations
             .iter()
+            .filter(|f| !crate::analysis::form::trig_form::is_angle_circle(state, f))
             .map(|f| format!("{} = 0", poly_text(f, &names)))
             .collect(),
     }

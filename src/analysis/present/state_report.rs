@@ -90,6 +90,20 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
     report
 }
 
+/// The outputs an implicit form determines, an angle by its name
+/// (`phi, z` rather than `cos(phi), sin(phi), z`).
+fn implicit_outputs_label(model: &Model) -> String {
+    let mut names: Vec<String> = Vec::new();
+    for (j, y) in model.outputs.iter().enumerate() {
+        match model.angles.iter().find(|a| a.cos == j || a.sin == j) {
+            Some(a) if a.cos == j => names.push(a.name.clone()),
+            Some(_) => {}
+            None => names.push(y.clone()),
+        }
+    }
+    names.join(", ")
+}
+
 /// The report of a decision, before its forms, tables, maps and fixes.
 fn skeleton(model: &Model, state: &StateModel, d: &Decision) -> StateReport {
     StateReport {
@@ -149,7 +163,7 @@ fn add_forms(
                 output: if explicit {
                     model.outputs.get(j).cloned().unwrap_or_default()
                 } else {
-                    model.outputs.join(", ")
+                    implicit_outputs_label(model)
                 },
                 text,
                 explicit,
