@@ -866,3 +866,48 @@ fn an_angle_output_is_decided_through_its_cosine_and_sine() {
     let fix = tilted.suggestion.as_ref().expect("a fix for beta");
     assert_eq!(fix.assumptions, ["assume cos(beta) > 0"]);
 }
+
+/// "Reproduces" compares a state's generic outputs with all of the other's,
+/// so it is not transitive at the boundary of a region, and pairs cannot
+/// be derived from a class (issue 18's plan needs more than A ≡ B). By
+/// hand: x_nonzero (y = k*x, k != 0) and y_any (y = k*x) each reproduce
+/// the other's generic outputs: indistinguishable. y_any reproduces
+/// z_flat's y = 0 with k = 0, not conversely: nested. x_nonzero cannot
+/// give y = 0 and z_flat cannot give k*x: distinguishable, although
+/// x_nonzero ≡ y_any and y_any contains z_flat. The diagnostics name a
+/// class only where every pair in it is proven.
+#[test]
+fn indistinguishability_is_not_transitive_at_a_region_boundary() {
+    let text = "sensor x, y\ninput x\noutput y\n\
+                state x_nonzero { param k\n constraint y = k*x\n assume k != 0 }\n\
+                state y_any { param k\n constraint y = k*x }\n\
+                state z_flat { param c\n constraint y = c*c - c*c }\n";
+    let m = parse_model(text);
+    let report = analyze(&m, &options());
+    let verdicts: Vec<(&str, &str, PairVerdict)> = report
+        .pairs
+        .iter()
+        .map(|p| {
+            (
+                p.states[0].as_str(),
+                p.states[1].as_str(),
+                p.verdict.clone(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        verdicts,
+        [
+            ("x_nonzero", "y_any", PairVerdict::Indistinguishable),
+            ("x_nonzero", "z_flat", PairVerdict::Distinguishable),
+            (
+                "y_any",
+                "z_flat",
+                PairVerdict::Nested {
+                    special: "z_flat".into(),
+                    general: "y_any".into()
+                }
+            ),
+        ]
+    );
+}

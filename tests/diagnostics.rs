@@ -681,3 +681,63 @@ fn pipeline_snapshot_crlf_and_unicode() {
     );
     insta::assert_snapshot!(human);
 }
+
+/// Three states that give the same outputs (y = c*x for every real c, by
+/// hand: k, 2*m and p + q each take every value) form one class: one
+/// `indistinguishable-states` diagnostic on each member naming the class,
+/// not one per ordered pair; a pair of two keeps its own wording, and the
+/// report keeps every pair.
+#[test]
+fn an_indistinguishable_class_is_reported_once_per_member() {
+    let text = "sensor x, y\ninput x\noutput y\n\
+                state a { param k\n constraint y = k*x }\n\
+                state b { param m\n constraint y = 2*m*x }\n\
+                state c { param p, q\n constraint y = (p + q)*x }\n\
+                state d { param k\n constraint y = k*x + 1 }\n\
+                state e { param m\n constraint y = m*x + 1 + m - m }\n";
+    let c = collect::collect(text, &Config::default(), &Default::default());
+    let report = c.report.as_ref().expect("analysed");
+    let indistinguishable = report
+        .pairs
+        .iter()
+        .filter(|p| p.verdict == PairVerdict::Indistinguishable)
+        .count();
+    // a, b, c pairwise (3) and d, e (1).
+    assert_eq!(indistinguishable, 4);
+    let messages: Vec<(String, String)> = c
+        .diagnostics
+        .iter()
+        .filter(|d| d.rule == Rule::IndistinguishableStates)
+        .map(|d| (c.text[d.span.range()].to_string(), d.message.clone()))
+        .collect();
+    let class = "states a, b and c are indistinguishable: each reproduces every output of the others (3 states that no output tells apart)";
+    assert_eq!(
+        messages,
+        [
+            ("a".to_string(), class.to_string()),
+            ("b".to_string(), class.to_string()),
+            ("c".to_string(), class.to_string()),
+            (
+                "d".to_string(),
+                "states d and e are indistinguishable: each reproduces every output of the other"
+                    .to_string()
+            ),
+            (
+                "e".to_string(),
+                "states e and d are indistinguishable: each reproduces every output of the other"
+                    .to_string()
+            ),
+        ]
+    );
+    let on_a = c
+        .diagnostics
+        .iter()
+        .find(|d| d.rule == Rule::IndistinguishableStates)
+        .unwrap();
+    let labelled: Vec<&str> = on_a
+        .labels
+        .iter()
+        .map(|l| &c.text[l.span.range()])
+        .collect();
+    assert_eq!(labelled, ["b", "c"]);
+}

@@ -30,6 +30,12 @@ pub fn from_report(
         };
         state_diagnostics(sr, sm, file, text, &mut out);
     }
+    let classes = indistinguishable_classes(report);
+    for class in &classes {
+        class_diagnostics(class, report, model, &mut out);
+    }
+    let same_class =
+        |a: &String, b: &String| classes.iter().any(|c| c.contains(a) && c.contains(b));
     for pr in &report.pairs {
         let [a, b] = &pr.states;
         let (Some(sa), Some(sb)) = (find_state(model, a), find_state(model, b)) else {
@@ -49,6 +55,8 @@ pub fn from_report(
         }
         match &pr.verdict {
             PairVerdict::Distinguishable => {}
+            // A class of three or more is reported once per member above.
+            PairVerdict::Indistinguishable if same_class(a, b) => {}
             PairVerdict::Indistinguishable => {
                 for (this, other) in [(sa, sb), (sb, sa)] {
                     let mut d = Diagnostic::new(
@@ -107,6 +115,89 @@ pub fn from_report(
         }
     }
     out
+}
+
+/// Classes of states proven pairwise indistinguishable, each in the
+/// report's state order, of three or more: built greedily in that order,
+/// a state joining the first class all of whose members it was proven
+/// indistinguishable from. Every pair inside a class is proven; a
+/// connected chain is not enough, since "reproduces" need not be
+/// transitive at the boundary of a region (`assume k != 0` against a
+/// state with k = 0).
+fn indistinguishable_classes(report: &FileReport) -> Vec<Vec<String>> {
+    let proven = |a: &String, b: &String| {
+        report.pairs.iter().any(|p| {
+            p.verdict == PairVerdict::Indistinguishable
+                && ((&p.states[0] == a && &p.states[1] == b)
+                    || (&p.states[0] == b && &p.states[1] == a))
+        })
+    };
+    let mut classes: Vec<Vec<String>> = Vec::new();
+    for s in &report.states {
+        match classes
+            .iter_mut()
+            .find(|c| c.iter().all(|m| proven(m, &s.name)))
+        {
+            Some(c) => c.push(s.name.clone()),
+            None => classes.push(vec![s.name.clone()]),
+        }
+    }
+    classes.retain(|c| c.len() > 2);
+    classes
+}
+
+/// One `indistinguishable-states` diagnostic on each member of a class of
+/// three or more, naming the class (not one per pair: a class of 32 has
+/// 496 pairs), with the witnesses of the member's pairs as help.
+fn class_diagnostics(
+    class: &[String],
+    report: &FileReport,
+    model: &Model,
+    out: &mut Vec<Diagnostic>,
+) {
+    const SHOWN: usize = 3;
+    let listed = match class.split_last() {
+        Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+        None => return,
+    };
+    for name in class {
+        let Some(this) = find_state(model, name) else {
+            continue;
+        };
+        let mut d = Diagnostic::new(
+            Rule::IndistinguishableStates,
+            this.name_span,
+            format!(
+                "states {listed} are indistinguishable: each reproduces every output of the others ({} states that no output tells apart)",
+                class.len()
+            ),
+        )
+        .in_state(name.clone());
+        for other in class.iter().filter(|o| *o != name) {
+            if let Some(o) = find_state(model, other) {
+                d = d.with_label(o.name_span, format!("{other} declared here"));
+            }
+        }
+        let witnesses: Vec<String> = report
+            .pairs
+            .iter()
+            .filter(|p| {
+                p.verdict == PairVerdict::Indistinguishable
+                    && p.states.contains(name)
+                    && p.states.iter().all(|s| class.contains(s))
+            })
+            .flat_map(|p| p.witness.iter().map(|w| format!("witness: {w}")))
+            .collect();
+        let mut help: Vec<String> = witnesses.iter().take(SHOWN).cloned().collect();
+        if witnesses.len() > SHOWN {
+            help.push(format!(
+                "and {} more witnesses (`analyze` lists every pair)",
+                witnesses.len() - SHOWN
+            ));
+        }
+        d.help = (!help.is_empty()).then(|| help.join("\n"));
+        out.push(d);
+    }
 }
 
 /// A panic in the analysis of `what` (a bug, caught by `analysis::guard`).
