@@ -911,3 +911,31 @@ fn indistinguishability_is_not_transitive_at_a_region_boundary() {
         ]
     );
 }
+
+/// `tan(phi)` divides by `cos(phi)`, an assumption on an output: it is
+/// checked on the output surface, not where the parameters are drawn
+/// (it made every state inconclusive), and the multiples still decide.
+/// By hand: phi0 = atan(k*x0) gives k at any x0 != 0: global.
+#[test]
+fn a_tangent_of_an_angle_output_is_decided_exactly() {
+    let m = parse_model(
+        "sensor x, phi\ninput x\noutput phi\nstate s { param k\n constraint tan(phi) = k*x }\n",
+    );
+    for seed in [1, 2, 3] {
+        let report = analyze(&m, &Options { seed, ..options() });
+        let s = &report.states[0];
+        assert_eq!(
+            s.identifiability,
+            Identifiability::Global,
+            "seed {seed}: {:?}",
+            s.notes
+        );
+        assert!(s.exact, "seed {seed}: {:?}", s.notes);
+        assert_eq!(
+            s.generic_point_verified,
+            Some(true),
+            "seed {seed}: {:?}",
+            s.notes
+        );
+    }
+}

@@ -251,25 +251,37 @@ fn attempt(
             break;
         }
         eqs.sort_by_key(|e| (e.vars().len(), e.len()));
-        // A variable some equation is linear in, with the simplest coefficient.
+        // A variable some equation is linear in, with the simplest
+        // coefficient; first one that no other equation has squared: solving
+        // `s = k*x*c` for an angle's sine would turn its circle into a conic
+        // with few rational points, solving it for k leaves the circle.
+        let squared_elsewhere = |i: usize, v: usize| {
+            eqs.iter()
+                .enumerate()
+                .any(|(j, f)| j != i && f.degree_in(v) >= 2)
+        };
         let mut choice: Option<(usize, usize, QPoly, QPoly)> = None;
+        let mut choice_squared = true;
         for (i, e) in eqs.iter().enumerate() {
             for v in e.vars() {
                 if e.degree_in(v) != 1 {
                     continue;
                 }
                 let (a, b) = split_linear(e, v);
+                let squared = squared_elsewhere(i, v);
                 let better = match &choice {
                     None => true,
+                    Some(_) if squared != choice_squared => !squared,
                     Some((_, _, ca, _)) => {
                         (a.is_constant() && !ca.is_constant()) || a.len() < ca.len()
                     }
                 };
                 if better {
+                    choice_squared = squared;
                     choice = Some((i, v, a, b));
                 }
             }
-            if choice.as_ref().is_some_and(|c| c.2.is_constant()) {
+            if !choice_squared && choice.as_ref().is_some_and(|c| c.2.is_constant()) {
                 break;
             }
         }
@@ -493,7 +505,16 @@ pub fn param_point(state: &StateModel, u: &[Option<Q>], rng: &mut Rng) -> Option
     let n = state.nvars();
     let unknown: Vec<bool> = (0..n).map(|v| state.is_param_side(v)).collect();
     let h = state.param_equations();
-    let conds = Conditions::of_state(state);
+    let mut conds = Conditions::of_state(state);
+    // A condition on an output (`cos(phi) != 0` of a `tan(phi)`) has no
+    // value here: the point on the output surface checks it.
+    let known = |p: &QPoly| {
+        p.vars()
+            .iter()
+            .all(|&v| state.is_param_side(v) || state.is_input_side(v))
+    };
+    conds.nonzero.retain(|p| known(p));
+    conds.positive.retain(|p| known(p));
     // Conditions that mention inputs are checked with u filled in.
     let mut fixed: Vec<Option<Q>> = vec![None; n];
     for v in 0..n {

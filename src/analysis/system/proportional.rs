@@ -141,10 +141,15 @@ fn build(
     extra: Vec<QPoly>,
 ) -> Option<IdentitySystem> {
     let width = at.len();
+    // `cos(phi) != 0` (of a `tan(phi)`) removes a closed part of the
+    // surface, which no output near a generic point of it sees; a sign of
+    // the sensors would restrict where outputs are compared: not handled.
+    let on_sensors =
+        |a: &crate::model::Assumption| a.poly.vars().iter().any(|&v| !unknown.is_param_side(v));
     if unknown
         .assumptions
         .iter()
-        .any(|a| a.poly.vars().iter().any(|&v| !unknown.is_param_side(v)))
+        .any(|a| on_sensors(a) && a.relation != Relation::NonZero)
     {
         return None;
     }
@@ -171,7 +176,7 @@ fn build(
     let mut nonzero: Vec<QPoly> = Vec::new();
     let mut positive: Vec<QPoly> = Vec::new();
     let mut plain_nonzero: Vec<QPoly> = Vec::new();
-    for a in &unknown.assumptions {
+    for a in unknown.assumptions.iter().filter(|a| !on_sensors(a)) {
         let p = small(&a.poly);
         match a.relation {
             Relation::NonZero => {
