@@ -719,3 +719,199 @@ fn an_empty_or_comment_only_file_has_no_diagnostics() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stdout(&o).contains("no `input` statement"));
 }
+
+// ------------------------------------------------------------------ format
+
+/// Every `*.contact` file of examples/: (file name, text).
+fn examples() -> Vec<(String, String)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let mut out: Vec<(String, String)> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "contact"))
+        .map(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect();
+    out.sort();
+    assert!(out.len() >= 10, "{} examples", out.len());
+    out
+}
+
+/// The text of every `//` comment of a file, trimmed.
+fn comments(text: &str) -> Vec<String> {
+    text.lines()
+        .filter_map(|l| l.find("//").map(|i| l[i..].trim_end().to_string()))
+        .collect()
+}
+
+/// Per file name: each state's identifiability and each pair's verdict.
+fn verdicts(v: &serde_json::Value) -> Vec<(String, Vec<String>)> {
+    v["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            let path = f["path"].as_str().unwrap();
+            let name = Path::new(path).file_name().unwrap().to_string_lossy();
+            let states = f["states"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|s| format!("{}: {}", s["name"], s["identifiability"]));
+            let pairs = f["pairs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| format!("{}: {}", p["states"], p["verdict"]));
+            (name.into_owned(), states.chain(pairs).collect())
+        })
+        .collect()
+}
+
+#[test]
+fn format_on_every_example_is_idempotent_keeps_comments_and_verdicts() {
+    let dir = scratch("format-examples");
+    let originals = examples();
+    // Without its indentation, every example surely has something to fix.
+    for (name, text) in &originals {
+        let flat: String = text
+            .lines()
+            .map(|l| format!("{}\n", l.trim_start()))
+            .collect();
+        write(&dir, &format!("models/{name}"), flat);
+    }
+    let o = run_in(&dir, &["format", "models"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let n = originals.len();
+    assert_eq!(
+        stderr(&o),
+        format!("{n} files reformatted, 0 files left unchanged\n")
+    );
+    // Formatting twice is formatting once.
+    let o = run_in(&dir, &["format", "--check", "models"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    assert_eq!(stdout(&o), "");
+    assert_eq!(
+        stderr(&o),
+        format!("0 files would be reformatted, {n} files already formatted\n")
+    );
+    for (name, text) in &originals {
+        let formatted = std::fs::read_to_string(dir.join("models").join(name)).unwrap();
+        for c in comments(text) {
+            assert!(formatted.contains(&c), "{name} lost {c:?}:\n{formatted}");
+        }
+        // The originals format to the same fixed point as their flattened copies.
+        let o = run_in(&dir, &["format", "-"], Some(text.as_bytes()));
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        assert_eq!(stdout(&o), formatted, "{name}");
+    }
+    let examples_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let before = run_in(
+        &dir,
+        &[
+            "analyze",
+            "--format",
+            "json",
+            examples_dir.to_str().unwrap(),
+        ],
+        None,
+    );
+    let after = run_in(&dir, &["analyze", "--format", "json", "models"], None);
+    assert_eq!(before.status.code(), after.status.code());
+    let (before, after) = (verdicts(&json(&before)), verdicts(&json(&after)));
+    assert_eq!(before.len(), n);
+    assert!(before.iter().all(|(_, v)| !v.is_empty()));
+    assert_eq!(before, after);
+}
+
+#[test]
+fn format_check_exit_codes() {
+    let dir = scratch("format-check");
+    write(&dir, "good.contact", CLEAN);
+    write(
+        &dir,
+        "bad.contact",
+        CLEAN.replace("    param k", "param   k"),
+    );
+    let o = run_in(&dir, &["format", "--check", "good.contact"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "");
+    let o = run_in(
+        &dir,
+        &["format", "--check", "good.contact", "bad.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(stdout(&o), "Would reformat: bad.contact\n");
+    assert_eq!(
+        stderr(&o),
+        "1 file would be reformatted, 1 file already formatted\n"
+    );
+    // --check writes nothing; without it the file is rewritten.
+    assert!(std::fs::read_to_string(dir.join("bad.contact"))
+        .unwrap()
+        .contains("param   k"));
+    let o = run_in(&dir, &["format", "bad.contact"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(stderr(&o), "1 file reformatted, 0 files left unchanged\n");
+    assert_eq!(
+        std::fs::read_to_string(dir.join("bad.contact")).unwrap(),
+        CLEAN
+    );
+}
+
+#[test]
+fn format_diff_is_a_unified_diff() {
+    let dir = scratch("format-diff");
+    let text = "// a spring\nsensor x,f\ninput x\noutput f\nstate spring {\nparam k  // stiffness\n    constraint f=k*x\n}\n";
+    write(&dir, "a.contact", text);
+    let o = run_in(&dir, &["format", "--diff", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    insta::assert_snapshot!("format_diff", stdout(&o));
+    // Nothing written.
+    assert_eq!(
+        std::fs::read_to_string(dir.join("a.contact")).unwrap(),
+        text
+    );
+    write(&dir, "a.contact", CLEAN);
+    let o = run_in(&dir, &["format", "--diff", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(stdout(&o), "");
+}
+
+#[test]
+fn format_leaves_a_file_with_syntax_errors_and_exits_2() {
+    let dir = scratch("format-syntax");
+    write(
+        &dir,
+        "broken.contact",
+        "sensor x, f\nstate s {\n    param k\n    constraint f = k*\n}\n",
+    );
+    write(&dir, "ok.contact", CLEAN.replace("    param k", "param k"));
+    let o = run_in(&dir, &["format", "broken.contact", "ok.contact"], None);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.starts_with("contact-lint: error: cannot format broken.contact:5:1: "),
+        "{err}"
+    );
+    assert!(
+        err.ends_with("1 file reformatted, 0 files left unchanged\n"),
+        "{err}"
+    );
+    // The other file is still formatted, the broken one untouched.
+    assert_eq!(
+        std::fs::read_to_string(dir.join("ok.contact")).unwrap(),
+        CLEAN
+    );
+    let o = run_in(&dir, &["format", "-"], Some(b"state {"));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("cannot format <stdin>:1:"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(stdout(&o), "");
+}

@@ -22,6 +22,9 @@ pub enum Command {
     Check(CheckArgs),
     /// The full analysis report of each file.
     Analyze(AnalyzeArgs),
+    /// Format files in place (the language server's formatter); `-` reads
+    /// stdin and writes the formatted text to stdout.
+    Format(FormatArgs),
     /// What a rule means, with an example.
     Explain {
         /// A rule name, e.g. `local-identifiability`.
@@ -81,6 +84,22 @@ pub struct AnalyzeArgs {
     pub verbose: bool,
     #[command(flatten)]
     pub analysis: AnalysisArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct FormatArgs {
+    /// Files or directories (every `*.contact` below); `-` for stdin.
+    #[arg(required = true, value_name = "PATH")]
+    pub paths: Vec<PathBuf>,
+    /// Write nothing; print `Would reformat: PATH` for each file that would
+    /// change and exit 1 if any would.
+    #[arg(long)]
+    pub check: bool,
+    /// Write nothing; print a unified diff of each file that would change
+    /// and exit 1 if any would (with `--check`, the diff replaces the
+    /// `Would reformat` lines).
+    #[arg(long)]
+    pub diff: bool,
 }
 
 #[derive(Debug, Args)]
@@ -158,7 +177,9 @@ fn parse_bytes(text: &str) -> Result<u64, String> {
 }
 
 /// The subcommand names, for the implied `check`.
-pub const SUBCOMMANDS: &[&str] = &["check", "analyze", "explain", "export", "lsp", "help"];
+pub const SUBCOMMANDS: &[&str] = &[
+    "check", "analyze", "format", "explain", "export", "lsp", "help",
+];
 
 /// Inserts `check` when the first argument is a path (or a `check` option).
 /// The subcommand a mistyped first argument was meant to be: one that is

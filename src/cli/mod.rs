@@ -1,4 +1,4 @@
-//! The command line: check, analyze, explain, export, lsp.
+//! The command line: check, analyze, format, explain, export, lsp.
 //!
 //! Exit codes: 0 nothing at error severity, 1 error diagnostics, 2 usage,
 //! I/O or internal failure.
@@ -6,6 +6,8 @@
 pub mod analyze;
 pub mod args;
 pub mod check;
+pub mod diff;
+pub mod format;
 pub mod inputs;
 pub mod lint;
 pub mod output;
@@ -38,6 +40,7 @@ pub fn run(args: Vec<std::ffi::OsString>) -> i32 {
     match cli.command {
         Command::Check(a) => check::run(&a),
         Command::Analyze(a) => analyze::run(&a),
+        Command::Format(a) => format::run(&a),
         Command::Explain { rule } => explain(&rule),
         Command::Export(a) => export(&a),
         Command::Lsp { .. } => crate::lsp::serve_stdio(),
