@@ -32,10 +32,30 @@ fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
 }
 
 fn run_in(dir: &Path, args: &[&str], stdin: Option<&[u8]>) -> Output {
-    let mut child = Command::new(BIN)
+    run_env(dir, args, stdin, &[])
+}
+
+/// `run_in` with these environment variables set (`None`: removed).
+fn run_env(
+    dir: &Path,
+    args: &[&str],
+    stdin: Option<&[u8]>,
+    env: &[(&str, Option<&str>)],
+) -> Output {
+    let mut command = Command::new(BIN);
+    // The colour and width of human output depend on these.
+    for var in ["NO_COLOR", "FORCE_COLOR", "CLICOLOR_FORCE", "COLUMNS"] {
+        command.env_remove(var);
+    }
+    for (var, value) in env {
+        match value {
+            Some(v) => command.env(var, v),
+            None => command.env_remove(var),
+        };
+    }
+    let mut child = command
         .args(args)
         .current_dir(dir)
-        .env_remove("NO_COLOR")
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -914,4 +934,222 @@ fn format_leaves_a_file_with_syntax_errors_and_exits_2() {
         stderr(&o)
     );
     assert_eq!(stdout(&o), "");
+}
+
+// ------------------------------------------------------------ check options
+
+/// A file with two unused parameters (warnings) and one with an undefined
+/// name (an error).
+const TWO_UNUSED: &str =
+    "sensor x, f\ninput x\noutput f\nstate spring {\n    param k, c, d\n    constraint f = k*x\n}\n";
+
+#[test]
+fn exit_zero_only_forgives_error_diagnostics() {
+    let dir = scratch("exit-zero");
+    write(&dir, "a.contact", UNDEFINED);
+    let o = run_in(&dir, &["check", "--exit-zero", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(
+        stdout(&o).ends_with("0 warnings, 1 error in 1 file\n"),
+        "{}",
+        stdout(&o)
+    );
+    let o = run_in(
+        &dir,
+        &["check", "--exit-zero", "a.contact", "nope.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn quiet_drops_the_summary_line_and_statistics_count_each_rule() {
+    let dir = scratch("quiet-statistics");
+    write(&dir, "a.contact", UNUSED);
+    write(&dir, "b.contact", UNDEFINED);
+    write(&dir, "c.contact", TWO_UNUSED);
+    let o = run_in(&dir, &["check", "--quiet", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(0));
+    let quiet = stdout(&o);
+    let o = run_in(&dir, &["check", "a.contact"], None);
+    assert_eq!(
+        stdout(&o),
+        format!("{quiet}1 warning, 0 errors in 1 file\n")
+    );
+    assert!(quiet.contains("unused-param"), "{quiet}");
+    let o = run_in(
+        &dir,
+        &[
+            "check",
+            "--statistics",
+            "a.contact",
+            "b.contact",
+            "c.contact",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    insta::assert_snapshot!("check_statistics", stdout(&o));
+    // Most first, then by name; beside a JSON document, on stderr.
+    let o = run_in(
+        &dir,
+        &[
+            "check",
+            "--statistics",
+            "--format",
+            "json",
+            "a.contact",
+            "b.contact",
+        ],
+        None,
+    );
+    json(&o);
+    assert_eq!(stderr(&o), "   1  undefined-name\n   1  unused-param\n");
+    let o = run_in(
+        &dir,
+        &[
+            "check",
+            "-q",
+            "--statistics",
+            "--format",
+            "github",
+            "a.contact",
+            "c.contact",
+        ],
+        None,
+    );
+    assert!(
+        stdout(&o).ends_with("\n   3  unused-param\n"),
+        "{}",
+        stdout(&o)
+    );
+}
+
+#[test]
+fn output_file_takes_the_report_of_every_format() {
+    let dir = scratch("output-file");
+    write(&dir, "a.contact", UNDEFINED);
+    for format in ["human", "json", "sarif", "github"] {
+        let plain = run_in(&dir, &["check", "--format", format, "a.contact"], None);
+        let o = run_in(
+            &dir,
+            &[
+                "check",
+                "--format",
+                format,
+                "--output-file",
+                "report.out",
+                "a.contact",
+            ],
+            None,
+        );
+        assert_eq!(o.status.code(), Some(1), "{format}");
+        assert_eq!(stdout(&o), "", "{format}");
+        let written = std::fs::read_to_string(dir.join("report.out")).unwrap();
+        assert_eq!(written, stdout(&plain), "{format}");
+    }
+    let o = run_in(
+        &dir,
+        &["check", "--output-file", "no/such/dir/r.out", "a.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("contact-lint: cannot write no/such/dir/r.out: "),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn select_and_ignore_rules_after_the_configured_severities() {
+    let dir = scratch("select-ignore");
+    write(&dir, "a.contact", UNUSED);
+    write(&dir, "b.contact", UNDEFINED);
+    let rules = |args: &[&str]| {
+        let mut all = vec!["check", "--format", "json"];
+        all.extend(args);
+        all.extend(["a.contact", "b.contact"]);
+        let o = run_in(&dir, &all, None);
+        let v = json(&o);
+        let found: Vec<String> = v["files"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|f| f["diagnostics"].as_array().unwrap().clone())
+            .map(|d| {
+                format!(
+                    "{} {}",
+                    d["rule"].as_str().unwrap(),
+                    d["severity"].as_str().unwrap()
+                )
+            })
+            .collect();
+        (o.status.code(), found)
+    };
+    assert_eq!(
+        rules(&[]),
+        (
+            Some(1),
+            vec![
+                "unused-param warning".to_string(),
+                "undefined-name error".to_string()
+            ]
+        )
+    );
+    // The error is not selected: exit 0.
+    assert_eq!(
+        rules(&["--select", "unused-param"]),
+        (Some(0), vec!["unused-param warning".to_string()])
+    );
+    assert_eq!(
+        rules(&["--ignore", "unused-param"]),
+        (Some(1), vec!["undefined-name error".to_string()])
+    );
+    assert_eq!(
+        rules(&[
+            "--select",
+            "unused-param,undefined-name",
+            "--ignore",
+            "undefined-name"
+        ]),
+        (Some(0), vec!["unused-param warning".to_string()])
+    );
+    write(
+        &dir,
+        "contact-lint.toml",
+        "[rules]\nunused-param = \"error\"\n",
+    );
+    assert_eq!(
+        rules(&["--select", "unused-param"]),
+        (Some(1), vec!["unused-param error".to_string()])
+    );
+    let o = run_in(
+        &dir,
+        &["check", "--select", "unused-parm", "a.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stdout(&o), "");
+    assert!(
+        stderr(&o).contains("unknown rule `unused-parm`; did you mean `unused-param`?"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run_in(
+        &dir,
+        &[
+            "check",
+            "--ignore",
+            "local-identifiability,bogus",
+            "a.contact",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("unknown rule `bogus`; known rules: syntax-error,"),
+        "{}",
+        stderr(&o)
+    );
 }

@@ -1,6 +1,7 @@
 //! The command-line grammar (clap derive).
 
 use crate::analysis::Options;
+use crate::diagnostics::{config, Rule};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
@@ -67,6 +68,27 @@ pub struct CheckArgs {
     pub paths: Vec<PathBuf>,
     #[arg(long, value_enum, default_value_t = CheckFormat::Human)]
     pub format: CheckFormat,
+    /// Exit 0 even with error diagnostics (usage, I/O and internal failures
+    /// still exit 2).
+    #[arg(long)]
+    pub exit_zero: bool,
+    /// No summary line (`--format human`); the diagnostics are still printed.
+    #[arg(short, long)]
+    pub quiet: bool,
+    /// After the diagnostics, the number of each rule's diagnostics (on
+    /// stderr with `--format json|sarif`, which must stay one document).
+    #[arg(long)]
+    pub statistics: bool,
+    /// Write the report to FILE instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output_file: Option<PathBuf>,
+    /// Report only these rules (names as in `contact-lint explain`,
+    /// comma-separated) [default: all].
+    #[arg(long, value_name = "RULE,...", value_delimiter = ',', value_parser = config::parse_rule)]
+    pub select: Vec<Rule>,
+    /// Do not report these rules (comma-separated); applied after `--select`.
+    #[arg(long, value_name = "RULE,...", value_delimiter = ',', value_parser = config::parse_rule)]
+    pub ignore: Vec<Rule>,
     #[command(flatten)]
     pub analysis: AnalysisArgs,
 }

@@ -3,7 +3,7 @@
 
 use super::inputs::{self, Input};
 use crate::analysis::Options;
-use crate::diagnostics::config::{self, Config, Loaded};
+use crate::diagnostics::config::{self, Config, Loaded, Selection};
 use crate::diagnostics::{collect_bytes, Collected, FileDiagnostics, Severity};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -41,6 +41,19 @@ impl Session {
             diagnostics: &f.collected.diagnostics,
         });
         configs.chain(files).collect()
+    }
+
+    /// Keeps the diagnostics of the selected rules only (`--select`,
+    /// `--ignore`), in the input files and the configuration files alike.
+    pub fn retain_rules(&mut self, selection: &Selection) {
+        let diagnostics = self
+            .files
+            .iter_mut()
+            .map(|f| &mut f.collected.diagnostics)
+            .chain(self.configs.iter_mut().map(|(_, l)| &mut l.problems));
+        for d in diagnostics {
+            d.retain(|d| selection.keeps(d.rule));
+        }
     }
 
     /// 2 for an unreadable input or an internal error, 1 for an error

@@ -13,7 +13,7 @@
 use super::rules;
 use crate::model::diagnostic::{Diagnostic, Rule, Severity};
 use crate::syntax::Span;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
@@ -58,6 +58,35 @@ impl Config {
             })
             .collect()
     }
+}
+
+/// `check --select` and `--ignore`: which rules are reported, applied after
+/// the configured severities.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Selection {
+    /// Only these rules (`None`: every rule).
+    pub select: Option<BTreeSet<Rule>>,
+    pub ignore: BTreeSet<Rule>,
+}
+
+impl Selection {
+    pub fn new(select: &[Rule], ignore: &[Rule]) -> Selection {
+        Selection {
+            select: (!select.is_empty()).then(|| select.iter().copied().collect()),
+            ignore: ignore.iter().copied().collect(),
+        }
+    }
+
+    pub fn keeps(&self, rule: Rule) -> bool {
+        self.select.as_ref().is_none_or(|s| s.contains(&rule)) && !self.ignore.contains(&rule)
+    }
+}
+
+/// A rule named on the command line, or why the name is not one.
+pub fn parse_rule(name: &str) -> Result<Rule, String> {
+    rules::rule(name)
+        .map(|r| r.rule)
+        .ok_or_else(|| format!("unknown rule `{name}`; {}", did_you_mean(name)))
 }
 
 /// The nearest `contact-lint.toml` in `dir` or one of its ancestors.
