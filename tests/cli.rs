@@ -1153,3 +1153,43 @@ fn select_and_ignore_rules_after_the_configured_severities() {
         stderr(&o)
     );
 }
+
+// ------------------------------------------------------------------- colour
+
+#[test]
+fn color_follows_the_flag_then_the_environment() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let coloured = |args: &[&str], env: &[(&str, Option<&str>)]| {
+        let mut all = vec!["check"];
+        all.extend(args);
+        all.push("peg_in_hole.contact");
+        let o = run_env(&examples, &all, None, env);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        stdout(&o).contains("\u{1b}[")
+    };
+    let term = ("TERM", Some("xterm-256color"));
+    // Piped output is no terminal: no colour unless forced.
+    assert!(!coloured(&[], &[term]));
+    assert!(coloured(&[], &[("FORCE_COLOR", Some("1")), term]));
+    assert!(coloured(&[], &[("CLICOLOR_FORCE", Some("1")), term]));
+    assert!(!coloured(&[], &[("FORCE_COLOR", Some("0")), term]));
+    assert!(coloured(&["--color", "always"], &[term]));
+    assert!(!coloured(
+        &[],
+        &[("FORCE_COLOR", Some("1")), ("NO_COLOR", Some("1"))]
+    ));
+    assert!(!coloured(
+        &["--color", "never"],
+        &[("FORCE_COLOR", Some("1"))]
+    ));
+    assert!(coloured(&["--color", "always"], &[("NO_COLOR", Some("1"))]));
+    // A forced colour beats a dumb terminal; without it, dumb means none.
+    assert!(!coloured(&["--color", "auto"], &[("TERM", Some("dumb"))]));
+    let o = run_env(
+        &examples,
+        &["analyze", "--color", "always", "peg_in_hole.contact"],
+        None,
+        &[],
+    );
+    assert!(stdout(&o).contains("\u{1b}["), "{}", stdout(&o));
+}

@@ -8,6 +8,7 @@ use crate::diagnostics::render_json::diagnostic_json;
 use crate::diagnostics::Located;
 use serde_json::{json, Value};
 use std::fmt::Write;
+use std::io::IsTerminal;
 
 pub const SCHEMA: &str = "contact-lint/analysis/v1";
 
@@ -26,7 +27,10 @@ pub fn run(a: &AnalyzeArgs) -> i32 {
             out.push_str(&super::check::human(
                 &session.outputs(),
                 &session,
-                &super::check::terminal_style(),
+                &super::check::terminal_style(super::output::use_color(
+                    a.color,
+                    std::io::stdout().is_terminal(),
+                )),
             ));
             out
         }

@@ -68,6 +68,11 @@ pub struct CheckArgs {
     pub paths: Vec<PathBuf>,
     #[arg(long, value_enum, default_value_t = CheckFormat::Human)]
     pub format: CheckFormat,
+    /// Colour in human output: `auto` colours a terminal unless `NO_COLOR`
+    /// is set, `CLICOLOR_FORCE`/`FORCE_COLOR` force it, `TERM=dumb` turns
+    /// it off.
+    #[arg(long, value_enum, value_name = "WHEN", default_value_t = ColorChoice::Auto)]
+    pub color: ColorChoice,
     /// Exit 0 even with error diagnostics (usage, I/O and internal failures
     /// still exit 2).
     #[arg(long)]
@@ -100,6 +105,11 @@ pub struct AnalyzeArgs {
     pub paths: Vec<PathBuf>,
     #[arg(long, value_enum, default_value_t = AnalyzeFormat::Text)]
     pub format: AnalyzeFormat,
+    /// Colour in human output: `auto` colours a terminal unless `NO_COLOR`
+    /// is set, `CLICOLOR_FORCE`/`FORCE_COLOR` force it, `TERM=dumb` turns
+    /// it off.
+    #[arg(long, value_enum, value_name = "WHEN", default_value_t = ColorChoice::Auto)]
+    pub color: ColorChoice,
     /// Each verification's argument in full (the text report gives one
     /// line per check, and what "verified generic" means once per file).
     #[arg(short, long)]
@@ -148,6 +158,13 @@ pub enum CheckFormat {
 pub enum AnalyzeFormat {
     Text,
     Json,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ColorChoice {
+    Auto,
+    Always,
+    Never,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

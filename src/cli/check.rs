@@ -2,6 +2,7 @@
 
 use super::args::{CheckArgs, CheckFormat};
 use super::lint::{lint, Session};
+use super::output::use_color;
 use crate::diagnostics::config::Selection;
 use crate::diagnostics::render_human::{self, HumanStyle};
 use crate::diagnostics::{render_github, render_json, render_sarif, Counts, FileDiagnostics};
@@ -20,9 +21,9 @@ pub fn run(a: &CheckArgs) -> i32 {
     let outputs = session.outputs();
     let mut text = match a.format {
         CheckFormat::Human => {
-            let mut style = terminal_style();
             // A file is no terminal.
-            style.color &= a.output_file.is_none();
+            let terminal = a.output_file.is_none() && std::io::stdout().is_terminal();
+            let style = terminal_style(use_color(a.color, terminal));
             let (mut out, counts) = reports(&outputs, &style);
             if a.statistics {
                 out.push_str(&statistics(&outputs));
@@ -72,10 +73,8 @@ pub fn statistics(outputs: &[FileDiagnostics]) -> String {
         .collect()
 }
 
-/// Colour only on a terminal, and never with `NO_COLOR` set.
-pub fn terminal_style() -> HumanStyle {
-    let tty = std::io::stdout().is_terminal();
-    let color = tty && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
+/// How to draw human output, in colour or not (`output::use_color`).
+pub fn terminal_style(color: bool) -> HumanStyle {
     let width = std::env::var("COLUMNS")
         .ok()
         .and_then(|c| c.parse().ok())
