@@ -1193,3 +1193,43 @@ fn color_follows_the_flag_then_the_environment() {
     );
     assert!(stdout(&o).contains("\u{1b}["), "{}", stdout(&o));
 }
+
+// -------------------------------------------------------------------- help
+
+#[test]
+fn help_states_defaults_and_the_readme_names_every_option() {
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let help = |command: &str| {
+        let o = run_in(&std::env::temp_dir(), &[command, "--help"], None);
+        assert_eq!(o.status.code(), Some(0));
+        stdout(&o)
+    };
+    let check = help("check");
+    for default in [
+        "[default: human]",
+        "[default: auto]",
+        "[default: all]",
+        "[default: none]",
+        "[default: 10]",
+        "[default: 60]",
+        "[default: 1G]",
+    ] {
+        assert!(check.contains(default), "{default} missing:\n{check}");
+    }
+    let analyze = help("analyze");
+    assert!(analyze.contains("[default: text]") && analyze.contains("[default: auto]"));
+    for command in ["check", "analyze", "format", "export"] {
+        let text = help(command);
+        let options = text
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|w| w.starts_with("--") && w.len() > 2 && *w != "--help");
+        let mut seen = 0;
+        for option in options {
+            let option = option.split(['=', '[', '`', ')']).next().unwrap();
+            assert!(readme.contains(option), "README lacks `{command} {option}`");
+            seen += 1;
+        }
+        assert!(seen >= 2, "{command}: {seen} options read");
+    }
+}

@@ -23,8 +23,10 @@ pub enum Command {
     Check(CheckArgs),
     /// The full analysis report of each file.
     Analyze(AnalyzeArgs),
-    /// Format files in place (the language server's formatter); `-` reads
-    /// stdin and writes the formatted text to stdout.
+    /// Format files in place, or check that they are formatted.
+    ///
+    /// The language server's formatter; a file is written only when it
+    /// changes; `-` reads stdin and writes the formatted text to stdout.
     Format(FormatArgs),
     /// What a rule means, with an example.
     Explain {
@@ -66,6 +68,8 @@ pub struct CheckArgs {
     /// Files or directories; `-` for stdin.
     #[arg(required = true, value_name = "PATH")]
     pub paths: Vec<PathBuf>,
+    /// `human`: miette reports and a summary; `json`; `sarif` (SARIF 2.1.0,
+    /// for code scanning); `github` (workflow commands: annotations).
     #[arg(long, value_enum, default_value_t = CheckFormat::Human)]
     pub format: CheckFormat,
     /// Colour in human output: `auto` colours a terminal unless `NO_COLOR`
@@ -91,7 +95,8 @@ pub struct CheckArgs {
     /// comma-separated) [default: all].
     #[arg(long, value_name = "RULE,...", value_delimiter = ',', value_parser = config::parse_rule)]
     pub select: Vec<Rule>,
-    /// Do not report these rules (comma-separated); applied after `--select`.
+    /// Do not report these rules (comma-separated); applied after `--select`
+    /// [default: none].
     #[arg(long, value_name = "RULE,...", value_delimiter = ',', value_parser = config::parse_rule)]
     pub ignore: Vec<Rule>,
     #[command(flatten)]
@@ -103,6 +108,8 @@ pub struct AnalyzeArgs {
     /// Files or directories; `-` for stdin.
     #[arg(required = true, value_name = "FILE")]
     pub paths: Vec<PathBuf>,
+    /// `text`: the report for people; `json`: the stable
+    /// `contact-lint/analysis/v1` document.
     #[arg(long, value_enum, default_value_t = AnalyzeFormat::Text)]
     pub format: AnalyzeFormat,
     /// Colour in human output: `auto` colours a terminal unless `NO_COLOR`
