@@ -32,10 +32,30 @@ fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
 }
 
 fn run_in(dir: &Path, args: &[&str], stdin: Option<&[u8]>) -> Output {
-    let mut child = Command::new(BIN)
+    run_env(dir, args, stdin, &[])
+}
+
+/// `run_in` with these environment variables set (`None`: removed).
+fn run_env(
+    dir: &Path,
+    args: &[&str],
+    stdin: Option<&[u8]>,
+    env: &[(&str, Option<&str>)],
+) -> Output {
+    let mut command = Command::new(BIN);
+    // The colour and width of human output depend on these.
+    for var in ["NO_COLOR", "FORCE_COLOR", "CLICOLOR_FORCE", "COLUMNS"] {
+        command.env_remove(var);
+    }
+    for (var, value) in env {
+        match value {
+            Some(v) => command.env(var, v),
+            None => command.env_remove(var),
+        };
+    }
+    let mut child = command
         .args(args)
         .current_dir(dir)
-        .env_remove("NO_COLOR")
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -718,4 +738,498 @@ fn an_empty_or_comment_only_file_has_no_diagnostics() {
     let o = run_in(&dir, &["check", "half.contact"], None);
     assert_eq!(o.status.code(), Some(1));
     assert!(stdout(&o).contains("no `input` statement"));
+}
+
+// ------------------------------------------------------------------ format
+
+/// Every `*.contact` file of examples/: (file name, text).
+fn examples() -> Vec<(String, String)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let mut out: Vec<(String, String)> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "contact"))
+        .map(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect();
+    out.sort();
+    assert!(out.len() >= 10, "{} examples", out.len());
+    out
+}
+
+/// The text of every `//` comment of a file, trimmed.
+fn comments(text: &str) -> Vec<String> {
+    text.lines()
+        .filter_map(|l| l.find("//").map(|i| l[i..].trim_end().to_string()))
+        .collect()
+}
+
+/// Per file name: each state's identifiability and each pair's verdict.
+fn verdicts(v: &serde_json::Value) -> Vec<(String, Vec<String>)> {
+    v["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            let path = f["path"].as_str().unwrap();
+            let name = Path::new(path).file_name().unwrap().to_string_lossy();
+            let states = f["states"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|s| format!("{}: {}", s["name"], s["identifiability"]));
+            let pairs = f["pairs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| format!("{}: {}", p["states"], p["verdict"]));
+            (name.into_owned(), states.chain(pairs).collect())
+        })
+        .collect()
+}
+
+#[test]
+fn format_on_every_example_is_idempotent_keeps_comments_and_verdicts() {
+    let dir = scratch("format-examples");
+    let originals = examples();
+    // Without its indentation, every example surely has something to fix.
+    for (name, text) in &originals {
+        let flat: String = text
+            .lines()
+            .map(|l| format!("{}\n", l.trim_start()))
+            .collect();
+        write(&dir, &format!("models/{name}"), flat);
+    }
+    let o = run_in(&dir, &["format", "models"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let n = originals.len();
+    assert_eq!(
+        stderr(&o),
+        format!("{n} files reformatted, 0 files left unchanged\n")
+    );
+    // Formatting twice is formatting once.
+    let o = run_in(&dir, &["format", "--check", "models"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    assert_eq!(stdout(&o), "");
+    assert_eq!(
+        stderr(&o),
+        format!("0 files would be reformatted, {n} files already formatted\n")
+    );
+    for (name, text) in &originals {
+        let formatted = std::fs::read_to_string(dir.join("models").join(name)).unwrap();
+        for c in comments(text) {
+            assert!(formatted.contains(&c), "{name} lost {c:?}:\n{formatted}");
+        }
+        // The originals format to the same fixed point as their flattened copies.
+        let o = run_in(&dir, &["format", "-"], Some(text.as_bytes()));
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        assert_eq!(stdout(&o), formatted, "{name}");
+    }
+    let examples_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let before = run_in(
+        &dir,
+        &[
+            "analyze",
+            "--format",
+            "json",
+            examples_dir.to_str().unwrap(),
+        ],
+        None,
+    );
+    let after = run_in(&dir, &["analyze", "--format", "json", "models"], None);
+    assert_eq!(before.status.code(), after.status.code());
+    let (before, after) = (verdicts(&json(&before)), verdicts(&json(&after)));
+    assert_eq!(before.len(), n);
+    assert!(before.iter().all(|(_, v)| !v.is_empty()));
+    assert_eq!(before, after);
+}
+
+#[test]
+fn format_check_exit_codes() {
+    let dir = scratch("format-check");
+    write(&dir, "good.contact", CLEAN);
+    write(
+        &dir,
+        "bad.contact",
+        CLEAN.replace("    param k", "param   k"),
+    );
+    let o = run_in(&dir, &["format", "--check", "good.contact"], None);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "");
+    let o = run_in(
+        &dir,
+        &["format", "--check", "good.contact", "bad.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(stdout(&o), "Would reformat: bad.contact\n");
+    assert_eq!(
+        stderr(&o),
+        "1 file would be reformatted, 1 file already formatted\n"
+    );
+    // --check writes nothing; without it the file is rewritten.
+    assert!(std::fs::read_to_string(dir.join("bad.contact"))
+        .unwrap()
+        .contains("param   k"));
+    let o = run_in(&dir, &["format", "bad.contact"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(stderr(&o), "1 file reformatted, 0 files left unchanged\n");
+    assert_eq!(
+        std::fs::read_to_string(dir.join("bad.contact")).unwrap(),
+        CLEAN
+    );
+}
+
+#[test]
+fn format_diff_is_a_unified_diff() {
+    let dir = scratch("format-diff");
+    let text = "// a spring\nsensor x,f\ninput x\noutput f\nstate spring {\nparam k  // stiffness\n    constraint f=k*x\n}\n";
+    write(&dir, "a.contact", text);
+    let o = run_in(&dir, &["format", "--diff", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    insta::assert_snapshot!("format_diff", stdout(&o));
+    // Nothing written.
+    assert_eq!(
+        std::fs::read_to_string(dir.join("a.contact")).unwrap(),
+        text
+    );
+    write(&dir, "a.contact", CLEAN);
+    let o = run_in(&dir, &["format", "--diff", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(stdout(&o), "");
+}
+
+#[test]
+fn format_leaves_a_file_with_syntax_errors_and_exits_2() {
+    let dir = scratch("format-syntax");
+    write(
+        &dir,
+        "broken.contact",
+        "sensor x, f\nstate s {\n    param k\n    constraint f = k*\n}\n",
+    );
+    write(&dir, "ok.contact", CLEAN.replace("    param k", "param k"));
+    let o = run_in(&dir, &["format", "broken.contact", "ok.contact"], None);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.starts_with("contact-lint: error: cannot format broken.contact:5:1: "),
+        "{err}"
+    );
+    assert!(
+        err.ends_with("1 file reformatted, 0 files left unchanged\n"),
+        "{err}"
+    );
+    // The other file is still formatted, the broken one untouched.
+    assert_eq!(
+        std::fs::read_to_string(dir.join("ok.contact")).unwrap(),
+        CLEAN
+    );
+    let o = run_in(&dir, &["format", "-"], Some(b"state {"));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("cannot format <stdin>:1:"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(stdout(&o), "");
+}
+
+// ------------------------------------------------------------ check options
+
+/// A file with two unused parameters (warnings) and one with an undefined
+/// name (an error).
+const TWO_UNUSED: &str =
+    "sensor x, f\ninput x\noutput f\nstate spring {\n    param k, c, d\n    constraint f = k*x\n}\n";
+
+#[test]
+fn exit_zero_only_forgives_error_diagnostics() {
+    let dir = scratch("exit-zero");
+    write(&dir, "a.contact", UNDEFINED);
+    let o = run_in(&dir, &["check", "--exit-zero", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(
+        stdout(&o).ends_with("0 warnings, 1 error in 1 file\n"),
+        "{}",
+        stdout(&o)
+    );
+    let o = run_in(
+        &dir,
+        &["check", "--exit-zero", "a.contact", "nope.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn quiet_drops_the_summary_line_and_statistics_count_each_rule() {
+    let dir = scratch("quiet-statistics");
+    write(&dir, "a.contact", UNUSED);
+    write(&dir, "b.contact", UNDEFINED);
+    write(&dir, "c.contact", TWO_UNUSED);
+    let o = run_in(&dir, &["check", "--quiet", "a.contact"], None);
+    assert_eq!(o.status.code(), Some(0));
+    let quiet = stdout(&o);
+    let o = run_in(&dir, &["check", "a.contact"], None);
+    assert_eq!(
+        stdout(&o),
+        format!("{quiet}1 warning, 0 errors in 1 file\n")
+    );
+    assert!(quiet.contains("unused-param"), "{quiet}");
+    let o = run_in(
+        &dir,
+        &[
+            "check",
+            "--statistics",
+            "a.contact",
+            "b.contact",
+            "c.contact",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    insta::assert_snapshot!("check_statistics", stdout(&o));
+    // Most first, then by name; beside a JSON document, on stderr.
+    let o = run_in(
+        &dir,
+        &[
+            "check",
+            "--statistics",
+            "--format",
+            "json",
+            "a.contact",
+            "b.contact",
+        ],
+        None,
+    );
+    json(&o);
+    assert_eq!(stderr(&o), "   1  undefined-name\n   1  unused-param\n");
+    let o = run_in(
+        &dir,
+        &[
+            "check",
+            "-q",
+            "--statistics",
+            "--format",
+            "github",
+            "a.contact",
+            "c.contact",
+        ],
+        None,
+    );
+    assert!(
+        stdout(&o).ends_with("\n   3  unused-param\n"),
+        "{}",
+        stdout(&o)
+    );
+}
+
+#[test]
+fn output_file_takes_the_report_of_every_format() {
+    let dir = scratch("output-file");
+    write(&dir, "a.contact", UNDEFINED);
+    for format in ["human", "json", "sarif", "github"] {
+        let plain = run_in(&dir, &["check", "--format", format, "a.contact"], None);
+        let o = run_in(
+            &dir,
+            &[
+                "check",
+                "--format",
+                format,
+                "--output-file",
+                "report.out",
+                "a.contact",
+            ],
+            None,
+        );
+        assert_eq!(o.status.code(), Some(1), "{format}");
+        assert_eq!(stdout(&o), "", "{format}");
+        let written = std::fs::read_to_string(dir.join("report.out")).unwrap();
+        assert_eq!(written, stdout(&plain), "{format}");
+    }
+    let o = run_in(
+        &dir,
+        &["check", "--output-file", "no/such/dir/r.out", "a.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("contact-lint: cannot write no/such/dir/r.out: "),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn select_and_ignore_rules_after_the_configured_severities() {
+    let dir = scratch("select-ignore");
+    write(&dir, "a.contact", UNUSED);
+    write(&dir, "b.contact", UNDEFINED);
+    let rules = |args: &[&str]| {
+        let mut all = vec!["check", "--format", "json"];
+        all.extend(args);
+        all.extend(["a.contact", "b.contact"]);
+        let o = run_in(&dir, &all, None);
+        let v = json(&o);
+        let found: Vec<String> = v["files"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|f| f["diagnostics"].as_array().unwrap().clone())
+            .map(|d| {
+                format!(
+                    "{} {}",
+                    d["rule"].as_str().unwrap(),
+                    d["severity"].as_str().unwrap()
+                )
+            })
+            .collect();
+        (o.status.code(), found)
+    };
+    assert_eq!(
+        rules(&[]),
+        (
+            Some(1),
+            vec![
+                "unused-param warning".to_string(),
+                "undefined-name error".to_string()
+            ]
+        )
+    );
+    // The error is not selected: exit 0.
+    assert_eq!(
+        rules(&["--select", "unused-param"]),
+        (Some(0), vec!["unused-param warning".to_string()])
+    );
+    assert_eq!(
+        rules(&["--ignore", "unused-param"]),
+        (Some(1), vec!["undefined-name error".to_string()])
+    );
+    assert_eq!(
+        rules(&[
+            "--select",
+            "unused-param,undefined-name",
+            "--ignore",
+            "undefined-name"
+        ]),
+        (Some(0), vec!["unused-param warning".to_string()])
+    );
+    write(
+        &dir,
+        "contact-lint.toml",
+        "[rules]\nunused-param = \"error\"\n",
+    );
+    assert_eq!(
+        rules(&["--select", "unused-param"]),
+        (Some(1), vec!["unused-param error".to_string()])
+    );
+    let o = run_in(
+        &dir,
+        &["check", "--select", "unused-parm", "a.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stdout(&o), "");
+    assert!(
+        stderr(&o).contains("unknown rule `unused-parm`; did you mean `unused-param`?"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run_in(
+        &dir,
+        &[
+            "check",
+            "--ignore",
+            "local-identifiability,bogus",
+            "a.contact",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("unknown rule `bogus`; known rules: syntax-error,"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+// ------------------------------------------------------------------- colour
+
+#[test]
+fn color_follows_the_flag_then_the_environment() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let coloured = |args: &[&str], env: &[(&str, Option<&str>)]| {
+        let mut all = vec!["check"];
+        all.extend(args);
+        all.push("peg_in_hole.contact");
+        let o = run_env(&examples, &all, None, env);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        stdout(&o).contains("\u{1b}[")
+    };
+    let term = ("TERM", Some("xterm-256color"));
+    // Piped output is no terminal: no colour unless forced.
+    assert!(!coloured(&[], &[term]));
+    assert!(coloured(&[], &[("FORCE_COLOR", Some("1")), term]));
+    assert!(coloured(&[], &[("CLICOLOR_FORCE", Some("1")), term]));
+    assert!(!coloured(&[], &[("FORCE_COLOR", Some("0")), term]));
+    assert!(coloured(&["--color", "always"], &[term]));
+    assert!(!coloured(
+        &[],
+        &[("FORCE_COLOR", Some("1")), ("NO_COLOR", Some("1"))]
+    ));
+    assert!(!coloured(
+        &["--color", "never"],
+        &[("FORCE_COLOR", Some("1"))]
+    ));
+    assert!(coloured(&["--color", "always"], &[("NO_COLOR", Some("1"))]));
+    // A forced colour beats a dumb terminal; without it, dumb means none.
+    assert!(!coloured(&["--color", "auto"], &[("TERM", Some("dumb"))]));
+    let o = run_env(
+        &examples,
+        &["analyze", "--color", "always", "peg_in_hole.contact"],
+        None,
+        &[],
+    );
+    assert!(stdout(&o).contains("\u{1b}["), "{}", stdout(&o));
+}
+
+// -------------------------------------------------------------------- help
+
+#[test]
+fn help_states_defaults_and_the_readme_names_every_option() {
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let help = |command: &str| {
+        let o = run_in(&std::env::temp_dir(), &[command, "--help"], None);
+        assert_eq!(o.status.code(), Some(0));
+        stdout(&o)
+    };
+    let check = help("check");
+    for default in [
+        "[default: human]",
+        "[default: auto]",
+        "[default: all]",
+        "[default: none]",
+        "[default: 10]",
+        "[default: 60]",
+        "[default: 1G]",
+    ] {
+        assert!(check.contains(default), "{default} missing:\n{check}");
+    }
+    let analyze = help("analyze");
+    assert!(analyze.contains("[default: text]") && analyze.contains("[default: auto]"));
+    for command in ["check", "analyze", "format", "export"] {
+        let text = help(command);
+        let options = text
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|w| w.starts_with("--") && w.len() > 2 && *w != "--help");
+        let mut seen = 0;
+        for option in options {
+            let option = option.split(['=', '[', '`', ')']).next().unwrap();
+            assert!(readme.contains(option), "README lacks `{command} {option}`");
+            seen += 1;
+        }
+        assert!(seen >= 2, "{command}: {seen} options read");
+    }
 }

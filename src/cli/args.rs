@@ -1,6 +1,7 @@
 //! The command-line grammar (clap derive).
 
 use crate::analysis::Options;
+use crate::diagnostics::{config, Rule};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
@@ -22,6 +23,11 @@ pub enum Command {
     Check(CheckArgs),
     /// The full analysis report of each file.
     Analyze(AnalyzeArgs),
+    /// Format files in place, or check that they are formatted.
+    ///
+    /// The language server's formatter; a file is written only when it
+    /// changes; `-` reads stdin and writes the formatted text to stdout.
+    Format(FormatArgs),
     /// What a rule means, with an example.
     Explain {
         /// A rule name, e.g. `local-identifiability`.
@@ -62,8 +68,37 @@ pub struct CheckArgs {
     /// Files or directories; `-` for stdin.
     #[arg(required = true, value_name = "PATH")]
     pub paths: Vec<PathBuf>,
+    /// `human`: miette reports and a summary; `json`; `sarif` (SARIF 2.1.0,
+    /// for code scanning); `github` (workflow commands: annotations).
     #[arg(long, value_enum, default_value_t = CheckFormat::Human)]
     pub format: CheckFormat,
+    /// Colour in human output: `auto` colours a terminal unless `NO_COLOR`
+    /// is set, `CLICOLOR_FORCE`/`FORCE_COLOR` force it, `TERM=dumb` turns
+    /// it off.
+    #[arg(long, value_enum, value_name = "WHEN", default_value_t = ColorChoice::Auto)]
+    pub color: ColorChoice,
+    /// Exit 0 even with error diagnostics (usage, I/O and internal failures
+    /// still exit 2).
+    #[arg(long)]
+    pub exit_zero: bool,
+    /// No summary line (`--format human`); the diagnostics are still printed.
+    #[arg(short, long)]
+    pub quiet: bool,
+    /// After the diagnostics, the number of each rule's diagnostics (on
+    /// stderr with `--format json|sarif`, which must stay one document).
+    #[arg(long)]
+    pub statistics: bool,
+    /// Write the report to FILE instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub output_file: Option<PathBuf>,
+    /// Report only these rules (names as in `contact-lint explain`,
+    /// comma-separated) [default: all].
+    #[arg(long, value_name = "RULE,...", value_delimiter = ',', value_parser = config::parse_rule)]
+    pub select: Vec<Rule>,
+    /// Do not report these rules (comma-separated); applied after `--select`
+    /// [default: none].
+    #[arg(long, value_name = "RULE,...", value_delimiter = ',', value_parser = config::parse_rule)]
+    pub ignore: Vec<Rule>,
     #[command(flatten)]
     pub analysis: AnalysisArgs,
 }
@@ -73,14 +108,37 @@ pub struct AnalyzeArgs {
     /// Files or directories; `-` for stdin.
     #[arg(required = true, value_name = "FILE")]
     pub paths: Vec<PathBuf>,
+    /// `text`: the report for people; `json`: the stable
+    /// `contact-lint/analysis/v1` document.
     #[arg(long, value_enum, default_value_t = AnalyzeFormat::Text)]
     pub format: AnalyzeFormat,
+    /// Colour in human output: `auto` colours a terminal unless `NO_COLOR`
+    /// is set, `CLICOLOR_FORCE`/`FORCE_COLOR` force it, `TERM=dumb` turns
+    /// it off.
+    #[arg(long, value_enum, value_name = "WHEN", default_value_t = ColorChoice::Auto)]
+    pub color: ColorChoice,
     /// Each verification's argument in full (the text report gives one
     /// line per check, and what "verified generic" means once per file).
     #[arg(short, long)]
     pub verbose: bool,
     #[command(flatten)]
     pub analysis: AnalysisArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct FormatArgs {
+    /// Files or directories (every `*.contact` below); `-` for stdin.
+    #[arg(required = true, value_name = "PATH")]
+    pub paths: Vec<PathBuf>,
+    /// Write nothing; print `Would reformat: PATH` for each file that would
+    /// change and exit 1 if any would.
+    #[arg(long)]
+    pub check: bool,
+    /// Write nothing; print a unified diff of each file that would change
+    /// and exit 1 if any would (with `--check`, the diff replaces the
+    /// `Would reformat` lines).
+    #[arg(long)]
+    pub diff: bool,
 }
 
 #[derive(Debug, Args)]
@@ -107,6 +165,13 @@ pub enum CheckFormat {
 pub enum AnalyzeFormat {
     Text,
     Json,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ColorChoice {
+    Auto,
+    Always,
+    Never,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -158,7 +223,9 @@ fn parse_bytes(text: &str) -> Result<u64, String> {
 }
 
 /// The subcommand names, for the implied `check`.
-pub const SUBCOMMANDS: &[&str] = &["check", "analyze", "explain", "export", "lsp", "help"];
+pub const SUBCOMMANDS: &[&str] = &[
+    "check", "analyze", "format", "explain", "export", "lsp", "help",
+];
 
 /// Inserts `check` when the first argument is a path (or a `check` option).
 /// The subcommand a mistyped first argument was meant to be: one that is
