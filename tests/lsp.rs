@@ -829,31 +829,34 @@ async fn a_parameter_hover_names_the_translations_that_move_it() {
     assert!(!k.contains("outputs unchanged along"), "{k}");
 }
 
+/// The hover at `needle` (+ `offset` characters) of an example file, once
+/// its analysis has finished.
+async fn example_hover(file: &str, needle: &str, offset: u32) -> String {
+    let uri = format!("file:///tmp/hover/{file}");
+    let path = format!("{}/examples/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut c = Client::new();
+    c.initialize_with(json!({}), json!({"analysisEvents": true}))
+        .await;
+    c.open(&uri, 1, &text).await;
+    c.analysis_finished(1).await;
+    let (line, col) = find(&text, needle, 0);
+    let hover = c
+        .request("textDocument/hover", doc_position(&uri, line, col + offset))
+        .await
+        .unwrap();
+    hover["contents"]["value"]
+        .as_str()
+        .unwrap_or("")
+        .to_string()
+}
+
 /// The hover of an output shows the Taylor coefficients with the same
 /// expansion-point names as the CLI: `x_0` where a parameter is `x0`.
 #[tokio::test]
 async fn the_output_hover_names_the_expansion_point_apart_from_parameters() {
-    const URI: &str = "file:///tmp/spring/clash.contact";
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/examples/spring_contact.contact"
-    ))
-    .unwrap();
-    let mut c = Client::new();
-    c.initialize_with(json!({}), json!({"analysisEvents": true}))
-        .await;
-    c.open(URI, 1, &text).await;
-    c.analysis_finished(1).await;
     // `output f` on line 3.
-    let (line, col) = find(&text, "output f", 0);
-    let hover = c
-        .request("textDocument/hover", doc_position(URI, line, col + 7))
-        .await
-        .unwrap();
-    let value = hover["contents"]["value"]
-        .as_str()
-        .unwrap_or("")
-        .to_string();
+    let value = example_hover("spring_contact.contact", "output f", 7).await;
     assert!(value.contains("k*x_0"), "{value}");
     assert!(!value.contains("k*x0 + k*x0"), "{value}");
 }
@@ -862,26 +865,7 @@ async fn the_output_hover_names_the_expansion_point_apart_from_parameters() {
 /// (compliant_wrist.contact: dphi/dtau = 1/(w*cos(phi0 - beta)) by hand).
 #[tokio::test]
 async fn the_hover_of_an_angle_output_shows_the_angles_coefficients() {
-    const URI: &str = "file:///tmp/wrist/compliant_wrist.contact";
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/examples/compliant_wrist.contact"
-    ))
-    .unwrap();
-    let mut c = Client::new();
-    c.initialize_with(json!({}), json!({"analysisEvents": true}))
-        .await;
-    c.open(URI, 1, &text).await;
-    c.analysis_finished(1).await;
-    let (line, col) = find(&text, "output phi", 0);
-    let hover = c
-        .request("textDocument/hover", doc_position(URI, line, col + 7))
-        .await
-        .unwrap();
-    let value = hover["contents"]["value"]
-        .as_str()
-        .unwrap_or("")
-        .to_string();
+    let value = example_hover("compliant_wrist.contact", "output phi", 7).await;
     assert!(
         value.contains(
             "| `α = (1)` | `phi` | `1/(w*cos(beta)*cos(phi0) + w*sin(beta)*sin(phi0))` | ✓ |"

@@ -766,18 +766,10 @@ pub(crate) fn build_ring(g: &Globals<'_>, plan: &StatePlan<'_>, slots: &[OutputS
             }),
             OutputSlot::Angle { cos, sin } => {
                 ring.vars.push(Var {
-                    name: name.clone(),
+                    name,
                     kind: VarKind::Angle { cos, sin },
                 });
-                ring.vars.push(Var {
-                    name: format!("cos({name})"),
-                    kind: VarKind::Output(cos),
-                });
-                ring.vars.push(Var {
-                    name: format!("sin({name})"),
-                    kind: VarKind::Output(sin),
-                });
-                ring.trig.insert(x, (x + 1, x + 2));
+                push_trig_pair(&mut ring, x, VarKind::Output(cos), VarKind::Output(sin));
             }
         }
     }
@@ -785,22 +777,27 @@ pub(crate) fn build_ring(g: &Globals<'_>, plan: &StatePlan<'_>, slots: &[OutputS
         let Some(&x) = ring.sym_var.get(sym) else {
             continue;
         };
-        if ring.trig.contains_key(&x) {
-            continue;
+        if !ring.trig.contains_key(&x) {
+            push_trig_pair(&mut ring, x, VarKind::Cos(x), VarKind::Sin(x));
         }
-        let name = ring.vars[x].name.clone();
-        let c = ring.vars.len();
-        ring.vars.push(Var {
-            name: format!("cos({name})"),
-            kind: VarKind::Cos(x),
-        });
-        ring.vars.push(Var {
-            name: format!("sin({name})"),
-            kind: VarKind::Sin(x),
-        });
-        ring.trig.insert(x, (c, c + 1));
     }
     ring
+}
+
+/// `cos(x)` and `sin(x)` of variable `x`, of the given kinds, as the
+/// ring's next two variables.
+fn push_trig_pair(ring: &mut Ring, x: usize, cos: VarKind, sin: VarKind) {
+    let name = ring.vars[x].name.clone();
+    let c = ring.vars.len();
+    ring.vars.push(Var {
+        name: format!("cos({name})"),
+        kind: cos,
+    });
+    ring.vars.push(Var {
+        name: format!("sin({name})"),
+        kind: sin,
+    });
+    ring.trig.insert(x, (c, c + 1));
 }
 
 /// Lowers the consts once at file level (a ring without variables), so
