@@ -565,3 +565,64 @@ fn function_lengths_are_read_through_strings_and_comments() {
         vec![("a".into(), 1, 4), ("b".into(), 5, 1), ("c".into(), 6, 1)]
     );
 }
+
+/// Issue 17: `rust-version` is what the lock file really needs: no locked
+/// dependency (its sources as cargo unpacked them) asks for a newer Rust,
+/// and one asks for exactly that one, so an older toolchain fails with
+/// cargo's clear "requires rustc" message instead of a compile error.
+#[test]
+fn rust_version_is_the_highest_of_the_locked_dependencies() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let manifest = std::fs::read_to_string(format!("{root}/Cargo.toml")).unwrap();
+    let ours = rust_version(&manifest).expect("Cargo.toml sets rust-version");
+    let lock = std::fs::read_to_string(format!("{root}/Cargo.lock")).unwrap();
+    let home = std::env::var("CARGO_HOME")
+        .unwrap_or_else(|_| format!("{}/.cargo", std::env::var("HOME").unwrap_or_default()));
+    let sources: Vec<std::path::PathBuf> = std::fs::read_dir(format!("{home}/registry/src"))
+        .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
+        .unwrap_or_default();
+    let mut highest: Option<(Vec<u32>, String)> = None;
+    let mut read = 0;
+    for block in lock.split("[[package]]").skip(1) {
+        let field = |k: &str| {
+            block
+                .lines()
+                .find_map(|l| l.strip_prefix(&format!("{k} = \"")))
+                .map(|v| v.trim_end_matches('"').to_string())
+        };
+        let (Some(name), Some(version)) = (field("name"), field("version")) else {
+            continue;
+        };
+        let Some(text) = sources.iter().find_map(|s| {
+            std::fs::read_to_string(s.join(format!("{name}-{version}/Cargo.toml"))).ok()
+        }) else {
+            continue;
+        };
+        read += 1;
+        if let Some(v) = rust_version(&text) {
+            if highest.as_ref().is_none_or(|(h, _)| &v > h) {
+                highest = Some((v, format!("{name} {version}")));
+            }
+        }
+    }
+    if read == 0 {
+        println!("skipped: no registry sources under {home}");
+        return;
+    }
+    let (v, who) = highest.expect("some dependency states its rust-version");
+    assert_eq!(ours, v, "Cargo.toml's rust-version; the highest is {who}'s");
+}
+
+/// `rust-version = "1.90"` as [1, 90] (a missing patch is 0).
+fn rust_version(manifest: &str) -> Option<Vec<u32>> {
+    let line = manifest
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("rust-version"))?;
+    let v = line.trim_start_matches([' ', '=']).trim().trim_matches('"');
+    let mut parts: Vec<u32> = v
+        .split('.')
+        .map(|x| x.parse().ok())
+        .collect::<Option<_>>()?;
+    parts.resize(3, 0);
+    Some(parts)
+}
