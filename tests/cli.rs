@@ -409,10 +409,61 @@ fn sarif_output_is_sarif() {
         result["locations"][0]["physicalLocation"]["region"],
         serde_json::json!({"startLine": 6, "startColumn": 27, "endLine": 6, "endColumn": 28})
     );
+    // A relative path: a relative URI against %SRCROOT%, the working
+    // directory, given as an absolute file:// URI ending in `/`.
     assert_eq!(
-        result["locations"][0]["physicalLocation"]["artifactLocation"]["uri"],
-        "a.contact"
+        result["locations"][0]["physicalLocation"]["artifactLocation"],
+        serde_json::json!({"uri": "a.contact", "uriBaseId": "%SRCROOT%"})
     );
+    let root = run["originalUriBaseIds"]["%SRCROOT%"]["uri"]
+        .as_str()
+        .unwrap();
+    assert!(
+        root.starts_with("file:///") && root.ends_with("/"),
+        "{root}"
+    );
+    assert_eq!(run["invocations"][0]["executionSuccessful"], true);
+    // Every rule carries its metadata.
+    for rule in run["tool"]["driver"]["rules"].as_array().unwrap() {
+        assert!(
+            rule["helpUri"].as_str().unwrap().starts_with("https://"),
+            "{rule}"
+        );
+        assert!(rule["fullDescription"]["text"].is_string(), "{rule}");
+        assert!(rule["defaultConfiguration"]["level"].is_string(), "{rule}");
+    }
+    // An absolute path: a file:// URI, its characters percent-encoded.
+    let abs = dir.join("b c.contact");
+    std::fs::write(&abs, UNDEFINED).unwrap();
+    let o = run_in(
+        &dir,
+        &["check", "--format", "sarif", abs.to_str().unwrap()],
+        None,
+    );
+    let v = json(&o);
+    let location =
+        &v["runs"][0]["results"][0]["locations"][0]["physicalLocation"]["artifactLocation"];
+    let uri = location["uri"].as_str().unwrap();
+    assert!(
+        uri.starts_with("file:///") && uri.ends_with("/b%20c.contact"),
+        "{uri}"
+    );
+    assert!(location.get("uriBaseId").is_none(), "{location}");
+    // A missing file: the run failed, and says why, so that an upload does
+    // not take the empty result list for "no alerts".
+    let o = run_in(
+        &dir,
+        &["check", "--format", "sarif", "missing.contact"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let v = json(&o);
+    let invocation = &v["runs"][0]["invocations"][0];
+    assert_eq!(invocation["executionSuccessful"], false);
+    let note = invocation["toolExecutionNotifications"][0]["message"]["text"]
+        .as_str()
+        .unwrap();
+    assert!(note.contains("missing.contact"), "{note}");
 }
 
 #[test]

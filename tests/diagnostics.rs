@@ -591,7 +591,14 @@ fn json_snapshot() {
 #[test]
 fn sarif_snapshot() {
     let ds = all_diagnostics();
-    let sarif = render_sarif::render(&outputs(&ds));
+    let sarif = render_sarif::render(
+        &outputs(&ds),
+        &render_sarif::Invocation {
+            src_root: Some("/work/project".into()),
+            failures: vec![],
+            successful: true,
+        },
+    );
     let v: serde_json::Value = serde_json::from_str(&sarif).unwrap();
     assert_eq!(v["version"], "2.1.0");
     assert_eq!(
@@ -601,6 +608,11 @@ fn sarif_snapshot() {
             .len(),
         contact_lint::diagnostics::rules::RULES.len()
     );
+    assert_eq!(
+        v["runs"][0]["originalUriBaseIds"]["%SRCROOT%"]["uri"],
+        "file:///work/project/"
+    );
+    assert_eq!(v["runs"][0]["invocations"][0]["executionSuccessful"], true);
     // The rules list is long and unrelated to this file: snapshot the results.
     insta::assert_snapshot!(contact_lint::diagnostics::json_text::pretty(
         &v["runs"][0]["results"]

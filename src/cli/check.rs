@@ -35,7 +35,16 @@ pub fn run(a: &CheckArgs) -> i32 {
             out
         }
         CheckFormat::Json => render_json::render(&outputs),
-        CheckFormat::Sarif => render_sarif::render(&outputs),
+        CheckFormat::Sarif => render_sarif::render(
+            &outputs,
+            &render_sarif::Invocation {
+                src_root: std::env::current_dir()
+                    .ok()
+                    .map(|d| d.to_string_lossy().into_owned()),
+                failures: session.failures.clone(),
+                successful: session.exit_code() != 2,
+            },
+        ),
         CheckFormat::Github => render_github::render(&outputs),
     };
     match a.format {

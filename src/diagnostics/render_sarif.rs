@@ -1,6 +1,9 @@
 //! `check --format sarif`: SARIF 2.1.0, one run, every rule of the
 //! catalogue in the driver, 1-based regions with columns in Unicode scalar
-//! values.
+//! values. Artifact URIs are absolute `file://` URIs for absolute paths and
+//! relative ones against `%SRCROOT%` (the working directory) otherwise; the
+//! invocation says whether the run succeeded, with its I/O failures, so a
+//! failed run is never read as "no alerts".
 
 use super::position::{FileDiagnostics, Located};
 use super::rules::{self, RULES};
@@ -30,13 +33,37 @@ pub fn path_uri(path: &str) -> String {
     out
 }
 
+/// What the run was: where relative paths start (an absolute directory,
+/// for `%SRCROOT%`), and the failures that stopped files being checked.
+#[derive(Clone, Debug, Default)]
+pub struct Invocation {
+    pub src_root: Option<String>,
+    pub failures: Vec<String>,
+    /// False when a file could not be read or an analysis failed.
+    pub successful: bool,
+}
+
+/// The artifact location of `path`: `file:///abs` for an absolute path,
+/// else the relative reference with `uriBaseId` `%SRCROOT%`.
+pub fn artifact_location(path: &str) -> Value {
+    let unix = path.replace('\\', "/");
+    let drive = unix.as_bytes().get(1) == Some(&b':') && unix.as_bytes().get(2) == Some(&b'/');
+    if unix.starts_with('/') {
+        json!({"uri": format!("file://{}", path_uri(&unix))})
+    } else if drive {
+        json!({"uri": format!("file:///{}", path_uri(&unix))})
+    } else {
+        json!({"uri": path_uri(&unix), "uriBaseId": "%SRCROOT%"})
+    }
+}
+
 fn region(at: &Located, span: Span) -> Value {
     let (s, e) = at.range(span);
     json!({"startLine": s.line, "startColumn": s.column, "endLine": e.line, "endColumn": e.column})
 }
 
-fn result(d: &Diagnostic, uri: &str, at: &Located) -> Value {
-    let location = |span: Span| json!({"physicalLocation": {"artifactLocation": {"uri": uri}, "region": region(at, span)}});
+fn result(d: &Diagnostic, artifact: &Value, at: &Located) -> Value {
+    let location = |span: Span| json!({"physicalLocation": {"artifactLocation": artifact, "region": region(at, span)}});
     let mut text = d.message.clone();
     if let Some(h) = &d.help {
         text.push_str(&format!("\nhelp: {h}"));
@@ -72,13 +99,13 @@ fn result(d: &Diagnostic, uri: &str, at: &Located) -> Value {
             .collect();
         r["fixes"] = json!([{
             "description": {"text": fix.title},
-            "artifactChanges": [{"artifactLocation": {"uri": uri}, "replacements": replacements}],
+            "artifactChanges": [{"artifactLocation": artifact, "replacements": replacements}],
         }]);
     }
     r
 }
 
-pub fn render(files: &[FileDiagnostics]) -> String {
+pub fn render(files: &[FileDiagnostics], invocation: &Invocation) -> String {
     let driver_rules: Vec<Value> = RULES
         .iter()
         .map(|r| {
@@ -87,6 +114,7 @@ pub fn render(files: &[FileDiagnostics]) -> String {
                 "shortDescription": {"text": r.summary},
                 "fullDescription": {"text": r.explanation},
                 "help": {"text": rules::explain(r)},
+                "helpUri": format!("{}#{}", rules::HOMEPAGE, r.rule.name()),
                 "defaultConfiguration": {"level": level(r.rule.default_severity())},
             })
         })
@@ -94,25 +122,39 @@ pub fn render(files: &[FileDiagnostics]) -> String {
     let mut results = Vec::new();
     let mut artifacts = Vec::new();
     for f in files {
-        let uri = path_uri(f.path);
+        let artifact = artifact_location(f.path);
         let at = Located::new(f.text);
-        artifacts.push(json!({"location": {"uri": uri}}));
-        results.extend(f.diagnostics.iter().map(|d| result(d, &uri, &at)));
+        artifacts.push(json!({"location": artifact}));
+        results.extend(f.diagnostics.iter().map(|d| result(d, &artifact, &at)));
+    }
+    let notifications: Vec<Value> = invocation
+        .failures
+        .iter()
+        .map(|f| json!({"level": "error", "message": {"text": f}}))
+        .collect();
+    let mut run = json!({
+        "tool": {"driver": {
+            "name": "contact-lint",
+            "version": env!("CARGO_PKG_VERSION"),
+            "informationUri": rules::HOMEPAGE,
+            "rules": driver_rules,
+        }},
+        "invocations": [{
+            "executionSuccessful": invocation.successful,
+            "toolExecutionNotifications": notifications,
+        }],
+        "artifacts": artifacts,
+        "columnKind": "unicodeCodePoints",
+        "results": results,
+    });
+    if let Some(root) = &invocation.src_root {
+        let dir = format!("{}/", root.trim_end_matches(['/', '\\']));
+        run["originalUriBaseIds"] = json!({"%SRCROOT%": artifact_location(&dir)});
     }
     let value = json!({
         "$schema": "https://json.schemastore.org/sarif-2.1.0.json",
         "version": "2.1.0",
-        "runs": [{
-            "tool": {"driver": {
-                "name": "contact-lint",
-                "version": env!("CARGO_PKG_VERSION"),
-                "informationUri": rules::HOMEPAGE,
-                "rules": driver_rules,
-            }},
-            "artifacts": artifacts,
-            "columnKind": "unicodeCodePoints",
-            "results": results,
-        }],
+        "runs": [run],
     });
     super::json_text::pretty(&value)
 }
