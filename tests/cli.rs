@@ -1284,3 +1284,71 @@ fn help_states_defaults_and_the_readme_names_every_option() {
         assert!(seen >= 2, "{command}: {seen} options read");
     }
 }
+
+/// The pre-commit hooks, run as pre-commit runs them: the `entry` (with
+/// `contact-lint` the binary on PATH, here the one built) and the staged
+/// files appended. Each check hook passes a good file and fails a broken
+/// one, showing its diagnostic; each format hook passes a formatted file
+/// and fails another. The rust hooks' entries are the system ones'.
+#[test]
+fn the_pre_commit_hooks_pass_good_files_and_fail_bad_ones() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/.pre-commit-hooks.yaml"
+    ))
+    .unwrap();
+    let mut hooks: Vec<(String, String, String)> = Vec::new();
+    for block in text.split("\n- id: ").skip(1) {
+        let id = block.lines().next().unwrap().trim().to_string();
+        let field = |k: &str| {
+            block
+                .lines()
+                .find_map(|l| l.trim().strip_prefix(&format!("{k}: ")))
+                .unwrap_or_else(|| panic!("hook {id} has no {k}"))
+                .to_string()
+        };
+        assert_eq!(field("files"), "\\.contact$", "{id}");
+        hooks.push((id.clone(), field("language"), field("entry")));
+    }
+    let ids: Vec<&str> = hooks.iter().map(|h| h.0.as_str()).collect();
+    assert_eq!(
+        ids,
+        [
+            "contact-lint",
+            "contact-lint-format",
+            "contact-lint-system",
+            "contact-lint-format-system"
+        ]
+    );
+    let dir = scratch("pre-commit");
+    write(&dir, "good.contact", CLEAN);
+    write(&dir, "broken.contact", UNDEFINED);
+    write(
+        &dir,
+        "messy.contact",
+        CLEAN.replace("    param k", "  param   k"),
+    );
+    for (id, language, entry) in &hooks {
+        assert!(
+            language == "rust" || language == "system",
+            "{id}: {language}"
+        );
+        let words: Vec<&str> = entry.split_whitespace().collect();
+        assert_eq!(words[0], "contact-lint", "{id}");
+        let (good, bad, shown) = if words.contains(&"format") {
+            (
+                "good.contact",
+                "messy.contact",
+                "Would reformat: messy.contact",
+            )
+        } else {
+            ("good.contact", "broken.contact", "undefined-name")
+        };
+        let pass = run_in(&dir, &[&words[1..], &[good]].concat(), None);
+        assert_eq!(pass.status.code(), Some(0), "{id}: {}", stderr(&pass));
+        let fail = run_in(&dir, &[&words[1..], &[good, bad]].concat(), None);
+        assert_eq!(fail.status.code(), Some(1), "{id}");
+        let all = format!("{}{}", String::from_utf8_lossy(&fail.stdout), stderr(&fail));
+        assert!(all.contains(shown), "{id}: {all}");
+    }
+}
