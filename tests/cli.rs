@@ -1352,3 +1352,31 @@ fn the_pre_commit_hooks_pass_good_files_and_fail_bad_ones() {
         assert!(all.contains(shown), "{id}: {all}");
     }
 }
+
+/// Shell completions for bash, zsh and fish name every subcommand and the
+/// options of `check`; an unknown shell is a usage error.
+#[test]
+fn completions_cover_every_subcommand() {
+    let dir = scratch("completions");
+    for shell in ["bash", "zsh", "fish"] {
+        let o = run_in(&dir, &["completions", shell], None);
+        assert_eq!(o.status.code(), Some(0), "{shell}: {}", stderr(&o));
+        let script = String::from_utf8_lossy(&o.stdout);
+        for word in [
+            "contact-lint",
+            "check",
+            "analyze",
+            "format",
+            "explain",
+            "export",
+            "lsp",
+            // fish spells long options `-l statistics`.
+            "statistics",
+            "select",
+        ] {
+            assert!(script.contains(word), "{shell} lacks {word}");
+        }
+    }
+    let o = run_in(&dir, &["completions", "tcsh"], None);
+    assert_eq!(o.status.code(), Some(2));
+}

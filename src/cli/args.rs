@@ -43,6 +43,12 @@ pub enum Command {
         #[arg(long)]
         stdio: bool,
     },
+    /// Print a completion script for a shell, e.g.
+    /// `contact-lint completions bash > ~/.local/share/bash-completion/completions/contact-lint`.
+    Completions {
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
 }
 
 #[derive(Debug, Args)]
@@ -224,7 +230,14 @@ fn parse_bytes(text: &str) -> Result<u64, String> {
 
 /// The subcommand names, for the implied `check`.
 pub const SUBCOMMANDS: &[&str] = &[
-    "check", "analyze", "format", "explain", "export", "lsp", "help",
+    "check",
+    "analyze",
+    "format",
+    "explain",
+    "export",
+    "lsp",
+    "completions",
+    "help",
 ];
 
 /// Inserts `check` when the first argument is a path (or a `check` option).

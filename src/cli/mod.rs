@@ -1,4 +1,5 @@
-//! The command line: check, analyze, format, explain, export, lsp.
+//! The command line: check, analyze, format, explain, export, lsp,
+//! completions.
 //!
 //! Exit codes: 0 nothing at error severity, 1 error diagnostics, 2 usage,
 //! I/O or internal failure.
@@ -44,6 +45,13 @@ pub fn run(args: Vec<std::ffi::OsString>) -> i32 {
         Command::Explain { rule } => explain(&rule),
         Command::Export(a) => export(&a),
         Command::Lsp { .. } => crate::lsp::serve_stdio(),
+        Command::Completions { shell } => {
+            use clap::CommandFactory;
+            let mut out = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "contact-lint", &mut out);
+            output::print(&String::from_utf8_lossy(&out));
+            0
+        }
     }
 }
 
