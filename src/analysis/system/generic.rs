@@ -251,40 +251,7 @@ fn attempt(
             break;
         }
         eqs.sort_by_key(|e| (e.vars().len(), e.len()));
-        // A variable some equation is linear in, with the simplest
-        // coefficient; first one that no other equation has squared: solving
-        // `s = k*x*c` for an angle's sine would turn its circle into a conic
-        // with few rational points, solving it for k leaves the circle.
-        let squared_elsewhere = |i: usize, v: usize| {
-            eqs.iter()
-                .enumerate()
-                .any(|(j, f)| j != i && f.degree_in(v) >= 2)
-        };
-        let mut choice: Option<(usize, usize, QPoly, QPoly)> = None;
-        let mut choice_squared = true;
-        for (i, e) in eqs.iter().enumerate() {
-            for v in e.vars() {
-                if e.degree_in(v) != 1 {
-                    continue;
-                }
-                let (a, b) = split_linear(e, v);
-                let squared = squared_elsewhere(i, v);
-                let better = match &choice {
-                    None => true,
-                    Some(_) if squared != choice_squared => !squared,
-                    Some((_, _, ca, _)) => {
-                        (a.is_constant() && !ca.is_constant()) || a.len() < ca.len()
-                    }
-                };
-                if better {
-                    choice_squared = squared;
-                    choice = Some((i, v, a, b));
-                }
-            }
-            if !choice_squared && choice.as_ref().is_some_and(|c| c.2.is_constant()) {
-                break;
-            }
-        }
+        let choice = linear_choice(&eqs);
         let step = if let Some((i, v, a, b)) = choice {
             eqs.remove(i);
             if !a.is_constant() {
@@ -346,6 +313,43 @@ fn attempt(
         point[s.var] = s.num.eval(&point) / den;
     }
     Some(point)
+}
+
+/// A variable some equation is linear in, with the simplest coefficient:
+/// (equation, variable, coefficient, rest). First one that no other
+/// equation has squared: solving `s = k*x*c` for an angle's sine would
+/// turn its circle into a conic with few rational points, solving it for
+/// k leaves the circle.
+fn linear_choice(eqs: &[QPoly]) -> Option<(usize, usize, QPoly, QPoly)> {
+    let squared_elsewhere = |i: usize, v: usize| {
+        eqs.iter()
+            .enumerate()
+            .any(|(j, f)| j != i && f.degree_in(v) >= 2)
+    };
+    let mut choice: Option<(usize, usize, QPoly, QPoly)> = None;
+    let mut choice_squared = true;
+    for (i, e) in eqs.iter().enumerate() {
+        for v in e.vars() {
+            if e.degree_in(v) != 1 {
+                continue;
+            }
+            let (a, b) = split_linear(e, v);
+            let squared = squared_elsewhere(i, v);
+            let better = match &choice {
+                None => true,
+                Some(_) if squared != choice_squared => !squared,
+                Some((_, _, ca, _)) => (a.is_constant() && !ca.is_constant()) || a.len() < ca.len(),
+            };
+            if better {
+                choice_squared = squared;
+                choice = Some((i, v, a, b));
+            }
+        }
+        if !choice_squared && choice.as_ref().is_some_and(|c| c.2.is_constant()) {
+            break;
+        }
+    }
+    choice
 }
 
 /// `e = a * v + b` with `v` absent from `a` and `b`.
