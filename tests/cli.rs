@@ -1380,3 +1380,47 @@ fn completions_cover_every_subcommand() {
     let o = run_in(&dir, &["completions", "tcsh"], None);
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// `--stdin-filename`: the text piped to `-` is reported under that name
+/// and configured from that file's directory, as an editor or hook that
+/// pipes a buffer expects; without it, `<stdin>` and the working directory.
+#[test]
+fn stdin_takes_its_name_and_configuration_from_stdin_filename() {
+    let dir = scratch("stdin-filename");
+    write(
+        &dir,
+        "models/contact-lint.toml",
+        "[rules]\nunused-param = \"error\"\n",
+    );
+    let named = run_in(
+        &dir,
+        &[
+            "check",
+            "--format",
+            "json",
+            "--stdin-filename",
+            "models/a.contact",
+            "-",
+        ],
+        Some(UNUSED.as_bytes()),
+    );
+    assert_eq!(named.status.code(), Some(1), "{}", stderr(&named));
+    let v = json(&named);
+    assert_eq!(v["files"][0]["path"], "models/a.contact", "{v}");
+    assert_eq!(
+        rules_of(&v),
+        vec![("unused-param".into(), "error".into(), 5, 14)]
+    );
+    let plain = run_in(
+        &dir,
+        &["check", "--format", "json", "-"],
+        Some(UNUSED.as_bytes()),
+    );
+    assert_eq!(plain.status.code(), Some(0));
+    let v = json(&plain);
+    assert_eq!(v["files"][0]["path"], "<stdin>", "{v}");
+    assert_eq!(
+        rules_of(&v),
+        vec![("unused-param".into(), "warning".into(), 5, 14)]
+    );
+}

@@ -13,7 +13,7 @@ use std::io::IsTerminal;
 pub const SCHEMA: &str = "contact-lint/analysis/v1";
 
 pub fn run(a: &AnalyzeArgs) -> i32 {
-    let session = lint(&a.paths, &a.analysis.options());
+    let session = lint(&a.paths, a.stdin_filename.as_deref(), &a.analysis.options());
     for f in &session.failures {
         eprintln!("contact-lint: {f}");
     }

@@ -74,6 +74,10 @@ pub struct CheckArgs {
     /// Files or directories; `-` for stdin.
     #[arg(required = true, value_name = "PATH")]
     pub paths: Vec<PathBuf>,
+    /// The name of the file read from `-`: shown in diagnostics, and where
+    /// the search for `contact-lint.toml` starts.
+    #[arg(long, value_name = "PATH")]
+    pub stdin_filename: Option<PathBuf>,
     /// `human`: miette reports and a summary; `json`; `sarif` (SARIF 2.1.0,
     /// for code scanning); `github` (workflow commands: annotations).
     #[arg(long, value_enum, default_value_t = CheckFormat::Human)]
@@ -114,6 +118,10 @@ pub struct AnalyzeArgs {
     /// Files or directories; `-` for stdin.
     #[arg(required = true, value_name = "FILE")]
     pub paths: Vec<PathBuf>,
+    /// The name of the file read from `-`: shown in diagnostics, and where
+    /// the search for `contact-lint.toml` starts.
+    #[arg(long, value_name = "PATH")]
+    pub stdin_filename: Option<PathBuf>,
     /// `text`: the report for people; `json`: the stable
     /// `contact-lint/analysis/v1` document.
     #[arg(long, value_enum, default_value_t = AnalyzeFormat::Text)]

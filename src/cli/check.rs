@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use std::io::IsTerminal;
 
 pub fn run(a: &CheckArgs) -> i32 {
-    let mut session = lint(&a.paths, &a.analysis.options());
+    let mut session = lint(&a.paths, a.stdin_filename.as_deref(), &a.analysis.options());
     session.retain_rules(&Selection::new(&a.select, &a.ignore));
     for f in &session.failures {
         eprintln!("contact-lint: {f}");

@@ -74,8 +74,10 @@ impl Session {
     }
 }
 
-/// Lints every path (files, directories, `-`).
-pub fn lint(paths: &[PathBuf], options: &Options) -> Session {
+/// Lints every path (files, directories, `-`); stdin is shown as
+/// `stdin_name` and configured from its directory when given
+/// (`--stdin-filename`, for editors and hooks that pipe a file).
+pub fn lint(paths: &[PathBuf], stdin_name: Option<&Path>, options: &Options) -> Session {
     let (inputs, mut failures) = inputs::expand(paths);
     let mut configs = Configs::default();
     let mut files = Vec::new();
@@ -87,7 +89,10 @@ pub fn lint(paths: &[PathBuf], options: &Options) -> Session {
                 continue;
             }
         };
-        let config = match configs.for_dir(&input.config_dir()) {
+        let named = stdin_name.filter(|_| input == Input::Stdin);
+        let config_dir =
+            named.map_or_else(|| input.config_dir(), crate::diagnostics::config::start_dir);
+        let config = match configs.for_dir(&config_dir) {
             Ok(c) => c,
             Err(message) => {
                 failures.push(message);
@@ -96,7 +101,7 @@ pub fn lint(paths: &[PathBuf], options: &Options) -> Session {
         };
         let collected = collect_bytes(&bytes, &config, options);
         files.push(Linted {
-            name: input.display(),
+            name: named.map_or_else(|| input.display(), |p| p.display().to_string()),
             input,
             collected,
         });
