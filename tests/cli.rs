@@ -1424,3 +1424,43 @@ fn stdin_takes_its_name_and_configuration_from_stdin_filename() {
         vec![("unused-param".into(), "warning".into(), 5, 14)]
     );
 }
+
+/// `--config FILE` is used for every input instead of the nearest
+/// `contact-lint.toml`; a missing one is an I/O failure (exit 2).
+#[test]
+fn an_explicit_config_replaces_the_search() {
+    let dir = scratch("explicit-config");
+    write(
+        &dir,
+        "contact-lint.toml",
+        "[rules]\nunused-param = \"off\"\n",
+    );
+    write(&dir, "strict.toml", "[rules]\nunused-param = \"error\"\n");
+    write(&dir, "a.contact", UNUSED);
+    let found = run_in(&dir, &["check", "--format", "json", "a.contact"], None);
+    assert_eq!(rules_of(&json(&found)), vec![]);
+    let given = run_in(
+        &dir,
+        &[
+            "check",
+            "--format",
+            "json",
+            "--config",
+            "strict.toml",
+            "a.contact",
+        ],
+        None,
+    );
+    assert_eq!(given.status.code(), Some(1));
+    assert_eq!(
+        rules_of(&json(&given)),
+        vec![("unused-param".into(), "error".into(), 5, 14)]
+    );
+    let missing = run_in(&dir, &["check", "--config", "none.toml", "a.contact"], None);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(
+        stderr(&missing).contains("none.toml"),
+        "{}",
+        stderr(&missing)
+    );
+}

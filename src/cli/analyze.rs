@@ -2,7 +2,7 @@
 //! SPEC §5 (`contact-lint/analysis/v1`).
 
 use super::args::{AnalyzeArgs, AnalyzeFormat};
-use super::lint::{lint, Linted};
+use super::lint::{lint, Linted, Sources};
 use crate::analysis::{FileReport, PairVerdict, ParamReport, StateReport, TaylorTable};
 use crate::diagnostics::render_json::diagnostic_json;
 use crate::diagnostics::Located;
@@ -13,7 +13,14 @@ use std::io::IsTerminal;
 pub const SCHEMA: &str = "contact-lint/analysis/v1";
 
 pub fn run(a: &AnalyzeArgs) -> i32 {
-    let session = lint(&a.paths, a.stdin_filename.as_deref(), &a.analysis.options());
+    let session = lint(
+        &a.paths,
+        Sources {
+            stdin_name: a.stdin_filename.as_deref(),
+            config: a.config.as_deref(),
+        },
+        &a.analysis.options(),
+    );
     for f in &session.failures {
         eprintln!("contact-lint: {f}");
     }

@@ -78,6 +78,10 @@ pub struct CheckArgs {
     /// the search for `contact-lint.toml` starts.
     #[arg(long, value_name = "PATH")]
     pub stdin_filename: Option<PathBuf>,
+    /// A configuration file for every input, instead of the nearest
+    /// `contact-lint.toml` above each.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
     /// `human`: miette reports and a summary; `json`; `sarif` (SARIF 2.1.0,
     /// for code scanning); `github` (workflow commands: annotations).
     #[arg(long, value_enum, default_value_t = CheckFormat::Human)]
@@ -122,6 +126,10 @@ pub struct AnalyzeArgs {
     /// the search for `contact-lint.toml` starts.
     #[arg(long, value_name = "PATH")]
     pub stdin_filename: Option<PathBuf>,
+    /// A configuration file for every input, instead of the nearest
+    /// `contact-lint.toml` above each.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
     /// `text`: the report for people; `json`: the stable
     /// `contact-lint/analysis/v1` document.
     #[arg(long, value_enum, default_value_t = AnalyzeFormat::Text)]

@@ -74,12 +74,25 @@ impl Session {
     }
 }
 
-/// Lints every path (files, directories, `-`); stdin is shown as
-/// `stdin_name` and configured from its directory when given
-/// (`--stdin-filename`, for editors and hooks that pipe a file).
-pub fn lint(paths: &[PathBuf], stdin_name: Option<&Path>, options: &Options) -> Session {
+/// Where a run's names and configuration come from.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Sources<'a> {
+    /// `--stdin-filename`: stdin is shown as this and configured from its
+    /// directory (for editors and hooks that pipe a file).
+    pub stdin_name: Option<&'a Path>,
+    /// `--config`: this file for every input, instead of the search for
+    /// `contact-lint.toml` upwards from each.
+    pub config: Option<&'a Path>,
+}
+
+/// Lints every path (files, directories, `-`).
+pub fn lint(paths: &[PathBuf], sources: Sources<'_>, options: &Options) -> Session {
+    let stdin_name = sources.stdin_name;
     let (inputs, mut failures) = inputs::expand(paths);
-    let mut configs = Configs::default();
+    let mut configs = Configs {
+        explicit: sources.config.map(Path::to_path_buf),
+        ..Configs::default()
+    };
     let mut files = Vec::new();
     for input in inputs {
         let bytes = match input.read() {
@@ -118,11 +131,13 @@ pub fn lint(paths: &[PathBuf], stdin_name: Option<&Path>, options: &Options) -> 
 struct Configs {
     /// By path of the TOML file; the key is also the display name.
     loaded: BTreeMap<PathBuf, (String, Loaded)>,
+    /// `--config`: used for every input.
+    explicit: Option<PathBuf>,
 }
 
 impl Configs {
     fn for_dir(&mut self, dir: &Path) -> Result<Config, String> {
-        let Some(path) = config::discover(dir) else {
+        let Some(path) = self.explicit.clone().or_else(|| config::discover(dir)) else {
             return Ok(Config::default());
         };
         if let Some((_, l)) = self.loaded.get(&path) {
