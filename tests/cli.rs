@@ -1362,18 +1362,9 @@ fn completions_cover_every_subcommand() {
         let o = run_in(&dir, &["completions", shell], None);
         assert_eq!(o.status.code(), Some(0), "{shell}: {}", stderr(&o));
         let script = String::from_utf8_lossy(&o.stdout);
-        for word in [
-            "contact-lint",
-            "check",
-            "analyze",
-            "format",
-            "explain",
-            "export",
-            "lsp",
-            // fish spells long options `-l statistics`.
-            "statistics",
-            "select",
-        ] {
+        // fish spells long options `-l statistics`.
+        let words = ["contact-lint", "statistics", "select"];
+        for word in contact_lint::cli::args::SUBCOMMANDS.iter().chain(&words) {
             assert!(script.contains(word), "{shell} lacks {word}");
         }
     }
