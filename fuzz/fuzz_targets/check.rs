@@ -38,7 +38,7 @@ fuzz_target!(|data: &[u8]| {
         diagnostics: &collected.diagnostics,
     }];
     let _ = render_json::render(&files);
-    let _ = render_sarif::render(&files);
+    let _ = render_sarif::render(&files, &render_sarif::Invocation::default());
     let _ = render_github::render(&files);
     let style = HumanStyle {
         color: false,
