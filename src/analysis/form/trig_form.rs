@@ -104,13 +104,9 @@ pub fn angle_output_pairs(state: &StateModel) -> Vec<(usize, usize)> {
 /// Whether `p` is (a multiple of) the circle cos^2 + sin^2 - 1 of one of
 /// the state's angle outputs.
 pub fn is_angle_circle(state: &StateModel, p: &QPoly) -> bool {
+    // The lowering adds it as `trig::identity`: compare with that.
     angle_output_pairs(state).into_iter().any(|(c, s)| {
-        let n = state.nvars();
-        let circle = QPoly::q_var(n, c)
-            .mul(&QPoly::q_var(n, c))
-            .add(&QPoly::q_var(n, s).mul(&QPoly::q_var(n, s)))
-            .sub(&QPoly::from_i64(n, 1));
-        p.primitive() == circle.primitive()
+        p.primitive() == crate::model::trig::identity(state.nvars(), c, s).primitive()
     })
 }
 
