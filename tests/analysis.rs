@@ -641,14 +641,25 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
         assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
     }
     // y^2 = m^2*x^2 is two lines (rank 2), so the criterion does not
-    // apply: order-limited, confirmed by the multiples (m -> ±m) at the
-    // point and squeezed between them and the Taylor system.
+    // apply to it whole; each line y = ±m*x is a component linear in y,
+    // irreducible, and p gives its output exactly when y^2 - p^2*x^2
+    // vanishes on it: p^2 = m^2, so m -> ±m on both lines, exactly.
     let m = load("squared_curves.contact");
     let r = state_report(&m, &m.states[1], &options());
     assert_eq!(r.name, "squared_line");
-    assert!(!r.exact, "still order-limited, as SPEC §3 asks");
-    assert!(confirmed(&r), "{:?}", r.notes);
+    assert!(r.exact, "{:?}", r.notes);
+    assert_eq!(
+        (r.identifiability, r.solutions),
+        (Identifiability::Local, Some(2))
+    );
+    assert!(!confirmed(&r), "{:?}", r.notes);
     assert!(!exact_note(&r));
+    let texts: Vec<String> = r.notes.iter().map(ToString::to_string).collect();
+    assert!(
+        texts.iter().any(|n| n.starts_with("exact: the output through the point lies on a component of the output surface linear in the output"))
+            && texts.iter().any(|n| n.starts_with("the output surface splits at q into 2 components")),
+        "{texts:?}"
+    );
     assert_eq!(r.generic_point_verified, Some(true), "{:?}", r.notes);
     // The ellipse with c = 1 is the circle, at every point of the arc off
     // a proper algebraic subset (the multiples' family over the arc's
@@ -679,13 +690,15 @@ fn order_limited_verdicts_are_confirmed_where_multiples_of_the_sensor_equation_a
     }
     // Two lines through the origin: the output is the one through the
     // point, so the other line's slope is free (unidentifiable), while the
-    // multiples of the equation only swap the slopes (2 solutions). The
-    // subset is smaller than the Taylor set: nothing is confirmed.
+    // multiples of the equation only swap the slopes (2 solutions). On the
+    // line y = a*x, (y - a'*x)*(y - b'*x) vanishes where a' = a or b' = a,
+    // the other free: unidentifiable on each line, exactly.
     let m = parse_model(
         "sensor x, y\ninput x\noutput y\nstate s {\n    param a, b\n    constraint (y - a*x)*(y - b*x) = 0\n}\n",
     );
     let r = state_report(&m, &m.states[0], &options());
     assert_eq!(r.identifiability, Identifiability::Unidentifiable);
+    assert!(r.exact, "{:?}", r.notes);
     assert!(!confirmed(&r), "{:?}", r.notes);
 }
 

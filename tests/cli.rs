@@ -493,7 +493,8 @@ fn analyze_json_has_the_spec_shape() {
 #[test]
 fn an_undecided_state_is_not_headed_order_limited() {
     // A state stopped by the time limit was never analysed to any order;
-    // an order-limited one (squared_curves' two lines) still says so.
+    // an order-limited one (compliant_wrist's tilt, sin(phi - beta) = 0)
+    // still says so.
     let dir = scratch("undecided-heading");
     // Curved states take far longer than 1 ms to decide.
     write(
@@ -519,7 +520,7 @@ fn an_undecided_state_is_not_headed_order_limited() {
     write(
         &dir,
         "b.contact",
-        include_str!("../examples/squared_curves.contact"),
+        include_str!("../examples/compliant_wrist.contact"),
     );
     let o = run_in(&dir, &["analyze", "b.contact"], None);
     assert!(

@@ -245,3 +245,75 @@ fn reproducing_with_real_points_at_p_only_is_checked_elsewhere() {
         );
     }
 }
+
+/// A point of a split output surface lies on one of its components, so a
+/// match of the jets there said nothing of the others: through_origin
+/// matched two_lines whenever the seed's point was on y = m*x, and the
+/// pair came out indistinguishable for some seeds. The truth (derived in
+/// the model's header): every state global, two_lines general in both
+/// nested pairs, the two single lines distinguishable.
+#[test]
+fn a_split_output_surface_is_decided_on_every_component() {
+    let nested_in_two_lines = |r: &FileReport, other: &str| {
+        let p = r
+            .pairs
+            .iter()
+            .find(|p| {
+                p.states.contains(&other.to_string()) && p.states.contains(&"two_lines".to_string())
+            })
+            .unwrap();
+        matches!(&p.verdict, PairVerdict::Nested { special, general } if special == other && general == "two_lines")
+    };
+    for seed in 1..=50 {
+        let r = report("split_surface_branches.contact", seed);
+        for s in ["two_lines", "through_origin", "offset_line"] {
+            assert_eq!(
+                classes(&r, s),
+                vec![
+                    (s.into(), Identifiability::Global, Some(1)),
+                    (
+                        r.states.iter().find(|x| x.name == s).unwrap().params[0]
+                            .name
+                            .clone(),
+                        Identifiability::Global,
+                        Some(1)
+                    )
+                ],
+                "seed {seed}: {s}"
+            );
+        }
+        for other in ["through_origin", "offset_line"] {
+            assert!(
+                nested_in_two_lines(&r, other),
+                "seed {seed}: {other}: {:?}",
+                r.pairs
+            );
+        }
+        assert_eq!(
+            r.pairs[2].verdict,
+            PairVerdict::Distinguishable,
+            "seed {seed}"
+        );
+    }
+}
+
+/// Components of a split surface that give different answers (derived in
+/// the model's header): local with 3 values, or inconclusive, at every
+/// seed; the count found on one component is never the answer alone.
+#[test]
+fn components_that_identify_differently_give_no_single_components_answer() {
+    for seed in 1..=30 {
+        let r = report("split_surface_counts.contact", seed);
+        let s = &r.states[0];
+        assert!(
+            matches!(
+                (s.identifiability, s.solutions),
+                (Identifiability::Local, Some(3)) | (Identifiability::Inconclusive, _)
+            ),
+            "seed {seed}: {:?} {:?} {:?}",
+            s.identifiability,
+            s.solutions,
+            s.notes
+        );
+    }
+}

@@ -4,6 +4,7 @@
 //! equations implied by extra sensor equations, and the solved system S(q)
 //! with its exact solutions.
 
+pub mod divisibility;
 pub mod generic;
 pub mod identity;
 pub mod implicit;

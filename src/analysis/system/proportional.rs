@@ -68,7 +68,11 @@ fn coefficients(state: &StateModel) -> Option<BTreeMap<Key, QPoly>> {
 /// Maps a polynomial in the parameter side of `state`'s ring into a ring
 /// of `width` variables, its unknowns from `offset` on (other variables
 /// to 0).
-fn into_ring(state: &StateModel, width: usize, offset: usize) -> impl Fn(&QPoly) -> QPoly {
+pub(crate) fn into_ring(
+    state: &StateModel,
+    width: usize,
+    offset: usize,
+) -> impl Fn(&QPoly) -> QPoly {
     let unknowns = state.unknowns();
     let keep: Vec<Option<usize>> = (0..state.nvars())
         .map(|v| unknowns.iter().position(|&w| w == v).map(|i| offset + i))
@@ -141,21 +145,10 @@ fn build(
     extra: Vec<QPoly>,
 ) -> Option<IdentitySystem> {
     let width = at.len();
-    // `cos(phi) != 0` (of a `tan(phi)`) removes a closed part of the
-    // surface, which no output near a generic point of it sees; a sign of
-    // the sensors would restrict where outputs are compared: not handled.
-    let on_sensors =
-        |a: &crate::model::Assumption| a.poly.vars().iter().any(|&v| !unknown.is_param_side(v));
-    if unknown
-        .assumptions
-        .iter()
-        .any(|a| on_sensors(a) && a.relation != Relation::NonZero)
-    {
+    if assumes_of_sensors(unknown) {
         return None;
     }
     let ca = coefficients(unknown)?;
-    let unknowns = unknown.unknowns();
-    let k = unknowns.len();
     let (key0, c0) = cb.iter().find(|(_, c)| !c.eval(at).is_zero())?;
     // The parameter side of `unknown`'s ring into the unknowns.
     let small = into_ring(unknown, width, 0);
@@ -171,6 +164,36 @@ fn build(
             equations.push(e.primitive());
         }
     }
+    // λ ≠ 0.
+    Some(assemble(unknown, width, equations, extra, vec![a0]))
+}
+
+/// Whether `unknown` assumes a sign of its sensors: that would restrict
+/// where outputs are compared, which these systems do not handle. (A
+/// `cos(phi) != 0` of a `tan(phi)` removes a closed part of the surface,
+/// which no output near a generic point of it sees.)
+pub(crate) fn assumes_of_sensors(unknown: &StateModel) -> bool {
+    unknown.assumptions.iter().any(|a| {
+        a.relation != Relation::NonZero && a.poly.vars().iter().any(|&v| !unknown.is_param_side(v))
+    })
+}
+
+/// The system from its `equations` in a ring of `width` variables
+/// (`unknown`'s unknowns first, then symbols for a family): `unknown`'s H
+/// and assumptions added, then the `extra` equations (H(q) for a family)
+/// and the `extra_nonzero` conditions.
+pub(crate) fn assemble(
+    unknown: &StateModel,
+    width: usize,
+    mut equations: Vec<QPoly>,
+    extra: Vec<QPoly>,
+    extra_nonzero: Vec<QPoly>,
+) -> IdentitySystem {
+    let on_sensors =
+        |a: &crate::model::Assumption| a.poly.vars().iter().any(|&v| !unknown.is_param_side(v));
+    let unknowns = unknown.unknowns();
+    let k = unknowns.len();
+    let small = into_ring(unknown, width, 0);
     equations.extend(unknown.param_equations().iter().map(&small));
     equations.extend(extra.into_iter().filter(|e| !e.is_zero()));
     let mut nonzero: Vec<QPoly> = Vec::new();
@@ -189,8 +212,9 @@ fn build(
             }
         }
     }
-    // λ ≠ 0.
-    push_nonzero(&mut nonzero, a0);
+    for c in extra_nonzero {
+        push_nonzero(&mut nonzero, c);
+    }
     let nz = nonzero.len();
     let n = width + nz;
     let map: Vec<usize> = (0..width).map(|i| if i < k { i } else { i + nz }).collect();
@@ -209,7 +233,7 @@ fn build(
             .map(|&v| format!("{}_q", unknown.vars[v].name)),
     );
     let coefficient_count = equations.len();
-    Some(IdentitySystem {
+    IdentitySystem {
         unknowns: unknowns.to_vec(),
         names,
         equations: equations.iter().map(&lift).collect(),
@@ -220,5 +244,5 @@ fn build(
         input_conditions: Vec::new(),
         plain_nonzero: plain_nonzero.iter().map(&lift).collect(),
         parameters: width - k,
-    })
+    }
 }

@@ -6,7 +6,9 @@
 use crate::algebra::{Budget, Exceeded};
 use crate::analysis::note::Note;
 use crate::analysis::system::generic::Rng;
+use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::system::solved::Solved;
+use crate::analysis::verify::branches::{cover, Cover};
 use crate::analysis::verify::genericity::{self, Check, Outcome};
 use crate::model::StateModel;
 
@@ -36,8 +38,6 @@ pub(crate) fn reproduces_jets(
 ) -> Result<Option<bool>, Exceeded> {
     let (model, special, general) = (d.model, d.special, d.general);
     let (options, budget) = (d.options, d.budget);
-    use crate::analysis::system::implicit::jet_system;
-    use crate::analysis::system::jets::jet_point;
     use crate::analysis::system::surface::surface_point;
     let mut rng = Rng::for_task(
         options.seed,
@@ -50,7 +50,6 @@ pub(crate) fn reproduces_jets(
         )));
         return Ok(None);
     };
-    let m0 = crate::analysis::form::taylor::state_min_order(model, general);
     let known = param_side_values(special, &point);
     // Under the exact criterion the multiples decide (and, when they
     // reproduce, the jets are not needed); a "no" still looks for the
@@ -69,13 +68,184 @@ pub(crate) fn reproduces_jets(
             return Ok(Some(true));
         }
     }
+    // Off the exact criterion the surface may split: the jets must match
+    // on every component (see `branches`), one point on each.
+    let cover = match exact {
+        Some(_) => Cover::Irreducible(String::new()),
+        None => cover(model, special, &point, budget)?,
+    };
+    let points = match &cover {
+        Cover::Points(points) => points.clone(),
+        _ => vec![point.clone()],
+    };
+    let mut map = None;
+    let (mut limited, mut verified) = (None, Some(true));
+    for (i, p) in points.iter().enumerate() {
+        evidence.order_limited = None;
+        let answer = jets_at(d, p, &known, &exact, &mut rng, notes, evidence)?;
+        if i == 0 {
+            map = evidence.map.clone();
+        }
+        match answer {
+            Some(true) if evidence.order_limited.is_some() => {
+                // The jets matched through an order: the component's own
+                // criterion may decide it exactly.
+                match on_component(d, p, &known, &mut rng, notes)? {
+                    Some((true, check)) => {
+                        verified = verified.map(|v| v && check);
+                    }
+                    Some((false, check)) => {
+                        evidence.order_limited = None;
+                        evidence.map = None;
+                        evidence.verified = Some(check);
+                        return Ok(Some(false));
+                    }
+                    None => limited = evidence.order_limited,
+                }
+            }
+            // A mismatch on one component, or a multiple of the whole
+            // surface (every component at once), decides.
+            _ => return Ok(answer),
+        }
+    }
+    evidence.map = map;
+    evidence.order_limited = limited;
+    if limited.is_none() {
+        evidence.verified = verified;
+    }
+    match &cover {
+        Cover::Unknown(why) => {
+            notes.push(Note::text(format!(
+                "{} matches the Taylor coefficients of {} at a point of its output surface, which holds for the outputs on the component through that point; the surface is not proven irreducible there, and not every component could be given a point ({why}), so the others are unchecked",
+                general.name, special.name
+            )));
+            evidence.order_limited = None;
+            evidence.map = None;
+            Ok(None)
+        }
+        Cover::Points(points) if points.len() > 1 => {
+            notes.push(Note::text(format!(
+                "the output surface of {} splits into {} components, each an output of its own; {} matches the Taylor coefficients at a point on each",
+                special.name,
+                points.len(),
+                general.name
+            )));
+            Ok(Some(true))
+        }
+        _ => Ok(Some(true)),
+    }
+}
+
+/// The exact criterion of `divisibility` on the component of `special`'s
+/// surface through `point`, when it is linear in the output: whether some
+/// real parameters of `general` vanish on all of it (then they reproduce
+/// its outputs), with whether that answer was verified over the region.
+/// A "no" needs the component irreducible. `None` where the criterion
+/// does not apply or its systems cannot be solved within the checks' cap.
+fn on_component(
+    d: &Direction,
+    point: &[Q],
+    known: &[Q],
+    rng: &mut Rng,
+    notes: &mut Vec<Note>,
+) -> Result<Option<(bool, bool)>, Exceeded> {
+    use crate::analysis::system::divisibility::{
+        component_is_irreducible, divisibility_family, divisibility_system, linear_components,
+    };
+    use crate::analysis::verify::genericity::{capped, must_stop};
+    let (general, special) = (d.general, d.special);
+    let Some(components) = linear_components(special) else {
+        return Ok(None);
+    };
+    let Some(comp) = components.iter().find(|c| c.contains(point)) else {
+        return Ok(None);
+    };
+    let Some(system) = divisibility_system(general, special, comp, point) else {
+        return Ok(None);
+    };
+    let budget = capped(d.budget);
+    let outcome = Solved::solve(system, &budget)
+        .and_then(|s| exists_real(&s, known, rng, &budget).map(|found| (s, found)));
+    let (solved, (found, x)) = match outcome {
+        Ok(o) => o,
+        Err(e) if must_stop(&e) => return Err(e),
+        Err(_) => return Ok(None),
+    };
+    let family = divisibility_family(general, special, comp, point);
+    let what = match found {
+        Some(true) => format!(
+            "reproduces the outputs on the component of the output surface of {} through the point: its sensor equation vanishes on all of it",
+            special.name
+        ),
+        Some(false) if component_is_irreducible(special, comp, point) => format!(
+            "cannot make its sensor equation vanish on the component of the output surface of {} through the point, which is irreducible and linear in the output, so it cannot give the outputs on it",
+            special.name
+        ),
+        _ => return Ok(None),
+    };
+    let check = match (found, family) {
+        (Some(true), family) => with_family(family, |f, v| {
+            certain_everywhere_in(f, v, known, &solved, x, d.budget)
+        })?,
+        (_, Some((f, v))) => genericity::check(&f, &v, &solved, "p", d.budget)?,
+        (_, None) => unverified_family(),
+    };
+    notes.push(Note::text(format!("exact: {} {what}", general.name)));
+    notes.push(at_point(
+        general,
+        special,
+        "decided on that component",
+        point,
+        &check,
+    ));
+    Ok(Some((
+        found == Some(true),
+        check.outcome == Outcome::Verified,
+    )))
+}
+
+fn unverified_family() -> Check {
+    Check::new(
+        Outcome::Unverified,
+        "not verified to be generic: no family of the component's system".into(),
+    )
+}
+
+fn with_family(
+    family: Option<(IdentitySystem, Vec<Q>)>,
+    f: impl FnOnce(&IdentitySystem, &[Q]) -> Result<Check, Exceeded>,
+) -> Result<Check, Exceeded> {
+    match family {
+        Some((family, values)) => f(&family, &values),
+        None => Ok(unverified_family()),
+    }
+}
+
+/// The jets of `special` at `point` matched by `general`, order by order:
+/// `Some(false)` at the first order no parameters match (a proof),
+/// `Some(true)` when they match through the top order (order-limited,
+/// `evidence.order_limited` set) or a multiple of the sensor equation
+/// reproduces it for certain (not order-limited).
+fn jets_at(
+    d: &Direction,
+    point: &[Q],
+    known: &[Q],
+    exact: &Option<(String, ByMultiples)>,
+    rng: &mut Rng,
+    notes: &mut Vec<Note>,
+    evidence: &mut Evidence,
+) -> Result<Option<bool>, Exceeded> {
+    use crate::analysis::system::implicit::jet_system;
+    use crate::analysis::system::jets::jet_point;
+    let (model, special, general, budget) = (d.model, d.special, d.general, d.budget);
+    let m0 = crate::analysis::form::taylor::state_min_order(model, general);
     // Lower orders are cheap and may already prove a mismatch; the answer
     // "reproduces" comes from the top order (its equations include all
     // lower ones).
     let top = m0 + JET_ORDERS;
     for m in 0..=top {
         budget.check()?;
-        let Some(jets) = jet_point(model, special, &point, &point, m) else {
+        let Some(jets) = jet_point(model, special, point, point, m) else {
             notes.push(Note::text(format!(
                 "the output of {} is singular at the generic point",
                 special.name
@@ -86,11 +256,11 @@ pub(crate) fn reproduces_jets(
             return Ok(None);
         };
         let solved = Solved::solve(sys.clone(), budget)?;
-        let (found, found_point) = exists_real(&solved, &known, &mut rng, budget)?;
+        let (found, found_point) = exists_real(&solved, known, rng, budget)?;
         match found {
             Some(false) => {
                 evidence.failed_at = Some(m);
-                let check = jet_mismatch_check(d, &point, m, &solved)?;
+                let check = jet_mismatch_check(d, point, m, &solved)?;
                 let what = format!(
                     "cannot match the Taylor coefficients of {} through order {m}",
                     special.name
@@ -99,11 +269,11 @@ pub(crate) fn reproduces_jets(
                 // criterion the multiples' family, much smaller, proves
                 // the mismatch over the region instead.
                 if check.outcome != Outcome::Verified {
-                    if let Some(exact) = &exact {
-                        return no_multiple_found(d, &point, exact, notes, evidence);
+                    if let Some(exact) = exact {
+                        return no_multiple_found(d, point, exact, notes, evidence);
                     }
                 }
-                notes.push(at_point(general, special, &what, &point, &check));
+                notes.push(at_point(general, special, &what, point, &check));
                 evidence.verified = Some(check.outcome == Outcome::Verified);
                 return Ok(Some(false));
             }
@@ -116,28 +286,32 @@ pub(crate) fn reproduces_jets(
             }
             Some(true) if m == top => {
                 if let Some(p) = found_point {
-                    evidence.map = describe_correspondence(special, &point, &sys, &p);
+                    evidence.map = describe_correspondence(special, point, &sys, &p);
                 }
                 // Matched through the top order, yet no multiple: the
                 // jets differ at some higher order.
-                if let Some(exact) = &exact {
+                if let Some(exact) = exact {
                     evidence.no_multiple = true;
                     evidence.map = None;
-                    return no_multiple_found(d, &point, exact, notes, evidence);
+                    return no_multiple_found(d, point, exact, notes, evidence);
                 }
                 if let Some((multiples, x)) =
-                    reproduces_for_certain(general, special, &point, &known, &mut rng, budget)?
+                    reproduces_for_certain(general, special, point, known, rng, budget)?
                 {
                     notes.push(Note::text(format!(
                         "{} reproduces the output of {} for certain at this point: for some real parameters its sensor equation is a non-zero multiple of that of {} (the same output surface)",
                         general.name, special.name, special.name
                     )));
-                    let check = certain_everywhere(
-                        general, special, &point, &known, &multiples, x, budget,
-                    )?;
+                    let check =
+                        certain_everywhere(general, special, point, known, &multiples, x, budget)?;
                     let what = format!("reproduces {} for certain", special.name);
-                    notes.push(at_point(general, special, &what, &point, &check));
+                    notes.push(at_point(general, special, &what, point, &check));
                     evidence.verified = Some(check.outcome == Outcome::Verified);
+                    // A proof, whatever the order, and for every component
+                    // of the surface at once.
+                    if check.outcome == Outcome::Verified {
+                        return Ok(Some(true));
+                    }
                 }
             }
             _ => {}
@@ -216,14 +390,29 @@ pub(crate) fn certain_everywhere(
             "not verified to be generic: no family of the multiples".into(),
         ));
     };
-    let check = genericity::check(&family, &values, multiples, "p", budget)?;
+    certain_everywhere_in(&family, &values, known, multiples, found, budget)
+}
+
+/// The real solution found of a system at the point exists near every
+/// point off a proper algebraic subset: its `family` over the special
+/// state's parameters keeps its fibre, and the solution is a map from the
+/// point that solves the family.
+fn certain_everywhere_in(
+    family: &IdentitySystem,
+    values: &[Q],
+    known: &[Q],
+    solved: &Solved,
+    found: Option<Vec<Q>>,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
+    let check = genericity::check(family, values, solved, "p", budget)?;
     // A finite count verified says that every p' near p has as many real
     // solutions, on which no sign condition vanishes; only a
     // positive-dimensional set needs its real point to be a map from p.
-    if check.outcome != Outcome::Verified || multiples.dim == Some(0) {
+    if check.outcome != Outcome::Verified || solved.dim == Some(0) {
         return Ok(check);
     }
-    persisting(check, &family, &values, multiples, known, &found, budget)
+    persisting(check, family, values, solved, known, &found, budget)
 }
 
 /// What the multiples decided for one direction under the exact criterion.

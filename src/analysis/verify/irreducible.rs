@@ -64,7 +64,7 @@ fn sensor_equation(state: &StateModel) -> Option<(QPoly, Vec<usize>)> {
 }
 
 /// The degree of `f` in an angle's cosine and sine together.
-fn circle_degree(f: &QPoly, c: usize, s: usize) -> u32 {
+pub(crate) fn circle_degree(f: &QPoly, c: usize, s: usize) -> u32 {
     f.terms()
         .iter()
         .map(|(m, _)| m.0[c] + m.0[s])
@@ -75,7 +75,7 @@ fn circle_degree(f: &QPoly, c: usize, s: usize) -> u32 {
 /// `(1 + t²)^d·f((1 − t²)/(1 + t²), 2t/(1 + t²))` for the cosine `c` and
 /// sine `s` of an angle, `t` taking `c`'s variable and `s` left out, `d`
 /// the degree of `f` in them.
-fn half_angle(f: &QPoly, c: usize, s: usize) -> QPoly {
+pub(crate) fn half_angle(f: &QPoly, c: usize, s: usize) -> QPoly {
     let n = f.nvars();
     let d = circle_degree(f, c, s);
     let t = QPoly::q_var(n, c);
@@ -197,6 +197,19 @@ fn quadric_matrix(g: &QPoly) -> Vec<Vec<Q>> {
         }
     }
     m
+}
+
+/// Why `state`'s output surface at `point` is irreducible over the
+/// complex numbers, when a test shows it (see `irreducible`): then a
+/// point of it stands for the whole surface.
+pub(crate) fn surface_irreducible(state: &StateModel, point: &[Q]) -> Option<String> {
+    let (f, sensors) = sensor_equation(state)?;
+    let at_q = at_point(&f, &sensors, point);
+    let names: Vec<String> = sensors
+        .iter()
+        .map(|&v| state.vars[v].name.clone())
+        .collect();
+    irreducible(&at_q, &names)
 }
 
 /// Why the parameters of `general` that reproduce `special`'s output at

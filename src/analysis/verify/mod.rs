@@ -3,6 +3,7 @@
 //! persistence of solutions, the parts of the region with other counts),
 //! and the counts drawn from a solved system.
 
+pub mod branches;
 pub mod classes;
 pub mod genericity;
 pub mod input_conditions;

@@ -154,26 +154,39 @@ pub(crate) fn verify_multiples(
     multiples: &Solved,
     budget: &Budget,
 ) -> Result<Check, Exceeded> {
+    let family = crate::analysis::system::proportional::proportional_family(state, state, point);
+    verify_family(family, "the multiples", point, multiples, budget)
+}
+
+/// For a verdict decided exactly by a system at the point (`what`): its
+/// family over q keeps the fibre found at the point (Kalkbrener), and
+/// with more than one solution each is a map from the point that solves
+/// the family.
+pub(crate) fn verify_family(
+    family: Option<(IdentitySystem, Vec<Q>)>,
+    what: &str,
+    point: &[Q],
+    solved: &Solved,
+    budget: &Budget,
+) -> Result<Check, Exceeded> {
     use crate::analysis::verify::genericity::{check, must_stop};
     let unverified = |why: String| Check::new(Outcome::Unverified, why);
-    let Some((family, values)) =
-        crate::analysis::system::proportional::proportional_family(state, state, point)
-    else {
-        return Ok(unverified(
-            "not verified to be generic: no family of the multiples over the point".into(),
-        ));
+    let Some((family, values)) = family else {
+        return Ok(unverified(format!(
+            "not verified to be generic: no family of {what} over the point"
+        )));
     };
-    let fibre = match as_fibre(&family, &values, multiples, point, budget) {
+    let fibre = match as_fibre(&family, &values, solved, point, budget) {
         Ok(Some(fibre)) => fibre,
         Ok(None) => {
-            return Ok(unverified(
-                "not verified to be generic: the family of the multiples has another solution set at the point".into(),
-            ))
+            return Ok(unverified(format!(
+                "not verified to be generic: the family of {what} has another solution set at the point"
+            )))
         }
         Err(e) if must_stop(&e) => return Err(e),
         Err(e) => {
             return Ok(Check::stopped(
-                format!("not verified to be generic: the fibre of the multiples' family stopped ({e})"),
+                format!("not verified to be generic: the fibre of the family of {what} stopped ({e})"),
                 e,
             ))
         }
