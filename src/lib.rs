@@ -5,7 +5,8 @@
 //! Layers, each depending only on those listed before it:
 //! `syntax` (text -> tree) and `algebra` (exact polynomials, Gröbner bases;
 //! depends on nothing) -> `model` (names, checks, lowering to polynomials)
-//! -> `analysis` (verdicts) -> `diagnostics` (one Diagnostic type and its
+//! -> `analysis` (verdicts) -> `study` (verdicts of changed models)
+//! -> `diagnostics` (one Diagnostic type and its
 //! renderers) -> `cli` and `lsp`.
 
 pub mod algebra;
@@ -14,4 +15,5 @@ pub mod cli;
 pub mod diagnostics;
 pub mod lsp;
 pub mod model;
+pub mod study;
 pub mod syntax;

@@ -97,8 +97,8 @@ fn estimated_cost(state: &crate::model::StateModel) -> usize {
 }
 
 /// `task(0..n)` on up to as many threads as there are cores, results in
-/// task order.
-fn in_parallel<T: Send>(n: usize, task: impl Fn(usize) -> T + Sync) -> Vec<T> {
+/// task order (also the studies' way to run their changed models).
+pub fn in_parallel<T: Send>(n: usize, task: impl Fn(usize) -> T + Sync) -> Vec<T> {
     let threads = std::thread::available_parallelism()
         .map_or(1, |c| c.get())
         .min(n);
