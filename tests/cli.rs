@@ -1270,7 +1270,7 @@ fn help_states_defaults_and_the_readme_names_every_option() {
     }
     let analyze = help("analyze");
     assert!(analyze.contains("[default: text]") && analyze.contains("[default: auto]"));
-    for command in ["check", "analyze", "format", "export"] {
+    for command in ["check", "analyze", "study", "format", "export"] {
         let text = help(command);
         let options = text
             .split(|c: char| c.is_whitespace() || c == ',')

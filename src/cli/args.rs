@@ -23,6 +23,10 @@ pub enum Command {
     Check(CheckArgs),
     /// The full analysis report of each file.
     Analyze(AnalyzeArgs),
+    /// Design studies: the verdicts under other sensor roles (`roles`),
+    /// with inputs held constant (`excitation`), with parameters calibrated
+    /// (`calibration`).
+    Study(StudyArgs),
     /// Format files in place, or check that they are formatted.
     ///
     /// The language server's formatter; a file is written only when it
@@ -148,6 +152,34 @@ pub struct AnalyzeArgs {
 }
 
 #[derive(Debug, Args)]
+pub struct StudyArgs {
+    /// `roles`: every split of the sensors into inputs and outputs;
+    /// `excitation`: which inputs must vary; `calibration`: which
+    /// parameters to calibrate, and which role changes separate pairs.
+    #[arg(value_enum)]
+    pub study: StudyKind,
+    /// The model file.
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+    /// `text`: tables for people; `json`: the `contact-lint/study/v1`
+    /// document.
+    #[arg(long, value_enum, default_value_t = AnalyzeFormat::Text)]
+    pub format: AnalyzeFormat,
+    /// Also the cache's hits and misses, and every reason in full.
+    #[arg(short, long)]
+    pub verbose: bool,
+    #[command(flatten)]
+    pub analysis: AnalysisArgs,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum StudyKind {
+    Roles,
+    Excitation,
+    Calibration,
+}
+
+#[derive(Debug, Args)]
 pub struct FormatArgs {
     /// Files or directories (every `*.contact` below); `-` for stdin.
     #[arg(required = true, value_name = "PATH")]
@@ -248,6 +280,7 @@ fn parse_bytes(text: &str) -> Result<u64, String> {
 pub const SUBCOMMANDS: &[&str] = &[
     "check",
     "analyze",
+    "study",
     "format",
     "explain",
     "export",
