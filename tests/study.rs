@@ -441,3 +441,39 @@ fn cli_study_of_a_missing_or_broken_file_exits_2() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("syntax errors"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The roles study replaces the file's `input` and `output` statements, so
+/// a file whose own roles are wrong (a sensor both input and output) still
+/// gets its splits; the other studies refuse it.
+#[test]
+fn cli_roles_study_of_a_file_with_wrong_roles() {
+    let _serial = serial();
+    let dir = std::env::temp_dir().join(format!("contact-lint-study-roles-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("wrong.contact");
+    // y = k*x: either role of x and y is admissible, and k is global in both.
+    std::fs::write(
+        &path,
+        "sensor x, y\ninput x, y\noutput y\nstate line {\n    param k\n    constraint y = k*x\n}\n",
+    )
+    .unwrap();
+    let p = path.to_str().unwrap();
+    let o = cli(&["study", "roles", p, "--format", "json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let splits = doc["splits"].as_array().unwrap();
+    assert_eq!(splits.len(), 2);
+    assert!(splits.iter().all(|s| s["own"] == false));
+    for s in splits {
+        assert_eq!(s["states"][0]["identifiability"], "global", "{s}");
+        assert_eq!(s["ideal"], true);
+    }
+    let o = cli(&["study", "excitation", p]);
+    assert_eq!(o.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -26,10 +26,18 @@ pub fn run(a: &StudyArgs) -> i32 {
     let text = String::from_utf8_lossy(&bytes);
     let parse = crate::syntax::parse(&text);
     let checked = crate::model::check(&parse.file);
-    let file_error = checked
-        .issues
-        .iter()
-        .find(|d| d.severity == crate::model::Severity::Error && d.state.is_none());
+    // The roles study replaces the file's `input` and `output` statements,
+    // so their own problems do not stop it.
+    let about_roles = |r: crate::model::Rule| {
+        a.study == StudyKind::Roles
+            && matches!(
+                r,
+                crate::model::Rule::WrongRole | crate::model::Rule::MissingIo
+            )
+    };
+    let file_error = checked.issues.iter().find(|d| {
+        d.severity == crate::model::Severity::Error && d.state.is_none() && !about_roles(d.rule)
+    });
     if let Some(e) = parse.errors.first() {
         eprintln!(
             "contact-lint: {path} has syntax errors ({}); run `contact-lint check {path}`",
@@ -597,6 +605,14 @@ pub fn calibration_text(path: &str, s: &CalibrationStudy, verbose: bool) -> Stri
         let _ = write!(out, "  {} ({class}): ", c.state);
         if c.class == Some(crate::analysis::Identifiability::Global) {
             out.push_str("global already\n");
+            continue;
+        }
+        if c.class.is_none() {
+            let _ = writeln!(
+                out,
+                "not analysed ({})",
+                short(c.reason.as_deref().unwrap_or(""), verbose)
+            );
             continue;
         }
         if c.minimal.is_empty() {

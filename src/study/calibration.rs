@@ -52,7 +52,11 @@ pub fn calibration(file: &File, runner: &Runner) -> Result<CalibrationStudy, Stu
     let pairs = base
         .pairs
         .iter()
-        .filter(|p| p.verdict != Some(PairVerdict::Distinguishable))
+        .filter(|p| {
+            p.verdict
+                .as_ref()
+                .is_some_and(|v| *v != PairVerdict::Distinguishable)
+        })
         .map(|p| {
             let [a, b] = &p.states;
             let mut splits: Vec<usize> = (0..roles.splits.len())

@@ -9,6 +9,14 @@
 //! both as the lowering makes them; where it is also used algebraically it
 //! cannot be an output, and the lowering's `unsupported-expression` skips
 //! that split with its message.
+//!
+//! The splits share the cache, but within one roles study it cannot hit:
+//! a sensor a state does not use must be an input in every admissible
+//! split (as an output that state would not determine it), so two
+//! admissible splits differ in the role of a sensor each state uses, and
+//! every state's lowered system differs between them. The cache answers
+//! where a lowered state recurs: the excitation study's states untouched
+//! by a held input, a runner used for several studies.
 
 use super::result::{Outcome, RolesStudy, Split};
 use super::rewrite;
