@@ -6,7 +6,7 @@
 //! `syntax` (text -> tree) and `algebra` (exact polynomials, Gröbner bases;
 //! depends on nothing) -> `model` (names, checks, lowering to polynomials)
 //! -> `analysis` (verdicts) -> `diagnostics` (one Diagnostic type and its
-//! renderers) -> `cli` and `lsp`.
+//! renderers) -> `report` (the contact-network report) -> `lsp` -> `cli`.
 
 pub mod algebra;
 pub mod analysis;
@@ -14,4 +14,5 @@ pub mod cli;
 pub mod diagnostics;
 pub mod lsp;
 pub mod model;
+pub mod report;
 pub mod syntax;

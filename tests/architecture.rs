@@ -382,16 +382,18 @@ fn the_checker_finds_a_cycle_through_a_reexport() {
 /// outside both orders (the crate root).
 fn rank(module: &ModPath) -> Option<(usize, usize)> {
     // algebra and syntax know nothing of each other; the model lowers the
-    // syntax tree into polynomials; lsp and cli are the edges (the command
-    // line starts the server).
-    const LAYERS: [(&str, usize); 7] = [
+    // syntax tree into polynomials; the report renders the analysis for
+    // both edges; lsp and cli are the edges (the command line starts the
+    // server).
+    const LAYERS: [(&str, usize); 8] = [
         ("algebra", 0),
         ("syntax", 0),
         ("model", 1),
         ("analysis", 2),
         ("diagnostics", 3),
-        ("lsp", 4),
-        ("cli", 5),
+        ("report", 4),
+        ("lsp", 5),
+        ("cli", 6),
     ];
     // Inside analysis: the leaves every stage may use, the stages in order,
     // then what runs them (per state and pair, per file, the cache).

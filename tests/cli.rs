@@ -1270,7 +1270,9 @@ fn help_states_defaults_and_the_readme_names_every_option() {
     }
     let analyze = help("analyze");
     assert!(analyze.contains("[default: text]") && analyze.contains("[default: auto]"));
-    for command in ["check", "analyze", "format", "export"] {
+    let report = help("report");
+    assert!(report.contains("[default: html]"), "{report}");
+    for command in ["check", "analyze", "report", "format", "export"] {
         let text = help(command);
         let options = text
             .split(|c: char| c.is_whitespace() || c == ',')

@@ -23,6 +23,11 @@ pub enum Command {
     Check(CheckArgs),
     /// The full analysis report of each file.
     Analyze(AnalyzeArgs),
+    /// The contact-network report: the distinguishability matrix, the
+    /// groups of indistinguishable states and a card per state, as one
+    /// self-contained HTML page (or the matrix as SVG, a Graphviz graph,
+    /// Markdown).
+    Report(ReportArgs),
     /// Format files in place, or check that they are formatted.
     ///
     /// The language server's formatter; a file is written only when it
@@ -148,6 +153,39 @@ pub struct AnalyzeArgs {
 }
 
 #[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Files or directories; `-` for stdin.
+    #[arg(required = true, value_name = "PATH")]
+    pub paths: Vec<PathBuf>,
+    /// Write the report to FILE instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// `html`: one self-contained page; `svg`: the matrix alone; `dot`:
+    /// the states and the pairs they cannot be told apart by, for
+    /// Graphviz; `md`: Markdown for a pull-request comment.
+    #[arg(long, value_enum, default_value_t = ReportFormat::Html)]
+    pub format: ReportFormat,
+    /// The name of the file read from `-`: shown in the report, and where
+    /// the search for `contact-lint.toml` starts.
+    #[arg(long, value_name = "PATH")]
+    pub stdin_filename: Option<PathBuf>,
+    /// A configuration file for every input, instead of the nearest
+    /// `contact-lint.toml` above each.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    #[command(flatten)]
+    pub analysis: AnalysisArgs,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ReportFormat {
+    Html,
+    Svg,
+    Dot,
+    Md,
+}
+
+#[derive(Debug, Args)]
 pub struct FormatArgs {
     /// Files or directories (every `*.contact` below); `-` for stdin.
     #[arg(required = true, value_name = "PATH")]
@@ -248,6 +286,7 @@ fn parse_bytes(text: &str) -> Result<u64, String> {
 pub const SUBCOMMANDS: &[&str] = &[
     "check",
     "analyze",
+    "report",
     "format",
     "explain",
     "export",

@@ -12,6 +12,8 @@ pub struct Linted {
     pub input: Input,
     pub name: String,
     pub collected: Collected,
+    /// Wall-clock time of the file's pipeline (shown by `report`).
+    pub elapsed: std::time::Duration,
 }
 
 /// The result of linting every input.
@@ -112,11 +114,13 @@ pub fn lint(paths: &[PathBuf], sources: Sources<'_>, options: &Options) -> Sessi
                 Config::default()
             }
         };
+        let started = std::time::Instant::now();
         let collected = collect_bytes(&bytes, &config, options);
         files.push(Linted {
             name: named.map_or_else(|| input.display(), |p| p.display().to_string()),
             input,
             collected,
+            elapsed: started.elapsed(),
         });
     }
     Session {

@@ -1,4 +1,4 @@
-//! The command line: check, analyze, format, explain, export, lsp,
+//! The command line: check, analyze, report, format, explain, export, lsp,
 //! completions.
 //!
 //! Exit codes: 0 nothing at error severity, 1 error diagnostics, 2 usage,
@@ -12,6 +12,7 @@ pub mod format;
 pub mod inputs;
 pub mod lint;
 pub mod output;
+pub mod report;
 
 use crate::diagnostics::rules;
 use args::{Cli, Command};
@@ -41,6 +42,7 @@ pub fn run(args: Vec<std::ffi::OsString>) -> i32 {
     match cli.command {
         Command::Check(a) => check::run(&a),
         Command::Analyze(a) => analyze::run(&a),
+        Command::Report(a) => report::run(&a),
         Command::Format(a) => format::run(&a),
         Command::Explain { rule } => explain(&rule),
         Command::Export(a) => export(&a),

@@ -30,7 +30,9 @@ pub fn from_report(
         };
         state_diagnostics(sr, sm, file, text, &mut out);
     }
-    let classes = indistinguishable_classes(report);
+    // A pair is reported as a pair; a class of three or more once per member.
+    let mut classes = indistinguishable_classes(report);
+    classes.retain(|c| c.len() > 2);
     for class in &classes {
         class_diagnostics(class, report, model, &mut out);
     }
@@ -118,13 +120,13 @@ pub fn from_report(
 }
 
 /// Classes of states proven pairwise indistinguishable, each in the
-/// report's state order, of three or more: built greedily in that order,
+/// report's state order, of two or more: built greedily in that order,
 /// a state joining the first class all of whose members it was proven
 /// indistinguishable from. Every pair inside a class is proven; a
 /// connected chain is not enough, since "reproduces" need not be
 /// transitive at the boundary of a region (`assume k != 0` against a
 /// state with k = 0).
-fn indistinguishable_classes(report: &FileReport) -> Vec<Vec<String>> {
+pub fn indistinguishable_classes(report: &FileReport) -> Vec<Vec<String>> {
     let proven = |a: &String, b: &String| {
         report.pairs.iter().any(|p| {
             p.verdict == PairVerdict::Indistinguishable
@@ -142,7 +144,7 @@ fn indistinguishable_classes(report: &FileReport) -> Vec<Vec<String>> {
             None => classes.push(vec![s.name.clone()]),
         }
     }
-    classes.retain(|c| c.len() > 2);
+    classes.retain(|c| c.len() > 1);
     classes
 }
 

@@ -1,0 +1,44 @@
+//! `contact-lint report`: the contact-network report (issue 19) of each
+//! input, from the same analysis as `analyze --format json`.
+
+use super::args::{ReportArgs, ReportFormat};
+use super::lint::{lint, Sources};
+use crate::report::{self, Format};
+
+pub fn run(a: &ReportArgs) -> i32 {
+    let options = a.analysis.options();
+    let session = lint(
+        &a.paths,
+        Sources {
+            stdin_name: a.stdin_filename.as_deref(),
+            config: a.config.as_deref(),
+        },
+        &options,
+    );
+    for f in &session.failures {
+        eprintln!("contact-lint: {f}");
+    }
+    let files: Vec<_> = session
+        .files
+        .iter()
+        .map(|f| (f.name.as_str(), &f.collected, Some(f.elapsed)))
+        .collect();
+    let data = report::build(&files, options.seed);
+    let format = match a.format {
+        ReportFormat::Html => Format::Html,
+        ReportFormat::Svg => Format::Svg,
+        ReportFormat::Dot => Format::Dot,
+        ReportFormat::Md => Format::Markdown,
+    };
+    let text = report::render(&data, format);
+    match &a.output {
+        Some(path) => {
+            if let Err(e) = std::fs::write(path, &text) {
+                eprintln!("contact-lint: cannot write {}: {e}", path.display());
+                return 2;
+            }
+        }
+        None => super::output::print(&text),
+    }
+    session.exit_code()
+}
