@@ -111,6 +111,29 @@ fn file_md(file: &FileData, out: &mut String) {
         }
         out.push('\n');
     }
+    let separated: Vec<_> = file
+        .cells
+        .iter()
+        .filter(|c| c.row < c.col && c.verdict == CellVerdict::Distinguishable)
+        .collect();
+    if !separated.is_empty() {
+        let _ = writeln!(
+            out,
+            "<details><summary>{} distinguishable pairs and their witnesses</summary>\n",
+            separated.len()
+        );
+        for c in separated {
+            let witness = c.witness.as_deref().unwrap_or("(none given)");
+            let _ = writeln!(
+                out,
+                "- {} / {}: {}",
+                md(&file.states[c.row].name),
+                md(&file.states[c.col].name),
+                md(witness)
+            );
+        }
+        out.push_str("\n</details>\n\n");
+    }
     if !file.diagnostics.is_empty() {
         let _ = writeln!(
             out,

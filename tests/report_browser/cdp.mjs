@@ -25,7 +25,10 @@ const browser = spawn(chromium, [
 const fail = (message) => {
   console.error(message);
   browser.kill();
-  rmSync(profile, { recursive: true, force: true });
+  // Chromium may still be writing: a leftover profile in /tmp is no failure.
+  try {
+    rmSync(profile, { recursive: true, force: true, maxRetries: 5, retryDelay: 100 });
+  } catch {}
   process.exit(1);
 };
 const timer = setTimeout(() => fail("timed out"), 120_000);
@@ -119,5 +122,8 @@ clearTimeout(timer);
 // A file, not stdout: a pipe may be cut when the process ends.
 writeFileSync(join(outDir, "results.json"), JSON.stringify(results));
 ws.close();
+// The profile can be removed once Chromium has stopped writing to it.
+const exited = new Promise((ok) => (browser.exitCode !== null ? ok() : browser.once("exit", ok)));
 browser.kill();
-rmSync(profile, { recursive: true, force: true });
+await exited;
+rmSync(profile, { recursive: true, force: true, maxRetries: 5, retryDelay: 100 });
