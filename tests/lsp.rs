@@ -873,3 +873,64 @@ async fn the_hover_of_an_angle_output_shows_the_angles_coefficients() {
         "{value}"
     );
 }
+
+#[tokio::test]
+async fn show_report_writes_the_page_of_the_open_document() {
+    let mut c = Client::new();
+    let result = c.initialize(json!({})).await;
+    assert_eq!(
+        result["capabilities"]["executeCommandProvider"]["commands"],
+        json!(["contact-lint.showReport"])
+    );
+    let text = paper();
+    c.open(PAPER_URI, 1, &text).await;
+    let path = c
+        .request(
+            "workspace/executeCommand",
+            json!({"command": "contact-lint.showReport", "arguments": [PAPER_URI]}),
+        )
+        .await
+        .expect("the command succeeds");
+    let path = path.as_str().expect("a path");
+    assert!(path.ends_with(".html"), "{path}");
+    let page = std::fs::read_to_string(path).unwrap();
+    // The paper's pair, both ways, distinguishable; a card per state.
+    assert_eq!(
+        page.matches("data-verdict=\"distinguishable\" data-row=")
+            .count(),
+        2
+    );
+    assert!(page.contains("data-state=\"vertex_on_edge\" data-class=\"local\""));
+    assert!(page.contains("data-state=\"edge_on_vertex\" data-class=\"local\""));
+    assert!(page.contains("/tmp/paper/peg_in_hole.contact"));
+    // An edit shows in the next report: the second state gone.
+    let (line, _) = find(&text, "state edge_on_vertex", 0);
+    let end = text.lines().count() as u32;
+    c.edit(PAPER_URI, 2, [line, 0, end, 0], "").await;
+    let again = c
+        .request(
+            "workspace/executeCommand",
+            json!({"command": "contact-lint.showReport", "arguments": [PAPER_URI]}),
+        )
+        .await
+        .unwrap();
+    assert_eq!(again, json!(path), "one file per document");
+    let page = std::fs::read_to_string(path).unwrap();
+    assert!(!page.contains("edge_on_vertex"));
+    assert!(page.contains("data-state=\"vertex_on_edge\""));
+    // Unknown commands and documents are errors, not panics.
+    let unknown = c
+        .request(
+            "workspace/executeCommand",
+            json!({"command": "nope", "arguments": []}),
+        )
+        .await;
+    assert_eq!(unknown.unwrap_err()["code"], -32602);
+    let closed = c
+        .request(
+            "workspace/executeCommand",
+            json!({"command": "contact-lint.showReport", "arguments": ["file:///tmp/none.contact"]}),
+        )
+        .await;
+    assert_eq!(closed.unwrap_err()["code"], -32602);
+}

@@ -46,6 +46,44 @@ function M.attach(buf)
   return id
 end
 
+-- Opens a report: with `M.open` (a Lua function of the path) if set, else
+-- vim.ui.open (0.10+), else xdg-open.
+local function open_file(path)
+  if type(M.open) == 'function' then
+    return M.open(path)
+  end
+  if vim.ui.open then
+    return vim.ui.open(path)
+  end
+  if vim.fn.executable('xdg-open') == 1 then
+    vim.fn.jobstart({ 'xdg-open', path }, { detach = true })
+  end
+end
+
+-- The server's `contact-lint.showReport` for a buffer: it writes the HTML
+-- report of the buffer's text and returns the file's path, which is then
+-- opened and returned (nil with a message when there is none).
+function M.report(buf)
+  buf = (buf == nil or buf == 0) and vim.api.nvim_get_current_buf() or buf
+  local params = { command = 'contact-lint.showReport', arguments = { vim.uri_from_bufnr(buf) } }
+  local replies, err = vim.lsp.buf_request_sync(buf, 'workspace/executeCommand', params, 120000)
+  for _, r in pairs(replies or {}) do
+    if type(r.result) == 'string' then
+      vim.notify('contact-lint report: ' .. r.result)
+      open_file(r.result)
+      return r.result
+    elseif r.error then
+      err = r.error.message
+    end
+  end
+  vim.notify('contact-lint report: ' .. tostring(err or 'no contact-lint server attached'), vim.log.levels.ERROR)
+  return nil
+end
+
+vim.api.nvim_create_user_command('ContactLintReport', function()
+  M.report(0)
+end, { desc = 'Write and open the contact-network report of this buffer' })
+
 local group = vim.api.nvim_create_augroup('contact-lint', { clear = true })
 -- The current API (0.11+): Neovim finds the root and attaches by itself.
 local modern = vim.lsp.config ~= nil and vim.lsp.enable ~= nil

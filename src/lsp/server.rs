@@ -338,6 +338,14 @@ impl Backend {
     }
 }
 
+/// An internal error (`-32603`) with this message.
+fn internal(message: String) -> tower_lsp_server::jsonrpc::Error {
+    tower_lsp_server::jsonrpc::Error {
+        message: message.into(),
+        ..tower_lsp_server::jsonrpc::Error::internal_error()
+    }
+}
+
 fn position_params(p: &TextDocumentPositionParams) -> (&Uri, Position) {
     (&p.text_document.uri, p.position)
 }
@@ -397,6 +405,10 @@ impl LanguageServer for Backend {
                 document_symbol_provider: Some(OneOf::Left(true)),
                 document_formatting_provider: Some(OneOf::Left(true)),
                 completion_provider: Some(CompletionOptions::default()),
+                execute_command_provider: Some(ExecuteCommandOptions {
+                    commands: vec![requests::show_report::COMMAND.into()],
+                    work_done_progress_options: Default::default(),
+                }),
                 semantic_tokens_provider: Some(
                     SemanticTokensServerCapabilities::SemanticTokensOptions(
                         SemanticTokensOptions {
@@ -577,6 +589,43 @@ impl LanguageServer for Backend {
     ) -> Result<Option<SemanticTokensResult>> {
         let view = self.inner.view(&params.text_document.uri);
         Ok(view.map(|v| requests::semantic_tokens::handle(&v)))
+    }
+
+    /// `contact-lint.showReport [uri]`: the path of the document's report.
+    async fn execute_command(&self, params: ExecuteCommandParams) -> Result<Option<Value>> {
+        use tower_lsp_server::jsonrpc::Error;
+        if params.command != requests::show_report::COMMAND {
+            return Err(Error::invalid_params(format!(
+                "unknown command `{}`",
+                params.command
+            )));
+        }
+        let uri = params
+            .arguments
+            .first()
+            .and_then(Value::as_str)
+            .and_then(|s| s.parse::<Uri>().ok())
+            .ok_or_else(|| Error::invalid_params("expected the document's URI as the argument"))?;
+        let Some(view) = self.inner.view(&uri) else {
+            return Err(Error::invalid_params(format!(
+                "{} is not open",
+                uri.as_str()
+            )));
+        };
+        let name = uri
+            .to_file_path()
+            .map_or_else(|| uri.as_str().to_string(), |p| p.display().to_string());
+        let config = self.inner.config_for(&uri);
+        let (text, seed) = (view.snap.text.clone(), self.inner.seed);
+        let written = tokio::task::spawn_blocking(move || {
+            requests::show_report::write(&name, &text, &config, seed)
+        })
+        .await
+        .map_err(|e| internal(e.to_string()))?;
+        match written {
+            Ok(path) => Ok(Some(Value::String(path.display().to_string()))),
+            Err(message) => Err(internal(message)),
+        }
     }
 
     async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {

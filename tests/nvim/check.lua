@@ -57,7 +57,7 @@ end
 
 local ok, err = pcall(function()
   vim.g.contact_lint_cmd = { os.getenv('CONTACT_LINT_BIN'), 'lsp' }
-  dofile(root .. '/editors/neovim/contact-lint.lua')
+  local plugin = dofile(root .. '/editors/neovim/contact-lint.lua')
   vim.cmd('edit ' .. root .. '/examples/peg_in_hole.contact')
   local buf = vim.api.nvim_get_current_buf()
   if vim.bo[buf].filetype ~= 'contact' then
@@ -100,7 +100,22 @@ local ok, err = pcall(function()
   end
   say('hover:', (text:gsub('\n', ' ')))
 
-  -- 3. The sign of the normal made known: the first state becomes global,
+  -- 3. :ContactLintReport writes the report and opens it (here: records it).
+  local opened
+  plugin.open = function(path)
+    opened = path
+  end
+  vim.cmd('ContactLintReport')
+  if not opened then
+    fail(':ContactLintReport opened nothing')
+  end
+  local page = io.open(opened):read('*a')
+  if not page:find('data-state="vertex_on_edge"', 1, true) or not page:find('data-verdict="distinguishable"', 1, true) then
+    fail('the report at ' .. opened .. ' lacks the paper\'s states')
+  end
+  say('report:', opened)
+
+  -- 4. The sign of the normal made known: the first state becomes global,
   -- its warnings go, the second state's stay.
   local aline = line_of(buf, 'assume p2 != 0')
   vim.api.nvim_buf_set_lines(buf, aline + 1, aline + 1, false, { '    assume p1 > 0' })

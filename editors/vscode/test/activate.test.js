@@ -83,6 +83,17 @@ test('activate() starts the real server and shows its diagnostics', { timeout: 1
     assert.ok(diags.every((d) => d.source === 'contact-lint'));
     assert.ok(diags.every((d) => d.range && d.range.start.line >= 0));
 
+    // The report command, from the palette: the server writes the page of
+    // the active document, the extension shows it in a webview.
+    vscode.module.window.activeTextEditor = { document: state.documents[0] };
+    const file = await vscode.commands.get('contact-lint.showReport')();
+    assert.ok(typeof file === 'string' && fs.existsSync(file), `report path ${file}`);
+    assert.strictEqual(state.webviews.length, 1);
+    const html = state.webviews[0].webview.html;
+    assert.ok(html.startsWith('<!DOCTYPE html>'), html.slice(0, 80));
+    assert.strictEqual((html.match(/<g class="cell /g) || []).length, 2, 'two cells for the paper\'s pair');
+    assert.ok(html.includes('data-state="vertex_on_edge"') && html.includes('data-state="edge_on_vertex"'));
+
     // The restart command replaces the client with a running one.
     published.clear();
     await vscode.commands.get('contact-lint.restartServer')();
@@ -112,6 +123,7 @@ test('the manifest contributes the grammar and matches the client library', () =
   const settings = manifest.contributes.configuration.properties;
   assert.deepStrictEqual(settings['contact-lint.trace.server'].enum, ['off', 'messages', 'verbose']);
   assert.ok(manifest.contributes.commands.some((c) => c.command === 'contact-lint.restartServer'));
+  assert.ok(manifest.contributes.commands.some((c) => c.command === 'contact-lint.showReport'));
 });
 
 // `.ci/run` packages the extension before the tests: the .vsix holds the

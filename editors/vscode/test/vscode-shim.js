@@ -228,6 +228,12 @@ function create(state) {
       return undefined;
     },
     showInformationMessage: async () => undefined,
+    // A webview records the page it is given in `state.webviews`.
+    createWebviewPanel: (viewType, title) => {
+      const panel = { viewType, title, webview: { html: '' }, dispose() {} };
+      (state.webviews = state.webviews || []).push(panel);
+      return panel;
+    },
     withProgress: async (_o, task) => task({ report() {} }, new CancellationTokenSource().token),
   });
 
@@ -243,6 +249,7 @@ function create(state) {
     CancellationTokenSource,
     CancellationError: class CancellationError extends Error {},
     DiagnosticSeverity: { Error: 0, Warning: 1, Information: 2, Hint: 3 },
+    ViewColumn: { Active: -1, Beside: -2, One: 1, Two: 2 },
     ProgressLocation: { SourceControl: 1, Window: 10, Notification: 15 },
     workspace,
     languages,

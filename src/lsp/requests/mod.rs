@@ -12,3 +12,4 @@ pub mod prepare_rename;
 pub mod references;
 pub mod rename;
 pub mod semantic_tokens;
+pub mod show_report;
