@@ -57,11 +57,12 @@ impl Layout {
     fn of(file: &FileData) -> Layout {
         let n = file.states.len();
         let cell: f64 = match n {
-            0..=8 => 36.0,
+            0..=4 => 44.0,
+            5..=8 => 36.0,
             9..=16 => 26.0,
             _ => (640.0 / n as f64).clamp(15.0, 26.0),
         };
-        let font = (cell * 0.5).clamp(9.0, 13.0);
+        let font = (cell * 0.5).clamp(9.0, 14.0);
         let longest = file
             .states
             .iter()
