@@ -99,6 +99,31 @@ fn every_cell_of_the_matrix_is_the_analysis_verdict() {
 }
 
 #[test]
+fn the_papers_witness_is_written_out_as_its_eq_21() {
+    // a21 = b21: vertex_on_edge's coefficient is 0, edge_on_vertex's
+    // (q1^2 + q2^2)/(...)^2, which with q1^2 + q2^2 = 1 cannot vanish.
+    let c = collected(&example("peg_in_hole.contact"));
+    let data = report::build(&[("peg_in_hole.contact", &c, None)], 1);
+    let file = &data.files[0];
+    let cell = file.cell(0, 1).unwrap();
+    assert_eq!(cell.witness.as_deref(), Some("a21 = b21"));
+    let eq = cell.witness_equation.as_ref().expect("the equation");
+    assert_eq!((eq.fixed, eq.unknown), (0, 1));
+    assert_eq!(eq.lhs, "0");
+    assert!(eq.rhs.starts_with("(q1^2 + q2^2)/"), "{}", eq.rhs);
+    assert_eq!(file.states[1].param_constraints, ["q1^2 + q2^2 = 1"]);
+    let html = report::render(&data, Format::Html);
+    assert!(html.contains("no real parameters of <code>edge_on_vertex</code> satisfy it"));
+    // A sentence is no coefficient equation.
+    let c = collected(&example("compliant_wrist.contact"));
+    let data = report::build(&[("w", &c, None)], 1);
+    assert!(data.files[0]
+        .cells
+        .iter()
+        .all(|c| c.witness_equation.is_none()));
+}
+
+#[test]
 fn the_svg_is_well_formed_xml_with_one_cell_per_ordered_pair() {
     for name in [
         "compliant_wrist.contact",

@@ -5,7 +5,7 @@
 use crate::analysis::{Identifiability, PairReport, PairVerdict, StateReport, TaylorTable};
 use crate::diagnostics::convert::indistinguishable_classes;
 use crate::diagnostics::{Collected, Located, Severity};
-use crate::model::StateModel;
+use crate::model::{EquationKind, StateModel};
 use std::time::Duration;
 
 /// Every file of one report.
@@ -68,6 +68,8 @@ pub struct StateCard {
     /// A verified fix: the lines to add and the parameters they make global.
     pub suggestion: Option<(Vec<String>, Vec<String>)>,
     pub taylor: TaylorTable,
+    /// The parameter-only constraints (H), as written in the file.
+    pub param_constraints: Vec<String>,
     pub notes: Vec<NoteLine>,
     pub internal_error: Option<String>,
 }
@@ -132,6 +134,8 @@ pub struct Cell {
     pub verdict: CellVerdict,
     /// The witness coefficient or the parameter map.
     pub witness: Option<String>,
+    /// A coefficient witness written out from the Taylor tables.
+    pub witness_equation: Option<super::witness::WitnessEquation>,
     pub exact: bool,
     pub generic_point_verified: Option<bool>,
     pub notes: Vec<NoteLine>,
@@ -265,9 +269,29 @@ fn card(s: &StateReport, m: Option<&StateModel>, at: &Located<'_>) -> StateCard 
             .as_ref()
             .map(|g| (g.assumptions.clone(), g.fixes.clone())),
         taylor: s.taylor.clone(),
+        param_constraints: m.map(|m| param_constraints(m, at.text)).unwrap_or_default(),
         notes: notes(&s.notes),
         internal_error: s.internal_error.clone(),
     }
+}
+
+/// The text of each `constraint` statement that gave an equation of H.
+fn param_constraints(m: &StateModel, text: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for e in m.equations.iter().filter(|e| e.kind == EquationKind::Param) {
+        let Some(t) = text.get(e.span.range()) else {
+            continue;
+        };
+        let t = t
+            .trim_start_matches("constraint")
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ");
+        if !out.contains(&t) {
+            out.push(t);
+        }
+    }
+    out
 }
 
 fn cell(row: usize, col: usize, states: &[StateCard], pairs: &[PairReport]) -> Cell {
@@ -281,6 +305,7 @@ fn cell(row: usize, col: usize, states: &[StateCard], pairs: &[PairReport]) -> C
             col,
             verdict: CellVerdict::Missing,
             witness: None,
+            witness_equation: None,
             exact: false,
             generic_point_verified: None,
             notes: Vec::new(),
@@ -298,6 +323,11 @@ fn cell(row: usize, col: usize, states: &[StateCard], pairs: &[PairReport]) -> C
         col,
         verdict,
         witness: p.witness.clone(),
+        witness_equation: p.witness.as_deref().and_then(|w| {
+            let first = states.iter().position(|s| s.name == p.states[0])?;
+            let second = states.iter().position(|s| s.name == p.states[1])?;
+            super::witness::equation(w, first, second, states)
+        }),
         exact: p.exact,
         generic_point_verified: p.generic_point_verified,
         notes: notes(&p.notes),

@@ -224,6 +224,9 @@ fn pair_item(file: &FileData, c: &Cell, prefix: &str, out: &mut String) {
         if c.exact { "exact" } else { "order-limited" },
         verified(c.generic_point_verified)
     );
+    if let Some(eq) = &c.witness_equation {
+        witness_equation(file, eq, out);
+    }
     // One closed box per pair: a file of 40 states has 780 of them.
     if !c.notes.is_empty() {
         out.push_str("<details><summary>how it was decided</summary>");
@@ -231,6 +234,29 @@ fn pair_item(file: &FileData, c: &Cell, prefix: &str, out: &mut String) {
         out.push_str("</details>");
     }
     out.push_str("</li>\n");
+}
+
+/// The witness written out, as the paper's eq. (21) argues: the
+/// coefficient of one state at its generic point against the other's, with
+/// the constraints the other's parameters must satisfy too.
+fn witness_equation(file: &FileData, eq: &super::witness::WitnessEquation, out: &mut String) {
+    let (fixed, unknown) = (&file.states[eq.fixed], &file.states[eq.unknown]);
+    let _ = write!(
+        out,
+        "<div class=\"witness-equation\">that is {}: no real parameters of <code>{}</code> satisfy it at a generic point of <code>{}</code>",
+        formula_or_code(&format!("{} = {}", eq.lhs, eq.rhs)),
+        xml(&unknown.name),
+        xml(&fixed.name)
+    );
+    if !unknown.param_constraints.is_empty() {
+        let h: Vec<String> = unknown
+            .param_constraints
+            .iter()
+            .map(|t| formula_or_code(t))
+            .collect();
+        let _ = write!(out, " together with its constraints {}", h.join(", "));
+    }
+    out.push_str(" (the witness search solved this equation and found no real solution).</div>");
 }
 
 fn notes_list(notes: &[super::data::NoteLine], out: &mut String) {
@@ -299,6 +325,13 @@ fn card(file: &FileData, i: usize, s: &StateCard, prefix: &str, out: &mut String
         let _ = writeln!(out, "<p><strong>internal error:</strong> {}</p>", xml(e));
     }
     params_table(file, s, out);
+    if !s.param_constraints.is_empty() {
+        out.push_str("<h4>Constraints on the parameters (H)</h4><ul>");
+        for t in &s.param_constraints {
+            let _ = write!(out, "<li>{}</li>", formula_or_code(t));
+        }
+        out.push_str("</ul>\n");
+    }
     list("Outputs unchanged along", &s.symmetries, out);
     list("Identifiable combinations", &s.combinations, out);
     list("Other solutions", &s.solution_maps, out);

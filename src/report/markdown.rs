@@ -124,9 +124,20 @@ fn file_md(file: &FileData, out: &mut String) {
         );
         for c in separated {
             let witness = c.witness.as_deref().unwrap_or("(none given)");
+            let equation = c
+                .witness_equation
+                .as_ref()
+                .map(|e| {
+                    format!(
+                        ", that is `{} = {}`",
+                        e.lhs.replace('`', "'"),
+                        e.rhs.replace('`', "'")
+                    )
+                })
+                .unwrap_or_default();
             let _ = writeln!(
                 out,
-                "- {} / {}: {}",
+                "- {} / {}: {}{equation}",
                 md(&file.states[c.row].name),
                 md(&file.states[c.col].name),
                 md(witness)

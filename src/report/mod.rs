@@ -10,6 +10,7 @@ pub mod html;
 pub mod markdown;
 pub mod mathml;
 pub mod svg;
+pub mod witness;
 
 pub use data::{build, Report};
 
