@@ -230,7 +230,7 @@ fn pair_item(file: &FileData, c: &Cell, prefix: &str, out: &mut String) {
     // One closed box per pair: a file of 40 states has 780 of them.
     if !c.notes.is_empty() {
         out.push_str("<details><summary>how it was decided</summary>");
-        notes_list(&c.notes, out);
+        notes_list(&c.notes, false, out);
         out.push_str("</details>");
     }
     out.push_str("</li>\n");
@@ -259,20 +259,26 @@ fn witness_equation(file: &FileData, eq: &super::witness::WitnessEquation, out: 
     out.push_str(" (the witness search solved this equation and found no real solution).</div>");
 }
 
-fn notes_list(notes: &[super::data::NoteLine], out: &mut String) {
+/// Notes, each in its one-line form where it has one: `expand` puts the
+/// whole argument in a closed box under it (the cards), else in the line's
+/// tooltip (the pairs: a box per note of 780 pairs doubles the page's load).
+fn notes_list(notes: &[super::data::NoteLine], expand: bool, out: &mut String) {
     if notes.is_empty() {
         return;
     }
     out.push_str("<ul class=\"notes\">");
     for n in notes {
         match &n.brief {
-            Some(b) => {
+            Some(b) if expand => {
                 let _ = write!(
                     out,
                     "<li><details><summary>{}</summary>{}</details></li>",
                     xml(b),
                     xml(&n.text)
                 );
+            }
+            Some(b) => {
+                let _ = write!(out, "<li title=\"{}\">{}</li>", xml(&n.text), xml(b));
             }
             None => {
                 let _ = write!(out, "<li>{}</li>", xml(&n.text));
@@ -358,7 +364,7 @@ fn card(file: &FileData, i: usize, s: &StateCard, prefix: &str, out: &mut String
     taylor(s, out);
     if !s.notes.is_empty() {
         out.push_str("<h4>Generic points and verification</h4>");
-        notes_list(&s.notes, out);
+        notes_list(&s.notes, true, out);
     }
     out.push_str("</article>\n");
 }
