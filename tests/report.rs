@@ -237,3 +237,35 @@ fn graphviz_reads_the_dot_of_every_example() {
     let nodes = svg.matches("class=\"node\"").count();
     assert_eq!(nodes, states);
 }
+
+#[test]
+fn the_report_command_writes_each_format_and_fails_on_a_missing_file() {
+    let bin = env!("CARGO_BIN_EXE_contact-lint");
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/peg_in_hole.contact");
+    let run = |args: &[&str]| Command::new(bin).args(args).output().unwrap();
+    let e = example.to_str().unwrap();
+    // Warnings only: exit 0, as `analyze` gives.
+    let o = run(&["report", e, "--format", "dot"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("digraph contact_states {"));
+    let o = run(&["report", e, "--format", "md"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("a21 = b21"));
+    let dir = std::env::temp_dir().join(format!("contact-lint-report-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let page = dir.join("peg.html");
+    let o = run(&["report", e, "-o", page.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(o.stdout.is_empty(), "-o writes nothing to stdout");
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    // Nothing to fetch: no `src`, no link out (the SVG's xmlns is a name).
+    assert!(
+        !html.contains(" src=") && !html.contains("href=\"http"),
+        "a URL to fetch"
+    );
+    let o = run(&["report", "/nonexistent/x.contact"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = run(&["report", e, "--format", "pdf"]);
+    assert_eq!(o.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -326,7 +326,11 @@ fn cell(row: usize, col: usize, states: &[StateCard], pairs: &[PairReport]) -> C
         witness_equation: p.witness.as_deref().and_then(|w| {
             let first = states.iter().position(|s| s.name == p.states[0])?;
             let second = states.iter().position(|s| s.name == p.states[1])?;
-            super::witness::equation(w, first, second, states)
+            super::witness::equation(
+                w,
+                (first, &states[first].taylor),
+                (second, &states[second].taylor),
+            )
         }),
         exact: p.exact,
         generic_point_verified: p.generic_point_verified,

@@ -5,7 +5,7 @@
 //! equation itself (`0 = (q1^2 + q2^2)/(...)^2`) beside the constraints it
 //! must hold with. Only shown where both coefficients are found.
 
-use super::data::StateCard;
+use crate::analysis::TaylorTable;
 
 /// The witness equation of a pair, written out.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,17 +19,17 @@ pub struct WitnessEquation {
     pub rhs: String,
 }
 
-/// `witness` of the pair `(first, second)` (indices into `states`) as an
-/// equation of coefficients, when it names two coefficients of the tables.
+/// `witness` of the pair `(first, second)` (each a state's index and its
+/// Taylor table) as an equation of coefficients, when it names two
+/// coefficients of the tables.
 pub fn equation(
     witness: &str,
-    first: usize,
-    second: usize,
-    states: &[StateCard],
+    first: (usize, &TaylorTable),
+    second: (usize, &TaylorTable),
 ) -> Option<WitnessEquation> {
     let (left, right) = witness.split_once(" = ")?;
-    let (fixed, lhs) = lookup(left, first, second, states)?;
-    let (unknown, rhs) = lookup(right, first, second, states)?;
+    let (fixed, lhs) = lookup(left, first, second)?;
+    let (unknown, rhs) = lookup(right, first, second)?;
     (fixed != unknown).then_some(WitnessEquation {
         fixed,
         unknown,
@@ -41,18 +41,16 @@ pub fn equation(
 /// The state and value of the coefficient called `name`.
 fn lookup(
     name: &str,
-    first: usize,
-    second: usize,
-    states: &[StateCard],
+    first: (usize, &TaylorTable),
+    second: (usize, &TaylorTable),
 ) -> Option<(usize, String)> {
     let mut chars = name.chars();
-    let state = match chars.next()? {
+    let (state, table) = match chars.next()? {
         'a' => first,
         'b' => second,
         _ => return None,
     };
     let rest = chars.as_str();
-    let table = &states.get(state)?.taylor;
     // `a21(y)` names the output when there are several.
     let (rest, output) = match rest.strip_suffix(')').and_then(|r| r.split_once('(')) {
         Some((r, o)) => (r, o.to_string()),
