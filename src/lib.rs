@@ -6,8 +6,8 @@
 //! `syntax` (text -> tree) and `algebra` (exact polynomials, Gröbner bases;
 //! depends on nothing) -> `model` (names, checks, lowering to polynomials)
 //! -> `analysis` (verdicts) -> `study` (verdicts of changed models)
-//! -> `diagnostics` (one Diagnostic type and its
-//! renderers) -> `cli` and `lsp`.
+//! -> `diagnostics` (one Diagnostic type and its renderers) -> `report`
+//! (the contact-network report) -> `lsp` -> `cli`.
 
 pub mod algebra;
 pub mod analysis;
@@ -15,5 +15,6 @@ pub mod cli;
 pub mod diagnostics;
 pub mod lsp;
 pub mod model;
+pub mod report;
 pub mod study;
 pub mod syntax;

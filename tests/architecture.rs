@@ -382,19 +382,20 @@ fn the_checker_finds_a_cycle_through_a_reexport() {
 /// outside both orders (the crate root).
 fn rank(module: &ModPath) -> Option<(usize, usize)> {
     // algebra and syntax know nothing of each other; the model lowers the
-    // syntax tree into polynomials; lsp and cli are the edges (the command
-    // line starts the server).
-    // A study drives many analyses over changed models: above the
-    // analysis, below what renders findings.
-    const LAYERS: [(&str, usize); 8] = [
+    // syntax tree into polynomials; a study drives many analyses over
+    // changed models, above the analysis and below what renders findings;
+    // the report renders the analysis for both edges; lsp and cli are the
+    // edges (the command line starts the server).
+    const LAYERS: [(&str, usize); 9] = [
         ("algebra", 0),
         ("syntax", 0),
         ("model", 1),
         ("analysis", 2),
         ("study", 3),
         ("diagnostics", 4),
-        ("lsp", 5),
-        ("cli", 6),
+        ("report", 5),
+        ("lsp", 6),
+        ("cli", 7),
     ];
     // Inside analysis: the leaves every stage may use, the stages in order,
     // then what runs them (per state and pair, per file, the cache).

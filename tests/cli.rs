@@ -1271,7 +1271,9 @@ fn help_states_defaults_and_the_readme_names_every_option() {
     }
     let analyze = help("analyze");
     assert!(analyze.contains("[default: text]") && analyze.contains("[default: auto]"));
-    for command in ["check", "analyze", "study", "format", "export"] {
+    let report = help("report");
+    assert!(report.contains("[default: html]"), "{report}");
+    for command in ["check", "analyze", "study", "report", "format", "export"] {
         let text = help(command);
         let options = text
             .split(|c: char| c.is_whitespace() || c == ',')

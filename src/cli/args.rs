@@ -27,6 +27,11 @@ pub enum Command {
     /// with inputs held constant (`excitation`), with parameters calibrated
     /// (`calibration`).
     Study(StudyArgs),
+    /// The contact-network report: the distinguishability matrix, the
+    /// groups of indistinguishable states and a card per state, as one
+    /// self-contained HTML page (or the matrix as SVG, a Graphviz graph,
+    /// Markdown).
+    Report(ReportArgs),
     /// Format files in place, or check that they are formatted.
     ///
     /// The language server's formatter; a file is written only when it
@@ -172,11 +177,44 @@ pub struct StudyArgs {
     pub analysis: AnalysisArgs,
 }
 
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Files or directories; `-` for stdin.
+    #[arg(required = true, value_name = "PATH")]
+    pub paths: Vec<PathBuf>,
+    /// Write the report to FILE instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// `html`: one self-contained page; `svg`: the matrix alone; `dot`:
+    /// the states and the pairs they cannot be told apart by, for
+    /// Graphviz; `md`: Markdown for a pull-request comment.
+    #[arg(long, value_enum, default_value_t = ReportFormat::Html)]
+    pub format: ReportFormat,
+    /// The name of the file read from `-`: shown in the report, and where
+    /// the search for `contact-lint.toml` starts.
+    #[arg(long, value_name = "PATH")]
+    pub stdin_filename: Option<PathBuf>,
+    /// A configuration file for every input, instead of the nearest
+    /// `contact-lint.toml` above each.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    #[command(flatten)]
+    pub analysis: AnalysisArgs,
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum StudyKind {
     Roles,
     Excitation,
     Calibration,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ReportFormat {
+    Html,
+    Svg,
+    Dot,
+    Md,
 }
 
 #[derive(Debug, Args)]
@@ -281,6 +319,7 @@ pub const SUBCOMMANDS: &[&str] = &[
     "check",
     "analyze",
     "study",
+    "report",
     "format",
     "explain",
     "export",
