@@ -12,8 +12,8 @@ pub mod format;
 pub mod inputs;
 pub mod lint;
 pub mod output;
-pub mod study;
 pub mod report;
+pub mod study;
 
 use crate::diagnostics::rules;
 use args::{Cli, Command};
