@@ -939,3 +939,89 @@ fn a_tangent_of_an_angle_output_is_decided_exactly() {
         );
     }
 }
+
+/// Records every progress event, as owned strings.
+#[derive(Default)]
+struct Recorder(std::sync::Mutex<Vec<(bool, String, usize, usize)>>);
+
+impl contact_lint::analysis::progress::Observer for Recorder {
+    fn event(&self, event: contact_lint::analysis::progress::Event<'_>) {
+        use contact_lint::analysis::progress::{Event, Task};
+        let name = |t: Task| match t {
+            Task::State(s) => s.to_string(),
+            Task::Pair(a, b) => format!("{a}/{b}"),
+        };
+        let row = match event {
+            Event::Started { task, done, total } => (false, name(task), done, total),
+            Event::Finished { task, done, total } => (true, name(task), done, total),
+        };
+        self.0.lock().unwrap().push(row);
+    }
+}
+
+/// The tasks a model's analysis must report: each state and each pair.
+fn expected_tasks(m: &contact_lint::model::Model) -> Vec<String> {
+    let names: Vec<&str> = m.states.iter().map(|s| s.name.as_str()).collect();
+    let mut tasks: Vec<String> = names.iter().map(|s| s.to_string()).collect();
+    for (i, a) in names.iter().enumerate() {
+        for b in &names[i + 1..] {
+            tasks.push(format!("{a}/{b}"));
+        }
+    }
+    tasks.sort();
+    tasks
+}
+
+fn check_events(events: &[(bool, String, usize, usize)], expected: &[String]) {
+    let m = expected.len();
+    for finished in [false, true] {
+        let mut tasks: Vec<String> = events
+            .iter()
+            .filter(|e| e.0 == finished)
+            .map(|e| e.1.clone())
+            .collect();
+        tasks.sort();
+        assert_eq!(tasks, expected, "finished: {finished}");
+    }
+    assert!(events.iter().all(|e| e.3 == m), "{events:?}");
+    // Finished counts run 1..=m, each once; a task starts before it ends.
+    let mut done: Vec<usize> = events.iter().filter(|e| e.0).map(|e| e.2).collect();
+    done.sort();
+    assert_eq!(done, (1..=m).collect::<Vec<_>>());
+    for e in events.iter().filter(|e| !e.0) {
+        assert!(e.2 < m, "{e:?}");
+        let start = events.iter().position(|x| x == e).unwrap();
+        let end = events.iter().position(|x| x.0 && x.1 == e.1).unwrap();
+        assert!(start < end, "{e:?}");
+    }
+}
+
+#[test]
+fn progress_reports_every_state_and_pair_once_with_n_of_m() {
+    use contact_lint::analysis::cache::Cache;
+    use contact_lint::analysis::progress::Progress;
+    use std::sync::Arc;
+    for file in ["arc_ellipse_line.contact", "round_hole.contact"] {
+        let m = load(file);
+        let expected = expected_tasks(&m);
+        let recorder = Arc::new(Recorder::default());
+        let observed = Options {
+            progress: Progress::to(recorder.clone()),
+            ..options()
+        };
+        let report = analyze(&m, &observed);
+        assert_eq!(report, analyze(&m, &options()), "{file}");
+        check_events(&recorder.0.lock().unwrap(), &expected);
+        // Through the cache, twice: a cached answer is reported too.
+        let cache = Cache::new();
+        for _ in 0..2 {
+            let recorder = Arc::new(Recorder::default());
+            let observed = Options {
+                progress: Progress::to(recorder.clone()),
+                ..options()
+            };
+            cache.analyze(&m, &observed);
+            check_events(&recorder.0.lock().unwrap(), &expected);
+        }
+    }
+}

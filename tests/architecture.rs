@@ -396,7 +396,7 @@ fn rank(module: &ModPath) -> Option<(usize, usize)> {
     // Inside analysis: the leaves every stage may use, the stages in order,
     // then what runs them (per state and pair, per file, the cache).
     const STAGES: [&[&str]; 7] = [
-        &["report", "note", "options"],
+        &["report", "note", "options", "progress"],
         &["form"],
         &["system"],
         &["verify"],

@@ -1455,3 +1455,95 @@ fn an_explicit_config_replaces_the_search() {
         stderr(&missing)
     );
 }
+
+/// Whether a test may skip for want of `tool`: only outside CI
+/// (`.ci/run` sets `CI_REQUIRE_TOOLS`, so there it fails instead).
+fn may_skip_without(tool: &str) -> bool {
+    let found = Command::new("sh")
+        .args(["-c", &format!("command -v {tool}")])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if found {
+        return false;
+    }
+    assert!(
+        std::env::var_os("CI_REQUIRE_TOOLS").is_none(),
+        "{tool} is required (CI_REQUIRE_TOOLS is set)"
+    );
+    eprintln!("{tool} not found: test skipped");
+    true
+}
+
+/// Long enough a run that a terminal would get the progress bar.
+fn slow_run() -> Vec<String> {
+    let examples = format!("{}/examples", env!("CARGO_MANIFEST_DIR"));
+    vec!["check".into(), examples]
+}
+
+/// The number of example files (`slow_run` checks them all).
+fn example_count() -> usize {
+    std::fs::read_dir(format!("{}/examples", env!("CARGO_MANIFEST_DIR")))
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .is_ok_and(|e| e.path().extension().is_some_and(|x| x == "contact"))
+        })
+        .count()
+}
+
+#[test]
+fn a_piped_check_draws_no_progress() {
+    let dir = scratch("progress-piped");
+    let args = slow_run();
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let start = std::time::Instant::now();
+    let o = run_in(&dir, &args, None);
+    // The bar would have been drawn after half a second.
+    assert!(start.elapsed() > std::time::Duration::from_secs(1));
+    assert_eq!(stderr(&o), "");
+    let summary = format!("in {} files", example_count());
+    assert!(stdout(&o).contains(&summary), "{}", stdout(&o));
+}
+
+#[test]
+fn a_terminal_gets_progress_on_stderr_only() {
+    // `script` (util-linux) gives the command a terminal for stderr.
+    if may_skip_without("script") {
+        return;
+    }
+    let dir = scratch("progress-tty");
+    let out = dir.join("out.txt");
+    let command = format!("{BIN} {} > {}", slow_run().join(" "), out.display());
+    let o = Command::new("script")
+        .args(["-q", "-e", "-c", &command, "/dev/null"])
+        .env("TERM", "xterm")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let terminal = String::from_utf8_lossy(&o.stdout);
+    // n of m, the file and the task being analysed, then the bar cleared.
+    assert!(terminal.contains("(file "), "{terminal}");
+    assert!(
+        terminal.contains(&format!(" of {})", example_count())),
+        "{terminal}"
+    );
+    assert!(
+        terminal.contains("] state ") || terminal.contains("] pair "),
+        "{terminal}"
+    );
+    assert!(terminal.trim_end().ends_with("\x1b[2K"), "{terminal:?}");
+    let piped = std::fs::read_to_string(&out).unwrap();
+    assert!(!piped.contains("(file "), "{piped}");
+    assert!(
+        piped.contains(&format!("in {} files", example_count())),
+        "{piped}"
+    );
+    // TERM=dumb: no bar even on a terminal.
+    let o = Command::new("script")
+        .args(["-q", "-e", "-c", &command, "/dev/null"])
+        .env("TERM", "dumb")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(!String::from_utf8_lossy(&o.stdout).contains("(file "));
+}

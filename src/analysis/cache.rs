@@ -101,6 +101,7 @@ impl Cache {
     pub fn analyze(&self, model: &Model, options: &Options) -> FileReport {
         crate::analysis::analyze_with(
             model,
+            &options.progress,
             |s| self.state(model, s, options),
             |a, b| self.pair(model, a, b, options),
         )

@@ -2,6 +2,7 @@
 //! the file's time limit shared.
 
 use crate::analysis::options::Options;
+use crate::analysis::progress::{self, Event, Progress};
 use crate::analysis::report::{FileReport, PairReport, StateReport};
 use crate::model::Model;
 use {crate::analysis::guard, crate::analysis::verdict::quick};
@@ -16,6 +17,7 @@ pub fn analyze(model: &Model, options: &Options) -> FileReport {
     let prints = quick::Prints::of(model, &options.budget);
     analyze_with(
         model,
+        &options.progress,
         |s| guard::state_report(model, s, options),
         |a, b| {
             quick::pair_report_with(&prints, model, a, b)
@@ -25,6 +27,7 @@ pub fn analyze(model: &Model, options: &Options) -> FileReport {
 }
 
 /// One task of a file's analysis.
+#[derive(Clone, Copy)]
 enum Task {
     State(usize),
     Pair(usize, usize),
@@ -32,9 +35,11 @@ enum Task {
 
 /// Every state and every pair through `state` and `pair`, which are
 /// independent (each draws its own generic points from its own seed), so
-/// they run on all cores; the report keeps the file's order.
+/// they run on all cores; the report keeps the file's order. `progress`
+/// hears of each task as it starts and finishes.
 pub(crate) fn analyze_with(
     model: &Model,
+    progress: &Progress,
     state: impl Fn(&crate::model::StateModel) -> StateReport + Sync,
     pair: impl Fn(&crate::model::StateModel, &crate::model::StateModel) -> PairReport + Sync,
 ) -> FileReport {
@@ -59,9 +64,28 @@ pub(crate) fn analyze_with(
         State(StateReport),
         Pair(PairReport),
     }
-    let mut results: Vec<Option<Done>> = in_parallel(tasks.len(), |k| match tasks[order[k]] {
-        Task::State(i) => Done::State(state(&model.states[i])),
-        Task::Pair(i, j) => Done::Pair(pair(&model.states[i], &model.states[j])),
+    let total = tasks.len();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let name = |i: usize| model.states[i].name.as_str();
+    let mut results: Vec<Option<Done>> = in_parallel(total, |k| {
+        let t = tasks[order[k]];
+        let task = match t {
+            Task::State(i) => progress::Task::State(name(i)),
+            Task::Pair(i, j) => progress::Task::Pair(name(i), name(j)),
+        };
+        let so_far = done.load(std::sync::atomic::Ordering::Relaxed);
+        progress.event(Event::Started {
+            task,
+            done: so_far,
+            total,
+        });
+        let r = match t {
+            Task::State(i) => Done::State(state(&model.states[i])),
+            Task::Pair(i, j) => Done::Pair(pair(&model.states[i], &model.states[j])),
+        };
+        let done = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress.event(Event::Finished { task, done, total });
+        r
     })
     .into_iter()
     .map(Some)

@@ -19,6 +19,7 @@ pub mod cache;
 pub mod file;
 pub mod guard;
 pub mod options;
+pub mod progress;
 
 pub use report::*;
 

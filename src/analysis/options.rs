@@ -1,6 +1,8 @@
-//! The options of an analysis run: its seed and its budget.
+//! The options of an analysis run: its seed, its budget and who is told
+//! of its progress.
 
 use crate::algebra::Budget;
+use crate::analysis::progress::Progress;
 
 /// Options of one analysis run.
 #[derive(Clone, Debug)]
@@ -9,6 +11,8 @@ pub struct Options {
     pub seed: u64,
     /// Budget for each state and each pair.
     pub budget: Budget,
+    /// Told as each state and pair of a file starts and finishes.
+    pub progress: Progress,
 }
 
 impl Default for Options {
@@ -16,6 +20,7 @@ impl Default for Options {
         Options {
             seed: 0x00C0_FFEE,
             budget: Budget::analysis(DEFAULT_TIMEOUT, DEFAULT_FILE_TIMEOUT),
+            progress: Progress::default(),
         }
     }
 }

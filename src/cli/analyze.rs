@@ -18,6 +18,7 @@ pub fn run(a: &AnalyzeArgs) -> i32 {
         Sources {
             stdin_name: a.stdin_filename.as_deref(),
             config: a.config.as_deref(),
+            progress: true,
         },
         &a.analysis.options(),
     );

@@ -15,6 +15,7 @@ pub fn run(a: &CheckArgs) -> i32 {
         Sources {
             stdin_name: a.stdin_filename.as_deref(),
             config: a.config.as_deref(),
+            progress: true,
         },
         &a.analysis.options(),
     );

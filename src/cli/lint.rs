@@ -83,6 +83,8 @@ pub struct Sources<'a> {
     /// `--config`: this file for every input, instead of the search for
     /// `contact-lint.toml` upwards from each.
     pub config: Option<&'a Path>,
+    /// Draw a progress bar on a terminal (`cli::progress`).
+    pub progress: bool,
 }
 
 /// Lints every path (files, directories, `-`).
@@ -94,7 +96,11 @@ pub fn lint(paths: &[PathBuf], sources: Sources<'_>, options: &Options) -> Sessi
         ..Configs::default()
     };
     let mut files = Vec::new();
-    for input in inputs {
+    let bar = sources
+        .progress
+        .then(|| super::progress::Bar::for_run(inputs.len()))
+        .flatten();
+    for (index, input) in inputs.into_iter().enumerate() {
         let bytes = match input.read() {
             Ok(b) => b,
             Err(e) => {
@@ -112,12 +118,23 @@ pub fn lint(paths: &[PathBuf], sources: Sources<'_>, options: &Options) -> Sessi
                 Config::default()
             }
         };
+        let name = named.map_or_else(|| input.display(), |p| p.display().to_string());
+        let options = &match &bar {
+            Some(bar) => Options {
+                progress: bar.file(index, &name),
+                ..options.clone()
+            },
+            None => options.clone(),
+        };
         let collected = collect_bytes(&bytes, &config, options);
         files.push(Linted {
-            name: named.map_or_else(|| input.display(), |p| p.display().to_string()),
+            name,
             input,
             collected,
         });
+    }
+    if let Some(bar) = bar {
+        bar.finish();
     }
     Session {
         files,

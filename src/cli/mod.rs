@@ -12,6 +12,7 @@ pub mod format;
 pub mod inputs;
 pub mod lint;
 pub mod output;
+pub mod progress;
 
 use crate::diagnostics::rules;
 use args::{Cli, Command};

@@ -23,6 +23,7 @@ pub fn options(seed: u64, cancel: &Arc<AtomicBool>) -> Options {
     Options {
         seed,
         budget: Budget::analysis(TIME_LIMIT, FILE_TIME_LIMIT).cancelled_by(cancel.clone()),
+        progress: Default::default(),
     }
 }
 
