@@ -626,3 +626,17 @@ fn rust_version(manifest: &str) -> Option<Vec<u32>> {
     parts.resize(3, 0);
     Some(parts)
 }
+
+/// Terminal code stays at the edge: the progress bar's crate is named in
+/// `src/cli/` only; the analysis reports through its plain observer.
+#[test]
+fn indicatif_is_used_by_the_command_line_only() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut users: Vec<String> = rust_files(&src)
+        .into_iter()
+        .filter(|p| strip_comments(&std::fs::read_to_string(p).unwrap()).contains("indicatif"))
+        .map(|p| p.strip_prefix(&src).unwrap().display().to_string())
+        .collect();
+    users.sort();
+    assert_eq!(users, ["cli/progress.rs"]);
+}

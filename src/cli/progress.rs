@@ -5,29 +5,22 @@
 //! plain `analysis::progress::Observer`; this file is the only user of
 //! indicatif (feature `fancy`; without it there is no bar).
 
-use crate::analysis::progress::Progress;
-
-/// How long a run goes without a bar.
-pub const DELAY: std::time::Duration = std::time::Duration::from_millis(500);
-
-/// Whether a bar may be drawn: stderr is a terminal that is not dumb.
-pub fn wanted() -> bool {
-    use std::io::IsTerminal;
-    std::io::stderr().is_terminal() && std::env::var_os("TERM").is_none_or(|t| t != "dumb")
-}
-
 #[cfg(feature = "fancy")]
 pub use drawn::Bar;
 
 #[cfg(not(feature = "fancy"))]
 pub use none::Bar;
 
+// The modules name what they use by full path: `super::` would read, to
+// tests/architecture.rs, as the folder `cli`.
 #[cfg(feature = "fancy")]
 mod drawn {
-    use super::{Progress, DELAY};
-    use crate::analysis::progress::{Event, Observer, Task};
+    use crate::analysis::progress::{Event, Observer, Progress, Task};
     use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
     use std::sync::{Arc, Mutex};
+
+    /// How long a run goes without a bar.
+    const DELAY: std::time::Duration = std::time::Duration::from_millis(500);
 
     /// One bar for the whole run, hidden until `DELAY` has passed.
     pub struct Bar {
@@ -39,9 +32,9 @@ mod drawn {
 
     impl Bar {
         /// A bar for a run over `files` files, or `None` where none may
-        /// be drawn (`super::wanted`).
+        /// be drawn (`wanted`).
         pub fn for_run(files: usize) -> Option<Bar> {
-            if !super::wanted() {
+            if !wanted() {
                 return None;
             }
             let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
@@ -87,6 +80,12 @@ mod drawn {
         }
     }
 
+    /// Whether a bar may be drawn: stderr is a terminal that is not dumb.
+    fn wanted() -> bool {
+        use std::io::IsTerminal;
+        std::io::stderr().is_terminal() && std::env::var_os("TERM").is_none_or(|t| t != "dumb")
+    }
+
     struct FileBar(ProgressBar);
 
     impl Observer for FileBar {
@@ -110,7 +109,7 @@ mod drawn {
 
 #[cfg(not(feature = "fancy"))]
 mod none {
-    use super::Progress;
+    use crate::analysis::progress::Progress;
 
     /// No bar without the `fancy` feature.
     pub enum Bar {}
