@@ -27,10 +27,10 @@ expect() {
   local want="$1" out="$2"
   shift 2
   local code=0
-  "$@" > "$out" || code=$?
+  "$@" > "$out" 2> "$out.stderr" || code=$?
   case " $want " in
     *" $code "*) ;;
-    *) echo "$* exited $code, expected $want" >&2; exit 1 ;;
+    *) cat "$out.stderr" >&2; echo "$* exited $code, expected $want" >&2; exit 1 ;;
   esac
 }
 (
