@@ -1474,15 +1474,16 @@ fn may_skip_without(tool: &str) -> bool {
     true
 }
 
-/// Long enough a run that a terminal would get the progress bar.
+/// Long enough a run that a terminal gets the progress bar: the examples
+/// three times (1.4 s once with this binary, here).
 fn slow_run() -> Vec<String> {
     let examples = format!("{}/examples", env!("CARGO_MANIFEST_DIR"));
-    vec!["check".into(), examples]
+    vec!["check".into(), examples.clone(), examples.clone(), examples]
 }
 
-/// The number of example files (`slow_run` checks them all).
+/// The number of files `slow_run` checks.
 fn example_count() -> usize {
-    std::fs::read_dir(format!("{}/examples", env!("CARGO_MANIFEST_DIR")))
+    3 * std::fs::read_dir(format!("{}/examples", env!("CARGO_MANIFEST_DIR")))
         .unwrap()
         .filter(|e| {
             e.as_ref()
