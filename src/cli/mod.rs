@@ -12,6 +12,7 @@ pub mod format;
 pub mod inputs;
 pub mod lint;
 pub mod output;
+pub mod progress;
 pub mod report;
 pub mod study;
 

@@ -12,6 +12,7 @@ pub fn run(a: &ReportArgs) -> i32 {
         Sources {
             stdin_name: a.stdin_filename.as_deref(),
             config: a.config.as_deref(),
+            progress: true,
         },
         &options,
     );
