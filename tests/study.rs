@@ -47,6 +47,7 @@ fn patient(seed: u64) -> Options {
             std::time::Duration::from_secs(600),
             std::time::Duration::from_secs(1200),
         ),
+        ..Options::default()
     }
 }
 
