@@ -29,6 +29,7 @@ use super::poly::Poly;
 use super::rational::{gcd, gcd_all, lcm};
 use super::staircase::standard_monomials;
 use num_bigint::BigInt;
+use num_integer::Integer;
 use num_traits::{One, ToPrimitive, Zero};
 use std::any::Any;
 use std::cmp::Ordering;
@@ -467,6 +468,8 @@ fn lift(
     let mut shape: Option<(Vec<Monomial>, Vec<Monomial>)> = None;
     let mut lifted: Vec<Vec<Coefficient>> = Vec::new();
     let mut modulus = BigInt::one();
+    // Primes combined so far, and when to try reconstruction next.
+    let (mut used, mut next_attempt) = (0usize, 0usize);
     let primes = ((1u32 << 30)..(1u32 << 31))
         .rev()
         .step_by(2)
@@ -515,20 +518,44 @@ fn lift(
             }
         }
         modulus *= &pb;
+        used += 1;
         // Reconstruct what is missing, stopping at the first failure (it
-        // needs more primes anyway).
+        // needs more primes anyway). After a failure the next attempt waits
+        // for a quarter more primes: each attempt costs a Euclid on the
+        // whole modulus, and attempting at every prime was a third of the
+        // time of the 19-point system. A lift waiting only for its
+        // confirmation is looked at every prime.
+        let waiting = lifted.iter().flatten().all(|x| x.rational.is_some());
+        if used < next_attempt && !waiting {
+            continue;
+        }
         let bound = (&modulus / BigInt::from(2)).sqrt();
+        // The coordinates mostly share one denominator: a multiple of the
+        // denominators found so far is tried first (one product instead of
+        // a Euclid on the whole modulus, which dominated the 19-point
+        // system); it gives the same fraction, the only one within `bound`.
+        let mut den = BigInt::one();
         let complete = lifted.iter_mut().flatten().all(|x| {
             if x.rational.is_none() {
                 x.rational = if x.residue.is_zero() {
                     Some(Q::zero())
                 } else {
-                    rational_reconstruction(&x.residue, &modulus, &bound)
+                    with_denominator(&x.residue, &modulus, &bound, &den)
+                        .or_else(|| rational_reconstruction(&x.residue, &modulus, &bound))
                 };
+                if let Some(r) = &x.rational {
+                    if !(&den % r.denom()).is_zero() {
+                        den = lcm(&den, r.denom());
+                    }
+                }
             }
             x.rational.is_some()
         });
-        if !complete || !lifted.iter().flatten().all(|x| x.confirmed) {
+        if !complete {
+            next_attempt = used + (used / 4).max(1);
+            continue;
+        }
+        if !lifted.iter().flatten().all(|x| x.confirmed) {
             continue;
         }
         let (staircase, leads) = shape.as_ref().expect("set by the first prime");
@@ -548,6 +575,22 @@ fn lift(
         return verified(mult, candidate, to, one, budget);
     }
     Ok(None)
+}
+
+/// The fraction n/d with d dividing `den`, |n| and d at most `bound`,
+/// and n ≡ d·u (mod m), if `den` itself is within the bound and gives one.
+fn with_denominator(u: &BigInt, m: &BigInt, bound: &BigInt, den: &BigInt) -> Option<Q> {
+    if den > bound {
+        return None;
+    }
+    let mut n = (u * den).mod_floor(m);
+    if &n > bound {
+        n -= m;
+        if -&n > *bound {
+            return None;
+        }
+    }
+    Some(Q::new(n, den.clone()))
 }
 
 /// A coordinate being lifted: its residue modulo the primes so far, its
@@ -799,5 +842,33 @@ mod tests {
             fglm::<Q>(&[], &MonomialOrder::Grevlex, &MonomialOrder::Lex, &b).unwrap(),
             None
         );
+    }
+
+    #[test]
+    fn a_known_denominator_gives_the_euclidean_reconstruction() {
+        // M = two primes below 2^31; fractions well within sqrt(M/2).
+        let m = BigInt::from(2_147_483_647u64) * BigInt::from(2_147_483_629u64);
+        let bound = (&m / BigInt::from(2)).sqrt();
+        for (a, b) in [(7i64, 12i64), (-5, 12), (1, 4), (-123_456, 789), (0, 1)] {
+            let (a, b) = (BigInt::from(a), BigInt::from(b));
+            let b_inv = b.extended_gcd(&m).x.mod_floor(&m);
+            let u = (&a * b_inv).mod_floor(&m);
+            let want = Q::new(a.clone(), b.clone());
+            if !a.is_zero() {
+                assert_eq!(rational_reconstruction(&u, &m, &bound), Some(want.clone()));
+            }
+            // The denominator itself, a multiple of it, and one without it.
+            assert_eq!(with_denominator(&u, &m, &bound, &b), Some(want.clone()));
+            assert_eq!(
+                with_denominator(&u, &m, &bound, &(&b * 35)),
+                Some(want.clone())
+            );
+            if b != BigInt::one() {
+                assert_eq!(with_denominator(&u, &m, &bound, &BigInt::from(13)), None);
+            }
+        }
+        // A denominator past the bound is never used.
+        let u = BigInt::from(3);
+        assert_eq!(with_denominator(&u, &m, &bound, &(&bound + 1)), None);
     }
 }
