@@ -82,6 +82,10 @@ fn singular_ms(sys: &System, characteristic: &str, runs: usize) -> Option<(f64, 
 
 fn main() {
     let filter: Option<String> = std::env::args().skip(1).find(|a| !a.starts_with('-'));
+    // `--no-direct` leaves out the 10 s direct runs (for profiling a row).
+    let skip_direct = std::env::args().any(|a| a == "--no-direct");
+    // `--engine-only` leaves out Singular (likewise).
+    let engine_only = std::env::args().any(|a| a == "--engine-only");
     let systems: Vec<(String, String, bool)> = vec![
         ("katsura-6".into(), katsura(6), false),
         ("katsura-7".into(), katsura(7), false),
@@ -114,7 +118,7 @@ fn main() {
             times.push(t.elapsed().as_secs_f64() * 1000.0);
         }
         let engine = median(times);
-        let direct = (sys.order != MonomialOrder::Grevlex).then(|| {
+        let direct = (sys.order != MonomialOrder::Grevlex && !skip_direct).then(|| {
             let t = Instant::now();
             match basis_len(&sys, over_q, true, &Budget::with_time(DIRECT_LIMIT)) {
                 Some(_) => format!(" direct_ms={:.1}", t.elapsed().as_secs_f64() * 1000.0),
@@ -128,7 +132,7 @@ fn main() {
             (false, SystemField::Rationals) => "32003".to_string(),
         };
         let characteristic = characteristic.as_str();
-        let sing = if have_singular {
+        let sing = if have_singular && !engine_only {
             singular_ms(&sys, characteristic, 3)
         } else {
             None
