@@ -1,12 +1,18 @@
 //! Latency of the language server, in process: from a `didChange` to the
 //! syntax diagnostics of the new version, and to the end of its analysis,
-//! on the paper's example and on a generated 20-state file. Each edit
-//! touches one state, so the other states come from the cache.
+//! on the paper's example, on a generated 20-state file and on the
+//! generated planar networks of 32 and 64 states (`common/network.rs`),
+//! where the time from `didOpen` to the end of the first analysis is
+//! reported too. Each edit touches one state, so the other states come
+//! from the cache.
 //!
 //! Run with `cargo bench --bench lsp`.
 
 #[path = "../tests/lsp/harness.rs"]
 mod harness;
+
+#[path = "common/network.rs"]
+mod network;
 
 use harness::Client;
 use serde_json::json;
@@ -24,6 +30,7 @@ fn generated(n: usize) -> String {
 }
 
 struct Figures {
+    open: Duration,
     syntax: Vec<Duration>,
     analysis: Vec<Duration>,
     hits: u64,
@@ -40,9 +47,11 @@ async fn measure(text: &str, edit_line: u32, rounds: usize) -> Figures {
     let mut c = Client::new();
     c.initialize_with(json!({}), json!({"analysisEvents": true}))
         .await;
+    let start = Instant::now();
     c.open(uri, 1, text).await;
     c.analysis_finished(1).await;
     let mut figures = Figures {
+        open: start.elapsed(),
         syntax: Vec::new(),
         analysis: Vec::new(),
         hits: 0,
@@ -74,7 +83,8 @@ async fn measure(text: &str, edit_line: u32, rounds: usize) -> Figures {
 fn report(name: &str, mut f: Figures) {
     let rounds = f.syntax.len();
     println!(
-        "{name}: {rounds} edits; didChange -> syntax diagnostics median {:?}, -> analysis done median {:?}; cache {} hits / {} misses",
+        "{name}: didOpen -> analysis done {:?}; {rounds} edits; didChange -> syntax diagnostics median {:?}, -> analysis done median {:?}; cache {} hits / {} misses",
+        f.open,
         median(&mut f.syntax),
         median(&mut f.analysis),
         f.hits,
@@ -106,5 +116,17 @@ fn main() {
             .position(|l| l.contains("constraint f = k7*"))
             .unwrap() as u32;
         report("generated 20 states", measure(&big, line, 20).await);
+        for n in [32, 64] {
+            let text = network::network(n);
+            // The first constraint of state s4 (a vertex on an edge).
+            let line = text
+                .lines()
+                .position(|l| l.contains("constraint e4 + 4 "))
+                .expect("state s4") as u32;
+            report(
+                &format!("network of {n} planar states"),
+                measure(&text, line, 6).await,
+            );
+        }
     });
 }
