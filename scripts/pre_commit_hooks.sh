@@ -63,7 +63,9 @@ printf 'sensor x, f\ninput x\noutput f\nstate spring {\n    param k\n    constra
 git add broken.contact
 [ "$(run)" = 1 ] || fail "a broken file did not fail"
 [ "$(grep -c 'Failed$' "$work/out.txt")" = 2 ] || fail "both hooks should fail"
-grep -qF 'broken.contact:6:29: error[undefined-name]: undefined name `z`' "$work/out.txt" ||
+# The diagnostic as the terminal renderer writes it (miette's report, or
+# `file:line:col: error[rule]: message` without the `fancy` feature).
+grep -qF 'broken.contact:6:29' "$work/out.txt" && grep -qF 'undefined name `z`' "$work/out.txt" ||
   fail "the diagnostic is not shown"
 grep -q 'Would reformat: broken.contact' "$work/out.txt" || fail "the formatting is not shown"
 grep -q 'good.contact' "$work/out.txt" && fail "the good file is reported"

@@ -198,31 +198,10 @@ fn decide_by_components(
         let mut notes = vec![Note::text(
             "exact: the output through the point lies on a component of the output surface linear in the output, irreducible there, so the parameters that give it are exactly those whose sensor equation vanishes on that component, at every order",
         )];
-        let (verdict, solutions, params) = classify(state, &solved, p, budget, &mut notes)?;
+        let found = classify(state, &solved, p, budget, &mut notes)?;
         let family = divisibility_family(state, state, comp, p);
         let check = verify_family(family, "the component's system", p, &solved, budget)?;
-        notes.push(check.to_note(&format!(
-            "generic point q = ({}), with (u0, y0) on its output surface; ",
-            describe_point(state, p),
-        )));
-        let verified = Some(check.outcome == Outcome::Verified);
-        let (verdict, solutions, params) =
-            unsettled_to_inconclusive(check.outcome, (verdict, solutions, params), 1, &mut notes);
-        decisions.push(Decision {
-            verdict,
-            solutions,
-            params,
-            notes,
-            exact: true,
-            verified,
-            solved: Some(solved),
-            q: Some(p.clone()),
-            u_star: Vec::new(),
-            outputs: None,
-            order_used: Some(order),
-            symmetries: Vec::new(),
-            parts: None,
-        });
+        decisions.push(exact_decision(state, p, found, check, solved, notes, order));
     }
     Ok(Some(combine_components(state, &points, decisions)))
 }
@@ -319,16 +298,38 @@ fn decide_by_multiples(
     };
     let solved = Solved::solve(system, budget)?;
     let mut notes = vec![Note::text(format!("exact: {why}"))];
-    let (verdict, solutions, params) = classify(state, &solved, point, budget, &mut notes)?;
+    let found = classify(state, &solved, point, budget, &mut notes)?;
     let check = verify_multiples(state, point, &solved, budget)?;
+    Ok(Some(exact_decision(
+        state, point, found, check, solved, notes, order,
+    )))
+}
+
+/// The decision of an exact system at `point` (no Taylor order in it):
+/// what it `found`, kept only where its `check` over the region verified
+/// the point.
+#[allow(clippy::type_complexity)]
+fn exact_decision(
+    state: &StateModel,
+    point: &[crate::algebra::Q],
+    found: (
+        Identifiability,
+        Option<u64>,
+        Vec<(Identifiability, Option<u64>)>,
+    ),
+    check: crate::analysis::verify::genericity::Check,
+    solved: Solved,
+    mut notes: Vec<Note>,
+    order: u32,
+) -> Decision {
     notes.push(check.to_note(&format!(
         "generic point q = ({}), with (u0, y0) on its output surface; ",
         describe_point(state, point),
     )));
     let verified = Some(check.outcome == Outcome::Verified);
     let (verdict, solutions, params) =
-        unsettled_to_inconclusive(check.outcome, (verdict, solutions, params), 1, &mut notes);
-    Ok(Some(Decision {
+        unsettled_to_inconclusive(check.outcome, found, 1, &mut notes);
+    Decision {
         verdict,
         solutions,
         params,
@@ -342,5 +343,5 @@ fn decide_by_multiples(
         order_used: Some(order),
         symmetries: Vec::new(),
         parts: None,
-    }))
+    }
 }
