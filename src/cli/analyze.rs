@@ -2,7 +2,7 @@
 //! SPEC §5 (`contact-lint/analysis/v1`).
 
 use super::args::{AnalyzeArgs, AnalyzeFormat};
-use super::lint::{lint, Linted, Sources};
+use super::lint::{lint_for_command, Linted};
 use crate::analysis::{FileReport, PairVerdict, ParamReport, StateReport, TaylorTable};
 use crate::diagnostics::render_json::diagnostic_json;
 use crate::diagnostics::Located;
@@ -13,18 +13,12 @@ use std::io::IsTerminal;
 pub const SCHEMA: &str = "contact-lint/analysis/v1";
 
 pub fn run(a: &AnalyzeArgs) -> i32 {
-    let session = lint(
+    let session = lint_for_command(
         &a.paths,
-        Sources {
-            stdin_name: a.stdin_filename.as_deref(),
-            config: a.config.as_deref(),
-            progress: true,
-        },
+        a.stdin_filename.as_deref(),
+        a.config.as_deref(),
         &a.analysis.options(),
     );
-    for f in &session.failures {
-        eprintln!("contact-lint: {f}");
-    }
     let text = match a.format {
         AnalyzeFormat::Json => crate::diagnostics::json_text::pretty(&json_report(&session.files)),
         AnalyzeFormat::Text => {

@@ -1,7 +1,7 @@
 //! `contact-lint check`: lint and print in the chosen format.
 
 use super::args::{CheckArgs, CheckFormat};
-use super::lint::{lint, Session, Sources};
+use super::lint::{lint_for_command, Session};
 use super::output::use_color;
 use crate::diagnostics::config::Selection;
 use crate::diagnostics::render_human::{self, HumanStyle};
@@ -10,19 +10,13 @@ use std::collections::BTreeMap;
 use std::io::IsTerminal;
 
 pub fn run(a: &CheckArgs) -> i32 {
-    let mut session = lint(
+    let mut session = lint_for_command(
         &a.paths,
-        Sources {
-            stdin_name: a.stdin_filename.as_deref(),
-            config: a.config.as_deref(),
-            progress: true,
-        },
+        a.stdin_filename.as_deref(),
+        a.config.as_deref(),
         &a.analysis.options(),
     );
     session.retain_rules(&Selection::new(&a.select, &a.ignore));
-    for f in &session.failures {
-        eprintln!("contact-lint: {f}");
-    }
     if session.files.is_empty() && session.failures.is_empty() {
         eprintln!("contact-lint: warning: no `.contact` files found");
     }

@@ -90,6 +90,27 @@ pub struct Sources<'a> {
 }
 
 /// Lints every path (files, directories, `-`).
+/// `lint` as the commands run it: the stdin name and configuration file
+/// from their options, a progress bar on a terminal, and each input that
+/// could not be read reported on stderr (the session keeps them too).
+pub fn lint_for_command(
+    paths: &[PathBuf],
+    stdin_name: Option<&Path>,
+    config: Option<&Path>,
+    options: &Options,
+) -> Session {
+    let sources = Sources {
+        stdin_name,
+        config,
+        progress: true,
+    };
+    let session = lint(paths, sources, options);
+    for f in &session.failures {
+        eprintln!("contact-lint: {f}");
+    }
+    session
+}
+
 pub fn lint(paths: &[PathBuf], sources: Sources<'_>, options: &Options) -> Session {
     let stdin_name = sources.stdin_name;
     let (inputs, mut failures) = inputs::expand(paths);

@@ -2,23 +2,17 @@
 //! input, from the same analysis as `analyze --format json`.
 
 use super::args::{ReportArgs, ReportFormat};
-use super::lint::{lint, Sources};
+use super::lint::lint_for_command;
 use crate::report::{self, Format};
 
 pub fn run(a: &ReportArgs) -> i32 {
     let options = a.analysis.options();
-    let session = lint(
+    let session = lint_for_command(
         &a.paths,
-        Sources {
-            stdin_name: a.stdin_filename.as_deref(),
-            config: a.config.as_deref(),
-            progress: true,
-        },
+        a.stdin_filename.as_deref(),
+        a.config.as_deref(),
         &options,
     );
-    for f in &session.failures {
-        eprintln!("contact-lint: {f}");
-    }
     let files: Vec<_> = session
         .files
         .iter()
