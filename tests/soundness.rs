@@ -317,3 +317,136 @@ fn components_that_identify_differently_give_no_single_components_answer() {
         );
     }
 }
+
+/// A match that lies on a strict sign's boundary for every point (the
+/// model's header derives each verdict): distinguishable at every seed,
+/// not inconclusive because each point drawn looked special.
+#[test]
+fn a_match_on_a_sign_boundary_everywhere_is_no_match() {
+    use PairVerdict::*;
+    let nested = |special: &str, general: &str| Nested {
+        special: special.into(),
+        general: general.into(),
+    };
+    let expected = [
+        ("origin", "pos_intercept", Distinguishable),
+        ("origin", "any_line", nested("origin", "any_line")),
+        ("origin", "neg_slope", nested("neg_slope", "origin")),
+        ("origin", "pos_slope", nested("pos_slope", "origin")),
+        (
+            "pos_intercept",
+            "any_line",
+            nested("pos_intercept", "any_line"),
+        ),
+        ("pos_intercept", "neg_slope", Distinguishable),
+        ("pos_intercept", "pos_slope", Distinguishable),
+        ("any_line", "neg_slope", nested("neg_slope", "any_line")),
+        ("any_line", "pos_slope", nested("pos_slope", "any_line")),
+        ("neg_slope", "pos_slope", Distinguishable),
+    ];
+    for seed in 1..=50 {
+        let r = report("open_sign_regions.contact", seed);
+        let got: Vec<(&str, &str, PairVerdict)> = r
+            .pairs
+            .iter()
+            .map(|p| {
+                (
+                    p.states[0].as_str(),
+                    p.states[1].as_str(),
+                    p.verdict.clone(),
+                )
+            })
+            .collect();
+        assert_eq!(got, expected, "seed {seed}");
+    }
+}
+
+/// The pairs of `file` at `seed`, as (first, second, verdict).
+fn pair_verdicts(file: &str, seed: u64) -> Vec<(String, String, PairVerdict)> {
+    report(file, seed)
+        .pairs
+        .iter()
+        .map(|p| (p.states[0].clone(), p.states[1].clone(), p.verdict.clone()))
+        .collect()
+}
+
+fn nested(special: &str, general: &str) -> PairVerdict {
+    PairVerdict::Nested {
+        special: special.into(),
+        general: general.into(),
+    }
+}
+
+/// Regions near 0 (|k| < 1, |a + b| < 1) are parts of positive measure
+/// that draws of the usual size rarely meet: every verdict derived in the
+/// model's header, at every seed.
+#[test]
+fn a_bounded_part_of_a_region_is_found_at_every_seed() {
+    use PairVerdict::*;
+    let expected: Vec<(String, String, PairVerdict)> = [
+        ("steep", "shallow", Distinguishable),
+        ("steep", "squared", Distinguishable),
+        ("steep", "positive", Distinguishable),
+        ("steep", "any_sum", nested("steep", "any_sum")),
+        ("shallow", "squared", Distinguishable),
+        ("shallow", "positive", Distinguishable),
+        ("shallow", "any_sum", nested("shallow", "any_sum")),
+        ("squared", "positive", Indistinguishable),
+        ("squared", "any_sum", nested("squared", "any_sum")),
+        ("positive", "any_sum", nested("positive", "any_sum")),
+    ]
+    .into_iter()
+    .map(|(a, b, v)| (a.to_string(), b.to_string(), v))
+    .collect();
+    for seed in 1..=30 {
+        let r = report("bounded_regions.contact", seed);
+        assert_eq!(
+            classes(&r, "shallow"),
+            vec![
+                ("shallow".into(), Identifiability::Global, Some(1)),
+                ("k".into(), Identifiability::Global, Some(1))
+            ],
+            "seed {seed}"
+        );
+        assert_eq!(
+            pair_verdicts("bounded_regions.contact", seed),
+            expected,
+            "seed {seed}"
+        );
+    }
+}
+
+/// With an angle output, a match near the drawn point (w > 0) is not a
+/// match over lever's region (w < 0 too): nested, at every seed.
+#[test]
+fn an_implicit_match_holds_over_the_whole_region() {
+    for seed in 1..=50 {
+        assert_eq!(
+            pair_verdicts("implicit_sign_regions.contact", seed),
+            vec![(
+                "lever".to_string(),
+                "lever_pos".to_string(),
+                nested("lever_pos", "lever")
+            )],
+            "seed {seed}"
+        );
+    }
+}
+
+/// A count that differs between parts of the region, with a non-linear
+/// output: the largest, at every seed (derived in the model's header).
+#[test]
+fn implicit_counts_take_the_largest_part() {
+    for seed in 1..=50 {
+        let r = report("implicit_count_parts.contact", seed);
+        assert_eq!(
+            classes(&r, "swapped"),
+            vec![
+                ("swapped".into(), Identifiability::Local, Some(2)),
+                ("a".into(), Identifiability::Local, Some(2)),
+                ("b".into(), Identifiability::Local, Some(2))
+            ],
+            "seed {seed}"
+        );
+    }
+}

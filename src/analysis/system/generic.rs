@@ -142,6 +142,25 @@ pub fn find_point_or_smaller(
     })
 }
 
+/// `find_point` with the free values drawn at `scale`.
+pub fn find_point_at_scale(
+    equations: &[QPoly],
+    conditions: &Conditions,
+    unknown: &[bool],
+    fixed: &[Option<Q>],
+    rng: &mut Rng,
+    attempts: usize,
+    scale: &Q,
+) -> Option<Vec<Q>> {
+    Search {
+        equations,
+        conditions,
+        unknown,
+        fixed,
+    }
+    .draws(rng, attempts, attempts.div_ceil(2).max(1), scale)
+}
+
 /// What a point search looks for.
 struct Search<'a> {
     equations: &'a [QPoly],
@@ -506,6 +525,24 @@ fn line_coeffs(e: &QPoly, base: &[Q], dir: &[Q]) -> (Q, Q) {
 /// assumptions holding, and assumptions mentioning inputs not vanishing at
 /// the input point `u`.
 pub fn param_point(state: &StateModel, u: &[Option<Q>], rng: &mut Rng) -> Option<Vec<Q>> {
+    param_point_scaled(state, u, rng, None)
+}
+
+/// The scale of the `k`-th point drawn over a region: 1, 1/16, 1/256 in
+/// turn, so that a part near 0 (`|a + b| < 1`, `0 < k < 1`) is met as
+/// often as the others and found whatever the seed.
+pub fn sample_scale(k: usize) -> Q {
+    Q::new(1.into(), [1, 16, 256][k % 3].into())
+}
+
+/// `param_point` with the free values drawn at `scale` (`None`: the
+/// usual size, smaller when that fails).
+pub fn param_point_scaled(
+    state: &StateModel,
+    u: &[Option<Q>],
+    rng: &mut Rng,
+    scale: Option<&Q>,
+) -> Option<Vec<Q>> {
     let n = state.nvars();
     let unknown: Vec<bool> = (0..n).map(|v| state.is_param_side(v)).collect();
     let h = state.param_equations();
@@ -526,7 +563,12 @@ pub fn param_point(state: &StateModel, u: &[Option<Q>], rng: &mut Rng) -> Option
             fixed[v] = Some(u[v].clone().unwrap_or_else(Q::zero));
         }
     }
-    find_point(h, &conds, &unknown, &fixed, rng, 40).map(|mut p| {
+    // Smaller draws when the usual ones miss a bounded region (|k| < 1).
+    let found = match scale {
+        None => find_point_or_smaller(h, &conds, &unknown, &fixed, rng, 40),
+        Some(scale) => find_point_at_scale(h, &conds, &unknown, &fixed, rng, 40, scale),
+    };
+    found.map(|mut p| {
         for v in 0..n {
             if !unknown[v] {
                 p[v] = Q::zero();

@@ -4,7 +4,9 @@
 //! rank).
 
 use crate::algebra::QPoly;
-use crate::analysis::system::generic::{find_point_or_smaller, Conditions, Rng};
+use crate::analysis::system::generic::{
+    find_point_at_scale, find_point_or_smaller, Conditions, Rng,
+};
 use crate::model::{EquationKind, Model, StateModel, VarKind};
 use num_traits::{One, Zero};
 
@@ -110,6 +112,17 @@ pub(crate) fn solve_linear(mut a: Vec<Vec<Q>>, mut b: Vec<Q>, width: usize) -> O
 /// F(q, u0, y0) = 0, the assumptions hold and ∂F/∂y is non-singular. One
 /// vector indexed by the state's variables.
 pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option<Vec<Q>> {
+    surface_point_scaled(model, state, rng, None)
+}
+
+/// `surface_point` with the free values drawn at `scale` (see
+/// `generic::sample_scale`; `None`: the usual size, smaller on failure).
+pub fn surface_point_scaled(
+    model: &Model,
+    state: &StateModel,
+    rng: &mut Rng,
+    scale: Option<&Q>,
+) -> Option<Vec<Q>> {
     let n = state.nvars();
     let outs: Vec<usize> = (0..model.outputs.len())
         .filter_map(|j| state.var_index(&VarKind::Output(j)))
@@ -134,5 +147,8 @@ pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option
     }
     let mut conds = Conditions::of_state(state);
     conds.nonzero.push(full_rank_condition(&jac, n));
-    find_point_or_smaller(&eqs, &conds, &unknown, &fixed, rng, 40)
+    match scale {
+        None => find_point_or_smaller(&eqs, &conds, &unknown, &fixed, rng, 40),
+        Some(scale) => find_point_at_scale(&eqs, &conds, &unknown, &fixed, rng, 40, scale),
+    }
 }

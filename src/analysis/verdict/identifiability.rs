@@ -9,6 +9,7 @@ use crate::analysis::system::identity::{explicit_outputs, identity_system, Side}
 use crate::analysis::system::solved::{Decision, Solved};
 use crate::analysis::system::variables::describe_point;
 use crate::analysis::verdict::implicit_outputs::decide_implicit;
+use crate::analysis::verdict::implicit_regions::over_the_region;
 use crate::analysis::verdict::undecided::{consistency_without_point, unsettled_to_inconclusive};
 use crate::analysis::verify::classes::classify;
 use crate::analysis::verify::classes::Classes;
@@ -64,7 +65,8 @@ fn decide_within(
         return consistency_without_point(state, budget);
     };
     let Some(outputs) = explicit_outputs(model, state, budget)? else {
-        return decide_implicit(model, state, options, budget);
+        let d = decide_implicit(model, state, options, budget)?;
+        return over_the_region(model, state, options, budget, d);
     };
     // A point found special (see `genericity`) is replaced by a new draw.
     const DRAWS: usize = 4;

@@ -285,7 +285,7 @@ fn combine_components(
 /// criterion at its point (see `irreducible`): its solution set is that of
 /// the multiples, decided without Taylor coefficients. `None` when the
 /// multiples' system cannot be built.
-fn decide_by_multiples(
+pub(crate) fn decide_by_multiples(
     state: &StateModel,
     point: &[crate::algebra::Q],
     why: &str,

@@ -6,6 +6,8 @@ pub mod combinations;
 pub mod direction;
 pub mod identifiability;
 pub mod implicit_outputs;
+pub mod implicit_regions;
+pub mod jets_elsewhere;
 pub mod quick;
 pub mod reproduces;
 pub mod reproduces_jets;

@@ -17,6 +17,7 @@ use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::verdict::direction::{
     describe_correspondence, describe_values, param_side_values, Direction, Evidence,
 };
+use crate::analysis::verdict::jets_elsewhere::fails_elsewhere;
 use crate::analysis::verdict::reproduces_jets::reproduces_jets;
 use crate::analysis::verify::real_points::{exists_real, persisting};
 use crate::model::StateModel;
@@ -39,7 +40,18 @@ pub(crate) fn reproduces(
         explicit_outputs(model, special, budget)?,
         explicit_outputs(model, general, budget)?,
     ) else {
-        return reproduces_jets(d, notes, evidence);
+        let answer = reproduces_jets(d, notes, evidence)?;
+        if answer == Some(true) {
+            // Near one point only: another part of the region may fail.
+            if let Some((answer, note)) = fails_elsewhere(d)? {
+                notes.push(note);
+                evidence.verified = Some(answer.is_some());
+                evidence.map = None;
+                evidence.order_limited = None;
+                return Ok(answer);
+            }
+        }
+        return Ok(answer);
     };
     let mut rng = Rng::for_task(options.seed, &format!("{}|{}", special.name, general.name));
     let u_s = input_point(special, &mut rng);
@@ -158,9 +170,12 @@ pub(crate) fn elsewhere(
 ) -> Result<Option<(Option<bool>, Note)>, Exceeded> {
     use genericity::{capped, must_stop};
     let (special, general, budget) = (d.special, d.general, d.budget);
-    for _ in 0..crate::analysis::verify::regions::SAMPLES {
+    for k in 0..crate::analysis::verify::regions::SAMPLES {
         budget.check()?;
-        let Some(p) = param_point(special, u_s, rng) else {
+        let scale = crate::analysis::system::generic::sample_scale(k);
+        let Some(p) =
+            crate::analysis::system::generic::param_point_scaled(special, u_s, rng, Some(&scale))
+        else {
             continue;
         };
         let unknown = Side {

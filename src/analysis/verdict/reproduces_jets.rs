@@ -226,7 +226,7 @@ fn with_family(
 /// `Some(true)` when they match through the top order (order-limited,
 /// `evidence.order_limited` set) or a multiple of the sensor equation
 /// reproduces it for certain (not order-limited).
-fn jets_at(
+pub(crate) fn jets_at(
     d: &Direction,
     point: &[Q],
     known: &[Q],
@@ -345,7 +345,7 @@ pub(crate) fn reproduces_for_certain(
 /// solved within the checks' cap, with whether it has a real solution
 /// (and one found); `None` when it cannot be built or its solving stopped.
 #[allow(clippy::type_complexity)]
-fn solve_multiples(
+pub(crate) fn solve_multiples(
     general: &StateModel,
     special: &StateModel,
     point: &[Q],
@@ -416,7 +416,7 @@ fn certain_everywhere_in(
 }
 
 /// What the multiples decided for one direction under the exact criterion.
-struct ByMultiples {
+pub(crate) struct ByMultiples {
     reproduces: bool,
     /// The check over the region, computed at once for "reproduces".
     check: Option<Check>,
@@ -474,10 +474,14 @@ fn by_multiples(
 /// multiples' family over its parameters has no solution off a proper
 /// algebraic subset. Computed only when the jets' own check did not
 /// prove the mismatch, being the dearer of the two where both apply.
-fn no_multiple_check(d: &Direction, point: &[Q], m: &ByMultiples) -> Result<Check, Exceeded> {
+pub(crate) fn no_multiple_check(
+    d: &Direction,
+    point: &[Q],
+    solved: &Solved,
+) -> Result<Check, Exceeded> {
     use crate::analysis::system::proportional::proportional_family;
     Ok(match proportional_family(d.general, d.special, point) {
-        Some((family, values)) => genericity::check(&family, &values, &m.solved, "p", d.budget)?,
+        Some((family, values)) => genericity::check(&family, &values, solved, "p", d.budget)?,
         None => Check::new(
             Outcome::Unverified,
             "not verified to be generic: no family of the multiples".into(),
@@ -522,7 +526,7 @@ fn no_multiple_found(
     notes: &mut Vec<Note>,
     evidence: &mut Evidence,
 ) -> Result<Option<bool>, Exceeded> {
-    let check = no_multiple_check(d, point, m)?;
+    let check = no_multiple_check(d, point, &m.solved)?;
     notes.push(Note::text(format!("exact: {why}")));
     let what = no_multiple(d.special);
     notes.push(at_point(d.general, d.special, &what, point, &check));

@@ -322,6 +322,9 @@ pub fn check(
                 format!("{d} complex solutions")
             };
             if !stable {
+                if let Some(note) = sign_fails_identically(family, point, &budget)? {
+                    return Ok(Check::new(Outcome::Verified, note));
+                }
                 // A multiple solution or one on a sign boundary: the real
                 // count can change at every neighbour, so the point is
                 // special (SPEC §3), not merely unverified.
@@ -339,6 +342,38 @@ pub fn check(
         (None, None) => unreachable!("matched above"),
     };
     Ok(Check::new(Outcome::Verified, note))
+}
+
+/// When a sign condition `g > 0` of the family vanishes on every solution
+/// for every value of the point, the note saying so. A solution on that
+/// sign's boundary then is not a special point but the rule: g lies in the
+/// family's ideal (it reduces to 0 by the block basis), so g = 0 at every
+/// solution of every fibre, no fibre has a solution with g > 0, and the
+/// count of admissible real solutions, 0, holds everywhere.
+fn sign_fails_identically(
+    family: &IdentitySystem,
+    point: &str,
+    budget: &Budget,
+) -> Result<Option<String>, Exceeded> {
+    if family.positive.is_empty() {
+        return Ok(None);
+    }
+    let m = family.nvars() - family.parameters;
+    let order = MonomialOrder::Blocks(vec![m, family.parameters]);
+    let gb = match groebner_basis(&family.generators(), &order, budget) {
+        Ok(gb) => gb,
+        Err(e) if must_stop(&e) => return Err(e),
+        Err(_) => return Ok(None),
+    };
+    let vanishes = family
+        .positive
+        .iter()
+        .any(|g| !g.is_constant() && crate::algebra::groebner::reduce(g, &gb, &order).is_zero());
+    Ok(vanishes.then(|| {
+        format!(
+            "verified: a sign condition (> 0) lies in the ideal of the system with {point} symbolic, so it vanishes on every solution for every {point}' and no {point}' has a solution satisfying it"
+        )
+    }))
 }
 
 /// The fibre of a parametric system at `values` of its trailing

@@ -11,7 +11,7 @@
 
 use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::analysis::report::Identifiability;
-use crate::analysis::system::generic::{param_point, Rng};
+use crate::analysis::system::generic::{param_point_scaled, sample_scale, Rng};
 use crate::analysis::system::identity::{identity_system, Side};
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::classes::classify;
@@ -67,9 +67,9 @@ pub fn explore(
 ) -> Result<Exploration, Exceeded> {
     let mut parts: Vec<Part> = Vec::new();
     let mut seen: Vec<(Option<u64>, Vec<Q>)> = Vec::new();
-    for _ in 0..SAMPLES {
+    for k in 0..SAMPLES {
         budget.check()?;
-        let Some(q) = param_point(state, u_star, rng) else {
+        let Some(q) = param_point_scaled(state, u_star, rng, Some(&sample_scale(k))) else {
             continue;
         };
         let (side_u, side_q) = Side::against_itself(state, outputs, &q);
