@@ -8,7 +8,7 @@ use contact_lint::algebra::f4::f4;
 use contact_lint::algebra::fglm::fglm;
 use contact_lint::algebra::field::{Field, Zp, Q};
 use contact_lint::algebra::gb_pairs::{cmp_exps, divides};
-use contact_lint::algebra::groebner::{groebner_basis, reduce};
+use contact_lint::algebra::groebner::{groebner_basis, groebner_q_modular_fglm, reduce};
 use contact_lint::algebra::modular::groebner_q_multimodular;
 use contact_lint::algebra::reader::{cyclic, katsura, parse_system, System};
 use contact_lint::algebra::{Budget, Limit, Monomial, MonomialOrder, Poly, QPoly};
@@ -635,4 +635,120 @@ proptest! {
         let order = if lex { MonomialOrder::Lex } else { MonomialOrder::Blocks(vec![1, 2]) };
         fglm_agrees_with_buchberger(&polys, &order)?;
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+
+    /// The route of large zero-dimensional lex requests over Q (grevlex by
+    /// modular images, FGLM modulo primes, lift, exact check), taken here
+    /// on the small draws too, against Buchberger in lex over Q.
+    #[test]
+    fn modular_fglm_equals_buchberger_lex_over_q(sys in zero_dimensional_system()) {
+        let one = Q::from_integer(1.into());
+        let polys: Vec<QPoly> = sys.iter().map(|t| to_poly(t, &one)).collect();
+        let budget = Budget {
+            max_terms: 20_000,
+            ..Budget::with_time(Duration::from_millis(250))
+        };
+        let Ok(b) = buchberger(&polys, &MonomialOrder::Lex, &budget) else {
+            return Err(TestCaseError::reject("budget exceeded"));
+        };
+        let Ok(a) = groebner_q_modular_fglm(&polys, &MonomialOrder::Lex, &budget) else {
+            return Err(TestCaseError::reject("budget exceeded"));
+        };
+        let Some(a) = a else {
+            return Err(TestCaseError::reject("not zero-dimensional"));
+        };
+        prop_assert_eq!(a, b);
+    }
+}
+
+/// The first prime the engines draw (the multi-modular engine and the
+/// FGLM lift both start at 2^31 - 1).
+const FIRST_PRIME: i64 = 2_147_483_647;
+
+/// An unlucky first prime, where the ideal modulo p is not the image of
+/// the ideal over Q, is set aside: the answer is the basis over Q.
+#[test]
+fn an_unlucky_first_prime_is_detected() {
+    let b = Budget::unlimited();
+    let x = QPoly::q_var(2, 0);
+    let y = QPoly::q_var(2, 1);
+    let c = |n: i64| QPoly::from_i64(2, n);
+    // x^2 + y and x^2 + (1 + p) y + 1: their difference is -p y - 1, so
+    // over Q y = -1/p, x^2 = 1/p, but modulo p the ideal is the unit ideal
+    // (no input's leading coefficient vanishes: only the leads tell).
+    let polys = vec![
+        &x.pow(2) + &y,
+        &(&x.pow(2) + &y.scale(&Q::from_integer((1 + FIRST_PRIME).into()))) + &c(1),
+    ];
+    let mod_p: Vec<Poly<Zp>> = polys
+        .iter()
+        .map(|f| {
+            f.map_coeffs(|q| Zp::from_rational(q, FIRST_PRIME as u32))
+                .unwrap()
+        })
+        .collect();
+    assert_eq!(
+        f4(&mod_p, &MonomialOrder::Grevlex, &b).unwrap(),
+        vec![Poly::constant(2, Zp::new(1, FIRST_PRIME as u32))]
+    );
+    for order in [MonomialOrder::Grevlex, MonomialOrder::Lex] {
+        let exact = buchberger(&polys, &order, &b).unwrap();
+        assert_eq!(exact.len(), 2, "{order:?}");
+        assert_eq!(groebner_q_multimodular(&polys, &order, &b).unwrap(), exact);
+        assert_eq!(groebner_basis(&polys, &order, &b).unwrap(), exact);
+    }
+    assert_eq!(
+        groebner_q_modular_fglm(&polys, &MonomialOrder::Lex, &b).unwrap(),
+        Some(buchberger(&polys, &MonomialOrder::Lex, &b).unwrap())
+    );
+    // The points (0, 0), (1, p), (2, 1), by x(x-1)(x-2) and
+    // 2y - 2p x - (1-2p)(x^2 - x): over Q in lex (x > y) the basis is in
+    // shape position (y^3 + ..., x - g(y)); modulo p two points share
+    // y = 0, so the lex walk modulo the first prime meets other leads (the
+    // grevlex basis has no p in a denominator: that prime is not skipped).
+    let two_p = Q::from_integer((2 * FIRST_PRIME).into());
+    let points = vec![
+        &(&x.pow(3) - &x.pow(2).scale(&Q::from_integer(3.into())))
+            + &x.scale(&Q::from_integer(2.into())),
+        &(&y.scale(&Q::from_integer(2.into())) - &x.scale(&two_p))
+            - &(&x.pow(2) - &x).scale(&Q::from_integer((1 - 2 * FIRST_PRIME).into())),
+    ];
+    let exact = buchberger(&points, &MonomialOrder::Lex, &b).unwrap();
+    let leads: Vec<Vec<u32>> = exact.iter().map(|p| lead(p, &MonomialOrder::Lex)).collect();
+    assert_eq!(leads, vec![vec![0, 3], vec![1, 0]]);
+    let points_mod_p: Vec<Poly<Zp>> = points
+        .iter()
+        .map(|f| {
+            f.map_coeffs(|q| Zp::from_rational(q, FIRST_PRIME as u32))
+                .unwrap()
+        })
+        .collect();
+    let lex_mod_p = f4(&points_mod_p, &MonomialOrder::Lex, &b).unwrap();
+    let leads_mod_p: Vec<Vec<u32>> = lex_mod_p
+        .iter()
+        .map(|p| lead(p, &MonomialOrder::Lex))
+        .collect();
+    assert_ne!(leads_mod_p, leads);
+    let grevlex = buchberger(&points, &MonomialOrder::Grevlex, &b).unwrap();
+    assert!(grevlex
+        .iter()
+        .all(|g| g
+            .terms()
+            .iter()
+            .all(|(_, c)| Zp::from_rational(c, FIRST_PRIME as u32).is_some())));
+    let lex = fglm(&grevlex, &MonomialOrder::Grevlex, &MonomialOrder::Lex, &b)
+        .unwrap()
+        .unwrap();
+    assert_eq!(lex, exact);
+    assert_eq!(
+        groebner_q_modular_fglm(&points, &MonomialOrder::Lex, &b).unwrap(),
+        Some(exact.clone())
+    );
+    assert_eq!(
+        groebner_basis(&points, &MonomialOrder::Lex, &b).unwrap(),
+        exact
+    );
 }

@@ -245,14 +245,24 @@ impl<F: Field> Multiplication<F> {
 
 impl Multiplication<Q> {
     /// The image modulo `p`; `None` if `p` divides a denominator.
-    fn modulo(&self, p: u32) -> Option<Multiplication<Zp>> {
-        let border = self
-            .border
+    fn modulo(&self, ints: &IntegerBorder, p: u32) -> Option<Multiplication<Zp>> {
+        let pw = u64::from(p);
+        let dim = self.dim();
+        let border = ints
+            .rows
             .iter()
-            .map(|v| {
-                v.iter()
-                    .map(|c| Zp::from_rational(c, p))
-                    .collect::<Option<Vec<_>>>()
+            .map(|(den, entries)| {
+                let inv = Zp::new(mod_digits(den, pw) as i64, p).inv()?.value as u64;
+                let mut v = vec![Zp::new(0, p); dim];
+                for (i, negative, digits) in entries {
+                    let r = mod_digits(digits, pw) * inv % pw;
+                    let r = if *negative && r != 0 { pw - r } else { r };
+                    v[*i] = Zp {
+                        value: r as u32,
+                        modulus: p,
+                    };
+                }
+                Some(v)
             })
             .collect::<Option<Vec<_>>>()?;
         Some(Multiplication {
@@ -337,6 +347,53 @@ impl Multiplication<Q> {
         }
         Ok(Some(out))
     }
+}
+
+/// The border normal forms as integers, each row over its own common
+/// denominator, in base-2^32 digits: its image modulo a prime is then one
+/// Horner pass per entry and one inverse per row (`Zp::from_rational` on
+/// every entry, a division of big integers and an inverse each, was a
+/// third of the lift of the 19-solution system).
+struct IntegerBorder {
+    /// (denominator, non-zero entries as (column, negative, |numerator|)).
+    rows: Vec<IntegerRow>,
+}
+
+type IntegerRow = (Vec<u32>, Vec<(usize, bool, Vec<u32>)>);
+
+impl IntegerBorder {
+    fn new(mult: &Multiplication<Q>, budget: &Budget) -> Result<Self, Exceeded> {
+        let mut rows = Vec::with_capacity(mult.border.len());
+        for v in &mult.border {
+            budget.check()?;
+            let mut den = BigInt::one();
+            for c in v.iter().filter(|c| !Field::is_zero(*c)) {
+                if !(&den % c.denom()).is_zero() {
+                    den = lcm(&den, c.denom());
+                }
+            }
+            let entries = v
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| !Field::is_zero(*c))
+                .map(|(i, c)| {
+                    let n = c.numer() * (&den / c.denom());
+                    let (sign, digits) = n.to_u32_digits();
+                    (i, sign == num_bigint::Sign::Minus, digits)
+                })
+                .collect();
+            rows.push((den.to_u32_digits().1, entries));
+        }
+        Ok(IntegerBorder { rows })
+    }
+}
+
+/// A non-negative integer given by little-endian base-2^32 digits, mod p.
+fn mod_digits(digits: &[u32], p: u64) -> u64 {
+    digits
+        .iter()
+        .rev()
+        .fold(0u64, |r, &d| ((r << 32) | u64::from(d)) % p)
 }
 
 /// A rational vector `num / den`, with `den > 0` and no common factor.
@@ -475,9 +532,10 @@ fn lift(
         .step_by(2)
         .filter(|&n| is_prime(n))
         .take(MAX_PRIMES);
+    let ints = IntegerBorder::new(mult, budget)?;
     for p in primes {
         budget.check()?;
-        let Some(image) = mult.modulo(p) else {
+        let Some(image) = mult.modulo(&ints, p) else {
             continue;
         };
         let walked = convert(&image, to, &Zp::new(1, p), budget)?;
