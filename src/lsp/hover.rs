@@ -1,6 +1,7 @@
 //! Hover texts (Markdown) from the names, the tree and the analysis
 //! results. Plain strings over byte spans; no LSP types.
 
+use super::hover_input;
 use super::results::Results;
 use super::snapshot::Snapshot;
 use super::symbols::SymbolKind;
@@ -25,7 +26,7 @@ pub fn hover(
     diagnostics: &[Diagnostic],
     offset: usize,
 ) -> Option<HoverText> {
-    let subject = subject_hover(snap, results, offset);
+    let subject = with_excitation(snap, results, offset, subject_hover(snap, results, offset));
     let mut explained: Vec<Rule> = Vec::new();
     let mut notes = String::new();
     let mut span = subject.as_ref().map(|h| h.span);
@@ -55,6 +56,29 @@ pub fn hover(
             span,
         }),
         _ => None,
+    }
+}
+
+/// `subject` with the excitation section (`hover_input`) when `offset` is
+/// on the `input` line; on its keyword, the section alone.
+fn with_excitation(
+    snap: &Snapshot,
+    results: &Results,
+    offset: usize,
+    subject: Option<HoverText>,
+) -> Option<HoverText> {
+    let Some(section) = hover_input::section(snap, results, offset) else {
+        return subject;
+    };
+    match subject {
+        Some(mut h) => {
+            let _ = write!(h.markdown, "\n\n---\n\n{section}");
+            Some(h)
+        }
+        None => hover_input::input_statement_at(snap, offset).map(|list| HoverText {
+            markdown: section,
+            span: list.keyword,
+        }),
     }
 }
 

@@ -9,6 +9,7 @@ pub mod convert;
 pub mod document;
 pub mod encoding;
 pub mod hover;
+pub mod hover_input;
 pub mod inlay;
 pub mod requests;
 pub mod results;
@@ -17,6 +18,7 @@ pub mod semantic;
 pub mod server;
 pub mod snapshot;
 pub mod stdio_guard;
+pub mod studies;
 pub mod symbols;
 pub mod view;
 

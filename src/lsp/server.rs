@@ -5,10 +5,10 @@
 use super::document::{DocumentText, TextChange};
 use super::encoding::Encoding;
 use super::requests;
-use super::results::Results;
+use super::results::{Results, Study};
 use super::snapshot::Snapshot;
 use super::view::View;
-use super::{convert, run};
+use super::{convert, hover_input, run, studies};
 use crate::analysis::cache::Cache;
 use crate::diagnostics::{config, Config, Diagnostic};
 use serde_json::{json, Value};
@@ -29,6 +29,16 @@ pub enum AnalysisFinished {}
 impl Notification for AnalysisFinished {
     type Params = Value;
     const METHOD: &'static str = "contactLint/analysisFinished";
+}
+
+/// Sent when a design study of a version finished (`lsp::studies`), with
+/// `analysisEvents` as above: `{uri, version, study}`, the study
+/// `"excitation"` or `"roles"`.
+pub enum StudyFinished {}
+
+impl Notification for StudyFinished {
+    type Params = Value;
+    const METHOD: &'static str = "contactLint/studyFinished";
 }
 
 /// An open document: its text, the snapshot of its current version, what
@@ -241,6 +251,101 @@ impl Inner {
         self.store(&uri, version, |r| r.done = true);
         self.publish(&uri, version).await;
         self.finished(&uri, version, before).await;
+        self.clone().role_fixes(uri, cancel).await;
+    }
+
+    /// Once a version's analysis is done: the role changes that separate
+    /// its indistinguishable pairs, checked, for the code actions.
+    async fn role_fixes(self: Arc<Self>, uri: Uri, cancel: Arc<AtomicBool>) {
+        let Some(view) = self.view(&uri) else {
+            return;
+        };
+        let version = view.snap.version;
+        let wanted = view
+            .results
+            .pairs
+            .iter()
+            .any(|p| p.verdict == crate::analysis::PairVerdict::Indistinguishable);
+        if !wanted {
+            self.store(&uri, version, |r| {
+                r.role_fixes = Study::Ready(Arc::default())
+            });
+            return;
+        }
+        self.store(&uri, version, |r| r.role_fixes = Study::Running);
+        let config = self.config_for(&uri);
+        let (seed, cache) = (self.seed, self.cache.clone());
+        let fixes = tokio::task::spawn_blocking(move || {
+            studies::role_fixes(
+                &view.snap,
+                &view.results,
+                &view.diags,
+                &config,
+                seed,
+                &cancel,
+                cache,
+                studies::STUDY_LIMIT,
+            )
+        })
+        .await
+        .unwrap_or_default();
+        if self.store(&uri, version, |r| {
+            r.role_fixes = Study::Ready(Arc::new(fixes))
+        }) {
+            self.study_finished(&uri, version, "roles").await;
+        }
+    }
+
+    /// Starts the excitation study of the document's current version if
+    /// the hover at `pos` is on its `input` line and nothing started it
+    /// yet; the hover answers at once either way.
+    fn excitation_on_demand(self: &Arc<Self>, uri: &Uri, pos: Position) {
+        let Some(view) = self.view(uri) else {
+            return;
+        };
+        let offset = view.offset(pos);
+        if hover_input::input_statement_at(&view.snap, offset).is_none()
+            || !matches!(view.results.excitation, Study::NotStarted)
+        {
+            return;
+        }
+        let version = view.snap.version;
+        if !self.store(uri, version, |r| r.excitation = Study::Running) {
+            return;
+        }
+        let cancel = match self.lock().docs.get(uri) {
+            Some(d) => d.cancel.clone(),
+            None => return,
+        };
+        let (this, uri) = (self.clone(), uri.clone());
+        tokio::spawn(async move {
+            let (seed, cache, snap) = (this.seed, this.cache.clone(), view.snap.clone());
+            let study = tokio::task::spawn_blocking(move || {
+                studies::excitation(&snap, seed, &cancel, cache, studies::STUDY_LIMIT)
+            })
+            .await;
+            let Ok(study) = study else {
+                return;
+            };
+            if this.store(&uri, version, |r| {
+                r.excitation = Study::Ready(Arc::new(study))
+            }) {
+                this.study_finished(&uri, version, "excitation").await;
+            }
+        });
+    }
+
+    async fn study_finished(&self, uri: &Uri, version: i32, study: &str) {
+        if !self.events.load(Ordering::Relaxed) {
+            return;
+        }
+        self.client
+            .send_notification::<StudyFinished>(json!({
+                "uri": uri.as_str(),
+                "version": version,
+                "study": study,
+            }))
+            .await;
     }
 
     /// A caught panic (see `analysis::guard`) goes to the client's log as
@@ -520,6 +625,7 @@ impl LanguageServer for Backend {
 
     async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
         let (uri, pos) = position_params(&params.text_document_position_params);
+        self.inner.excitation_on_demand(uri, pos);
         match self.inner.view(uri) {
             Some(view) => Ok(requests::hover::handle(view, pos).await),
             None => Ok(None),

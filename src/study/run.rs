@@ -10,6 +10,7 @@ use crate::analysis::cache::{Cache, CacheStats};
 use crate::analysis::Options;
 use crate::model::{self, Rule, Severity};
 use crate::syntax::ast::File;
+use std::sync::Arc;
 
 /// Reports progress: (changed models done, of how many).
 pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
@@ -17,15 +18,22 @@ pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 /// The runner shared by the studies of one file.
 pub struct Runner<'a> {
     pub options: Options,
-    pub cache: Cache,
+    pub cache: Arc<Cache>,
     pub progress: Progress<'a>,
 }
 
 impl<'a> Runner<'a> {
     pub fn new(options: &Options, progress: Progress<'a>) -> Self {
+        Self::sharing(options, Arc::new(Cache::new()), progress)
+    }
+
+    /// A runner whose cache outlives it: the language server keeps one
+    /// across a document's versions, so a study after an edit recomputes
+    /// only the changed models whose lowered states changed.
+    pub fn sharing(options: &Options, cache: Arc<Cache>, progress: Progress<'a>) -> Self {
         Runner {
             options: options.clone(),
-            cache: Cache::new(),
+            cache,
             progress,
         }
     }

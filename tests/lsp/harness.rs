@@ -145,8 +145,19 @@ impl Client {
     }
 
     /// The next message of `method` matching `pred`, waiting for it.
-    pub async fn wait_for(&mut self, method: &str, mut pred: impl FnMut(&Value) -> bool) -> Value {
-        let deadline = tokio::time::Instant::now() + TIMEOUT;
+    pub async fn wait_for(&mut self, method: &str, pred: impl FnMut(&Value) -> bool) -> Value {
+        self.wait_for_within(method, TIMEOUT, pred).await
+    }
+
+    /// As `wait_for`, waiting up to `limit` (a design study is many
+    /// analyses).
+    pub async fn wait_for_within(
+        &mut self,
+        method: &str,
+        limit: Duration,
+        mut pred: impl FnMut(&Value) -> bool,
+    ) -> Value {
+        let deadline = tokio::time::Instant::now() + limit;
         loop {
             let msg = tokio::time::timeout_at(deadline, self.incoming.recv())
                 .await

@@ -1,6 +1,9 @@
 //! `textDocument/codeAction`: the fixes of the diagnostics in a range, and
-//! for each diagnostic of a state an `allow` comment for its rule there.
+//! for each diagnostic of a state an `allow` comment for its rule there;
+//! on an indistinguishable pair, the checked role changes separating it.
 
+use crate::diagnostics::Rule;
+use crate::lsp::results::Study;
 use crate::lsp::view::View;
 use crate::lsp::{actions, convert};
 use tower_lsp_server::ls_types::{CodeActionResponse, Range, Uri};
@@ -27,6 +30,26 @@ pub fn handle(view: &View, uri: &Uri, range: Range) -> CodeActionResponse {
                 Some(lsp_diag.clone()),
                 true,
             ));
+        }
+        // The checked role changes that separate this state's pair
+        // (`lsp::studies`), once they are in.
+        if let (Rule::IndistinguishableStates, Some(state), Study::Ready(fixes)) =
+            (d.rule, &d.state, &view.results.role_fixes)
+        {
+            for fix in fixes.iter().filter(|f| f.states.contains(state)) {
+                let edits = fix
+                    .edits
+                    .iter()
+                    .map(|e| convert::text_edit(conv, e.span, &e.new_text))
+                    .collect();
+                out.push(convert::quick_fix(
+                    uri,
+                    fix.title.clone(),
+                    edits,
+                    Some(lsp_diag.clone()),
+                    false,
+                ));
+            }
         }
         if let Some(state) = &d.state {
             if let Some(edit) = actions::allow_rule(&view.snap, state, d.rule.name()) {
