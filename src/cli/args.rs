@@ -190,6 +190,11 @@ pub struct ReportArgs {
     /// Graphviz; `md`: Markdown for a pull-request comment.
     #[arg(long, value_enum, default_value_t = ReportFormat::Html)]
     pub format: ReportFormat,
+    /// Add the design studies: the roles table of each file (every split
+    /// of its sensors into inputs and outputs, each state's class and each
+    /// pair's verdict, as `study roles`), in `html` and `md`.
+    #[arg(long)]
+    pub studies: bool,
     /// The name of the file read from `-`: shown in the report, and where
     /// the search for `contact-lint.toml` starts.
     #[arg(long, value_name = "PATH")]

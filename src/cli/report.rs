@@ -18,7 +18,12 @@ pub fn run(a: &ReportArgs) -> i32 {
         .iter()
         .map(|f| (f.name.as_str(), &f.collected, Some(f.elapsed)))
         .collect();
-    let data = report::build(&files, options.seed);
+    let mut data = report::build(&files, options.seed);
+    if a.studies {
+        for (file, f) in data.files.iter_mut().zip(&session.files) {
+            file.roles = Some(report::roles::section(&f.collected, &options));
+        }
+    }
     let format = match a.format {
         ReportFormat::Html => Format::Html,
         ReportFormat::Svg => Format::Svg,

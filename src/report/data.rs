@@ -2,6 +2,7 @@
 //! `analyze --format json` prints, so every rendering (HTML, SVG, DOT,
 //! Markdown) shows the same verdicts as the JSON.
 
+use super::roles::RolesSection;
 use crate::analysis::{Identifiability, PairReport, PairVerdict, StateReport, TaylorTable};
 use crate::diagnostics::convert::indistinguishable_classes;
 use crate::diagnostics::{Collected, Located, Severity};
@@ -36,6 +37,8 @@ pub struct FileData {
     pub diagnostics: Vec<DiagnosticLine>,
     /// Wall-clock time of the file's whole pipeline, when measured.
     pub elapsed: Option<Duration>,
+    /// The roles study (`report --studies`), when asked for.
+    pub roles: Option<RolesSection>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -209,6 +212,7 @@ fn file_data(path: &str, c: &Collected, elapsed: Option<Duration>) -> FileData {
             })
             .collect(),
         elapsed,
+        roles: None,
     }
 }
 

@@ -6,6 +6,7 @@
 use super::data::{count, Cell, CellVerdict, FileData, Report, StateCard};
 use super::escape::xml;
 use super::mathml::{formula, formula_or_code};
+use super::roles::RolesSection;
 use super::svg::{matrix_element, Target};
 use crate::analysis::TaylorCoefficient;
 use std::fmt::Write;
@@ -126,6 +127,9 @@ fn file_section(f: usize, file: &FileData, out: &mut String) {
             card(file, i, s, &prefix, out);
         }
         out.push_str("</div>\n");
+    }
+    if let Some(section) = &file.roles {
+        roles_html(section, out);
     }
     if !file.diagnostics.is_empty() {
         let _ = writeln!(
@@ -457,4 +461,60 @@ impl StateCard {
     fn order_limited(&self) -> bool {
         !self.exact && self.identifiability != crate::analysis::Identifiability::Inconclusive
     }
+}
+
+/// The roles table (`--studies`): a plain table, one row per split, best
+/// first; `tr.split[data-own][data-ideal]` for scripts.
+fn roles_html(section: &RolesSection, out: &mut String) {
+    out.push_str("<section class=\"roles\">\n<h3>Roles of the sensors</h3>\n");
+    let t = match section {
+        Ok(t) => t,
+        Err(why) => {
+            let _ = writeln!(out, "<p>No roles study: {}.</p>\n</section>", xml(why));
+            return;
+        }
+    };
+    let _ = writeln!(
+        out,
+        "<p class=\"meta\">Every split of the sensors <code>{}</code> into inputs and outputs (<code>contact-lint study roles</code>); <strong>own</strong>: the file&#39;s split, <strong>ideal</strong>: every state global and every pair distinguishable.</p>",
+        xml(&t.sensors.join(", "))
+    );
+    out.push_str("<table class=\"roles\">\n<thead><tr><th>inputs</th><th>outputs</th><th></th>");
+    for c in &t.columns {
+        let _ = write!(out, "<th>{}</th>", xml(c));
+    }
+    out.push_str("</tr></thead>\n<tbody>\n");
+    for r in &t.rows {
+        let mark = match (r.own, r.ideal) {
+            (true, true) => "own, ideal",
+            (true, false) => "own",
+            (false, true) => "ideal",
+            (false, false) => "",
+        };
+        let _ = write!(
+            out,
+            "<tr class=\"split\" data-own=\"{}\" data-ideal=\"{}\"><td><code>{}</code></td><td><code>{}</code></td><td>{mark}</td>",
+            r.own,
+            r.ideal,
+            xml(&r.inputs.join(", ")),
+            xml(&r.outputs.join(", "))
+        );
+        match &r.cells {
+            Ok(cells) => {
+                for c in cells {
+                    let _ = write!(out, "<td>{}</td>", xml(c));
+                }
+            }
+            Err(why) => {
+                let _ = write!(
+                    out,
+                    "<td colspan=\"{}\">{}</td>",
+                    t.columns.len().max(1),
+                    xml(why)
+                );
+            }
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str("</tbody>\n</table>\n</section>\n");
 }

@@ -4,6 +4,7 @@
 
 use super::data::{count, CellVerdict, FileData, Report};
 use super::escape::markdown as md;
+use super::roles::RolesSection;
 use super::svg::{class_style, verdict_style};
 use std::fmt::Write;
 
@@ -164,6 +165,9 @@ fn file_md(file: &FileData, out: &mut String) {
         }
         out.push_str("\n</details>\n\n");
     }
+    if let Some(section) = &file.roles {
+        roles_md(section, out);
+    }
 }
 
 fn matrix_table(file: &FileData, out: &mut String) {
@@ -191,4 +195,48 @@ fn matrix_table(file: &FileData, out: &mut String) {
     out.push_str(
         "\n≠ distinguishable, ≡ indistinguishable, → nested (row special, column general), ← nested (row general), ? inconclusive; diagonal: G global, L local, U unidentifiable.\n\n",
     );
+}
+
+/// The roles table (`--studies`): one row per split, best first.
+fn roles_md(section: &RolesSection, out: &mut String) {
+    out.push_str("#### Roles of the sensors\n\n");
+    let t = match section {
+        Ok(t) => t,
+        Err(why) => {
+            let _ = writeln!(out, "No roles study: {}.\n", md(why));
+            return;
+        }
+    };
+    let _ = writeln!(
+        out,
+        "Every split of the sensors {} into inputs and outputs (`contact-lint study roles`); \
+         **own**: the file's split, **ideal**: every state global and every pair distinguishable.\n",
+        md(&t.sensors.join(", "))
+    );
+    let mut head = vec!["inputs".to_string(), "outputs".to_string(), String::new()];
+    head.extend(t.columns.iter().map(|c| md(c)));
+    let _ = writeln!(out, "| {} |", head.join(" | "));
+    let _ = writeln!(out, "|{}", "---|".repeat(head.len()));
+    for r in &t.rows {
+        let mark = match (r.own, r.ideal) {
+            (true, true) => "**own**, **ideal**",
+            (true, false) => "**own**",
+            (false, true) => "**ideal**",
+            (false, false) => "",
+        };
+        let mut row = vec![
+            md(&r.inputs.join(", ")),
+            md(&r.outputs.join(", ")),
+            mark.to_string(),
+        ];
+        match &r.cells {
+            Ok(cells) => row.extend(cells.iter().map(|c| md(c))),
+            Err(why) => {
+                row.push(md(why));
+                row.extend((1..t.columns.len()).map(|_| String::new()));
+            }
+        }
+        let _ = writeln!(out, "| {} |", row.join(" | "));
+    }
+    out.push('\n');
 }

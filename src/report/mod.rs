@@ -9,6 +9,7 @@ pub mod escape;
 pub mod html;
 pub mod markdown;
 pub mod mathml;
+pub mod roles;
 pub mod svg;
 pub mod witness;
 
