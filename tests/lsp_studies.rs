@@ -248,3 +248,45 @@ async fn a_role_change_separating_an_indistinguishable_pair_is_offered_checked()
         );
     }
 }
+
+/// A study whose budget runs out says so, and claims nothing for the cells
+/// it stopped: they are inconclusive, never "need not be excited".
+#[test]
+fn an_exhausted_study_budget_leaves_its_cells_inconclusive_in_the_hover() {
+    use contact_lint::lsp::results::{Results, Study};
+    use contact_lint::lsp::{hover_input, snapshot::Snapshot, studies};
+    use std::sync::atomic::AtomicBool;
+    use std::sync::Arc;
+    let text = read("examples/peg_in_hole.contact");
+    let snap = Snapshot::build(1, text.clone(), contact_lint::syntax::LineIndex::new(&text));
+    let cancel = Arc::new(AtomicBool::new(false));
+    let cache = Arc::new(contact_lint::analysis::cache::Cache::new());
+    let e = studies::excitation(&snap, 1, &cancel, cache, Duration::ZERO);
+    assert_eq!(e.stopped, Some(Duration::ZERO));
+    let mut results = Results::new(1);
+    results.excitation = Study::Ready(Arc::new(e));
+    let offset = text.find("input theta").unwrap();
+    let s = hover_input::section(&snap, &results, offset).unwrap();
+    assert!(
+        s.contains("the study's budget (0 s) ran out: the cells it stopped are inconclusive"),
+        "{s}"
+    );
+    assert!(
+        !s.contains("need not be excited") && !s.contains("must be excited"),
+        "{s}"
+    );
+    // Stopped before or during the lowering or the analysis of each cell:
+    // not analysed or inconclusive, either way no verdict.
+    let heads: Vec<&str> = s
+        .lines()
+        .filter(|l| l.starts_with("*state") || l.starts_with("*pair"))
+        .collect();
+    assert_eq!(heads.len(), 3, "{s}");
+    for h in heads {
+        assert!(
+            (h.contains("* (not analysed)") || h.contains("* (inconclusive)"))
+                && h.ends_with(": no verdict with every input varied"),
+            "{h}"
+        );
+    }
+}

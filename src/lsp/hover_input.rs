@@ -88,9 +88,16 @@ fn write_study(s: &mut String, e: &Excitation, only: Option<&str>) {
             .as_ref()
             .map_or("not analysed", PairVerdict::as_str);
         let _ = write!(s, "\n\n*pair `{a}` / `{b}`* ({verdict})");
-        if needs.verdict != Some(PairVerdict::Distinguishable) {
-            s.push_str(": not distinguishable with every input varied");
-            continue;
+        match &needs.verdict {
+            Some(PairVerdict::Distinguishable) => {}
+            None | Some(PairVerdict::Inconclusive) => {
+                s.push_str(": no verdict with every input varied");
+                continue;
+            }
+            Some(_) => {
+                s.push_str(": not distinguishable even with every input varied");
+                continue;
+            }
         }
         for u in &inputs {
             let line = pair_line(study, a, b, u);
