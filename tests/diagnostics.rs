@@ -168,6 +168,7 @@ fn state_report(name: &str, class: Identifiability, params: Vec<ParamReport>) ->
         parts: None,
         notes: vec![],
         internal_error: None,
+        explanation: None,
     }
 }
 
@@ -208,6 +209,7 @@ fn report() -> FileReport {
             witness: None,
             notes: vec![],
             internal_error: None,
+            explanation: None,
         }],
     }
 }
@@ -367,6 +369,7 @@ fn nested_pairs_and_inconclusive_verdicts() {
             },
         }],
         internal_error: None,
+        explanation: None,
     });
     let mut s = state_report("edge_on_vertex", Identifiability::Inconclusive, vec![]);
     s.notes = vec![Note::Stopped {

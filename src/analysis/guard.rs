@@ -68,6 +68,7 @@ fn failed_state(state: &StateModel, message: String) -> StateReport {
         parts: None,
         notes: vec![Note::Internal(message.clone())],
         internal_error: Some(message),
+        explanation: None,
     }
 }
 

@@ -63,7 +63,12 @@ pub struct TaylorCoefficient {
     pub index: Vec<u32>,
     /// The coefficient in the language's own expression syntax.
     pub value: String,
-    /// Whether this coefficient was among those that decided the verdict.
+    /// Whether this coefficient's equation is needed for the verdict (see
+    /// `verdict::taylor_table::decisive_subset`): for a finite count, the
+    /// decisive ones with H give the same real solutions as the whole
+    /// table and none of them can be left out; otherwise the coefficients
+    /// that depend on the parameters. An order-limited verdict marks
+    /// every coefficient of the orders it used.
     pub decisive: bool,
 }
 
@@ -105,6 +110,99 @@ impl SuggestedAssumption {
     }
 }
 
+/// A coefficient equation named in an explanation: `a_11 = -p1/p2`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CoefficientRef {
+    pub output: String,
+    pub index: Vec<u32>,
+    /// The coefficient in the language's expression syntax (as in the table).
+    pub value: String,
+}
+
+/// An equation a step of a derivation takes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Given {
+    /// The equation a_α(p) = a_α(q) of a decisive coefficient.
+    Coefficient(CoefficientRef),
+    /// A constraint on the parameters only (H), e.g. `p1^2 + p2^2 - 1 = 0`.
+    Constraint(String),
+}
+
+/// One step of the paper's argument for a state: the equations it takes,
+/// and the parameters that these with every earlier step's fix to finitely
+/// many values (empty when they only fix a combination, as `a_11 = -p1/p2`
+/// fixes `p1/p2`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DerivationStep {
+    pub given: Vec<Given>,
+    pub determined: Vec<String>,
+}
+
+/// How the decisive coefficient equations determine a state's parameters,
+/// in order: the elimination ideals of the coefficient system at the
+/// generic point (a triangular, lexicographic reading of its basis), each
+/// step adding the equation that involves the fewest parameters not yet
+/// fixed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StateExplanation {
+    pub steps: Vec<DerivationStep>,
+    /// Parameters that all the equations together leave free.
+    pub undetermined: Vec<String>,
+}
+
+impl StateExplanation {
+    /// The step that fixes parameter `name`, if any (0-based).
+    pub fn step_of(&self, name: &str) -> Option<usize> {
+        self.steps
+            .iter()
+            .position(|s| s.determined.iter().any(|d| d == name))
+    }
+}
+
+/// Why a distinguishable pair's witness equation cannot hold.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum WitnessReason {
+    /// With `constraints` of `state`, the witness equation (cleared of
+    /// denominators: `equation` = 0) reduces to the non-zero constant
+    /// `reduced`: it would need `reduced = 0` (the paper's eq. 21: with
+    /// `q1^2 + q2^2 = 1`, `a21 = b21` would need `1 = 0`).
+    Contradiction {
+        state: String,
+        constraints: Vec<String>,
+        equation: String,
+        reduced: String,
+    },
+    /// With `constraints` of `state`, the equation reduces to `reduced`
+    /// = 0, a non-zero polynomial in `state`'s parameters alone: it holds
+    /// on a proper part of the region only, not at its generic point.
+    Forces {
+        state: String,
+        constraints: Vec<String>,
+        equation: String,
+        reduced: String,
+    },
+    /// The value at a generic point of the first state is matched by no
+    /// real parameters of the second, as computed exactly; no shorter
+    /// reason was derived.
+    NoRealSolution,
+    /// Only the witness itself is known (found without Taylor
+    /// coefficients, e.g. a parameter-free coefficient that differs).
+    Known,
+}
+
+/// The explanation of a distinguishable pair: its witness and why it
+/// cannot hold.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PairExplanation {
+    /// The witness, as in `PairReport::witness`.
+    pub witness: String,
+    /// The state whose generic point gives the left side, and the other,
+    /// with the two coefficients' values where the witness is one.
+    pub fixed: Option<(String, String)>,
+    pub unknown: Option<(String, String)>,
+    pub reason: WitnessReason,
+}
+
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct StateReport {
     pub name: String,
@@ -141,6 +239,9 @@ pub struct StateReport {
     /// The analysis panicked (a bug): the panic's message. The verdict is
     /// then `inconclusive` (see `guard`).
     pub internal_error: Option<String>,
+    /// How the decisive coefficients determine the parameters (explicit
+    /// outputs with a finite, exact verdict).
+    pub explanation: Option<StateExplanation>,
 }
 
 impl ParamReport {
@@ -219,6 +320,8 @@ pub struct PairReport {
     pub notes: Vec<Note>,
     /// The analysis panicked (a bug): the panic's message.
     pub internal_error: Option<String>,
+    /// For a distinguishable pair, why its witness cannot hold.
+    pub explanation: Option<PairExplanation>,
 }
 
 impl PairReport {
@@ -233,6 +336,7 @@ impl PairReport {
             generic_point_verified: None,
             notes,
             internal_error: None,
+            explanation: None,
         }
     }
 }

@@ -70,6 +70,16 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
             })
         })
         .collect();
+    // The coefficient that cannot match, when both directions fail.
+    let witness = match &result {
+        Ok((Some(false), Some(false))) => {
+            crate::analysis::verdict::witness::distinguishing_witness(model, a, b, options, &budget)
+        }
+        _ => None,
+    };
+    let explanation = witness
+        .as_ref()
+        .map(|w| super::explain_pair::explain_pair(model, a, b, w, &budget));
     let (verdict, witness) = match result {
         Err(e) => {
             notes.push(Note::stopped(e));
@@ -81,7 +91,7 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         ),
         Ok((Some(false), Some(false))) => (
             PairVerdict::Distinguishable,
-            crate::analysis::verdict::witness::distinguishing_coefficient(model, a, b, options, &budget).or_else(|| {
+            witness.as_ref().map(|w| w.text.clone()).or_else(|| {
                 ev_ab.failed_at.zip(ev_ba.failed_at).map(|(m1, m2)| {
                     format!(
                         "no parameters of {} match the Taylor coefficients of {} through order {m1}, nor of {} those of {} through order {m2}",
@@ -129,8 +139,24 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         generic_point_verified,
         notes,
         internal_error: None,
+        explanation: None,
     };
-    unverified_to_inconclusive(report)
+    let mut report = unverified_to_inconclusive(report);
+    if report.verdict == PairVerdict::Distinguishable {
+        // Where no coefficient is the witness, only the witness is known.
+        report.explanation = explanation.or_else(|| {
+            report
+                .witness
+                .clone()
+                .map(|w| crate::analysis::report::PairExplanation {
+                    witness: w,
+                    fixed: None,
+                    unknown: None,
+                    reason: crate::analysis::report::WitnessReason::Known,
+                })
+        });
+    }
+    report
 }
 
 /// SPEC §3: a verdict whose points could not be verified is not stated;

@@ -136,6 +136,7 @@ fn skeleton(model: &Model, state: &StateModel, d: &Decision) -> StateReport {
         parts: d.parts.as_ref().map(|(text, _)| text.clone()),
         notes: d.notes.clone(),
         internal_error: None,
+        explanation: None,
     }
 }
 
@@ -174,9 +175,20 @@ fn add_forms(
             match crate::analysis::verdict::taylor_table::taylor_table(
                 model, state, &form, d, budget,
             ) {
-                Ok((table, notes)) => {
+                Ok((table, notes, decisive)) => {
                     report.taylor = table;
                     report.notes.extend(notes);
+                    if let Some(decisive) = decisive.filter(|_| report.solutions.is_some()) {
+                        match super::explain_state::explain_state(
+                            model, state, d, &decisive, budget,
+                        ) {
+                            Ok(e) => report.explanation = e,
+                            Err(e) => report.notes.push(Note::Stopped {
+                                part: Part::TaylorTable,
+                                limit: e,
+                            }),
+                        }
+                    }
                 }
                 Err(e) => report.notes.push(Note::Stopped {
                     part: Part::TaylorTable,

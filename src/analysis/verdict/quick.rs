@@ -183,6 +183,12 @@ fn decided(
             a.name, b.name
         ))],
         internal_error: None,
+        explanation: Some(crate::analysis::report::PairExplanation {
+            witness: why.clone(),
+            fixed: None,
+            unknown: None,
+            reason: crate::analysis::report::WitnessReason::Known,
+        }),
     })
 }
 

@@ -145,14 +145,22 @@ pub fn to_unknowns(p: &QPoly, k: usize) -> QPoly {
     p.rename_vars(&map, k.max(1))
 }
 
-/// The Taylor table for a decided explicit state.
+/// The decisive coefficients of a table with their values at the generic
+/// point, for the explanation of the state (`present::explain_state`).
+pub struct Decisive {
+    pub coefficients: Vec<(Coefficient, Q)>,
+    pub u0: HashMap<InputKey, Q>,
+}
+
+/// The Taylor table for a decided explicit state, and its decisive
+/// coefficients where the identity's count was found from them exactly.
 pub fn taylor_table(
     model: &Model,
     state: &StateModel,
     form: &IoForm,
     decision: &Decision,
     budget: &Budget,
-) -> Result<(TaylorTable, Vec<Note>), Exceeded> {
+) -> Result<(TaylorTable, Vec<Note>, Option<Decisive>), Exceeded> {
     let mut notes = Vec::new();
     let mut table = TaylorTable {
         inputs: model.inputs.clone(),
@@ -160,13 +168,13 @@ pub fn taylor_table(
         ..TaylorTable::default()
     };
     let Some(solved) = &decision.solved else {
-        return Ok((table, notes));
+        return Ok((table, notes, None));
     };
     let sys = &solved.system;
     let m0 = state_min_order(model, state);
     table.min_order = m0;
     let Some(q) = &decision.q else {
-        return Ok((table, notes));
+        return Ok((table, notes, None));
     };
     if let Some(m) = decision.order_used {
         // Order-limited verdicts: the orders used are the decisive ones.
@@ -178,7 +186,7 @@ pub fn taylor_table(
             c.decisive = true;
             table.coefficients.push(c);
         }
-        return Ok((table, notes));
+        return Ok((table, notes, None));
     }
     let u0 = input_values(state, &decision.u_star);
     let target = (solved.dim, solved.count_real(budget)?);
@@ -200,7 +208,7 @@ pub fn taylor_table(
                     notes.push(Note::text(
                         "a Taylor coefficient is undefined at the generic point",
                     ));
-                    return Ok((table, notes));
+                    return Ok((table, notes, None));
                 }
             }
         }
@@ -215,6 +223,25 @@ pub fn taylor_table(
         Some(m) => {
             table.order_used = m;
             table.coefficients = render(model, &coeffs, m);
+            let valued = valued_through(state, &coeffs, m, q, &u0);
+            let keep = match decisive_subset(state, &valued, sys, &u0, target, budget) {
+                Ok(keep) => keep,
+                Err(e) => {
+                    // Every coefficient through m is sufficient; which of
+                    // them could go was not found within the budget.
+                    notes.push(Note::Stopped {
+                        part: crate::analysis::note::Part::TaylorTable,
+                        limit: e,
+                    });
+                    (0..valued.len()).collect()
+                }
+            };
+            mark_decisive(model, &mut table.coefficients, &valued, &keep);
+            let coefficients = keep
+                .iter()
+                .map(|&k| (valued[k].0.clone(), valued[k].1.clone()))
+                .collect();
+            return Ok((table, notes, Some(Decisive { coefficients, u0 })));
         }
         None => {
             table.order_used = top;
@@ -230,7 +257,96 @@ pub fn taylor_table(
             )));
         }
     }
-    Ok((table, notes))
+    Ok((table, notes, None))
+}
+
+/// The coefficients through order `upto` with their values at (q, u0).
+fn valued_through<'a>(
+    state: &StateModel,
+    coeffs: &'a [Coefficient],
+    upto: u32,
+    q: &[Q],
+    u0: &HashMap<InputKey, Q>,
+) -> Vec<(&'a Coefficient, Q)> {
+    coeffs
+        .iter()
+        .filter(|c| c.index.iter().sum::<u32>() <= upto)
+        .filter_map(|c| Some((c, at_point(state, &c.value, q, u0)?)))
+        .collect()
+}
+
+/// The coefficients (positions in `valued`) whose equations, with H and
+/// the conditions, are needed for `target` (the dimension and real count
+/// of all of them). A coefficient whose equation is trivial (`a21 = 0` at
+/// p and q alike: the value does not depend on the parameters, so its
+/// denominator is a constant too) adds nothing to the system and is never
+/// needed. For a finite count, the others are dropped in turn, highest
+/// order first, and stay dropped when the exact real count is unchanged:
+/// a smaller system has at least the solutions of a larger one, so an
+/// unchanged finite count is an unchanged real solution set, and the set
+/// left is inclusion-minimal. A positive dimension alone does not pin the
+/// solution set down, so there only the trivial ones are left out.
+pub fn decisive_subset(
+    state: &StateModel,
+    valued: &[(&Coefficient, Q)],
+    sys: &IdentitySystem,
+    u0: &HashMap<InputKey, Q>,
+    target: (Option<usize>, Option<u64>),
+    budget: &Budget,
+) -> Result<Vec<usize>, Exceeded> {
+    let mut keep: Vec<usize> = (0..valued.len())
+        .filter(|&i| {
+            coefficient_system(state, &valued[i..=i], sys, u0, false).coefficient_count > 0
+        })
+        .collect();
+    if target.0 != Some(0) || target.1.is_none() {
+        return Ok(keep);
+    }
+    for i in (0..valued.len()).rev() {
+        let Some(at) = keep.iter().position(|&k| k == i) else {
+            continue;
+        };
+        budget.check()?;
+        let mut fewer = keep.clone();
+        fewer.remove(at);
+        if same_solutions(state, valued, &fewer, sys, u0, target, budget)? {
+            keep = fewer;
+        }
+    }
+    Ok(keep)
+}
+
+/// Whether the coefficients at `chosen` (positions in `valued`) with H give
+/// `target`.
+fn same_solutions(
+    state: &StateModel,
+    valued: &[(&Coefficient, Q)],
+    chosen: &[usize],
+    sys: &IdentitySystem,
+    u0: &HashMap<InputKey, Q>,
+    target: (Option<usize>, Option<u64>),
+    budget: &Budget,
+) -> Result<bool, Exceeded> {
+    let subset: Vec<(&Coefficient, Q)> = chosen.iter().map(|&i| valued[i].clone()).collect();
+    let cs = coefficient_system(state, &subset, sys, u0, true);
+    let s = Solved::solve(cs, budget)?;
+    Ok((s.dim, s.count_real(budget)?) == target)
+}
+
+/// Marks the table's rows of the coefficients at `keep` decisive, the
+/// others not.
+fn mark_decisive(
+    model: &Model,
+    rows: &mut [TaylorCoefficient],
+    valued: &[(&Coefficient, Q)],
+    keep: &[usize],
+) {
+    for row in rows.iter_mut() {
+        row.decisive = keep.iter().any(|&k| {
+            let c = valued[k].0;
+            c.index == row.index && model.outputs.get(c.output) == Some(&row.output)
+        });
+    }
 }
 
 fn render(model: &Model, coeffs: &[Coefficient], upto: u32) -> Vec<TaylorCoefficient> {

@@ -111,6 +111,24 @@ fn real_solution_on_a_line(sys: &IdentitySystem, q: &[Q]) -> bool {
     })
 }
 
+/// A coefficient that cannot match, with what the explanation of the pair
+/// needs (see `present::explain_pair`).
+#[derive(Clone, Debug)]
+pub struct Witness {
+    /// E.g. `a21 = b21`, where `a` is the first state's coefficient.
+    pub text: String,
+    /// Whether the first state of the pair is the one taken at a generic
+    /// point (the left side).
+    pub fixed_first: bool,
+    /// The output and multi-index of the coefficient.
+    pub output: usize,
+    pub index: Vec<u32>,
+    /// The coefficient of the fixed state and of the other, each in its
+    /// own state's ring.
+    pub fixed_value: crate::algebra::ratfunc::RatFunc,
+    pub unknown_value: crate::algebra::ratfunc::RatFunc,
+}
+
 /// E.g. `a21 = b21`, where `a` is the first state's coefficient.
 pub fn distinguishing_coefficient(
     model: &Model,
@@ -119,6 +137,17 @@ pub fn distinguishing_coefficient(
     options: &Options,
     budget: &Budget,
 ) -> Option<String> {
+    distinguishing_witness(model, a, b, options, budget).map(|w| w.text)
+}
+
+/// The witness of `distinguishing_coefficient` with its coefficients.
+pub fn distinguishing_witness(
+    model: &Model,
+    a: &StateModel,
+    b: &StateModel,
+    options: &Options,
+    budget: &Budget,
+) -> Option<Witness> {
     let first = one_way(model, a, b, "a", "b", options, budget)
         .ok()
         .flatten();
@@ -139,7 +168,7 @@ fn one_way(
     unknown_letter: &str,
     options: &Options,
     budget: &Budget,
-) -> Result<Option<String>, Exceeded> {
+) -> Result<Option<Witness>, Exceeded> {
     let forms = (
         input_output_form_within(model, fixed, budget),
         input_output_form_within(model, unknown, budget),
@@ -207,11 +236,18 @@ fn one_way(
             };
             let sys = coefficient_system(unknown, &[(other, value)], &base, &u0, true);
             if cannot_hold(sys, &q_unknowns, budget)? {
-                return Ok(Some(format!(
-                    "{} = {}",
-                    coefficient_name(fixed_letter, model, c),
-                    coefficient_name(unknown_letter, model, other)
-                )));
+                return Ok(Some(Witness {
+                    text: format!(
+                        "{} = {}",
+                        coefficient_name(fixed_letter, model, c),
+                        coefficient_name(unknown_letter, model, other)
+                    ),
+                    fixed_first: fixed_letter == "a",
+                    output: c.output,
+                    index: c.index.clone(),
+                    fixed_value: c.value.clone(),
+                    unknown_value: other.value.clone(),
+                }));
             }
         }
     }
