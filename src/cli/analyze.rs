@@ -233,6 +233,23 @@ pub fn text_report(f: &Linted, verbose: bool) -> String {
                 );
             }
         }
+        if let Some(e) = &s.explanation {
+            let counts: Vec<(String, Option<u64>)> = s
+                .params
+                .iter()
+                .map(|p| (p.name.clone(), p.values))
+                .collect();
+            let _ = writeln!(out, "    how the parameters are determined:");
+            let lines = crate::report::explain::state_lines(e, &counts, t.outputs.len().max(1));
+            for (i, line) in lines.iter().enumerate() {
+                let _ = writeln!(
+                    out,
+                    "      {}. {}",
+                    i + 1,
+                    crate::report::explain::plain(line)
+                );
+            }
+        }
         for n in &s.notes {
             let _ = writeln!(out, "    note: {}", note_line(n, verbose));
         }
@@ -247,6 +264,10 @@ pub fn text_report(f: &Linted, verbose: bool) -> String {
         let _ = writeln!(out, "  {} / {}: {verdict}", p.states[0], p.states[1]);
         if let Some(w) = &p.witness {
             let _ = writeln!(out, "    witness: {w}");
+        }
+        if let Some(e) = p.explanation.as_ref().filter(|e| e.fixed.is_some()) {
+            let line = crate::report::explain::pair_line(e);
+            let _ = writeln!(out, "    why: {}", crate::report::explain::plain(&line));
         }
         for n in &p.notes {
             let _ = writeln!(out, "    note: {}", note_line(n, verbose));

@@ -164,6 +164,7 @@ fn param_hover(name: &str, state: &str, results: &Results) -> String {
             .collect();
         let _ = write!(s, "\n\nidentifiable combinations: {}", c.join(", "));
     }
+    param_explanation(&mut s, report, &p.name);
     // The translations that move this parameter.
     let moving: Vec<_> = report
         .symmetries
@@ -203,6 +204,7 @@ fn state_hover(name: &str, results: &Results) -> String {
             if let Some(w) = &p.witness {
                 let _ = write!(line, " — {w}");
             }
+            pair_explanation(&mut line, p);
             line
         })
         .collect();
@@ -374,4 +376,40 @@ fn constraint_hover(snap: &Snapshot, results: &Results, offset: usize) -> Option
         }
     }
     None
+}
+
+/// The derivation of the state's parameters, the step that fixes `name`
+/// in bold (the paper's "a_11 = -p1/p2 gives p1/p2; with ...").
+fn param_explanation(s: &mut String, report: &StateReport, name: &str) {
+    let Some(e) = &report.explanation else {
+        return;
+    };
+    let counts: Vec<(String, Option<u64>)> = report
+        .params
+        .iter()
+        .map(|p| (p.name.clone(), p.values))
+        .collect();
+    let lines = crate::report::explain::state_lines(e, &counts, report.taylor.outputs.len().max(1));
+    let mine = e.step_of(name);
+    s.push_str("\n\nhow the parameters are determined (decisive coefficients):");
+    for (i, line) in lines.iter().enumerate() {
+        let text = crate::report::explain::markdown(line);
+        if Some(i) == mine {
+            let _ = write!(s, "\n{}. **{text}** ← `{name}`", i + 1);
+        } else {
+            let _ = write!(s, "\n{}. {text}", i + 1);
+        }
+    }
+}
+
+/// Why a distinguishable pair's witness cannot hold, after the pair's line
+/// of a state's hover.
+fn pair_explanation(line: &mut String, p: &crate::analysis::PairReport) {
+    if let Some(e) = p.explanation.as_ref().filter(|e| e.fixed.is_some()) {
+        let _ = write!(
+            line,
+            "\n  - {}",
+            crate::report::explain::markdown(&crate::report::explain::pair_line(e))
+        );
+    }
 }

@@ -2,7 +2,10 @@
 //! `analyze --format json` prints, so every rendering (HTML, SVG, DOT,
 //! Markdown) shows the same verdicts as the JSON.
 
-use crate::analysis::{Identifiability, PairReport, PairVerdict, StateReport, TaylorTable};
+use crate::analysis::{
+    Identifiability, PairExplanation, PairReport, PairVerdict, StateExplanation, StateReport,
+    TaylorTable,
+};
 use crate::diagnostics::convert::indistinguishable_classes;
 use crate::diagnostics::{Collected, Located, Severity};
 use crate::model::{EquationKind, StateModel};
@@ -72,6 +75,8 @@ pub struct StateCard {
     pub param_constraints: Vec<String>,
     pub notes: Vec<NoteLine>,
     pub internal_error: Option<String>,
+    /// How the decisive coefficients determine the parameters.
+    pub explanation: Option<StateExplanation>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -139,6 +144,8 @@ pub struct Cell {
     pub exact: bool,
     pub generic_point_verified: Option<bool>,
     pub notes: Vec<NoteLine>,
+    /// Why the witness of a distinguishable pair cannot hold.
+    pub explanation: Option<PairExplanation>,
 }
 
 impl FileData {
@@ -272,6 +279,7 @@ fn card(s: &StateReport, m: Option<&StateModel>, at: &Located<'_>) -> StateCard 
         param_constraints: m.map(|m| param_constraints(m, at.text)).unwrap_or_default(),
         notes: notes(&s.notes),
         internal_error: s.internal_error.clone(),
+        explanation: s.explanation.clone(),
     }
 }
 
@@ -309,6 +317,7 @@ fn cell(row: usize, col: usize, states: &[StateCard], pairs: &[PairReport]) -> C
             exact: false,
             generic_point_verified: None,
             notes: Vec::new(),
+            explanation: None,
         };
     };
     let verdict = match &p.verdict {
@@ -335,6 +344,7 @@ fn cell(row: usize, col: usize, states: &[StateCard], pairs: &[PairReport]) -> C
         exact: p.exact,
         generic_point_verified: p.generic_point_verified,
         notes: notes(&p.notes),
+        explanation: p.explanation.clone(),
     }
 }
 

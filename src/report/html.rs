@@ -224,7 +224,20 @@ fn pair_item(file: &FileData, c: &Cell, prefix: &str, out: &mut String) {
         if c.exact { "exact" } else { "order-limited" },
         verified(c.generic_point_verified)
     );
-    if let Some(eq) = &c.witness_equation {
+    let derived = c.explanation.as_ref().filter(|e| {
+        matches!(
+            e.reason,
+            crate::analysis::WitnessReason::Contradiction { .. }
+                | crate::analysis::WitnessReason::Forces { .. }
+        )
+    });
+    if let Some(e) = derived {
+        let _ = write!(
+            out,
+            "<div class=\"witness-equation explanation\">{}.</div>",
+            pieces_html(&super::explain::pair_line(e))
+        );
+    } else if let Some(eq) = &c.witness_equation {
         witness_equation(file, eq, out);
     }
     // One closed box per pair: a file of 40 states has 780 of them.
@@ -331,6 +344,7 @@ fn card(file: &FileData, i: usize, s: &StateCard, prefix: &str, out: &mut String
         let _ = writeln!(out, "<p><strong>internal error:</strong> {}</p>", xml(e));
     }
     params_table(file, s, out);
+    explanation(file, s, out);
     if !s.param_constraints.is_empty() {
         out.push_str("<h4>Constraints on the parameters (H)</h4><ul>");
         for t in &s.param_constraints {
@@ -367,6 +381,35 @@ fn card(file: &FileData, i: usize, s: &StateCard, prefix: &str, out: &mut String
         notes_list(&s.notes, true, out);
     }
     out.push_str("</article>\n");
+}
+
+/// An explanation's pieces: text escaped, formulas as MathML where they
+/// parse.
+fn pieces_html(pieces: &[super::explain::Piece]) -> String {
+    pieces
+        .iter()
+        .map(|p| match p {
+            super::explain::Piece::Text(t) => xml(t),
+            super::explain::Piece::Code(c) => formula_or_code(c),
+        })
+        .collect()
+}
+
+/// How the decisive coefficients determine the parameters, step by step.
+fn explanation(file: &FileData, s: &StateCard, out: &mut String) {
+    let Some(e) = &s.explanation else {
+        return;
+    };
+    let counts: Vec<(String, Option<u64>)> = s
+        .params
+        .iter()
+        .map(|p| (p.name.clone(), p.values))
+        .collect();
+    out.push_str("<h4>How the parameters are determined</h4><ol class=\"explanation\">");
+    for line in super::explain::state_lines(e, &counts, file.outputs.len()) {
+        let _ = write!(out, "<li>{}</li>", pieces_html(&line));
+    }
+    out.push_str("</ol>\n");
 }
 
 fn params_table(file: &FileData, s: &StateCard, out: &mut String) {
@@ -424,7 +467,7 @@ fn taylor(s: &StateCard, out: &mut String) {
     }
     let _ = writeln!(
         out,
-        "<h4>Taylor coefficients</h4><p class=\"meta\">∂<sup>|α|</sup>y/∂u<sup>α</sup> at the expansion point, inputs ({}); minimum order {} (the paper's eq. 11, 14), order used {}; the rows marked at the left decided the verdict.</p>",
+        "<h4>Taylor coefficients</h4><p class=\"meta\">∂<sup>|α|</sup>y/∂u<sup>α</sup> at the expansion point, inputs ({}); minimum order {} (the paper's eq. 11, 14), order used {}; the rows marked at the left are decisive: their equations alone, with H, give the verdict's solutions.</p>",
         xml(&t.inputs.join(", ")),
         t.min_order,
         t.order_used

@@ -88,6 +88,7 @@ fn file_md(file: &FileData, out: &mut String) {
         }
         out.push('\n');
     }
+    explanations_md(file, out);
     let shown: Vec<_> = file
         .cells
         .iter()
@@ -135,12 +136,17 @@ fn file_md(file: &FileData, out: &mut String) {
                     )
                 })
                 .unwrap_or_default();
+            let line = match &c.explanation {
+                Some(e) if e.fixed.is_some() => {
+                    super::explain::markdown(&super::explain::pair_line(e))
+                }
+                _ => format!("{}{equation}", md(witness)),
+            };
             let _ = writeln!(
                 out,
-                "- {} / {}: {}{equation}",
+                "- {} / {}: {line}",
                 md(&file.states[c.row].name),
                 md(&file.states[c.col].name),
-                md(witness)
             );
         }
         out.push_str("\n</details>\n\n");
@@ -163,6 +169,32 @@ fn file_md(file: &FileData, out: &mut String) {
             );
         }
         out.push_str("\n</details>\n\n");
+    }
+}
+
+/// Each state's derivation of its parameters, a numbered list per state.
+fn explanations_md(file: &FileData, out: &mut String) {
+    for s in &file.states {
+        let Some(e) = &s.explanation else {
+            continue;
+        };
+        let counts: Vec<(String, Option<u64>)> = s
+            .params
+            .iter()
+            .map(|p| (p.name.clone(), p.values))
+            .collect();
+        let _ = writeln!(
+            out,
+            "How the parameters of {} are determined:\n",
+            md(&s.name)
+        );
+        for (i, line) in super::explain::state_lines(e, &counts, file.outputs.len())
+            .iter()
+            .enumerate()
+        {
+            let _ = writeln!(out, "{}. {}", i + 1, super::explain::markdown(line));
+        }
+        out.push('\n');
     }
 }
 

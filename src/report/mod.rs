@@ -6,6 +6,7 @@
 pub mod data;
 pub mod dot;
 pub mod escape;
+pub mod explain;
 pub mod html;
 pub mod markdown;
 pub mod mathml;
