@@ -113,7 +113,9 @@ fn the_papers_witness_is_written_out_as_its_eq_21() {
     assert!(eq.rhs.starts_with("(q1^2 + q2^2)/"), "{}", eq.rhs);
     assert_eq!(file.states[1].param_constraints, ["q1^2 + q2^2 = 1"]);
     let html = report::render(&data, Format::Html);
-    assert!(html.contains("no real parameters of <code>edge_on_vertex</code> satisfy it"));
+    // The page derives it: with the constraint, the numerator reduces to 1.
+    assert!(html.contains("so the parameters of edge_on_vertex would need"));
+    assert!(html.contains("it cannot hold"));
     // A sentence is no coefficient equation.
     let c = collected(&example("compliant_wrist.contact"));
     let data = report::build(&[("w", &c, None)], 1);

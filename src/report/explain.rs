@@ -166,8 +166,10 @@ pub fn pair_line(e: &PairExplanation) -> Vec<Piece> {
             line.push(text(format!(", so the parameters of {state} would need ")));
             line.push(code(format!("{equation} = 0")));
             with_constraints(&mut line, constraints);
-            line.push(text(", which reduces to "));
-            line.push(code(format!("{reduced} = 0")));
+            if reduced != equation {
+                line.push(text(", which reduces to "));
+                line.push(code(format!("{reduced} = 0")));
+            }
             line.push(text(format!(
                 ", no identity of {state}'s constraints: it fails at a generic point of {state}"
             )));

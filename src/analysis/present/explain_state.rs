@@ -79,16 +79,27 @@ pub fn explain_state(
     steps(candidates, &params, conditions, k, budget).map(Some)
 }
 
-/// The unknowns that are parameters, with their names.
-fn param_unknowns(state: &StateModel, sys: &IdentitySystem) -> Vec<(usize, String)> {
-    sys.unknowns
-        .iter()
-        .enumerate()
-        .filter_map(|(r, &v)| match state.vars[v].kind {
-            VarKind::Param(i) => Some((r, state.params.get(i)?.name.clone())),
+/// Each parameter with its unknowns in the solve ring: itself, or the
+/// cosine and sine of an angle parameter.
+fn param_unknowns(state: &StateModel, sys: &IdentitySystem) -> Vec<(Vec<usize>, String)> {
+    let param_of = |v: usize| match state.vars[v].kind {
+        VarKind::Param(i) => Some(i),
+        VarKind::Cos(x) | VarKind::Sin(x) => match state.vars.get(x)?.kind {
+            VarKind::Param(i) => Some(i),
             _ => None,
-        })
-        .collect()
+        },
+        _ => None,
+    };
+    let mut out: Vec<(Vec<usize>, String)> = Vec::new();
+    for (i, p) in state.params.iter().enumerate() {
+        let ring: Vec<usize> = (0..sys.nunknowns())
+            .filter(|&r| param_of(sys.unknowns[r]) == Some(i))
+            .collect();
+        if !ring.is_empty() {
+            out.push((ring, p.name.clone()));
+        }
+    }
+    out
 }
 
 /// The steps: each time, the candidate that uses the fewest unknowns not
@@ -96,7 +107,7 @@ fn param_unknowns(state: &StateModel, sys: &IdentitySystem) -> Vec<(usize, Strin
 /// when it fixes a parameter.
 fn steps(
     mut candidates: Vec<Candidate>,
-    params: &[(usize, String)],
+    params: &[(Vec<usize>, String)],
     conditions: Vec<QPoly>,
     k: usize,
     budget: &Budget,
@@ -118,9 +129,16 @@ fn steps(
         system.push(c.poly);
         pending.push(c.given);
         let mut determined = Vec::new();
-        for (v, name) in params {
-            if !fixed[*v] && !eliminate(&system, &[*v], budget)?.is_empty() {
-                fixed[*v] = true;
+        for (ring, name) in params {
+            if ring.iter().all(|&v| fixed[v]) {
+                continue;
+            }
+            for &v in ring {
+                if !fixed[v] && !eliminate(&system, &[v], budget)?.is_empty() {
+                    fixed[v] = true;
+                }
+            }
+            if ring.iter().all(|&v| fixed[v]) {
                 determined.push(name.clone());
             }
         }
@@ -141,7 +159,7 @@ fn steps(
     }
     out.undetermined = params
         .iter()
-        .filter(|(v, _)| !fixed[*v])
+        .filter(|(ring, _)| !ring.iter().all(|&v| fixed[v]))
         .map(|(_, n)| n.clone())
         .collect();
     Ok(out)

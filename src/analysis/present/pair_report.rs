@@ -6,12 +6,15 @@
 
 use crate::algebra::Exceeded;
 use crate::analysis::note::Note;
-use crate::analysis::report::{OrderLimit, PairReport, PairVerdict};
+use crate::analysis::report::{
+    OrderLimit, PairExplanation, PairReport, PairVerdict, WitnessReason,
+};
 use crate::model::{Model, StateModel};
 use {crate::analysis::fresh_budget, crate::analysis::Options};
 
 use crate::analysis::verdict::direction::{Direction, Evidence};
 use crate::analysis::verdict::reproduces::reproduces;
+use crate::analysis::verdict::witness::distinguishing_witness;
 
 /// The verdict for a pair of states.
 pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
@@ -71,15 +74,9 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         })
         .collect();
     // The coefficient that cannot match, when both directions fail.
-    let witness = match &result {
-        Ok((Some(false), Some(false))) => {
-            crate::analysis::verdict::witness::distinguishing_witness(model, a, b, options, &budget)
-        }
-        _ => None,
-    };
-    let explanation = witness
-        .as_ref()
-        .map(|w| super::explain_pair::explain_pair(model, a, b, w, &budget));
+    let found = matches!(result, Ok((Some(false), Some(false))))
+        .then(|| distinguishing_witness(model, a, b, options, &budget))
+        .flatten();
     let (verdict, witness) = match result {
         Err(e) => {
             notes.push(Note::stopped(e));
@@ -91,14 +88,10 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         ),
         Ok((Some(false), Some(false))) => (
             PairVerdict::Distinguishable,
-            witness.as_ref().map(|w| w.text.clone()).or_else(|| {
-                ev_ab.failed_at.zip(ev_ba.failed_at).map(|(m1, m2)| {
-                    format!(
-                        "no parameters of {} match the Taylor coefficients of {} through order {m1}, nor of {} those of {} through order {m2}",
-                        b.name, a.name, a.name, b.name
-                    )
-                })
-            }).or_else(|| mismatch(&ev_ab, a, b).zip(mismatch(&ev_ba, b, a)).map(|(x, y)| format!("{x}; {y}"))),
+            found
+                .as_ref()
+                .map(|w| w.text.clone())
+                .or_else(|| no_match(&ev_ab, &ev_ba, a, b)),
         ),
         // `b` reproduces `a`'s outputs: `a` is the special case.
         Ok((Some(true), Some(false))) => (
@@ -141,19 +134,21 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         internal_error: None,
         explanation: None,
     };
-    let mut report = unverified_to_inconclusive(report);
+    let derived = found.map(|w| super::explain_pair::explain_pair(model, a, b, &w, &budget));
+    explained(unverified_to_inconclusive(report), derived)
+}
+
+/// A distinguishable pair with the explanation of its witness: derived
+/// where the witness is a coefficient, else only the witness itself.
+fn explained(mut report: PairReport, derived: Option<PairExplanation>) -> PairReport {
     if report.verdict == PairVerdict::Distinguishable {
-        // Where no coefficient is the witness, only the witness is known.
-        report.explanation = explanation.or_else(|| {
-            report
-                .witness
-                .clone()
-                .map(|w| crate::analysis::report::PairExplanation {
-                    witness: w,
-                    fixed: None,
-                    unknown: None,
-                    reason: crate::analysis::report::WitnessReason::Known,
-                })
+        report.explanation = derived.or_else(|| {
+            report.witness.clone().map(|w| PairExplanation {
+                witness: w,
+                fixed: None,
+                unknown: None,
+                reason: WitnessReason::Known,
+            })
         });
     }
     report
@@ -174,6 +169,16 @@ fn unverified_to_inconclusive(mut r: PairReport) -> PairReport {
     r.order_limits.clear();
     r.exact = true;
     r
+}
+
+/// Why neither state reproduces the other, from both directions' evidence.
+fn no_match(ev_ab: &Evidence, ev_ba: &Evidence, a: &StateModel, b: &StateModel) -> Option<String> {
+    ev_ab.failed_at.zip(ev_ba.failed_at).map(|(m1, m2)| {
+        format!(
+            "no parameters of {} match the Taylor coefficients of {} through order {m1}, nor of {} those of {} through order {m2}",
+            b.name, a.name, a.name, b.name
+        )
+    }).or_else(|| mismatch(ev_ab, a, b).zip(mismatch(ev_ba, b, a)).map(|(x, y)| format!("{x}; {y}")))
 }
 
 /// Why `general` does not reproduce `special`, from one direction's
