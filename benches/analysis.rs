@@ -175,11 +175,16 @@ fn networks(options: &Options) {
             *by_verdict.entry(p.verdict.as_str()).or_default() += 1;
         }
         let verdicts: Vec<String> = by_verdict.iter().map(|(k, v)| format!("{k}={v}")).collect();
-        // Every pair is decided on its own (no pair is derived from
-        // others' verdicts yet).
+        // Pairs carried over between congruent states (`analysis::derive`).
         let pairs = report.pairs.len();
+        let derived = report
+            .pairs
+            .iter()
+            .filter(|p| p.derived_from.is_some())
+            .count();
+        let decided = pairs - derived;
         println!(
-            "BENCH network-{n} engine_ms={ms:.0} pairs={pairs} decided={pairs} derived=0 {} peak_mb={:.1}",
+            "BENCH network-{n} engine_ms={ms:.0} pairs={pairs} decided={decided} derived={derived} {} peak_mb={:.1}",
             verdicts.join(" "),
             peak as f64 / (1024.0 * 1024.0)
         );

@@ -406,7 +406,7 @@ fn rank(module: &ModPath) -> Option<(usize, usize)> {
         &["verify"],
         &["verdict"],
         &["present"],
-        &["guard", "file", "cache"],
+        &["guard", "file", "cache", "derive", "parallel"],
     ];
     let first = module.first()?;
     let layer = LAYERS.iter().find(|(l, _)| l == first)?.1;

@@ -208,6 +208,8 @@ fn report() -> FileReport {
             witness: None,
             notes: vec![],
             internal_error: None,
+            correspondence: None,
+            derived_from: None,
         }],
     }
 }
@@ -367,6 +369,8 @@ fn nested_pairs_and_inconclusive_verdicts() {
             },
         }],
         internal_error: None,
+        correspondence: None,
+        derived_from: None,
     });
     let mut s = state_report("edge_on_vertex", Identifiability::Inconclusive, vec![]);
     s.notes = vec![Note::Stopped {

@@ -102,6 +102,7 @@ impl Cache {
         crate::analysis::analyze_with(
             model,
             &options.progress,
+            &options.budget,
             |s| self.state(model, s, options),
             |a, b| self.pair(model, a, b, options),
         )

@@ -16,9 +16,11 @@ pub mod verify;
 // Running the stages: per state and pair with panics caught, over a file,
 // through the cache.
 pub mod cache;
+pub mod derive;
 pub mod file;
 pub mod guard;
 pub mod options;
+pub mod parallel;
 pub mod progress;
 
 pub use report::*;

@@ -219,6 +219,33 @@ pub struct PairReport {
     pub notes: Vec<Note>,
     /// The analysis panicked (a bug): the panic's message.
     pub internal_error: Option<String>,
+    /// Where one state reproduced the other at a verified point: the
+    /// values on both sides, from which `verdict::classes` reads a
+    /// candidate parameter map (checked exactly before any use).
+    pub correspondence: Option<Correspondence>,
+    /// The pair was not decided on its own but derived from a decided one
+    /// (see `analysis::classes`).
+    pub derived_from: Option<Derivation>,
+}
+
+/// The values at which `general` reproduced `special`: `special`'s
+/// parameter-side unknowns at its generic point and `general`'s at a real
+/// solution of the identity system, by name.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Correspondence {
+    pub special: String,
+    pub general: String,
+    pub special_values: Vec<(String, crate::algebra::Q)>,
+    pub general_values: Vec<(String, crate::algebra::Q)>,
+}
+
+/// Where a derived pair's verdict comes from: the decided pairs it rests
+/// on and the exactly verified parameter maps (congruences) that carry it
+/// over, each as `state is congruent to other: a1 = a0, ...`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Derivation {
+    pub pairs: Vec<[String; 2]>,
+    pub maps: Vec<String>,
 }
 
 impl PairReport {
@@ -233,6 +260,8 @@ impl PairReport {
             generic_point_verified: None,
             notes,
             internal_error: None,
+            correspondence: None,
+            derived_from: None,
         }
     }
 }

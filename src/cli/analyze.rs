@@ -87,6 +87,10 @@ fn file_json(f: &Linted) -> Value {
                 v["special"] = json!(special);
                 v["general"] = json!(general);
             }
+            // A pair carried over between congruent states (README).
+            if let Some(d) = &p.derived_from {
+                v["derived_from"] = json!({"pairs": d.pairs, "maps": d.maps});
+            }
             v
         }).collect::<Vec<_>>(),
         "diagnostics": diagnostics,

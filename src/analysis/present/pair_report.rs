@@ -129,6 +129,8 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         generic_point_verified,
         notes,
         internal_error: None,
+        correspondence: ev_ab.sample.take().or_else(|| ev_ba.sample.take()),
+        derived_from: None,
     };
     unverified_to_inconclusive(report)
 }

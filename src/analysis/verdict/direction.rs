@@ -34,6 +34,32 @@ pub(crate) struct Evidence {
     /// No parameters made the general state's sensor equation a multiple
     /// of the special one's (the exact criterion decided "no").
     pub(crate) no_multiple: bool,
+    /// The values at which `general` reproduced `special` (a candidate
+    /// map for `verdict::classes`, never evidence by itself).
+    pub(crate) sample: Option<crate::analysis::report::Correspondence>,
+}
+
+/// The values of both sides at a real solution `point` of `sys` (its
+/// unknowns first) found at `special`'s point `p`.
+pub(crate) fn correspondence(
+    special: &StateModel,
+    general: &StateModel,
+    p: &[Q],
+    sys: &IdentitySystem,
+    point: &[Q],
+) -> crate::analysis::report::Correspondence {
+    crate::analysis::report::Correspondence {
+        special: special.name.clone(),
+        general: general.name.clone(),
+        special_values: special
+            .unknowns()
+            .iter()
+            .map(|&v| (special.vars[v].name.clone(), p[v].clone()))
+            .collect(),
+        general_values: (0..sys.nunknowns().min(point.len()))
+            .map(|r| (sys.names[r].clone(), point[r].clone()))
+            .collect(),
+    }
 }
 
 /// The values of a state's parameter-side variables at a point.

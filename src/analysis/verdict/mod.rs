@@ -2,6 +2,7 @@
 //! distinguishability, decided from the verified systems, with the witness
 //! coefficient of a distinguishable pair and the Taylor table of a state.
 
+pub mod classes;
 pub mod combinations;
 pub mod direction;
 pub mod identifiability;

@@ -183,6 +183,8 @@ fn decided(
             a.name, b.name
         ))],
         internal_error: None,
+        correspondence: None,
+        derived_from: None,
     })
 }
 

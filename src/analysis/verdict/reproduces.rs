@@ -134,6 +134,21 @@ pub(crate) fn reproduces(
             )));
         }
         if found == Some(true) {
+            // A sample for `verdict::classes`: the point found, or a
+            // rational solution (`e2 = e0 - 2` is no ±value of p).
+            let sample = match &point {
+                Some(x) => Some(x.clone()),
+                None => rational_solution(&solved, budget)?,
+            };
+            evidence.sample = sample.map(|x| {
+                crate::analysis::verdict::direction::correspondence(
+                    special,
+                    general,
+                    &p,
+                    &solved.system,
+                    &x,
+                )
+            });
             evidence.map = Some(map_evidence(
                 special, &p, &family, &values, &solved, point, budget,
             )?);
@@ -247,4 +262,45 @@ fn map_evidence(
         }
         None => "the parameters solving the identity system".into(),
     }))
+}
+
+/// A real solution of a zero-dimensional system whose coordinates are
+/// rational, each read off its value polynomial's factors of degree 1 or 2
+/// and the whole point checked (`solutions_among`, signs included);
+/// `None` when there is none such or the system is not zero-dimensional.
+fn rational_solution(solved: &Solved, budget: &Budget) -> Result<Option<Vec<Q>>, Exceeded> {
+    use crate::analysis::system::maps::{satisfies_signs, solutions_among};
+    use num_traits::{Signed, Zero};
+    let Some(quotient) = solved.quotient.as_ref().filter(|_| solved.dim == Some(0)) else {
+        return Ok(None);
+    };
+    let n = solved.system.nvars();
+    let sqrt = |d: &Q| -> Option<Q> {
+        if d.is_negative() {
+            return None;
+        }
+        let (a, b) = (d.numer().sqrt(), d.denom().sqrt());
+        (&(&a * &a) == d.numer() && &(&b * &b) == d.denom()).then(|| Q::new(a, b))
+    };
+    let mut values: Vec<Q> = Vec::new();
+    for r in 0..solved.system.nunknowns() {
+        let mu = quotient
+            .value_polynomial(&QPoly::q_var(n, r), budget)?
+            .squarefree_part();
+        match mu.degree() {
+            Some(1) => values.push(-mu.coeff(0) / mu.coeff(1)),
+            Some(2) => {
+                let (a, b, c) = (mu.coeff(2), mu.coeff(1), mu.coeff(0));
+                let two_a = &a + &a;
+                if let Some(s) = sqrt(&(&b * &b - Q::from_integer(4.into()) * &a * &c)) {
+                    values.push((-&b + &s) / &two_a);
+                    values.push((-&b - &s) / &two_a);
+                }
+            }
+            _ => {}
+        }
+    }
+    values.retain(|v| !v.is_zero());
+    let found = solutions_among(solved, &values, budget)?;
+    Ok(found.and_then(|f| f.into_iter().find(|p| satisfies_signs(solved, p))))
 }
