@@ -134,21 +134,7 @@ pub(crate) fn reproduces(
             )));
         }
         if found == Some(true) {
-            // A sample for `verdict::classes`: the point found, or a
-            // rational solution (`e2 = e0 - 2` is no ±value of p).
-            let sample = match &point {
-                Some(x) => Some(x.clone()),
-                None => rational_solution(&solved, budget)?,
-            };
-            evidence.sample = sample.map(|x| {
-                crate::analysis::verdict::direction::correspondence(
-                    special,
-                    general,
-                    &p,
-                    &solved.system,
-                    &x,
-                )
-            });
+            evidence.sample = sample(special, general, &p, &solved, point.as_ref(), budget)?;
             evidence.map = Some(map_evidence(
                 special, &p, &family, &values, &solved, point, budget,
             )?);
@@ -261,6 +247,25 @@ fn map_evidence(
             format!("the parameters solving the identity system (a set of dimension {dim})")
         }
         None => "the parameters solving the identity system".into(),
+    }))
+}
+
+/// A sample for `verdict::classes`: the point found, or else a rational
+/// solution (`e2 = e0 - 2` is no ±value of p, so none was returned).
+fn sample(
+    special: &StateModel,
+    general: &StateModel,
+    p: &[Q],
+    solved: &Solved,
+    point: Option<&Vec<Q>>,
+    budget: &Budget,
+) -> Result<Option<crate::analysis::report::Correspondence>, Exceeded> {
+    let x = match point {
+        Some(x) => Some(x.clone()),
+        None => rational_solution(solved, budget)?,
+    };
+    Ok(x.map(|x| {
+        crate::analysis::verdict::direction::correspondence(special, general, p, &solved.system, &x)
     }))
 }
 
