@@ -198,3 +198,38 @@ fn no_pair_is_derived_across_a_region_boundary() {
         );
     }
 }
+
+/// One `indistinguishable-states` diagnostic per member of a class (s0,
+/// s2, s4, s6: derived and decided pairs alike), naming the class, and
+/// one per member of the pair class (s3, s5): the text as the terminal
+/// shows it.
+#[test]
+fn a_class_is_reported_once_per_member() {
+    use contact_lint::diagnostics::render_human::{self, HumanStyle};
+    use contact_lint::diagnostics::{collect, Config, Rule};
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/soundness/network_classes.contact"
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let c = collect::collect(&text, &Config::default(), &Default::default());
+    let ds: Vec<_> = c
+        .diagnostics
+        .iter()
+        .filter(|d| d.rule == Rule::IndistinguishableStates)
+        .cloned()
+        .collect();
+    let on: Vec<&str> = ds.iter().map(|d| &c.text[d.span.range()]).collect();
+    assert_eq!(on, ["s0", "s2", "s3", "s4", "s5", "s6"]);
+    let style = HumanStyle {
+        color: false,
+        width: 100,
+        max_per_file: 100,
+    };
+    insta::assert_snapshot!(render_human::render_file(
+        "network_classes.contact",
+        &c.text,
+        &ds,
+        &style
+    ));
+}
