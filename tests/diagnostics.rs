@@ -210,6 +210,8 @@ fn report() -> FileReport {
             notes: vec![],
             internal_error: None,
             explanation: None,
+            correspondence: None,
+            derived_from: None,
         }],
     }
 }
@@ -370,6 +372,8 @@ fn nested_pairs_and_inconclusive_verdicts() {
         }],
         internal_error: None,
         explanation: None,
+        correspondence: None,
+        derived_from: None,
     });
     let mut s = state_report("edge_on_vertex", Identifiability::Inconclusive, vec![]);
     s.notes = vec![Note::Stopped {

@@ -133,6 +133,8 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
         notes,
         internal_error: None,
         explanation: None,
+        correspondence: ev_ab.sample.take().or_else(|| ev_ba.sample.take()),
+        derived_from: None,
     };
     let derived = found.map(|w| super::explain_pair::explain_pair(model, a, b, &w, &budget));
     explained(unverified_to_inconclusive(report), derived)

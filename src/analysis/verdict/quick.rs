@@ -189,6 +189,8 @@ fn decided(
             unknown: None,
             reason: crate::analysis::report::WitnessReason::Known,
         }),
+        correspondence: None,
+        derived_from: None,
     })
 }
 
