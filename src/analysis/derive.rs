@@ -20,7 +20,9 @@ use crate::algebra::QPoly;
 use crate::analysis::note::Note;
 use crate::analysis::parallel::in_parallel;
 use crate::analysis::progress::{self, Event, Progress};
-use crate::analysis::report::{Derivation, FileReport, PairReport, PairVerdict, StateReport};
+use crate::analysis::report::{
+    Derivation, FileReport, PairExplanation, PairReport, PairVerdict, StateReport, WitnessReason,
+};
 use crate::analysis::verdict::classes::{congruent_with, eligible, identity, signature, ParamMap};
 use crate::model::{Model, StateModel};
 use std::collections::BTreeMap;
@@ -309,6 +311,7 @@ fn derive<'a>(
                 si.name, sj.name
             ))],
             internal_error: None,
+            explanation: None,
             correspondence: None,
             derived_from: Some(Derivation {
                 pairs: vec![[rep.clone(), si.name.clone()], [rep.clone(), sj.name.clone()]],
@@ -348,13 +351,26 @@ fn derive<'a>(
         }
     }
     let [a, b] = &src.states;
+    let witness = src
+        .witness
+        .as_ref()
+        .map(|w| format!("as for {a} and {b}: {w}"));
+    // The derivation of the source's witness names the source's states;
+    // the derived pair states only the witness it rests on.
+    let explanation = match (&verdict, &witness) {
+        (PairVerdict::Distinguishable, Some(w)) => Some(PairExplanation {
+            witness: w.clone(),
+            fixed: None,
+            unknown: None,
+            reason: WitnessReason::Known,
+        }),
+        _ => None,
+    };
     Some(PairReport {
         states: [si.name.clone(), sj.name.clone()],
         verdict,
-        witness: src
-            .witness
-            .as_ref()
-            .map(|w| format!("as for {a} and {b}: {w}")),
+        witness,
+        explanation,
         exact: true,
         generic_point_verified: src.generic_point_verified,
         order_limits: Vec::new(),
