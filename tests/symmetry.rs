@@ -6,7 +6,8 @@
 mod common;
 
 use contact_lint::algebra::{Budget, QPoly, Q};
-use contact_lint::analysis::system::generic::{input_point, param_point, Rng};
+use contact_lint::analysis::system::generic::{input_point, Rng};
+use contact_lint::analysis::system::param_point::param_point;
 use contact_lint::analysis::verify::symmetry::{find, Symmetry};
 use contact_lint::model::{EquationKind, Model, StateModel};
 use proptest::prelude::*;

@@ -20,28 +20,10 @@ use crate::analysis::verdict::witness::distinguishing_witness;
 pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Options) -> PairReport {
     let budget = fresh_budget(&options.budget);
     let mut notes = Vec::new();
-    // Each state over the region its implied constraints allow.
-    let completed = crate::analysis::system::implied::complete(model, a, &budget).and_then(|ca| {
-        Ok((
-            ca,
-            crate::analysis::system::implied::complete(model, b, &budget)?,
-        ))
-    });
-    let (ca, cb) = match completed {
+    let (ca, cb) = match completed(model, a, b, &budget, &mut notes) {
         Ok(c) => c,
-        Err(e) => {
-            let states = [a.name.clone(), b.name.clone()];
-            return PairReport::inconclusive(states, vec![Note::stopped(e)]);
-        }
+        Err(report) => return *report,
     };
-    for c in [&ca, &cb] {
-        if let Some(note) = c.note(model) {
-            notes.push(note.of_state(&c.state.name));
-        }
-        if c.undetermined {
-            return PairReport::inconclusive([a.name.clone(), b.name.clone()], notes);
-        }
-    }
     let (a, b) = (&*ca.state, &*cb.state);
     // How b's parameters write a's generic point, and conversely.
     let (mut ev_ab, mut ev_ba) = (Evidence::default(), Evidence::default());
@@ -138,6 +120,43 @@ pub fn pair_report(model: &Model, a: &StateModel, b: &StateModel, options: &Opti
     };
     let derived = found.map(|w| super::explain_pair::explain_pair(model, a, b, &w, &budget));
     explained(unverified_to_inconclusive(report), derived)
+}
+
+type Completed<'a> = crate::analysis::system::implied::Completed<'a>;
+
+/// Each state over the region its implied constraints allow, with their
+/// notes; the inconclusive report when that cannot be known.
+fn completed<'a>(
+    model: &Model,
+    a: &'a StateModel,
+    b: &'a StateModel,
+    budget: &crate::algebra::Budget,
+    notes: &mut Vec<Note>,
+) -> Result<(Completed<'a>, Completed<'a>), Box<PairReport>> {
+    use crate::analysis::system::implied::complete;
+    let states = || [a.name.clone(), b.name.clone()];
+    let both = complete(model, a, budget).and_then(|ca| Ok((ca, complete(model, b, budget)?)));
+    let (ca, cb) = match both {
+        Ok(c) => c,
+        Err(e) => {
+            return Err(Box::new(PairReport::inconclusive(
+                states(),
+                vec![Note::stopped(e)],
+            )))
+        }
+    };
+    for c in [&ca, &cb] {
+        if let Some(note) = c.note(model) {
+            notes.push(note.of_state(&c.state.name));
+        }
+        if c.undetermined {
+            return Err(Box::new(PairReport::inconclusive(
+                states(),
+                std::mem::take(notes),
+            )));
+        }
+    }
+    Ok((ca, cb))
 }
 
 /// A distinguishable pair with the explanation of its witness: derived

@@ -11,6 +11,7 @@ pub mod implicit;
 pub mod implied;
 pub mod jets;
 pub mod maps;
+pub mod param_point;
 pub mod proportional;
 pub mod rng;
 pub mod solved;

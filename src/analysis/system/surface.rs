@@ -116,7 +116,7 @@ pub fn surface_point(model: &Model, state: &StateModel, rng: &mut Rng) -> Option
 }
 
 /// `surface_point` with the free values drawn at `scale` (see
-/// `generic::sample_scale`; `None`: the usual size, smaller on failure).
+/// `param_point::sample_scale`; `None`: the usual size, smaller on failure).
 pub fn surface_point_scaled(
     model: &Model,
     state: &StateModel,

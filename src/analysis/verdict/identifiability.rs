@@ -4,8 +4,9 @@
 use crate::algebra::{Budget, Exceeded, QPoly, Q};
 use crate::analysis::note::{Note, SliceCount};
 use crate::analysis::report::Identifiability;
-use crate::analysis::system::generic::{input_point, param_point, Rng};
+use crate::analysis::system::generic::{input_point, Rng};
 use crate::analysis::system::identity::{explicit_outputs, identity_system, Side};
+use crate::analysis::system::param_point::param_point;
 use crate::analysis::system::solved::{Decision, Solved};
 use crate::analysis::system::variables::describe_point;
 use crate::analysis::verdict::implicit_outputs::decide_implicit;

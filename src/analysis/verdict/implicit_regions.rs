@@ -11,7 +11,8 @@
 use crate::algebra::{Budget, Exceeded, Q};
 use crate::analysis::note::Note;
 use crate::analysis::report::Identifiability;
-use crate::analysis::system::generic::{sample_scale, Rng};
+use crate::analysis::system::generic::Rng;
+use crate::analysis::system::param_point::sample_scale;
 use crate::analysis::system::proportional::proportional_system;
 use crate::analysis::system::solved::{Decision, Solved};
 use crate::analysis::system::surface::surface_point_scaled;

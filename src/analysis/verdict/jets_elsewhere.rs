@@ -8,15 +8,38 @@
 
 use crate::algebra::{Exceeded, Q};
 use crate::analysis::note::Note;
-use crate::analysis::system::generic::{sample_scale, Rng};
+use crate::analysis::system::generic::Rng;
+use crate::analysis::system::param_point::sample_scale;
 use crate::analysis::system::surface::surface_point_scaled;
 use crate::analysis::verdict::direction::{
     describe_values, param_side_values, Direction, Evidence,
 };
-use crate::analysis::verdict::reproduces_jets::{jets_at, no_multiple_check, solve_multiples};
+use crate::analysis::verdict::reproduces_jets::{
+    jets_at, no_multiple_check, reproduces_jets, solve_multiples,
+};
 use crate::analysis::verify::genericity::{Check, Outcome};
 use crate::analysis::verify::irreducible::multiples_are_exact;
 use crate::analysis::verify::regions::SAMPLES;
+
+/// `reproduces_jets`, and a "yes" found near its point checked over the
+/// rest of the special state's region.
+pub(crate) fn reproduces_over_region(
+    d: &Direction,
+    notes: &mut Vec<Note>,
+    evidence: &mut Evidence,
+) -> Result<Option<bool>, Exceeded> {
+    let answer = reproduces_jets(d, notes, evidence)?;
+    if answer == Some(true) {
+        if let Some((answer, note)) = fails_elsewhere(d)? {
+            notes.push(note);
+            evidence.verified = Some(answer.is_some());
+            evidence.map = None;
+            evidence.order_limited = None;
+            return Ok(answer);
+        }
+    }
+    Ok(answer)
+}
 
 /// A part of `special`'s region where `general` cannot reproduce it, with
 /// the note saying where: `Some((Some(false), note))` when that "no" was

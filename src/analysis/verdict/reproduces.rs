@@ -4,10 +4,11 @@
 
 use crate::algebra::{Exceeded, QPoly};
 use crate::analysis::note::Note;
-use crate::analysis::system::generic::{input_point, param_point, Rng};
+use crate::analysis::system::generic::{input_point, Rng};
 use crate::analysis::system::identity::{
     explicit_outputs, identity_system, parameter_values, parametric_identity_system, Side,
 };
+use crate::analysis::system::param_point::{param_point, param_point_scaled, sample_scale};
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::genericity::{self, Outcome};
 
@@ -17,8 +18,7 @@ use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::verdict::direction::{
     describe_correspondence, describe_values, param_side_values, Direction, Evidence,
 };
-use crate::analysis::verdict::jets_elsewhere::fails_elsewhere;
-use crate::analysis::verdict::reproduces_jets::reproduces_jets;
+use crate::analysis::verdict::jets_elsewhere::reproduces_over_region;
 use crate::analysis::verify::real_points::{exists_real, persisting};
 use crate::model::StateModel;
 
@@ -40,18 +40,7 @@ pub(crate) fn reproduces(
         explicit_outputs(model, special, budget)?,
         explicit_outputs(model, general, budget)?,
     ) else {
-        let answer = reproduces_jets(d, notes, evidence)?;
-        if answer == Some(true) {
-            // Near one point only: another part of the region may fail.
-            if let Some((answer, note)) = fails_elsewhere(d)? {
-                notes.push(note);
-                evidence.verified = Some(answer.is_some());
-                evidence.map = None;
-                evidence.order_limited = None;
-                return Ok(answer);
-            }
-        }
-        return Ok(answer);
+        return reproduces_over_region(d, notes, evidence);
     };
     let mut rng = Rng::for_task(options.seed, &format!("{}|{}", special.name, general.name));
     let u_s = input_point(special, &mut rng);
@@ -173,10 +162,8 @@ pub(crate) fn elsewhere(
     let (special, general, budget) = (d.special, d.general, d.budget);
     for k in 0..crate::analysis::verify::regions::SAMPLES {
         budget.check()?;
-        let scale = crate::analysis::system::generic::sample_scale(k);
-        let Some(p) =
-            crate::analysis::system::generic::param_point_scaled(special, u_s, rng, Some(&scale))
-        else {
+        let scale = sample_scale(k);
+        let Some(p) = param_point_scaled(special, u_s, rng, Some(&scale)) else {
             continue;
         };
         let unknown = Side {

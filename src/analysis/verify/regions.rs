@@ -11,8 +11,9 @@
 
 use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::analysis::report::Identifiability;
-use crate::analysis::system::generic::{param_point_scaled, sample_scale, Rng};
+use crate::analysis::system::generic::Rng;
 use crate::analysis::system::identity::{identity_system, Side};
+use crate::analysis::system::param_point::{param_point_scaled, sample_scale};
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::classes::classify;
 use crate::analysis::verify::genericity::{capped, must_stop, Outcome};
