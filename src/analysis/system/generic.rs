@@ -103,17 +103,8 @@ pub fn find_point(
     rng: &mut Rng,
     attempts: usize,
 ) -> Option<Vec<Q>> {
-    // Draws that look special come first to be refused; only when every
-    // one of them does (the constraints force a 0, a ±1 or equal values)
-    // is a plain point taken, and its checks decide whether it is special.
-    let strict = attempts.div_ceil(2).max(1);
-    let search = Search {
-        equations,
-        conditions,
-        unknown,
-        fixed,
-    };
-    search.draws(rng, attempts, strict, &Q::from_integer(1.into()))
+    let one = Q::from_integer(1.into());
+    find_point_at_scale(equations, conditions, unknown, fixed, rng, attempts, &one)
 }
 
 /// `find_point`, and when no draw of the usual size works, smaller ones:
@@ -142,7 +133,10 @@ pub fn find_point_or_smaller(
     })
 }
 
-/// `find_point` with the free values drawn at `scale`.
+/// `find_point` with the free values drawn at `scale`. Draws that look
+/// special come first to be refused; only when every one of them does
+/// (the constraints force a 0, a ±1 or equal values) is a plain point
+/// taken, and its checks decide whether it is special.
 pub fn find_point_at_scale(
     equations: &[QPoly],
     conditions: &Conditions,

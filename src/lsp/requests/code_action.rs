@@ -17,19 +17,21 @@ pub fn handle(view: &View, uri: &Uri, range: Range) -> CodeActionResponse {
             continue;
         }
         let lsp_diag = convert::diagnostic(conv, uri, d);
-        if let Some(fix) = &d.fix {
-            let edits = fix
-                .edits
+        let mut push_fix = |title: &str, edits: &[crate::diagnostics::Edit], preferred| {
+            let edits = edits
                 .iter()
                 .map(|e| convert::text_edit(conv, e.span, &e.new_text))
                 .collect();
             out.push(convert::quick_fix(
                 uri,
-                fix.title.clone(),
+                title.to_string(),
                 edits,
                 Some(lsp_diag.clone()),
-                true,
+                preferred,
             ));
+        };
+        if let Some(fix) = &d.fix {
+            push_fix(&fix.title, &fix.edits, true);
         }
         // The checked role changes that separate this state's pair
         // (`lsp::studies`), once they are in.
@@ -37,18 +39,7 @@ pub fn handle(view: &View, uri: &Uri, range: Range) -> CodeActionResponse {
             (d.rule, &d.state, &view.results.role_fixes)
         {
             for fix in fixes.iter().filter(|f| f.states.contains(state)) {
-                let edits = fix
-                    .edits
-                    .iter()
-                    .map(|e| convert::text_edit(conv, e.span, &e.new_text))
-                    .collect();
-                out.push(convert::quick_fix(
-                    uri,
-                    fix.title.clone(),
-                    edits,
-                    Some(lsp_diag.clone()),
-                    false,
-                ));
+                push_fix(&fix.title, &fix.edits, false);
             }
         }
         if let Some(state) = &d.state {
