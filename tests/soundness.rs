@@ -450,3 +450,69 @@ fn implicit_counts_take_the_largest_part() {
         );
     }
 }
+
+/// Parts of a region too thin to be met by points drawn at random
+/// (`thin_parts.contact`, truths derived there): decided exactly, as
+/// feasibility problems, at every seed.
+#[test]
+fn thin_parts_of_a_region_are_found_at_every_seed() {
+    use Identifiability::*;
+    for seed in 1..=50 {
+        let r = report("thin_parts.contact", seed);
+        let verdict = |a: &str, b: &str| {
+            r.pairs
+                .iter()
+                .find(|p| p.states[0] == a && p.states[1] == b)
+                .map(|p| p.verdict.clone())
+                .unwrap()
+        };
+        assert_eq!(verdict("any", "gap"), nested("gap", "any"), "seed {seed}");
+        assert_eq!(
+            verdict("sq", "outer"),
+            PairVerdict::Distinguishable,
+            "seed {seed}"
+        );
+        assert_eq!(
+            classes(&r, "narrow"),
+            vec![
+                ("narrow".into(), Local, Some(2)),
+                ("a".into(), Local, Some(2))
+            ],
+            "seed {seed}"
+        );
+        assert_eq!(
+            classes(&r, "wedge"),
+            vec![
+                ("wedge".into(), Local, Some(2)),
+                ("a".into(), Local, Some(2)),
+                ("b".into(), Global, Some(1))
+            ],
+            "seed {seed}"
+        );
+        // The sign text is told only when checked: `a > 0` gives 1
+        // solution, but `a < 0` does not give 2 everywhere (a < -1/1000).
+        let narrow = r.states.iter().find(|s| s.name == "narrow").unwrap();
+        assert!(
+            !narrow.parts.as_deref().unwrap_or("").contains("where"),
+            "seed {seed}: {:?}",
+            narrow.parts
+        );
+    }
+}
+
+/// `a^2 + b^2 = 0` has one real point: never "unidentifiable".
+#[test]
+fn a_complex_curve_with_one_real_point_is_not_unidentifiable() {
+    for seed in 1..=20 {
+        let r = report("real_point_only.contact", seed);
+        for (name, class, _) in classes(&r, "sos") {
+            assert!(
+                matches!(
+                    class,
+                    Identifiability::Global | Identifiability::Inconclusive
+                ),
+                "seed {seed}: {name} is {class:?}"
+            );
+        }
+    }
+}

@@ -32,6 +32,7 @@ pub mod real_feasibility;
 pub mod real_roots;
 pub mod solve;
 pub mod staircase;
+pub mod strict_linear;
 pub mod univariate;
 
 pub use budget::{Budget, Exceeded, Limit};

@@ -97,6 +97,26 @@ impl Cache {
         r
     }
 
+    /// Every pair of `model`'s states, the pairs that congruences cover
+    /// derived (as `analyze`). The states were analysed one by one before,
+    /// so their lookups here are not counted: they did no work.
+    pub fn pairs(&self, model: &Model, options: &Options) -> Vec<PairReport> {
+        crate::analysis::analyze_with(
+            model,
+            &options.progress,
+            &options.budget,
+            |s| self.state_uncounted(model, s, options),
+            |a, b| self.pair(model, a, b, options),
+        )
+        .pairs
+    }
+
+    fn state_uncounted(&self, model: &Model, s: &StateModel, options: &Options) -> StateReport {
+        let key = (state_key(model, s), options.seed);
+        let known = self.states.lock().unwrap().get(&key).cloned();
+        known.unwrap_or_else(|| self.state(model, s, options))
+    }
+
     /// The report of `model`, from the cache where possible.
     pub fn analyze(&self, model: &Model, options: &Options) -> FileReport {
         crate::analysis::analyze_with(

@@ -34,22 +34,11 @@ pub fn state(model: &Model, i: usize, options: &Options, cache: &Cache) -> Optio
     Some(cache.state(model, s, options))
 }
 
-/// Every pair of states, through the cache's pair entries only: the states
-/// were analysed one by one before, so looking them up again would count
-/// hits that did no work.
+/// Every pair of states, the pairs that congruent states cover derived
+/// rather than decided again (`Cache::pairs`). A superseded version stops
+/// early: each pair's budget is cancelled with it.
 pub fn pairs(model: &Model, options: &Options, cache: &Cache) -> Vec<PairReport> {
-    let states = &model.states;
-    let mut out = Vec::new();
-    for i in 0..states.len() {
-        if options.budget.is_cancelled() {
-            // The version was superseded: its pairs will never be shown.
-            break;
-        }
-        for j in i + 1..states.len() {
-            out.push(cache.pair(model, &states[i], &states[j], options));
-        }
-    }
-    out
+    cache.pairs(model, options)
 }
 
 /// The Taylor coefficient table of state `i` through the minimum order of

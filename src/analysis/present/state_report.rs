@@ -10,6 +10,7 @@ use crate::analysis::verdict::combinations::combinations;
 use crate::analysis::verdict::identifiability::decide_on;
 use crate::analysis::verdict::suggestion::{suggest_sign, suggestion, with_sign};
 use crate::model::{Model, StateModel, VarKind};
+use crate::syntax::ast::Relation;
 use {crate::analysis::fresh_budget, crate::analysis::Options};
 
 /// The full report of one state: the decision, the parameter classes,
@@ -62,17 +63,34 @@ pub fn state_report(model: &Model, state: &StateModel, options: &Options) -> Sta
             }
         }
     }
-    if let Some((_, Some((i, rel)))) = d.parts {
+    if let Some((_, Some((i, rel, by_sign)))) = &d.parts {
         // The sign that gives the part with one solution, checked by
-        // deciding the state again with it assumed.
+        // deciding the state again with it assumed; the parts are told by
+        // that sign only when the other sign gives the larger count on the
+        // whole of its side, checked the same way.
+        let (i, rel) = (*i, *rel);
         let v = state.var_index(&VarKind::Param(i));
         if let (Some(v), Identifiability::Local) = (v, d.verdict) {
             let s = with_sign(state, i, v, rel);
-            if decide_on(model, &s, options, &budget).verdict == Identifiability::Global {
+            let small = decide_on(model, &s, options, &budget);
+            if small.verdict == Identifiability::Global {
                 report.suggestion = Some(suggestion(
                     &report.params,
                     &[(state.params[i].name.clone(), rel)],
                 ));
+                let other = match rel {
+                    Relation::Positive => Relation::Negative,
+                    _ => Relation::Positive,
+                };
+                let other = with_sign(state, i, v, other);
+                let large = decide_on(model, &other, options, &budget);
+                if large.verdict == d.verdict
+                    && large.solutions == d.solutions
+                    && large.parts.is_none()
+                    && small.parts.is_none()
+                {
+                    report.parts = Some(by_sign.clone());
+                }
             }
         }
     }

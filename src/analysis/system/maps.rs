@@ -203,7 +203,7 @@ pub fn all_solutions_exact(
 
 /// `p` (values of the unknowns) extended by the non-zero witnesses
 /// `z = 1/a(p)`, when it satisfies the system's equations.
-fn full_point(solved: &Solved, p: &[Q]) -> Option<Vec<Q>> {
+pub(crate) fn full_point(solved: &Solved, p: &[Q]) -> Option<Vec<Q>> {
     let sys = &solved.system;
     let mut point = p.to_vec();
     for a in &sys.nonzero {

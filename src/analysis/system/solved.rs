@@ -52,6 +52,10 @@ impl Solved {
     }
 }
 
+/// The parameter whose sign separates the parts, the sign of the smaller
+/// count, and the text that says so.
+pub type SignedParts = (usize, Relation, String);
+
 /// What the decision found, before rendering.
 pub struct Decision {
     pub verdict: Identifiability,
@@ -72,8 +76,9 @@ pub struct Decision {
     pub symmetries: Vec<crate::analysis::report::Expression>,
     /// Where parts of the region have other counts (see `regions`): the
     /// counts by part, and the parameter whose sign separates them with
-    /// the sign of the smaller count.
-    pub parts: Option<(String, Option<(usize, Relation)>)>,
+    /// the sign of the smaller count and the text that says so (a guess
+    /// until checked).
+    pub parts: Option<(String, Option<SignedParts>)>,
 }
 
 impl Decision {

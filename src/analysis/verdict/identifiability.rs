@@ -131,7 +131,15 @@ fn decide_within(
         let mut parts = None;
         if check.outcome == Outcome::Verified {
             let found = (verdict, solutions, params);
-            let explored = explore_region(state, &outputs, &u_star, &q, found, &mut rng, budget)?;
+            let explored = explore_region(
+                state,
+                &outputs,
+                &u_star,
+                (&q, &solved),
+                found,
+                &mut rng,
+                budget,
+            )?;
             ((verdict, solutions, params), parts) = explored.0;
             notes.push(explored.1);
         }
@@ -184,7 +192,7 @@ fn note_counts_on_slice(
 
 /// The sign assumption that gives the part of a region with fewer
 /// solutions, and the text of the parts.
-type Parts = Option<(String, Option<(usize, Relation)>)>;
+type Parts = Option<(String, Option<crate::analysis::system::solved::SignedParts>)>;
 
 /// The classes found at a verified q, checked over the whole region: more
 /// points drawn, and the parts with other counts (each checked like q);
@@ -193,7 +201,7 @@ fn explore_region(
     state: &StateModel,
     outputs: &[(QPoly, QPoly)],
     u_star: &[Option<Q>],
-    q: &[Q],
+    (q, solved): (&[Q], &crate::analysis::system::solved::Solved),
     found: Classes,
     rng: &mut Rng,
     budget: &Budget,
@@ -203,7 +211,15 @@ fn explore_region(
     };
     let (verdict, solutions, params) = found;
     Ok(
-        match explore(state, outputs, u_star, &(solutions, &params), rng, budget)? {
+        match explore(
+            state,
+            outputs,
+            u_star,
+            (q, solved),
+            &(solutions, &params),
+            rng,
+            budget,
+        )? {
             Exploration::Same => (
                 ((verdict, solutions, params), None),
                 Note::text(format!(
@@ -233,7 +249,7 @@ fn explore_region(
                         Relation::Positive
                     }
                 };
-                let parts = Some((text, separated.map(|(i, neg)| (i, sign(neg)))));
+                let parts = Some((text, separated.map(|(i, neg, text)| (i, sign(neg), text))));
                 (((verdict, solutions, params), parts), Note::text(note))
             }
             Exploration::Unsettled { why, limit } => {

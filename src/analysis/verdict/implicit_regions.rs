@@ -117,7 +117,7 @@ pub(crate) fn over_the_region(
             Relation::Positive
         }
     };
-    d.parts = Some((text, separated.map(|(i, neg)| (i, sign(neg)))));
+    d.parts = Some((text, separated.map(|(i, neg, text)| (i, sign(neg), text))));
     Ok(d)
 }
 

@@ -114,25 +114,25 @@ pub(crate) fn reproduces(
             options.seed,
         )));
         evidence.verified = Some(check.outcome == Outcome::Verified);
-        if found == Some(true) {
+        let exact = exact_over_region(d, (found, check.outcome), &family, notes)?;
+        if exact == Some(false) {
+            return Ok(exact);
+        }
+        if found == Some(true) && exact.is_none() {
             // "Reproduces" must hold over the whole region of `special`,
             // not only near p: a part where it fails disproves it. Also
             // when real points were found at p only (`y = c*x` against
             // `y = u^2*x`: real for c > 0 alone), or the seed decides.
-            if let Some((answer, note)) = elsewhere(d, &gs, &gg, &u_s, &u_g, &mut rng)? {
+            let cells =
+                crate::analysis::verify::cells::state_points(special, &family, &solved, budget)?;
+            if let Some((answer, note)) = elsewhere(d, (&gs, &gg), (&u_s, &u_g), cells, &mut rng)? {
                 notes.push(note);
                 evidence.verified = Some(answer.is_some());
                 return Ok(answer);
             }
         }
-        if found == Some(true) && check.outcome == Outcome::Verified {
-            notes.push(Note::text(format!(
-                "{} reproduces {} at each of {} more points drawn over the region of {}",
-                general.name,
-                special.name,
-                crate::analysis::verify::regions::SAMPLES,
-                special.name
-            )));
+        if found == Some(true) && check.outcome == Outcome::Verified && exact.is_none() {
+            notes.push(sampled(special, general));
         }
         if found == Some(true) {
             evidence.sample = sample(special, general, &p, &solved, point.as_ref(), budget)?;
@@ -145,6 +145,56 @@ pub(crate) fn reproduces(
     unreachable!("the last draw returns")
 }
 
+/// The note of a "reproduces" checked at points drawn over the region.
+fn sampled(special: &StateModel, general: &StateModel) -> Note {
+    Note::text(format!(
+        "{} reproduces {} at each of {} more points drawn over the region of {}",
+        general.name,
+        special.name,
+        crate::analysis::verify::regions::SAMPLES,
+        special.name
+    ))
+}
+
+/// Whether the identity system's one solution, a rational map σ of the
+/// special state's parameters, keeps the general state's sign conditions
+/// over the whole region of the special state, decided exactly
+/// (`region_maps`); `None` when there is no such map or it was not decided.
+fn exact_over_region(
+    d: &Direction,
+    at_p: (Option<bool>, Outcome),
+    family: &IdentitySystem,
+    notes: &mut Vec<Note>,
+) -> Result<Option<bool>, Exceeded> {
+    use crate::analysis::verify::region_maps::{decide, OverRegion};
+    if at_p != (Some(true), Outcome::Verified) {
+        return Ok(None);
+    }
+    let (special, general) = (d.special, d.general);
+    let order = crate::algebra::MonomialOrder::Grevlex;
+    let describe = |g: &QPoly| g.display_with(&family.names, &order);
+    Ok(match decide(special, family, describe, d.budget)? {
+        Some(OverRegion::Reproduces) => {
+            notes.push(Note::text(format!(
+                "{} reproduces {} over the whole region of {}: its parameters are a rational map of those of {}, which keeps every sign condition of {} wherever the region's conditions hold (decided exactly: each condition's failure there has no real point)",
+                general.name, special.name, special.name, special.name, general.name
+            )));
+            Some(true)
+        }
+        Some(OverRegion::Fails(g)) => {
+            notes.push(Note::text(format!(
+                "{} cannot reproduce {} on a part of positive measure of its region: its parameters are a rational map of those of {}, and there `{g} > 0` fails (a real point of that open part was found exactly)",
+                general.name, special.name, special.name
+            )));
+            Some(false)
+        }
+        None => None,
+    })
+}
+
+/// Explicit outputs: (output, its expression) pairs.
+type Outputs<'a> = &'a [(QPoly, QPoly)];
+
 /// Whether `general` fails to reproduce `special` on some part of the
 /// latter's region: points drawn over it, each solved; a point with no
 /// real solution whose check says the same holds near it is a part of
@@ -152,18 +202,23 @@ pub(crate) fn reproduces(
 /// the answer open (`None`). `None` overall: no such point was found.
 pub(crate) fn elsewhere(
     d: &Direction,
-    gs: &[(QPoly, QPoly)],
-    gg: &[(QPoly, QPoly)],
-    u_s: &[Option<Q>],
-    u_g: &[Option<Q>],
+    (gs, gg): (Outputs, Outputs),
+    (u_s, u_g): (&[Option<Q>], &[Option<Q>]),
+    cells: Vec<Vec<Q>>,
     rng: &mut Rng,
 ) -> Result<Option<(Option<bool>, Note)>, Exceeded> {
     use genericity::{capped, must_stop};
     let (special, general, budget) = (d.special, d.general, d.budget);
-    for k in 0..crate::analysis::verify::regions::SAMPLES {
+    // First a point of every interval where the answer may change (one
+    // free parameter, `cells`), then points drawn at random.
+    let first = cells.len();
+    for k in 0..first + crate::analysis::verify::regions::SAMPLES {
         budget.check()?;
-        let scale = sample_scale(k);
-        let Some(p) = param_point_scaled(special, u_s, rng, Some(&scale)) else {
+        let scale = sample_scale(k.saturating_sub(first));
+        let Some(p) = (match cells.get(k) {
+            Some(c) => Some(c.clone()),
+            None => param_point_scaled(special, u_s, rng, Some(&scale)),
+        }) else {
             continue;
         };
         let unknown = Side {

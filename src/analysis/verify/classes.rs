@@ -276,8 +276,16 @@ pub fn classify(
             }
         }
         Some(d) => {
+            if !smooth_at_q(solved, q, d) {
+                notes.push(Note::text(format!(
+                    "S(q) has dimension {d} over the complex numbers, but q is a singular point of it (its Jacobian there has rank below {}), so whether S(q) has other real points is not known (`a^2 + b^2 = 0` has only a = b = 0)",
+                    solved.system.nvars().saturating_sub(d)
+                )));
+                return Ok((Identifiability::Inconclusive, None, params));
+            }
             notes.push(Note::text(format!(
-                "S(q) has dimension {d}; it is infinite over the reals assuming q is a smooth point of it"
+                "S(q) has dimension {d}; q is a smooth point of it (its Jacobian has rank {}), so near q it is a real manifold of dimension {d}: infinite over the reals",
+                solved.system.nvars() - d
             )));
             for (i, slot) in params.iter_mut().enumerate() {
                 *slot = param_by_elimination(state, solved, i, budget, notes)?;
@@ -286,6 +294,26 @@ pub fn classify(
         }
     };
     Ok((verdict, solutions, params))
+}
+
+/// Whether the point of S(q) that q itself gives is a smooth point of a
+/// component of dimension `d`: the Jacobian of the generators there has
+/// rank `n - d`, so by the implicit function theorem the real solutions
+/// near it form a manifold of dimension `d`. (Generators that do not
+/// generate the radical only lower the rank: a "no" is never wrong.)
+fn smooth_at_q(solved: &Solved, q: &[Q], d: usize) -> bool {
+    let qv = crate::analysis::system::maps::q_values(solved, q);
+    let Some(point) = crate::analysis::system::maps::full_point(solved, &qv) else {
+        return false;
+    };
+    let n = solved.system.nvars();
+    let jacobian: Vec<Vec<Q>> = solved
+        .system
+        .generators()
+        .iter()
+        .map(|g| (0..n).map(|v| g.derivative(v).eval(&point)).collect())
+        .collect();
+    n >= d && crate::algebra::matrix::rank(jacobian) == n - d
 }
 
 /// A renaming of `n` variables that puts the first `m` but `targets` first,

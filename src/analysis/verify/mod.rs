@@ -4,6 +4,7 @@
 //! and the counts drawn from a solved system.
 
 pub mod branches;
+pub mod cells;
 pub mod classes;
 pub mod genericity;
 pub mod input_conditions;
@@ -11,6 +12,7 @@ pub mod irreducible;
 pub mod persistence;
 pub mod point_check;
 pub mod real_points;
+pub mod region_maps;
 pub mod regions;
 pub mod squeeze;
 pub mod symmetry;

@@ -26,6 +26,18 @@ pub fn map_persists(
     signs: bool,
     budget: &Budget,
 ) -> Result<bool, Exceeded> {
+    Ok(persistent_map(family, solution, values, signs, budget)?.is_some())
+}
+
+/// The map σ of `map_persists` (its value for each unknown, `None`
+/// elsewhere), when there is one.
+pub fn persistent_map(
+    family: &IdentitySystem,
+    solution: &[Q],
+    values: &[Q],
+    signs: bool,
+    budget: &Budget,
+) -> Result<Option<Vec<Option<QPoly>>>, Exceeded> {
     use num_traits::{One, Signed};
     const MAX_MAPS: usize = 64;
     let n = family.nvars();
@@ -53,7 +65,7 @@ pub fn map_persists(
             }
         }
         if here.is_empty() {
-            return Ok(false);
+            return Ok(None);
         }
         readings.push(here);
     }
@@ -101,10 +113,10 @@ pub fn map_persists(
         if family.nonzero.iter().all(|a| holds(a, false))
             && (!signs || family.positive.iter().all(|g| holds(g, true)))
         {
-            return Ok(true);
+            return Ok(Some(sigma));
         }
     }
-    Ok(false)
+    Ok(None)
 }
 
 /// Whether every one of `points` (solve-ring values, unknowns first) is a

@@ -12,7 +12,9 @@
 use crate::algebra::{Budget, Exceeded, QPoly};
 use crate::analysis::report::Identifiability;
 use crate::analysis::system::generic::Rng;
-use crate::analysis::system::identity::{identity_system, Side};
+use crate::analysis::system::identity::{
+    identity_system, parameter_values, parametric_identity_system, Side,
+};
 use crate::analysis::system::param_point::{param_point_scaled, sample_scale};
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::classes::classify;
@@ -62,15 +64,21 @@ pub fn explore(
     state: &StateModel,
     outputs: &[(QPoly, QPoly)],
     u_star: &[Option<Q>],
+    (q0, solved0): (&[Q], &Solved),
     found: &(Option<u64>, &ParamClasses),
     rng: &mut Rng,
     budget: &Budget,
 ) -> Result<Exploration, Exceeded> {
     let mut parts: Vec<Part> = Vec::new();
     let mut seen: Vec<(Option<u64>, Vec<Q>)> = Vec::new();
-    for k in 0..SAMPLES {
+    let targets = targets(state, outputs, u_star, (q0, solved0), rng, budget)?;
+    for k in 0..targets.len() + SAMPLES {
         budget.check()?;
-        let Some(q) = param_point_scaled(state, u_star, rng, Some(&sample_scale(k))) else {
+        let scale = sample_scale(k.saturating_sub(targets.len()));
+        let Some(q) = (match targets.get(k) {
+            Some(t) => Some(t.clone()),
+            None => param_point_scaled(state, u_star, rng, Some(&scale)),
+        }) else {
             continue;
         };
         let (side_u, side_q) = Side::against_itself(state, outputs, &q);
@@ -172,6 +180,24 @@ pub fn explore(
     })
 }
 
+/// Points drawn first: where the most solutions found at q as maps keep
+/// the signs (`region_maps::count_targets`).
+fn targets(
+    state: &StateModel,
+    outputs: &[(QPoly, QPoly)],
+    u_star: &[Option<Q>],
+    (q0, solved0): (&[Q], &Solved),
+    rng: &mut Rng,
+    budget: &Budget,
+) -> Result<Vec<Vec<Q>>, Exceeded> {
+    let (side_u, side_q) = Side::against_itself(state, outputs, q0);
+    let family = parametric_identity_system(&side_u, &side_q, u_star);
+    let values = parameter_values(state, q0);
+    crate::analysis::verify::region_maps::count_targets(
+        state, &family, solved0, &values, rng, budget,
+    )
+}
+
 /// The class of a finite count.
 pub fn class_of(count: Option<u64>) -> Identifiability {
     match count {
@@ -199,17 +225,17 @@ pub fn largest(q_part: &Part, parts: &[Part]) -> (Option<u64>, ParamClasses) {
     (solutions, params)
 }
 
-/// The parts as text: "2 solutions where q2 < 0, 1 where q2 > 0" when
+/// The parts as text: each count at a point of its part. With it, when
 /// there are two counts and the sign of one parameter told them apart at
-/// every point drawn, else each count at a point of its part.
-/// With the text, the parameter whose sign told the two counts apart and
-/// whether the smaller count is where it is negative.
+/// every point drawn, that parameter, whether the smaller count is where
+/// it is negative, and the text that says so ("2 solutions where q2 < 0,
+/// 1 where q2 > 0"): a guess from the points until the caller checks it.
 pub fn describe_parts(
     state: &StateModel,
     q_part: &Part,
     parts: &[Part],
     seen: &[(Option<u64>, Vec<Q>)],
-) -> (String, Option<(usize, bool)>) {
+) -> (String, Option<(usize, bool, String)>) {
     let mut all: Vec<&Part> = std::iter::once(q_part).chain(parts).collect();
     all.sort_by_key(|p| std::cmp::Reverse(p.solutions));
     let count = |s: Option<u64>| s.map_or("infinitely many".to_string(), |k| k.to_string());
@@ -244,6 +270,7 @@ pub fn describe_parts(
     let mut points: Vec<(Option<u64>, &[Q])> =
         seen.iter().map(|(s, p)| (*s, p.as_slice())).collect();
     points.push((q_part.solutions, &q_part.point));
+    points.extend(parts.iter().map(|p| (p.solutions, p.point.as_slice())));
     if counts.len() == 2 && counts[0] != counts[1] {
         for (i, param) in state.params.iter().enumerate() {
             let Some(v) = state.var_index(&VarKind::Param(i)) else {
@@ -268,21 +295,30 @@ pub fn describe_parts(
                         side(b),
                         name = param.name
                     );
-                    return (text, Some((i, b)));
+                    return (by_points(state, &all), Some((i, b, text)));
                 }
             }
         }
     }
+    (by_points(state, &all), None)
+}
+
+/// Each count at a point of its part, the largest first.
+fn by_points(state: &StateModel, all: &[&Part]) -> String {
+    let count = |s: Option<u64>| s.map_or("infinitely many".to_string(), |k| k.to_string());
+    let first = match all[0].solutions {
+        Some(1) => "1 solution".to_string(),
+        s => format!("{} solutions", count(s)),
+    };
     let rest: Vec<String> = all[1..]
         .iter()
         .map(|p| format!("{} at ({})", count(p.solutions), describe(state, &p.point)))
         .collect();
-    let text = format!(
+    format!(
         "{first} at ({}), {}",
         describe(state, &all[0].point),
         rest.join(", ")
-    );
-    (text, None)
+    )
 }
 
 fn describe(state: &StateModel, q: &[Q]) -> String {
