@@ -516,3 +516,35 @@ fn a_complex_curve_with_one_real_point_is_not_unidentifiable() {
         }
     }
 }
+
+/// Two solutions that are both maps (a swap), and an angle's thin arcs
+/// (`swapped_parts.contact`, truths derived there).
+#[test]
+fn every_map_is_checked_over_the_region_and_thin_arcs_are_found() {
+    use Identifiability::*;
+    for seed in 1..=30 {
+        let r = report("swapped_parts.contact", seed);
+        let verdict = |a: &str, b: &str| {
+            r.pairs
+                .iter()
+                .find(|p| p.states[0] == a && p.states[1] == b)
+                .map(|p| p.verdict.clone())
+                .unwrap()
+        };
+        assert_eq!(
+            verdict("sp", "sp_cut"),
+            nested("sp_cut", "sp"),
+            "seed {seed}"
+        );
+        assert_eq!(
+            verdict("sp_cut", "sp_disc"),
+            PairVerdict::Distinguishable,
+            "seed {seed}"
+        );
+        let tilted = classes(&r, "tilted_cut");
+        assert!(
+            tilted[0] == ("tilted_cut".into(), Local, Some(2)) || tilted[0].1 == Inconclusive,
+            "seed {seed}: {tilted:?}"
+        );
+    }
+}

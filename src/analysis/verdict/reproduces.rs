@@ -114,7 +114,8 @@ pub(crate) fn reproduces(
             options.seed,
         )));
         evidence.verified = Some(check.outcome == Outcome::Verified);
-        let exact = exact_over_region(d, (found, check.outcome), &family, notes)?;
+        let at_p = (found, check.outcome);
+        let exact = exact_over_region(d, at_p, (&family, &solved, &values), notes)?;
         if exact == Some(false) {
             return Ok(exact);
         }
@@ -123,9 +124,8 @@ pub(crate) fn reproduces(
             // not only near p: a part where it fails disproves it. Also
             // when real points were found at p only (`y = c*x` against
             // `y = u^2*x`: real for c > 0 alone), or the seed decides.
-            let cells =
-                crate::analysis::verify::cells::state_points(special, &family, &solved, budget)?;
-            if let Some((answer, note)) = elsewhere(d, (&gs, &gg), (&u_s, &u_g), cells, &mut rng)? {
+            let first = (&family, &solved);
+            if let Some((answer, note)) = elsewhere(d, (&gs, &gg), (&u_s, &u_g), first, &mut rng)? {
                 notes.push(note);
                 evidence.verified = Some(answer.is_some());
                 return Ok(answer);
@@ -163,7 +163,7 @@ fn sampled(special: &StateModel, general: &StateModel) -> Note {
 fn exact_over_region(
     d: &Direction,
     at_p: (Option<bool>, Outcome),
-    family: &IdentitySystem,
+    (family, solved, values): (&IdentitySystem, &Solved, &[Q]),
     notes: &mut Vec<Note>,
 ) -> Result<Option<bool>, Exceeded> {
     use crate::analysis::verify::region_maps::{decide, OverRegion};
@@ -173,23 +173,25 @@ fn exact_over_region(
     let (special, general) = (d.special, d.general);
     let order = crate::algebra::MonomialOrder::Grevlex;
     let describe = |g: &QPoly| g.display_with(&family.names, &order);
-    Ok(match decide(special, family, describe, d.budget)? {
-        Some(OverRegion::Reproduces) => {
-            notes.push(Note::text(format!(
-                "{} reproduces {} over the whole region of {}: its parameters are a rational map of those of {}, which keeps every sign condition of {} wherever the region's conditions hold (decided exactly: each condition's failure there has no real point)",
+    Ok(
+        match decide(special, family, (solved, values), describe, d.budget)? {
+            Some(OverRegion::Reproduces) => {
+                notes.push(Note::text(format!(
+                "{} reproduces {} over the whole region of {}: the solutions of the identity system are maps of the parameters of {}, and almost everywhere in the region one keeps every sign condition of {} (decided exactly: the part where all break one has no real point)",
                 general.name, special.name, special.name, special.name, general.name
             )));
-            Some(true)
-        }
-        Some(OverRegion::Fails(g)) => {
-            notes.push(Note::text(format!(
-                "{} cannot reproduce {} on a part of positive measure of its region: its parameters are a rational map of those of {}, and there `{g} > 0` fails (a real point of that open part was found exactly)",
+                Some(true)
+            }
+            Some(OverRegion::Fails(g)) => {
+                notes.push(Note::text(format!(
+                "{} cannot reproduce {} on a part of positive measure of its region: the solutions of the identity system are maps of the parameters of {}, and there each breaks a sign condition (`{g} > 0`; a real point of that open part was found exactly)",
                 general.name, special.name, special.name
             )));
-            Some(false)
-        }
-        None => None,
-    })
+                Some(false)
+            }
+            None => None,
+        },
+    )
 }
 
 /// Explicit outputs: (output, its expression) pairs.
@@ -204,11 +206,12 @@ pub(crate) fn elsewhere(
     d: &Direction,
     (gs, gg): (Outputs, Outputs),
     (u_s, u_g): (&[Option<Q>], &[Option<Q>]),
-    cells: Vec<Vec<Q>>,
+    (family, solved): (&IdentitySystem, &Solved),
     rng: &mut Rng,
 ) -> Result<Option<(Option<bool>, Note)>, Exceeded> {
     use genericity::{capped, must_stop};
     let (special, general, budget) = (d.special, d.general, d.budget);
+    let cells = crate::analysis::verify::cells::state_points(special, family, solved, budget)?;
     // First a point of every interval where the answer may change (one
     // free parameter, `cells`), then points drawn at random.
     let first = cells.len();

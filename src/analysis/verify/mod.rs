@@ -6,9 +6,11 @@
 pub mod branches;
 pub mod cells;
 pub mod classes;
+pub mod count_targets;
 pub mod genericity;
 pub mod input_conditions;
 pub mod irreducible;
+pub mod open_sets;
 pub mod persistence;
 pub mod point_check;
 pub mod real_points;

@@ -16,11 +16,13 @@
 //! point or empty; the caller has verified it is not empty off a proper
 //! algebraic subset (Kalkbrener), so it is σ(q) there.
 
-use crate::algebra::real_feasibility::{real_feasibility, Feasibility};
+use crate::algebra::Q;
 use crate::algebra::{groebner::groebner_basis, Budget, Exceeded, MonomialOrder, QPoly};
 use crate::analysis::system::generic::Conditions;
 use crate::analysis::system::identity::IdentitySystem;
+use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::genericity::{capped, must_stop};
+use crate::analysis::verify::open_sets::{open_point_on_circles, Open};
 use crate::model::StateModel;
 
 /// Per unknown of the family, σ's coordinate as (numerator, denominator),
@@ -102,7 +104,7 @@ pub fn over_region(
     special: &StateModel,
     family: &IdentitySystem,
     map: &Map,
-    describe: impl Fn(&QPoly) -> String,
+    describe: &impl Fn(&QPoly) -> String,
     budget: &Budget,
 ) -> Result<Option<OverRegion>, Exceeded> {
     let n = family.nvars();
@@ -131,7 +133,7 @@ pub fn over_region(
         let pulled = pulled.rename_vars(&to_special, ns);
         let mut positive = region.clone();
         positive.push(pulled.neg());
-        let decided = open_point(equations, &positive, ns, budget).map(|o| match o {
+        let decided = open_point_on_circles(equations, &positive, ns, budget).map(|o| match o {
             Some(Open::Empty) => Some(false),
             Some(Open::Point(_)) => Some(true),
             None => None,
@@ -149,331 +151,140 @@ pub fn over_region(
     Ok(Some(OverRegion::Reproduces))
 }
 
-/// `unique_map` then `over_region`, within the verification's cap; `None`
-/// when there is no such map or the check did not finish.
+/// `unique_map` then `over_region`, within the verification's cap; else,
+/// when every solution at p is a map of p (`all_maps`), `over_region_by_maps`;
+/// `None` when neither applies or the check did not finish.
 pub fn decide(
     special: &StateModel,
     family: &IdentitySystem,
+    (solved, values): (&Solved, &[Q]),
     describe: impl Fn(&QPoly) -> String,
     budget: &Budget,
 ) -> Result<Option<OverRegion>, Exceeded> {
     let step = capped(budget);
-    let map = match unique_map(family, &step) {
-        Ok(Some(m)) => m,
-        Ok(None) => return Ok(None),
-        Err(e) if must_stop(&e) => return Err(e),
-        Err(_) => return Ok(None),
-    };
-    over_region(special, family, &map, describe, &step)
+    let found = unique_map(family, &step).and_then(|map| match map {
+        Some(m) => over_region(special, family, &m, &describe, &step),
+        None => match all_maps(family, solved, values, &step)? {
+            Some(maps) => over_region_by_maps(special, family, &maps, &describe, &step),
+            None => Ok(None),
+        },
+    });
+    match found {
+        Ok(x) => Ok(x),
+        Err(e) if must_stop(&e) => Err(e),
+        Err(_) => Ok(None),
+    }
 }
 
-/// Whether `{x : p > 0 for every p in positive}` has a point, when every
-/// `p` is in one and the same variable (`None` otherwise): the signs are
-/// constant between consecutive real roots of their product, so a rational
-/// point of each gap between the isolating intervals (and beyond them)
-/// decides it exactly, faster than the critical points.
-fn open_set_in_one_variable(
-    positive: &[QPoly],
-    budget: &Budget,
-) -> Result<Option<Option<(usize, crate::algebra::Q)>>, Exceeded> {
-    use crate::algebra::real_roots::{isolate_real_roots, refine};
-    use crate::algebra::univariate::UPoly;
-    use crate::algebra::Q;
-    use num_traits::{One, Signed};
-    let mut vars: Vec<usize> = positive.iter().flat_map(|p| p.vars()).collect();
-    vars.sort_unstable();
-    vars.dedup();
-    let [v] = vars[..] else { return Ok(None) };
-    let as_upoly = |p: &QPoly| {
-        let mut c = vec![Q::from_integer(0.into()); p.degree_in(v) as usize + 1];
-        for (m, coeff) in p.terms() {
-            c[m.0[v] as usize] = coeff.clone();
-        }
-        UPoly::from_coeffs(c)
-    };
-    let polys: Vec<UPoly> = positive.iter().map(as_upoly).collect();
-    let product = polys
-        .iter()
-        .fold(UPoly::one(), |acc, p| acc.mul(p))
-        .squarefree_part();
-    let mut roots = isolate_real_roots(&product);
-    roots.sort_by(|a, b| a.lo.cmp(&b.lo));
-    // Separate touching intervals, so that every gap holds a point.
-    for _ in 0..200 {
-        budget.check()?;
-        let touching: Vec<usize> = (1..roots.len())
-            .filter(|&i| roots[i - 1].hi >= roots[i].lo)
-            .collect();
-        if touching.is_empty() {
-            break;
-        }
-        for i in touching {
-            for j in [i - 1, i] {
-                let w = roots[j].width() / Q::from_integer(4.into());
-                roots[j] = refine(&product, &roots[j], &w);
-            }
-        }
-    }
-    let one = Q::one();
-    let mut samples: Vec<Q> = Vec::new();
-    match (roots.first(), roots.last()) {
-        (Some(first), Some(last)) => {
-            samples.push(&first.lo - &one);
-            samples.push(&last.hi + &one);
-        }
-        _ => samples.push(Q::from_integer(0.into())),
-    }
-    for w in roots.windows(2) {
-        if w[0].hi >= w[1].lo {
-            return Ok(None);
-        }
-        samples.push((&w[0].hi + &w[1].lo) / Q::from_integer(2.into()));
-    }
-    Ok(Some(
-        samples
-            .into_iter()
-            .find(|x| polys.iter().all(|p| p.eval(x).is_positive()))
-            .map(|x| (v, x)),
-    ))
-}
-
-/// What `open_point` found.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Open {
-    /// The set has no real point.
-    Empty,
-    /// It has one; a rational one (the variables that occur in no
-    /// polynomial left `None`) when the set is open and one was found.
-    Point(Option<Vec<Option<crate::algebra::Q>>>),
-}
-
-/// Whether `{x in R^nvars : equations = 0, positive > 0}` has a point, and
-/// a rational one when there are no equations (the set is then open, so a
-/// box around a real point of it lies in it); `None` undecided.
-pub fn open_point(
-    equations: &[QPoly],
-    positive: &[QPoly],
-    nvars: usize,
-    budget: &Budget,
-) -> Result<Option<Open>, Exceeded> {
-    use crate::algebra::Q;
-    use num_traits::Signed;
-    // The same condition twice (up to a positive factor) once.
-    let mut distinct: Vec<QPoly> = Vec::new();
-    for p in positive {
-        let scale = p.terms().first().map(|(_, c)| c.abs());
-        let p = match scale {
-            Some(s) => p.scale(&(Q::from_integer(1.into()) / s)),
-            None => p.clone(),
-        };
-        if !distinct.contains(&p) {
-            distinct.push(p);
-        }
-    }
-    let positive = &distinct[..];
-    if equations.is_empty() {
-        if let Some(found) =
-            crate::algebra::strict_linear::strict_linear_point(positive, nvars, budget)?
-        {
-            let used = |v: usize| positive.iter().any(|p| p.uses_var(v));
-            return Ok(Some(match found {
-                None => Open::Empty,
-                Some(x) => Open::Point(Some(
-                    x.into_iter()
-                        .enumerate()
-                        .map(|(v, xv)| used(v).then_some(xv))
-                        .collect(),
-                )),
-            }));
-        }
-        if let Some(found) = open_set_in_one_variable(positive, budget)? {
-            return Ok(Some(match found {
-                None => Open::Empty,
-                Some((v, x)) => {
-                    let mut p = vec![None; nvars];
-                    p[v] = Some(x);
-                    Open::Point(Some(p))
-                }
-            }));
-        }
-    }
-    let mut roots = match real_feasibility(equations, positive, &[], nvars, budget)? {
-        None => return Ok(None),
-        Some(Feasibility::Empty) => return Ok(Some(Open::Empty)),
-        Some(Feasibility::Point(_)) if !equations.is_empty() => return Ok(Some(Open::Point(None))),
-        Some(Feasibility::Point(roots)) => roots,
-    };
-    let used: Vec<bool> = (0..nvars)
-        .map(|v| positive.iter().any(|p| p.uses_var(v)))
-        .collect();
-    let mut width = Q::from_integer(1.into());
-    for _ in 0..48 {
-        budget.check()?;
-        let x: Vec<Q> = roots
-            .iter()
-            .map(|r| {
-                r.as_rational()
-                    .cloned()
-                    .unwrap_or_else(|| r.interval().midpoint())
-            })
-            .collect();
-        if positive.iter().all(|p| p.eval(&x).is_positive()) {
-            let point = (0..nvars).map(|v| used[v].then(|| x[v].clone())).collect();
-            return Ok(Some(Open::Point(Some(point))));
-        }
-        width /= Q::from_integer(4.into());
-        for r in roots.iter_mut() {
-            r.refine_to(&width, budget)?;
-        }
-    }
-    Ok(Some(Open::Point(None)))
-}
-
-/// The most maps of S(q) tried together in `count_targets` (2^6 subsets).
-const MAX_MAPS: usize = 6;
-
-/// Points of the region of `state` where the most solutions of S(q) keep
-/// the sign conditions: the solutions found at q that are maps σ_i of q
-/// (coordinates ±q_j, ±1 or 0, solving the family for every q'), each
-/// admissible where its pulled-back conditions hold, so a rational point of
-/// the open set where those of every σ_i in a set T hold has at least |T|
-/// solutions. Tried for the largest T first; a part too thin for random
-/// draws (`1000*a + 1 > 0` keeps a -> -a only for |a| < 1/1000) is found
-/// exactly. Only for states whose region is open (no parameter equations).
-pub fn count_targets(
-    state: &StateModel,
+/// The solutions at p as maps σ_i of p (coordinates ±p_j, ±1 or 0 that
+/// solve the family for every p'), when every distinct solution is one:
+/// then, off a proper algebraic subset where the count is p's, the
+/// solutions at p' are exactly the σ_i(p').
+fn all_maps(
     family: &IdentitySystem,
-    solved: &crate::analysis::system::solved::Solved,
-    values: &[crate::algebra::Q],
-    rng: &mut crate::analysis::system::generic::Rng,
+    solved: &Solved,
+    values: &[Q],
     budget: &Budget,
-) -> Result<Vec<Vec<crate::algebra::Q>>, Exceeded> {
-    use crate::algebra::Q;
+) -> Result<Option<Vec<Vec<Option<QPoly>>>>, Exceeded> {
     use crate::analysis::system::maps::solutions_among;
     use crate::analysis::verify::persistence::persistent_map;
-    if !state.param_equations().is_empty() || family.positive.is_empty() {
-        return Ok(Vec::new());
-    }
-    let step = capped(budget);
-    let mut attempt = || -> Result<Vec<Vec<Q>>, Exceeded> {
-        let Some(solutions) = solutions_among(solved, values, &step)? else {
-            return Ok(Vec::new());
-        };
-        let n = family.nvars();
-        let k = family.nunknowns();
-        let first = n - family.parameters;
-        let unknowns = state.unknowns();
-        let to_state: Vec<usize> = (0..n)
-            .map(|v| if v >= first { unknowns[v - first] } else { 0 })
-            .collect();
-        let ns = state.nvars();
-        let mut keep: Vec<Option<usize>> = (0..n).map(Some).collect();
-        keep.iter_mut().take(k).for_each(|s| *s = None);
-        let mut pulled: Vec<Vec<QPoly>> = Vec::new();
-        for x in solutions.iter().take(MAX_MAPS) {
-            let Some(sigma) = persistent_map(family, &x[..k], values, false, &step)? else {
-                continue;
-            };
-            let conds: Vec<QPoly> = family
-                .positive
-                .iter()
-                .map(|g| g.substitute(&sigma, &keep, n).rename_vars(&to_state, ns))
-                .collect();
-            if !pulled.contains(&conds) {
-                pulled.push(conds);
-            }
-        }
-        if pulled.len() < 2 {
-            return Ok(Vec::new());
-        }
-        let param_only = |p: &QPoly| p.vars().iter().all(|&v| state.is_param_side(v));
-        let conds = Conditions::of_state(state);
-        let region: Vec<QPoly> = conds
-            .positive
-            .iter()
-            .filter(|p| param_only(p))
-            .cloned()
-            .collect();
-        let nonzero: Vec<QPoly> = conds
-            .nonzero
-            .iter()
-            .filter(|p| param_only(p))
-            .cloned()
-            .collect();
-        // Subsets of the maps, largest first.
-        let m = pulled.len();
-        let mut subsets: Vec<usize> = (1..(1usize << m)).collect();
-        subsets.sort_by_key(|t| std::cmp::Reverse(t.count_ones()));
-        for t in subsets {
-            if t.count_ones() < 2 {
-                break;
-            }
-            let mut positive = region.clone();
-            for (i, c) in pulled.iter().enumerate() {
-                if t & (1 << i) != 0 {
-                    positive.extend(c.iter().cloned());
-                }
-            }
-            let Some(Open::Point(Some(point))) = open_point(&[], &positive, ns, &step)? else {
-                continue;
-            };
-            let mut p: Vec<Q> = vec![Q::from_integer(0.into()); ns];
-            for v in 0..ns {
-                if state.is_param_side(v) {
-                    p[v] = point[v].clone().unwrap_or_else(|| rng.rational());
-                }
-            }
-            let out = near(state, &p, &positive, &nonzero, rng);
-            if !out.is_empty() {
-                return Ok(out);
-            }
-        }
-        Ok(Vec::new())
+    let Some(quotient) = solved.quotient.as_ref().filter(|_| solved.dim == Some(0)) else {
+        return Ok(None);
     };
-    match attempt() {
-        Ok(t) => Ok(t),
-        Err(e) if must_stop(&e) => Err(e),
-        Err(_) => Ok(Vec::new()),
+    let distinct = quotient.distinct_where_nonzero(None, budget)?;
+    let Some(solutions) = solutions_among(solved, values, budget)? else {
+        return Ok(None);
+    };
+    if solutions.len() != distinct || distinct > MAX_SOLUTIONS {
+        return Ok(None);
     }
+    let k = family.nunknowns();
+    let mut maps = Vec::with_capacity(solutions.len());
+    for x in &solutions {
+        match persistent_map(family, &x[..k], values, false, budget)? {
+            Some(sigma) => maps.push(sigma),
+            None => return Ok(None),
+        }
+    }
+    Ok(Some(maps))
 }
 
-/// Up to 3 points near `p` in the open set where `positive` and `nonzero`
-/// hold: the point found may be special (a = 0 between -1/1000 and
-/// 1/1000, where the solutions meet); each point is checked by the caller.
-fn near(
-    state: &StateModel,
-    p: &[crate::algebra::Q],
-    positive: &[QPoly],
-    nonzero: &[QPoly],
-    rng: &mut crate::analysis::system::generic::Rng,
-) -> Vec<Vec<crate::algebra::Q>> {
-    use crate::algebra::Q;
-    use num_traits::{Signed, Zero};
-    let holds = |x: &[Q]| {
-        positive.iter().all(|g| g.eval(x).is_positive())
-            && nonzero.iter().all(|h| !h.eval(x).is_zero())
-    };
-    let mut out: Vec<Vec<Q>> = Vec::new();
-    let mut size = Q::from_integer(1.into());
-    for _ in 0..24 {
-        if out.len() == 3 {
-            break;
-        }
-        size /= Q::from_integer(8.into());
-        let mut x = p.to_vec();
-        for (v, xv) in x.iter_mut().enumerate() {
-            if state.is_param_side(v) {
-                *xv = &*xv + &(&size * &rng.rational());
+/// The most solutions `all_maps` takes, and the most combinations of
+/// failing conditions `over_region_by_maps` tries.
+const MAX_SOLUTIONS: usize = 8;
+const MAX_COMBINATIONS: usize = 256;
+
+/// Whether some σ_i(q) keeps the general state's sign conditions for
+/// almost every q of the special state's region: it does not exactly when
+/// some choice of one condition g_i per map has `g_i(σ_i(q)) < 0` for all i
+/// on an open part of the region (each set decided by `open_sets`).
+fn over_region_by_maps(
+    special: &StateModel,
+    family: &IdentitySystem,
+    maps: &[Vec<Option<QPoly>>],
+    describe: impl Fn(&QPoly) -> String,
+    budget: &Budget,
+) -> Result<Option<OverRegion>, Exceeded> {
+    let n = family.nvars();
+    let k = family.nunknowns();
+    let first = n - family.parameters;
+    let unknowns = special.unknowns();
+    let to_special: Vec<usize> = (0..n)
+        .map(|v| if v >= first { unknowns[v - first] } else { 0 })
+        .collect();
+    let ns = special.nvars();
+    let mut keep: Vec<Option<usize>> = (0..n).map(Some).collect();
+    keep.iter_mut().take(k).for_each(|s| *s = None);
+    let conditions = &family.positive;
+    if conditions.is_empty() {
+        return Ok(Some(OverRegion::Reproduces));
+    }
+    // pulled[i][j]: condition j at σ_i, in the special state's ring.
+    let mut pulled: Vec<Vec<QPoly>> = Vec::with_capacity(maps.len());
+    for sigma in maps {
+        let mut row = Vec::with_capacity(conditions.len());
+        for g in conditions {
+            let p = g.substitute(sigma, &keep, n);
+            if p.vars().iter().any(|&v| v < first) {
+                return Ok(None);
             }
+            row.push(p.rename_vars(&to_special, ns));
         }
-        if holds(&x) {
-            out.push(x);
+        pulled.push(row);
+    }
+    let total = conditions
+        .len()
+        .checked_pow(maps.len() as u32)
+        .filter(|&t| t <= MAX_COMBINATIONS);
+    let Some(total) = total else {
+        return Ok(None);
+    };
+    let param_only = |p: &QPoly| p.vars().iter().all(|&v| special.is_param_side(v));
+    let region: Vec<QPoly> = Conditions::of_state(special)
+        .positive
+        .into_iter()
+        .filter(|p| param_only(p))
+        .collect();
+    for index in 0..total {
+        budget.check()?;
+        let mut rest = index;
+        let mut positive = region.clone();
+        let mut failing = Vec::new();
+        for row in &pulled {
+            let j = rest % conditions.len();
+            rest /= conditions.len();
+            positive.push(row[j].neg());
+            failing.push(j);
+        }
+        match open_point_on_circles(special.param_equations(), &positive, ns, budget)? {
+            Some(Open::Empty) => {}
+            Some(Open::Point(_)) => {
+                let shown: Vec<String> =
+                    failing.iter().map(|&j| describe(&conditions[j])).collect();
+                return Ok(Some(OverRegion::Fails(shown.join("`, `"))));
+            }
+            None => return Ok(None),
         }
     }
-    // `p` itself only when no point near it was found: it is often a
-    // symmetric one (q1 = q2 from the elimination), special for the count.
-    if out.is_empty() && holds(p) {
-        out.push(p.to_vec());
-    }
-    out
+    Ok(Some(OverRegion::Reproduces))
 }

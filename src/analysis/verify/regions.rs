@@ -71,14 +71,11 @@ pub fn explore(
 ) -> Result<Exploration, Exceeded> {
     let mut parts: Vec<Part> = Vec::new();
     let mut seen: Vec<(Option<u64>, Vec<Q>)> = Vec::new();
-    let targets = targets(state, outputs, u_star, (q0, solved0), rng, budget)?;
+    let found_targets = targets(state, outputs, u_star, (q0, solved0), rng, budget)?;
+    let targets = found_targets.points;
     for k in 0..targets.len() + SAMPLES {
         budget.check()?;
-        let scale = sample_scale(k.saturating_sub(targets.len()));
-        let Some(q) = (match targets.get(k) {
-            Some(t) => Some(t.clone()),
-            None => param_point_scaled(state, u_star, rng, Some(&scale)),
-        }) else {
+        let Some(q) = draw(state, u_star, &targets, k, rng) else {
             continue;
         };
         let (side_u, side_q) = Side::against_itself(state, outputs, &q);
@@ -173,6 +170,9 @@ pub fn explore(
             }
         }
     }
+    if let Some(unsettled) = unreached(found_targets.unreached, &parts, found.0) {
+        return Ok(unsettled);
+    }
     Ok(if parts.is_empty() {
         Exploration::Same
     } else {
@@ -189,13 +189,45 @@ fn targets(
     (q0, solved0): (&[Q], &Solved),
     rng: &mut Rng,
     budget: &Budget,
-) -> Result<Vec<Vec<Q>>, Exceeded> {
+) -> Result<crate::analysis::verify::count_targets::Targets, Exceeded> {
     let (side_u, side_q) = Side::against_itself(state, outputs, q0);
     let family = parametric_identity_system(&side_u, &side_q, u_star);
     let values = parameter_values(state, q0);
-    crate::analysis::verify::region_maps::count_targets(
+    crate::analysis::verify::count_targets::count_targets(
         state, &family, solved0, &values, rng, budget,
     )
+}
+
+/// The `k`-th point: the targets first, then points drawn at the scales
+/// in turn.
+fn draw(
+    state: &StateModel,
+    u_star: &[Option<Q>],
+    targets: &[Vec<Q>],
+    k: usize,
+    rng: &mut Rng,
+) -> Option<Vec<Q>> {
+    match targets.get(k) {
+        Some(t) => Some(t.clone()),
+        None => {
+            let scale = sample_scale(k - targets.len());
+            param_point_scaled(state, u_star, rng, Some(&scale))
+        }
+    }
+}
+
+/// A part with `unreached` solutions that exists but had no rational point
+/// to count on, when no point drawn reached that count: the class is not
+/// known.
+fn unreached(unreached: Option<u64>, parts: &[Part], at_q: Option<u64>) -> Option<Exploration> {
+    let c = unreached?;
+    let most = parts.iter().filter_map(|p| p.solutions).chain(at_q).max();
+    most.is_none_or(|m| m < c).then(|| Exploration::Unsettled {
+        why: format!(
+            "a part of the region where {c} solutions keep the sign conditions exists (decided exactly), but no rational point of it was found to count them"
+        ),
+        limit: None,
+    })
 }
 
 /// The class of a finite count.
