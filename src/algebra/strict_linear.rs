@@ -172,4 +172,28 @@ mod tests {
             None
         );
     }
+
+    proptest::proptest! {
+        /// A point returned satisfies every inequality; "no point" is
+        /// never contradicted by a point of the grid of step 1/8 in
+        /// [-6, 6]^2.
+        #[test]
+        fn the_answer_agrees_with_the_inequalities(
+            rows in proptest::collection::vec((-3i64..=3, -3i64..=3, -4i64..=4), 1..5)
+        ) {
+            let ps: Vec<QPoly> = rows.iter().map(|&(a, b, c)| lin(2, &[a, b], c)).collect();
+            match strict_linear_point(&ps, 2, &Budget::unlimited()).unwrap() {
+                Some(Some(x)) => proptest::prop_assert!(ps.iter().all(|p| p.eval(&x).is_positive())),
+                Some(None) => {
+                    for i in -48..=48 {
+                        for j in -48..=48 {
+                            let x = [Q::new(i.into(), 8.into()), Q::new(j.into(), 8.into())];
+                            proptest::prop_assert!(!ps.iter().all(|p| p.eval(&x).is_positive()), "{x:?}");
+                        }
+                    }
+                }
+                None => proptest::prop_assert!(false, "linear rows are decided"),
+            }
+        }
+    }
 }
