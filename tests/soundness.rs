@@ -370,6 +370,15 @@ fn pair_verdicts(file: &str, seed: u64) -> Vec<(String, String, PairVerdict)> {
         .collect()
 }
 
+/// The verdict of the pair (a, b), in the file's order.
+fn pair_verdict(r: &FileReport, a: &str, b: &str) -> PairVerdict {
+    r.pairs
+        .iter()
+        .find(|p| p.states[0] == a && p.states[1] == b)
+        .map(|p| p.verdict.clone())
+        .unwrap()
+}
+
 fn nested(special: &str, general: &str) -> PairVerdict {
     PairVerdict::Nested {
         special: special.into(),
@@ -459,13 +468,7 @@ fn thin_parts_of_a_region_are_found_at_every_seed() {
     use Identifiability::*;
     for seed in 1..=50 {
         let r = report("thin_parts.contact", seed);
-        let verdict = |a: &str, b: &str| {
-            r.pairs
-                .iter()
-                .find(|p| p.states[0] == a && p.states[1] == b)
-                .map(|p| p.verdict.clone())
-                .unwrap()
-        };
+        let verdict = |a: &str, b: &str| pair_verdict(&r, a, b);
         assert_eq!(verdict("any", "gap"), nested("gap", "any"), "seed {seed}");
         assert_eq!(
             verdict("sq", "outer"),
@@ -524,13 +527,7 @@ fn every_map_is_checked_over_the_region_and_thin_arcs_are_found() {
     use Identifiability::*;
     for seed in 1..=30 {
         let r = report("swapped_parts.contact", seed);
-        let verdict = |a: &str, b: &str| {
-            r.pairs
-                .iter()
-                .find(|p| p.states[0] == a && p.states[1] == b)
-                .map(|p| p.verdict.clone())
-                .unwrap()
-        };
+        let verdict = |a: &str, b: &str| pair_verdict(&r, a, b);
         assert_eq!(
             verdict("sp", "sp_cut"),
             nested("sp_cut", "sp"),

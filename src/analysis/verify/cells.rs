@@ -22,7 +22,6 @@
 //! leaves the family to the points drawn at random: `None`.
 
 use crate::algebra::groebner::groebner_basis;
-use crate::algebra::real_roots::isolate_real_roots;
 use crate::algebra::univariate::UPoly;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly, Q};
 use crate::analysis::system::identity::IdentitySystem;
@@ -167,29 +166,7 @@ fn collisions(
 /// the non-zero `polys` (and beyond them) where every `region` polynomial
 /// is positive.
 fn samples(polys: &[UPoly], region: &[UPoly], budget: &Budget) -> Result<Vec<Q>, Exceeded> {
-    use crate::algebra::real_roots::refine;
-    let product = polys
-        .iter()
-        .filter(|p| !p.is_zero())
-        .fold(UPoly::one(), |acc, p| acc.mul(p))
-        .squarefree_part();
-    let mut roots = isolate_real_roots(&product);
-    roots.sort_by(|a, b| a.lo.cmp(&b.lo));
-    for _ in 0..200 {
-        budget.check()?;
-        let touching: Vec<usize> = (1..roots.len())
-            .filter(|&i| roots[i - 1].hi >= roots[i].lo)
-            .collect();
-        if touching.is_empty() {
-            break;
-        }
-        for i in touching {
-            for j in [i - 1, i] {
-                let w = roots[j].width() / Q::from_integer(4.into());
-                roots[j] = refine(&product, &roots[j], &w);
-            }
-        }
-    }
+    let roots = crate::analysis::verify::open_sets::separated_roots(polys, budget)?;
     let fractions = [(37, 101), (61, 97), (13, 29)];
     let mut out: Vec<Q> = Vec::new();
     let mut gaps: Vec<(Q, Q)> = roots

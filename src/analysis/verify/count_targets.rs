@@ -41,11 +41,7 @@ pub fn count_targets(
         };
         let n = family.nvars();
         let k = family.nunknowns();
-        let first = n - family.parameters;
-        let unknowns = state.unknowns();
-        let to_state: Vec<usize> = (0..n)
-            .map(|v| if v >= first { unknowns[v - first] } else { 0 })
-            .collect();
+        let to_state = crate::analysis::verify::open_sets::family_to_state(family, state);
         let ns = state.nvars();
         let mut keep: Vec<Option<usize>> = (0..n).map(Some).collect();
         keep.iter_mut().take(k).for_each(|s| *s = None);
@@ -66,20 +62,7 @@ pub fn count_targets(
         if pulled.len() < 2 {
             return Ok(Targets::default());
         }
-        let param_only = |p: &QPoly| p.vars().iter().all(|&v| state.is_param_side(v));
-        let conds = Conditions::of_state(state);
-        let region: Vec<QPoly> = conds
-            .positive
-            .iter()
-            .filter(|p| param_only(p))
-            .cloned()
-            .collect();
-        let nonzero: Vec<QPoly> = conds
-            .nonzero
-            .iter()
-            .filter(|p| param_only(p))
-            .cloned()
-            .collect();
+        let (region, nonzero) = crate::analysis::verify::open_sets::param_conditions(state);
         largest_admissible(state, &pulled, (&region, &nonzero), rng, &step)
     };
     match attempt() {

@@ -16,7 +16,6 @@ fn open_set_in_one_variable(
     positive: &[QPoly],
     budget: &Budget,
 ) -> Result<Option<Option<(usize, crate::algebra::Q)>>, Exceeded> {
-    use crate::algebra::real_roots::{isolate_real_roots, refine};
     use crate::algebra::univariate::UPoly;
     use crate::algebra::Q;
     use num_traits::{One, Signed};
@@ -32,28 +31,7 @@ fn open_set_in_one_variable(
         UPoly::from_coeffs(c)
     };
     let polys: Vec<UPoly> = positive.iter().map(as_upoly).collect();
-    let product = polys
-        .iter()
-        .fold(UPoly::one(), |acc, p| acc.mul(p))
-        .squarefree_part();
-    let mut roots = isolate_real_roots(&product);
-    roots.sort_by(|a, b| a.lo.cmp(&b.lo));
-    // Separate touching intervals, so that every gap holds a point.
-    for _ in 0..200 {
-        budget.check()?;
-        let touching: Vec<usize> = (1..roots.len())
-            .filter(|&i| roots[i - 1].hi >= roots[i].lo)
-            .collect();
-        if touching.is_empty() {
-            break;
-        }
-        for i in touching {
-            for j in [i - 1, i] {
-                let w = roots[j].width() / Q::from_integer(4.into());
-                roots[j] = refine(&product, &roots[j], &w);
-            }
-        }
-    }
+    let roots = separated_roots(&polys, budget)?;
     let one = Q::one();
     let mut samples: Vec<Q> = Vec::new();
     match (roots.first(), roots.last()) {
@@ -310,4 +288,62 @@ fn drawn_point(
         }
     }
     Ok(None)
+}
+
+/// The isolating intervals of the real roots of the product of the
+/// non-zero `polys`, in order and refined until no two touch, so that
+/// every gap between them holds a point.
+pub(crate) fn separated_roots(
+    polys: &[crate::algebra::univariate::UPoly],
+    budget: &Budget,
+) -> Result<Vec<crate::algebra::real_roots::Interval>, Exceeded> {
+    use crate::algebra::real_roots::{isolate_real_roots, refine};
+    use crate::algebra::univariate::UPoly;
+    use crate::algebra::Q;
+    let product = polys
+        .iter()
+        .filter(|p| !p.is_zero())
+        .fold(UPoly::one(), |acc, p| acc.mul(p))
+        .squarefree_part();
+    let mut roots = isolate_real_roots(&product);
+    roots.sort_by(|a, b| a.lo.cmp(&b.lo));
+    for _ in 0..200 {
+        budget.check()?;
+        let touching: Vec<usize> = (1..roots.len())
+            .filter(|&i| roots[i - 1].hi >= roots[i].lo)
+            .collect();
+        if touching.is_empty() {
+            break;
+        }
+        for i in touching {
+            for j in [i - 1, i] {
+                let w = roots[j].width() / Q::from_integer(4.into());
+                roots[j] = refine(&product, &roots[j], &w);
+            }
+        }
+    }
+    Ok(roots)
+}
+
+/// The conditions `> 0` and `!= 0` of `state` on its parameters alone.
+pub(crate) fn param_conditions(state: &crate::model::StateModel) -> (Vec<QPoly>, Vec<QPoly>) {
+    let param_only = |p: &QPoly| p.vars().iter().all(|&v| state.is_param_side(v));
+    let conds = crate::analysis::system::generic::Conditions::of_state(state);
+    let keep = |ps: Vec<QPoly>| ps.into_iter().filter(|p| param_only(p)).collect();
+    (keep(conds.positive), keep(conds.nonzero))
+}
+
+/// For a family whose trailing `parameters` variables are `state`'s
+/// unknowns: each family variable's index in the state's ring (0 for the
+/// others, which the polynomials renamed must not use).
+pub(crate) fn family_to_state(
+    family: &crate::analysis::system::identity::IdentitySystem,
+    state: &crate::model::StateModel,
+) -> Vec<usize> {
+    let n = family.nvars();
+    let first = n - family.parameters;
+    let unknowns = state.unknowns();
+    (0..n)
+        .map(|v| if v >= first { unknowns[v - first] } else { 0 })
+        .collect()
 }

@@ -18,11 +18,12 @@
 
 use crate::algebra::Q;
 use crate::algebra::{groebner::groebner_basis, Budget, Exceeded, MonomialOrder, QPoly};
-use crate::analysis::system::generic::Conditions;
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::system::solved::Solved;
 use crate::analysis::verify::genericity::{capped, must_stop};
-use crate::analysis::verify::open_sets::{open_point_on_circles, Open};
+use crate::analysis::verify::open_sets::{
+    family_to_state, open_point_on_circles, param_conditions, Open,
+};
 use crate::model::StateModel;
 
 /// Per unknown of the family, σ's coordinate as (numerator, denominator),
@@ -109,20 +110,9 @@ pub fn over_region(
 ) -> Result<Option<OverRegion>, Exceeded> {
     let n = family.nvars();
     let first = n - family.parameters;
-    let unknowns = special.unknowns();
-    // The family's parameter j is the special state's variable unknowns[j].
-    let to_special: Vec<usize> = (0..n)
-        .map(|v| if v >= first { unknowns[v - first] } else { 0 })
-        .collect();
+    let to_special = family_to_state(family, special);
     let ns = special.nvars();
-    let param_only = |p: &QPoly| p.vars().iter().all(|&v| special.is_param_side(v));
-    let conds = Conditions::of_state(special);
-    let region: Vec<QPoly> = conds
-        .positive
-        .iter()
-        .filter(|p| param_only(p))
-        .cloned()
-        .collect();
+    let (region, _) = param_conditions(special);
     let equations = special.param_equations();
     for g in &family.positive {
         budget.check()?;
@@ -228,10 +218,7 @@ fn over_region_by_maps(
     let n = family.nvars();
     let k = family.nunknowns();
     let first = n - family.parameters;
-    let unknowns = special.unknowns();
-    let to_special: Vec<usize> = (0..n)
-        .map(|v| if v >= first { unknowns[v - first] } else { 0 })
-        .collect();
+    let to_special = family_to_state(family, special);
     let ns = special.nvars();
     let mut keep: Vec<Option<usize>> = (0..n).map(Some).collect();
     keep.iter_mut().take(k).for_each(|s| *s = None);
@@ -259,12 +246,7 @@ fn over_region_by_maps(
     let Some(total) = total else {
         return Ok(None);
     };
-    let param_only = |p: &QPoly| p.vars().iter().all(|&v| special.is_param_side(v));
-    let region: Vec<QPoly> = Conditions::of_state(special)
-        .positive
-        .into_iter()
-        .filter(|p| param_only(p))
-        .collect();
+    let (region, _) = param_conditions(special);
     for index in 0..total {
         budget.check()?;
         let mut rest = index;
