@@ -545,3 +545,73 @@ fn every_map_is_checked_over_the_region_and_thin_arcs_are_found() {
         );
     }
 }
+
+/// Regions bounded by curves in two parameters (`curved_regions.contact`
+/// and `disk_pairs.contact`, truths derived there): an annulus, disks and
+/// a chord's projection, decided exactly by the cells of the region at
+/// every seed.
+#[test]
+fn regions_bounded_by_curves_are_decided_at_every_seed() {
+    use Identifiability::*;
+    for seed in 1..=50 {
+        let r = report("curved_regions.contact", seed);
+        let verdict = |a: &str, b: &str| pair_verdict(&r, a, b);
+        assert_eq!(verdict("big", "big2"), nested("big2", "big"), "seed {seed}");
+        assert_eq!(verdict("G", "S1"), nested("S1", "G"), "seed {seed}");
+        assert_eq!(
+            verdict("big", "G"),
+            PairVerdict::Distinguishable,
+            "seed {seed}"
+        );
+        let r = report("disk_pairs.contact", seed);
+        let verdict = |a: &str, b: &str| pair_verdict(&r, a, b);
+        for (a, b) in [("D0", "D1"), ("od", "cd"), ("D0", "od"), ("D1", "cd")] {
+            assert_eq!(
+                verdict(a, b),
+                PairVerdict::Distinguishable,
+                "seed {seed}: {a}~{b}"
+            );
+        }
+        assert_eq!(verdict("D0", "cd"), nested("cd", "D0"), "seed {seed}");
+        for s in ["od", "cd"] {
+            assert_eq!(classes(&r, s)[0], (s.into(), Local, Some(2)), "seed {seed}");
+        }
+    }
+}
+
+/// Counts that differ between parts of a region in two parameters, or on
+/// a curve of parameters (`count_parts.contact`, truths derived there): the
+/// largest, at every seed, also where the parameters' classes are known
+/// at the point only.
+#[test]
+fn the_largest_count_of_a_two_parameter_region_is_found_at_every_seed() {
+    use Identifiability::*;
+    for seed in 1..=50 {
+        let r = report("count_parts.contact", seed);
+        assert_eq!(
+            classes(&r, "cap"),
+            vec![
+                ("cap".into(), Local, Some(2)),
+                ("a".into(), Local, Some(2)),
+                ("b".into(), Global, Some(1))
+            ],
+            "seed {seed}"
+        );
+        assert_eq!(
+            classes(&r, "sqb")[0],
+            ("sqb".into(), Local, Some(4)),
+            "seed {seed}"
+        );
+        assert_eq!(
+            classes(&r, "quartic")[0],
+            ("quartic".into(), Local, Some(4)),
+            "seed {seed}"
+        );
+        let r = report("root_map.contact", seed);
+        assert_eq!(
+            pair_verdict(&r, "qr", "qr_pos"),
+            nested("qr_pos", "qr"),
+            "seed {seed}"
+        );
+    }
+}

@@ -26,6 +26,7 @@ pub mod hermite;
 pub mod ideal;
 pub mod matrix;
 pub mod modular_gcd;
+pub mod open_cad;
 pub mod quotient;
 pub mod ratfunc;
 pub mod real_feasibility;

@@ -129,14 +129,16 @@ fn decide_within(
             &mut notes,
         );
         let mut parts = None;
-        if check.outcome == Outcome::Verified {
+        // A count verified alone is explored for its count (SPEC §3).
+        let count_only = check.outcome == Outcome::CountOnly && solutions.is_some();
+        if check.outcome == Outcome::Verified || count_only {
             let found = (verdict, solutions, params);
             let explored = explore_region(
                 state,
                 &outputs,
                 &u_star,
                 (&q, &solved),
-                found,
+                (found, count_only),
                 &mut rng,
                 budget,
             )?;
@@ -202,7 +204,7 @@ fn explore_region(
     outputs: &[(QPoly, QPoly)],
     u_star: &[Option<Q>],
     (q, solved): (&[Q], &crate::analysis::system::solved::Solved),
-    found: Classes,
+    (found, count_only): (Classes, bool),
     rng: &mut Rng,
     budget: &Budget,
 ) -> Result<((Classes, Parts), Note), Exceeded> {
@@ -216,7 +218,7 @@ fn explore_region(
             outputs,
             u_star,
             (q, solved),
-            &(solutions, &params),
+            (&(solutions, &params), count_only),
             rng,
             budget,
         )? {

@@ -195,12 +195,14 @@ pub(crate) fn suggestion(
     }
 }
 
-/// The decision with `assume x > 0` (or `< 0`) added for each parameter
-/// variable `v` of `signs`, without recomputing: when the generic point q
-/// already has those signs it is a generic point of the restricted state
-/// too (the assumptions are open conditions), and its S(q) is the known
-/// exact solutions that keep the signs. `None` when that shortcut does not
-/// apply.
+/// Whether the state stays local with `assume x > 0` (or `< 0`) added for
+/// each parameter variable `v` of `signs`, without recomputing: when the
+/// generic point q already has those signs it is a generic point of the
+/// restricted state too (the assumptions are open conditions), and its S(q)
+/// is the known exact solutions that keep the signs; more than one keeps
+/// it local. One says nothing of the restricted region's other parts (the
+/// new assumption may keep a symmetry on one of them), so that is decided
+/// again: `None`, as when the shortcut does not apply.
 fn global_with_signs(solved: &Solved, q: &[Q], signs: &[(usize, usize, Relation)]) -> Option<bool> {
     let sign_ok = |x: &Q, rel: Relation| match rel {
         Relation::Positive => x.is_positive(),
@@ -222,5 +224,5 @@ fn global_with_signs(solved: &Solved, q: &[Q], signs: &[(usize, usize, Relation)
                 && rings.iter().all(|&(r, rel)| sign_ok(&p[r], rel))
         })
         .count();
-    Some(kept == 1)
+    (kept > 1).then_some(false)
 }

@@ -1,88 +1,108 @@
-//! For a family with one parameter q (a state of one free parameter): the
-//! points of q where the real count of the fibre can change, and a rational
-//! point of every open interval between them, so that the parts of the
-//! region are all visited, however thin (SPEC §3).
+//! For a family over a state's region: the points where the real count of
+//! the fibre can change, and rational points of every part of the region
+//! between them (an open CAD of the free coordinates, `region_chart`), so
+//! that the parts are all visited, however thin (SPEC §3).
 //!
-//! Off the roots of these polynomials in q the admissible real solutions
-//! keep their number on each interval:
+//! Off the zeros of these polynomials in q the admissible real solutions
+//! keep their number on each connected part:
 //! * the leading coefficients of the basis with q symbolic (block order
 //!   x > q): where none vanishes, the normal forms, hence the multiplication
 //!   matrices, are continuous in q, so the solutions move continuously and
 //!   stay bounded, and their number with multiplicity is constant;
 //! * the discriminant in t of the eliminant P(t, q) of a separating linear
-//!   form t = ℓ(x) (square-free part, leading coefficient too): where it is
-//!   non-zero no two solutions meet, so a real one stays real and a pair of
-//!   conjugate ones stays non-real;
-//! * for each sign condition g, the eliminant of the family with g = 0: off
-//!   its roots no solution crosses g = 0, so each keeps its sign.
+//!   form t = ℓ(x) (square-free part, leading coefficient and content too):
+//!   where it is non-zero no two solutions meet, so a real one stays real
+//!   and a pair of conjugate ones stays non-real;
+//! * for each sign condition g, an element in q of the elimination ideal
+//!   of the family with g = 0: off its zeros no solution crosses g = 0, so
+//!   each keeps its sign.
 //!
 //! Each polynomial is an element of an elimination ideal (in q alone), so
-//! its roots contain every such point. A polynomial that is zero (a
-//! condition vanishing on a solution for every q, or no separating form)
-//! leaves the family to the points drawn at random: `None`.
+//! its zeros contain every such point. A polynomial that is zero on the
+//! region (a condition vanishing on a solution for every q, or no
+//! separating form), a region without a chart, or too many cells, leave
+//! the family to the points drawn at random.
 
 use crate::algebra::groebner::groebner_basis;
-use crate::algebra::univariate::UPoly;
+use crate::algebra::open_cad::open_cell_samples;
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly, Q};
 use crate::analysis::system::identity::IdentitySystem;
+use crate::analysis::verify::region_chart::Chart;
 use num_traits::{Signed, Zero};
 
 /// Linear forms tried for the eliminant.
 const FORMS: usize = 3;
 
-/// The rational points, one per open interval of the real line cut by the
-/// polynomials above (three each, in case one is special), that satisfy
-/// `region` (polynomials in q that must be positive); `None` when some
-/// polynomial was zero. `distinct`: the number of distinct solutions of
-/// the fibre at a generic q (the degree a separating form's eliminant has).
-pub fn one_parameter_samples(
+/// The most free coordinates a region is decomposed in.
+const MAX_FREE: usize = 3;
+
+/// The most points of the decomposition (beyond, the draws alone).
+const MAX_POINTS: usize = 160;
+
+/// The polynomials in the family's trailing `parameters` variables whose
+/// zeros contain every q where the fibre's admissible real count may
+/// change, each through `pull` (to the region's free coordinates; the
+/// elements of the family's ideal in q alone, which vanish on the region,
+/// are left out); `None` when one that is needed vanishes on the region.
+/// `distinct`: the number of distinct solutions at a generic q.
+pub fn border_polynomials(
     family: &IdentitySystem,
-    region: &[UPoly],
     distinct: usize,
+    pull: &dyn Fn(&QPoly) -> QPoly,
     budget: &Budget,
-) -> Result<Option<Vec<Q>>, Exceeded> {
-    if family.parameters != 1 {
+) -> Result<Option<Vec<QPoly>>, Exceeded> {
+    let d = family.parameters;
+    if d == 0 {
         return Ok(None);
     }
     let n = family.nvars();
-    let main = n - 1;
+    let main = n - d;
     let gens = family.generators();
-    let order = MonomialOrder::Blocks(vec![main, 1]);
-    let mut border: Vec<UPoly> = region.to_vec();
-    // The leading coefficients, and the elements in q alone.
+    let order = MonomialOrder::Blocks(vec![main, d]);
+    let mut border: Vec<QPoly> = Vec::new();
+    // The leading coefficients.
     let gb = groebner_basis(&gens, &order, budget)?;
-    for g in &gb {
-        border.push(in_q(&leading_coefficient(g, main, &order), n - 1));
+    for g in gb.iter().filter(|g| !in_q(g, main)) {
+        let c = pull(&leading_coefficient(g, main, &order));
+        if c.is_zero() {
+            return Ok(None);
+        }
+        border.push(c);
     }
     // Each sign condition's crossings.
     for c in &family.positive {
         let mut with = gens.clone();
         with.push(c.clone());
         let gb = groebner_basis(&with, &order, budget)?;
-        match gb.iter().find(|g| only_q(g, n - 1)) {
-            Some(g) => border.push(in_q(g, n - 1)),
+        match least_in_q(&gb, main, pull) {
+            Some(g) => border.push(g),
             None => return Ok(None),
         }
     }
     // Collisions.
-    match collisions(&gens, main, distinct, budget)? {
-        Some(d) => border.extend(d),
+    match collisions(&gens, (main, d), distinct, pull, budget)? {
+        Some(c) => border.extend(c),
         None => return Ok(None),
     }
-    Ok(Some(samples(&border, region, budget)?))
+    border.retain(|g| !g.is_constant());
+    Ok(Some(border))
 }
 
-fn only_q(g: &QPoly, q: usize) -> bool {
-    !g.is_zero() && g.vars().iter().all(|&v| v == q)
+fn in_q(g: &QPoly, main: usize) -> bool {
+    g.vars().iter().all(|&v| v >= main)
 }
 
-/// A polynomial in variable `q` alone as a univariate one.
-fn in_q(g: &QPoly, q: usize) -> UPoly {
-    let mut c = vec![Q::zero(); g.degree_in(q) as usize + 1];
-    for (m, coeff) in g.terms() {
-        c[m.0[q] as usize] = coeff.clone();
-    }
-    UPoly::from_coeffs(c)
+/// The element of least degree of `gb` in the variables from `main` on
+/// that does not vanish on the region, through `pull`.
+fn least_in_q(gb: &[QPoly], main: usize, pull: &dyn Fn(&QPoly) -> QPoly) -> Option<QPoly> {
+    let mut found: Vec<QPoly> = gb
+        .iter()
+        .filter(|g| !g.is_zero() && in_q(g, main))
+        .map(pull)
+        .filter(|g| !g.is_zero())
+        .collect();
+    found.sort_by_key(|g| g.total_degree());
+    found.into_iter().next()
 }
 
 /// The coefficient, in the last block, of `g`'s leading monomial in the
@@ -105,21 +125,23 @@ fn leading_coefficient(g: &QPoly, main: usize, order: &MonomialOrder) -> QPoly {
     )
 }
 
-/// The discriminant and leading coefficient of the eliminant of a
-/// separating linear form, in q; `None` when no form tried separates.
+/// The discriminant, leading coefficient and content of the eliminant of
+/// a separating linear form, in q (the family's ring); `None` when no form
+/// tried separates.
 fn collisions(
     gens: &[QPoly],
-    main: usize,
+    (main, d): (usize, usize),
     distinct: usize,
+    pull: &dyn Fn(&QPoly) -> QPoly,
     budget: &Budget,
-) -> Result<Option<Vec<UPoly>>, Exceeded> {
-    let n = main + 1;
-    // Ring (x, t, q): x keep their indices, t = main, q = main + 1.
-    let lift: Vec<usize> = (0..n)
-        .map(|v| if v < main { v } else { main + 1 })
-        .collect();
+) -> Result<Option<Vec<QPoly>>, Exceeded> {
+    let n = main + d;
+    // Ring (x, t, q): x keep their indices, t = main, q from main + 1.
+    let lift: Vec<usize> = (0..n).map(|v| if v < main { v } else { v + 1 }).collect();
     let lifted: Vec<QPoly> = gens.iter().map(|g| g.rename_vars(&lift, n + 1)).collect();
     let t = QPoly::q_var(n + 1, main);
+    // Back to the family's ring: t is gone (index 0, unused by then).
+    let back: Vec<usize> = (0..=n).map(|v| if v > main { v - 1 } else { 0 }).collect();
     for form in 0..FORMS {
         budget.check()?;
         let mut ell = QPoly::zero(n + 1);
@@ -129,7 +151,7 @@ fn collisions(
         }
         let mut with = lifted.clone();
         with.push(&t - &ell);
-        let order = MonomialOrder::Blocks(vec![main, 2]);
+        let order = MonomialOrder::Blocks(vec![main, 1 + d]);
         let gb = groebner_basis(&with, &order, budget)?;
         // Eliminants in (t, q), the one of least degree in t.
         let Some(p) = gb
@@ -139,64 +161,114 @@ fn collisions(
         else {
             return Ok(None);
         };
-        // To the ring (t, q).
-        let down: Vec<usize> = (0..=n).map(|v| v.saturating_sub(main)).collect();
-        let p = p.rename_vars(&down, 2);
-        let dp = p.derivative(0);
-        let common = crate::algebra::gcd::gcd_within(&p, &dp, budget)?;
-        let p = crate::algebra::gcd::exact_division(&p, &common).unwrap_or(p);
-        if p.degree_in(0) as usize != distinct {
+        let common = crate::algebra::gcd::gcd_within(p, &p.derivative(main), budget)?;
+        let p = crate::algebra::gcd::exact_division(p, &common).unwrap_or_else(|| p.clone());
+        if p.degree_in(main) as usize != distinct {
             continue;
         }
+        // t first, for the elimination order.
+        let first: Vec<usize> = (0..=n)
+            .map(|v| match v.cmp(&main) {
+                std::cmp::Ordering::Equal => 0,
+                std::cmp::Ordering::Less => v + 1,
+                std::cmp::Ordering::Greater => v,
+            })
+            .collect();
         let gb2 = groebner_basis(
-            &[p.clone(), p.derivative(0)],
-            &MonomialOrder::Blocks(vec![1, 1]),
+            &[
+                p.rename_vars(&first, n + 1),
+                p.derivative(main).rename_vars(&first, n + 1),
+            ],
+            &MonomialOrder::Blocks(vec![main + 1, d]),
             budget,
         )?;
-        let Some(disc) = gb2.iter().find(|g| only_q(g, 1)) else {
+        let down = |g: &QPoly| pull(&g.rename_vars(&back, n));
+        let Some(disc) = least_in_q(&gb2, main + 1, &down) else {
             continue;
         };
-        let top = leading_coefficient(&p, 1, &MonomialOrder::Blocks(vec![1, 1]));
-        return Ok(Some(vec![in_q(disc, 1), in_q(&top, 1)]));
+        let coefficients = coefficients_in_t(&p, main);
+        let top = down(coefficients.last().expect("degree > 0"));
+        let content = down(&crate::algebra::gcd::gcd_all(n + 1, coefficients.iter()));
+        if top.is_zero() || content.is_zero() {
+            continue;
+        }
+        return Ok(Some(vec![disc, top, content]));
     }
     Ok(None)
 }
 
-/// Three rational points of each open interval between the real roots of
-/// the non-zero `polys` (and beyond them) where every `region` polynomial
-/// is positive.
-fn samples(polys: &[UPoly], region: &[UPoly], budget: &Budget) -> Result<Vec<Q>, Exceeded> {
-    let roots = crate::analysis::verify::open_sets::separated_roots(polys, budget)?;
-    let fractions = [(37, 101), (61, 97), (13, 29)];
-    let mut out: Vec<Q> = Vec::new();
-    let mut gaps: Vec<(Q, Q)> = roots
-        .windows(2)
-        .map(|w| (w[0].hi.clone(), w[1].lo.clone()))
-        .collect();
-    let (lo, hi) = match (roots.first(), roots.last()) {
-        (Some(f), Some(l)) => (f.lo.clone(), l.hi.clone()),
-        _ => (Q::zero(), Q::zero()),
-    };
-    gaps.push((&lo - &Q::from_integer(2.into()), lo));
-    gaps.push((hi.clone(), &hi + &Q::from_integer(2.into())));
-    for (a, b) in gaps {
-        if a >= b {
-            continue;
-        }
-        for (num, den) in fractions {
-            let x = &a + &(&b - &a) * Q::new(num.into(), den.into());
-            if region.iter().all(|r| r.eval(&x).is_positive()) {
-                out.push(x);
-            }
-        }
+/// The coefficients of `p` in variable `t`, constant first.
+fn coefficients_in_t(p: &QPoly, t: usize) -> Vec<QPoly> {
+    let mut out = vec![Vec::new(); p.degree_in(t) as usize + 1];
+    for (m, c) in p.terms() {
+        let mut e = m.clone();
+        let k = e.0[t] as usize;
+        e.0[t] = 0;
+        out[k].push((e, c.clone()));
     }
-    Ok(out)
+    out.into_iter()
+        .map(|terms| QPoly::from_terms(p.nvars(), terms))
+        .collect()
 }
 
-/// Parameter points of `state` (one free parameter, no parameter
-/// equations) in every interval of `one_parameter_samples` for `family`
-/// (whose parameter is the state's), `solved` the fibre at a generic
-/// point; none when that does not apply or did not finish.
+/// Points of the region of `state` in every part cut by `family`'s border
+/// polynomials (`family`'s parameters are the state's unknowns); `None`
+/// when that does not apply.
+fn region_samples(
+    state: &crate::model::StateModel,
+    family: &IdentitySystem,
+    chart: &Chart,
+    distinct: usize,
+    budget: &Budget,
+) -> Result<Option<Vec<Vec<Q>>>, Exceeded> {
+    use crate::analysis::verify::open_sets::{family_to_state, param_conditions};
+    let ns = state.nvars();
+    let to_state = family_to_state(family, state);
+    let (region, nonzero) = param_conditions(state);
+    let d = chart.free.len();
+    let mut compact = vec![0; ns];
+    for (i, &v) in chart.free.iter().enumerate() {
+        compact[v] = i;
+    }
+    let to_free = |g: &QPoly| chart.pull(g).rename_vars(&compact, d);
+    let pull = |g: &QPoly| to_free(&g.rename_vars(&to_state, ns));
+    let Some(mut polys) = border_polynomials(family, distinct, &pull, budget)? else {
+        return Ok(None);
+    };
+    for g in region.iter().chain(&nonzero) {
+        let pulled = to_free(g);
+        if pulled.is_zero() {
+            return Ok(None);
+        }
+        polys.push(pulled);
+    }
+    let per_gap = if d == 1 { 3 } else { 2 };
+    let Some(samples) = open_cell_samples(&polys, d, per_gap, MAX_POINTS, budget)? else {
+        return Ok(None);
+    };
+    let holds = |p: &[Q]| {
+        region.iter().all(|g| g.eval(p).is_positive())
+            && nonzero.iter().all(|g| !g.eval(p).is_zero())
+    };
+    Ok(Some(
+        samples
+            .into_iter()
+            .map(|s| {
+                let mut at = vec![Q::zero(); ns];
+                for (i, &v) in chart.free.iter().enumerate() {
+                    at[v] = s[i].clone();
+                }
+                chart.point(&at)
+            })
+            .filter(|p| holds(p))
+            .collect(),
+    ))
+}
+
+/// Parameter points of `state` (at most three free coordinates of its
+/// region, `region_chart`) in every part cut by the border polynomials of
+/// `family` (whose parameters are the state's unknowns), `solved` the fibre
+/// at a generic point; none when that does not apply or did not finish.
 pub fn state_points(
     state: &crate::model::StateModel,
     family: &IdentitySystem,
@@ -204,35 +276,21 @@ pub fn state_points(
     budget: &Budget,
 ) -> Result<Vec<Vec<Q>>, Exceeded> {
     use crate::analysis::verify::genericity::{capped, must_stop};
-    let [v] = state.unknowns()[..] else {
-        return Ok(Vec::new());
-    };
     let Some(quotient) = solved.quotient.as_ref().filter(|_| solved.dim == Some(0)) else {
         return Ok(Vec::new());
     };
-    if !state.param_equations().is_empty() {
+    let Some(chart) = Chart::of(state) else {
+        return Ok(Vec::new());
+    };
+    if chart.free.is_empty() || chart.free.len() > MAX_FREE {
         return Ok(Vec::new());
     }
-    let conds = crate::analysis::system::generic::Conditions::of_state(state);
-    let region: Vec<UPoly> = conds
-        .positive
-        .iter()
-        .filter(|p| p.vars().iter().all(|&w| w == v))
-        .map(|p| in_q(p, v))
-        .collect();
     let step = capped(budget);
     let found = quotient
         .distinct_where_nonzero(None, &step)
-        .and_then(|distinct| one_parameter_samples(family, &region, distinct, &step));
+        .and_then(|distinct| region_samples(state, family, &chart, distinct, &step));
     match found {
-        Ok(Some(xs)) => Ok(xs
-            .into_iter()
-            .map(|x| {
-                let mut p = vec![Q::zero(); state.nvars()];
-                p[v] = x;
-                p
-            })
-            .collect()),
+        Ok(Some(points)) => Ok(points),
         Ok(None) => Ok(Vec::new()),
         Err(e) if must_stop(&e) => Err(e),
         Err(_) => Ok(Vec::new()),

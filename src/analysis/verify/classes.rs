@@ -198,14 +198,36 @@ pub fn classify(
     q: &[Q],
     budget: &Budget,
     notes: &mut Vec<Note>,
-) -> Result<
-    (
-        Identifiability,
-        Option<u64>,
-        Vec<(Identifiability, Option<u64>)>,
-    ),
-    Exceeded,
-> {
+) -> Result<Classified, Exceeded> {
+    classify_with(state, solved, (q, true), budget, notes)
+}
+
+/// The state's class and count, `classify`'s parameters left inconclusive
+/// where they would cost more (the count of a finite S(q) alone).
+pub fn classify_count(
+    state: &StateModel,
+    solved: &Solved,
+    q: &[Q],
+    budget: &Budget,
+    notes: &mut Vec<Note>,
+) -> Result<Classified, Exceeded> {
+    classify_with(state, solved, (q, false), budget, notes)
+}
+
+/// A state's class, its count, and each parameter's class and count.
+pub type Classified = (
+    Identifiability,
+    Option<u64>,
+    Vec<(Identifiability, Option<u64>)>,
+);
+
+fn classify_with(
+    state: &StateModel,
+    solved: &Solved,
+    (q, with_params): (&[Q], bool),
+    budget: &Budget,
+    notes: &mut Vec<Note>,
+) -> Result<Classified, Exceeded> {
     let np = state.params.len();
     let mut params = vec![(Identifiability::Inconclusive, None); np];
     let (verdict, solutions) = match solved.dim {
@@ -252,7 +274,7 @@ pub fn classify(
                 return Ok((verdict.0, verdict.1, params));
             }
             let k = quotient.count_real(&solved.system.positive, budget)?;
-            for (i, slot) in params.iter_mut().enumerate() {
+            for (i, slot) in params.iter_mut().enumerate().filter(|_| with_params) {
                 let Some(f) = param_function(state, &solved.system, i) else {
                     *slot = (Identifiability::Unidentifiable, None);
                     continue;

@@ -14,6 +14,7 @@ pub mod open_sets;
 pub mod persistence;
 pub mod point_check;
 pub mod real_points;
+pub mod region_chart;
 pub mod region_maps;
 pub mod regions;
 pub mod squeeze;

@@ -31,7 +31,7 @@ fn open_set_in_one_variable(
         UPoly::from_coeffs(c)
     };
     let polys: Vec<UPoly> = positive.iter().map(as_upoly).collect();
-    let roots = separated_roots(&polys, budget)?;
+    let roots = crate::algebra::open_cad::separated_roots(&polys, budget)?;
     let one = Q::one();
     let mut samples: Vec<Q> = Vec::new();
     match (roots.first(), roots.last()) {
@@ -53,6 +53,58 @@ fn open_set_in_one_variable(
             .find(|x| polys.iter().all(|p| p.eval(x).is_positive()))
             .map(|x| (v, x)),
     ))
+}
+
+/// The most variables an open set is decided in by its cells, and the most
+/// cells.
+const CELL_VARIABLES: usize = 3;
+const MAX_CELLS: usize = 4000;
+
+/// Whether `{x : p > 0 for every p in positive}` has a point, by a point of
+/// every open cell of the decomposition adapted to the polynomials
+/// (`open_cad`): the set is a union of connected parts of the complement
+/// of their zeros, each of which holds an open cell, so it is empty exactly
+/// when no sample satisfies every condition. `None`: too many variables or
+/// cells.
+fn open_set_by_cells(
+    positive: &[QPoly],
+    nvars: usize,
+    budget: &Budget,
+) -> Result<Option<Open>, Exceeded> {
+    use crate::algebra::Q;
+    use num_traits::Signed;
+    let used: Vec<usize> = (0..nvars)
+        .filter(|&v| positive.iter().any(|p| p.uses_var(v)))
+        .collect();
+    if used.is_empty() || used.len() > CELL_VARIABLES {
+        return Ok(None);
+    }
+    let mut compact = vec![0; nvars];
+    for (i, &v) in used.iter().enumerate() {
+        compact[v] = i;
+    }
+    let polys: Vec<QPoly> = positive
+        .iter()
+        .map(|p| p.rename_vars(&compact, used.len()))
+        .collect();
+    let Some(samples) =
+        crate::algebra::open_cad::open_cell_samples(&polys, used.len(), 1, MAX_CELLS, budget)?
+    else {
+        return Ok(None);
+    };
+    let found = samples
+        .into_iter()
+        .find(|x| polys.iter().all(|p| p.eval(x).is_positive()));
+    Ok(Some(match found {
+        None => Open::Empty,
+        Some(x) => {
+            let mut point: Vec<Option<Q>> = vec![None; nvars];
+            for (i, &v) in used.iter().enumerate() {
+                point[v] = Some(x[i].clone());
+            }
+            Open::Point(Some(point))
+        }
+    }))
 }
 
 /// What `open_point` found.
@@ -120,6 +172,11 @@ pub fn open_point(
         // an empty set needs the critical points.
         if let Some(point) = drawn_point(positive, nvars, budget)? {
             return Ok(Some(Open::Point(Some(point))));
+        }
+    }
+    if equations.is_empty() {
+        if let Some(found) = open_set_by_cells(positive, nvars, budget)? {
+            return Ok(Some(found));
         }
     }
     let mut roots = match real_feasibility(equations, positive, &[], nvars, budget)? {
@@ -288,41 +345,6 @@ fn drawn_point(
         }
     }
     Ok(None)
-}
-
-/// The isolating intervals of the real roots of the product of the
-/// non-zero `polys`, in order and refined until no two touch, so that
-/// every gap between them holds a point.
-pub(crate) fn separated_roots(
-    polys: &[crate::algebra::univariate::UPoly],
-    budget: &Budget,
-) -> Result<Vec<crate::algebra::real_roots::Interval>, Exceeded> {
-    use crate::algebra::real_roots::{isolate_real_roots, refine};
-    use crate::algebra::univariate::UPoly;
-    use crate::algebra::Q;
-    let product = polys
-        .iter()
-        .filter(|p| !p.is_zero())
-        .fold(UPoly::one(), |acc, p| acc.mul(p))
-        .squarefree_part();
-    let mut roots = isolate_real_roots(&product);
-    roots.sort_by(|a, b| a.lo.cmp(&b.lo));
-    for _ in 0..200 {
-        budget.check()?;
-        let touching: Vec<usize> = (1..roots.len())
-            .filter(|&i| roots[i - 1].hi >= roots[i].lo)
-            .collect();
-        if touching.is_empty() {
-            break;
-        }
-        for i in touching {
-            for j in [i - 1, i] {
-                let w = roots[j].width() / Q::from_integer(4.into());
-                roots[j] = refine(&product, &roots[j], &w);
-            }
-        }
-    }
-    Ok(roots)
 }
 
 /// The conditions `> 0` and `!= 0` of `state` on its parameters alone.

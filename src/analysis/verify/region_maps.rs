@@ -74,6 +74,14 @@ pub fn unique_map(family: &IdentitySystem, budget: &Budget) -> Result<Option<Map
     Ok(map.into_iter().collect())
 }
 
+/// `p^e`, with `0^0 = 1` (a map's coordinate may be 0).
+pub(crate) fn power(p: &QPoly, e: u32) -> QPoly {
+    match e {
+        0 => QPoly::from_i64(p.nvars(), 1),
+        _ => p.pow(e),
+    }
+}
+
 /// `g(σ(q))` times an even power of each denominator (so of the same sign
 /// wherever σ is defined), in the family's ring.
 fn pull_back(g: &QPoly, map: &Map, n: usize) -> QPoly {
@@ -87,7 +95,9 @@ fn pull_back(g: &QPoly, map: &Map, n: usize) -> QPoly {
         for r in 0..k {
             let a = m.0[r];
             rest.0[r] = 0;
-            t = t.mul(&map[r].0.pow(a)).mul(&map[r].1.pow(top[r] - a));
+            t = t
+                .mul(&power(&map[r].0, a))
+                .mul(&power(&map[r].1, top[r] - a));
         }
         t = t.mul(&QPoly::from_terms(
             n,

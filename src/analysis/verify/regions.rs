@@ -17,7 +17,7 @@ use crate::analysis::system::identity::{
 };
 use crate::analysis::system::param_point::{param_point_scaled, sample_scale};
 use crate::analysis::system::solved::Solved;
-use crate::analysis::verify::classes::classify;
+use crate::analysis::verify::classes::{classify, classify_count};
 use crate::analysis::verify::genericity::{capped, must_stop, Outcome};
 use crate::analysis::verify::point_check::verify_point;
 use crate::model::{StateModel, VarKind};
@@ -59,13 +59,15 @@ pub enum Exploration {
 /// Draws `SAMPLES` more points of the region of a state and compares
 /// their counts with q's (`found`): of S(q) when finite, of each
 /// parameter's values (on the check's slice, with the signs) when not.
+/// `count_only`: q's check verified the count alone, so only the counts of
+/// S are compared, and a point whose check verifies its count is a part.
 #[allow(clippy::too_many_arguments)]
 pub fn explore(
     state: &StateModel,
     outputs: &[(QPoly, QPoly)],
     u_star: &[Option<Q>],
     (q0, solved0): (&[Q], &Solved),
-    found: &(Option<u64>, &ParamClasses),
+    (found, count_only): (&(Option<u64>, &ParamClasses), bool),
     rng: &mut Rng,
     budget: &Budget,
 ) -> Result<Exploration, Exceeded> {
@@ -78,19 +80,13 @@ pub fn explore(
         let Some(q) = draw(state, u_star, &targets, k, rng) else {
             continue;
         };
-        let (side_u, side_q) = Side::against_itself(state, outputs, &q);
-        let system = identity_system(&side_u, &side_q, u_star);
-        let step = capped(budget);
-        let outcome = Solved::solve(system, &step).and_then(|solved| {
-            let mut scratch = Vec::new();
-            classify(state, &solved, &q, &step, &mut scratch).map(|c| (solved, c))
-        });
-        let (solved, (_, solutions, mut params)) = match outcome {
-            Ok(x) => x,
-            Err(e) if must_stop(&e) => return Err(e),
-            // A draw that cannot be solved in time says nothing.
-            Err(_) => continue,
-        };
+        let (solved, (_, solutions, mut params)) =
+            match solve_at(state, (outputs, u_star), &q, count_only, &capped(budget)) {
+                Ok(x) => x,
+                Err(e) if must_stop(&e) => return Err(e),
+                // A draw that cannot be solved in time says nothing.
+                Err(_) => continue,
+            };
         if solved.quotient.is_some() != found.0.is_some() {
             // Finite at one point, infinite at the other: q' is special
             // (each holds off a proper algebraic subset).
@@ -120,6 +116,9 @@ pub fn explore(
             }
             checked = Some(check);
         }
+        if count_only {
+            params = found.1.clone();
+        }
         if (solutions, &params) == (found.0, found.1) {
             seen.push((solutions, q));
             continue;
@@ -148,6 +147,19 @@ pub fn explore(
             },
         };
         match check.outcome {
+            // A count verified alone is a part whose parameters' classes
+            // are not known.
+            Outcome::Verified | Outcome::CountOnly if solutions.is_some() => {
+                if check.outcome == Outcome::CountOnly {
+                    params = vec![(Identifiability::Inconclusive, None); params.len()];
+                }
+                seen.push((solutions, q.clone()));
+                parts.push(Part {
+                    solutions,
+                    params,
+                    point: q,
+                })
+            }
             Outcome::Verified => {
                 seen.push((solutions, q.clone()));
                 parts.push(Part {
@@ -180,8 +192,28 @@ pub fn explore(
     })
 }
 
+/// The state against itself at `q`, solved and classified (its count
+/// alone when `count_only`).
+fn solve_at(
+    state: &StateModel,
+    (outputs, u_star): (&[(QPoly, QPoly)], &[Option<Q>]),
+    q: &[Q],
+    count_only: bool,
+    budget: &Budget,
+) -> Result<(Solved, crate::analysis::verify::classes::Classified), Exceeded> {
+    let (side_u, side_q) = Side::against_itself(state, outputs, q);
+    let solved = Solved::solve(identity_system(&side_u, &side_q, u_star), budget)?;
+    let mut scratch = Vec::new();
+    let found = match count_only {
+        true => classify_count(state, &solved, q, budget, &mut scratch)?,
+        false => classify(state, &solved, q, budget, &mut scratch)?,
+    };
+    Ok((solved, found))
+}
+
 /// Points drawn first: where the most solutions found at q as maps keep
-/// the signs (`region_maps::count_targets`).
+/// the signs (`count_targets`), then a point of every part of the region
+/// cut by the border polynomials (`cells`).
 fn targets(
     state: &StateModel,
     outputs: &[(QPoly, QPoly)],
@@ -193,9 +225,12 @@ fn targets(
     let (side_u, side_q) = Side::against_itself(state, outputs, q0);
     let family = parametric_identity_system(&side_u, &side_q, u_star);
     let values = parameter_values(state, q0);
-    crate::analysis::verify::count_targets::count_targets(
+    let mut found = crate::analysis::verify::count_targets::count_targets(
         state, &family, solved0, &values, rng, budget,
-    )
+    )?;
+    let cells = crate::analysis::verify::cells::state_points(state, &family, solved0, budget)?;
+    found.points.extend(cells);
+    Ok(found)
 }
 
 /// The `k`-th point: the targets first, then points drawn at the scales

@@ -1,0 +1,139 @@
+//! A state's region as the image of free coordinates, when its parameter
+//! equations allow it: each unit circle `c^2 + s^2 = 1` (an angle) through
+//! c = (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2), and each equation solved for
+//! a variable it has with a constant coefficient and no other equation
+//! has (`z^4 - z^2 = k` gives k). A sign condition pulled back through the
+//! chart keeps its sign, so the parts of the region are the parts of the
+//! free coordinates' space (all of the circle but c = -1, a point).
+
+use crate::algebra::{Monomial, QPoly, Q};
+use crate::analysis::verify::open_sets::unit_circles;
+use crate::analysis::verify::region_maps::power;
+use crate::model::StateModel;
+use num_traits::Zero;
+
+/// Each variable's value as `num / den` in the free coordinates (in the
+/// state's ring, a circle's t at its cosine's index), `den > 0` everywhere.
+pub struct Chart {
+    /// The free coordinates, in the state's ring.
+    pub free: Vec<usize>,
+    values: Vec<(QPoly, QPoly)>,
+}
+
+impl Chart {
+    /// The chart of `state`'s region; `None` when an equation is neither a
+    /// circle of its own pair nor solvable as above.
+    pub fn of(state: &StateModel) -> Option<Chart> {
+        let n = state.nvars();
+        let unknowns = state.unknowns();
+        let one = QPoly::from_i64(n, 1);
+        let mut values: Vec<(QPoly, QPoly)> =
+            (0..n).map(|v| (QPoly::q_var(n, v), one.clone())).collect();
+        let mut fixed = vec![false; n];
+        let mut rest: Vec<QPoly> = Vec::new();
+        let mut circles: Vec<(usize, usize)> = Vec::new();
+        for e in state.param_equations() {
+            match unit_circles(std::slice::from_ref(e)).as_deref() {
+                Some(&[(x, y)])
+                    if !circles
+                        .iter()
+                        .any(|&(a, b)| a == x || a == y || b == x || b == y) =>
+                {
+                    circles.push((x, y));
+                }
+                _ => rest.push(e.clone()),
+            }
+        }
+        for &(x, y) in &circles {
+            let t = QPoly::q_var(n, x);
+            let den = &one + &t.mul(&t);
+            values[x] = (&one - &t.mul(&t), den.clone());
+            values[y] = (t.scale(&Q::from_integer(2.into())), den);
+            fixed[y] = true;
+        }
+        // Solved in turn; a later one never uses an earlier one's variable.
+        let mut solved: Vec<(usize, QPoly, Q)> = Vec::new();
+        while !rest.is_empty() {
+            let found = rest.iter().enumerate().find_map(|(i, e)| {
+                e.vars().into_iter().find_map(|v| {
+                    let c = linear_constant_coefficient(e, v)?;
+                    let alone = rest
+                        .iter()
+                        .enumerate()
+                        .all(|(j, f)| j == i || !f.uses_var(v));
+                    let free_to_solve =
+                        unknowns.contains(&v) && !fixed[v] && !circles.iter().any(|&(x, _)| x == v);
+                    (alone && free_to_solve).then_some((i, v, c))
+                })
+            });
+            let (i, v, c) = found?;
+            let e = rest.remove(i);
+            let r = (&e - &QPoly::q_var(n, v).scale(&c)).neg();
+            solved.push((v, r, c));
+            fixed[v] = true;
+        }
+        for (v, r, c) in solved.iter().rev() {
+            let (num, den) = pull_with(&values, r);
+            values[*v] = (num.scale(&(Q::from_integer(1.into()) / c)), den);
+        }
+        let free = unknowns.iter().copied().filter(|&v| !fixed[v]).collect();
+        Some(Chart { free, values })
+    }
+
+    /// `g`'s numerator through the chart: `g` times a positive denominator.
+    pub fn pull(&self, g: &QPoly) -> QPoly {
+        pull_with(&self.values, g).0
+    }
+
+    /// The state's point at these values of the free coordinates (in the
+    /// state's ring; the others are ignored).
+    pub fn point(&self, at: &[Q]) -> Vec<Q> {
+        self.values
+            .iter()
+            .map(|(num, den)| num.eval(at) / den.eval(at))
+            .collect()
+    }
+}
+
+/// The coefficient of `v` in `e` when `e` is of degree 1 in `v` with a
+/// constant coefficient.
+fn linear_constant_coefficient(e: &QPoly, v: usize) -> Option<Q> {
+    if e.degree_in(v) != 1 {
+        return None;
+    }
+    let mut coeff = None;
+    for (m, c) in e.terms() {
+        if m.0[v] == 1 {
+            if m.0.iter().sum::<u32>() != 1 {
+                return None;
+            }
+            coeff = Some(c.clone());
+        }
+    }
+    coeff.filter(|c| !c.is_zero())
+}
+
+/// `g` at `values` (numerators over positive denominators): the sum over
+/// terms of prod num_v^(m_v) * den_v^(deg_v g - m_v), over prod den_v^(deg_v g).
+fn pull_with(values: &[(QPoly, QPoly)], g: &QPoly) -> (QPoly, QPoly) {
+    let n = g.nvars();
+    let degrees: Vec<u32> = (0..n).map(|v| g.degree_in(v)).collect();
+    let mut num = QPoly::zero(n);
+    for (m, c) in g.terms() {
+        let mut term = QPoly::monomial(Monomial(vec![0; n]), c.clone());
+        for (v, &e) in m.0.iter().enumerate() {
+            if degrees[v] == 0 {
+                continue;
+            }
+            let (nv, dv) = &values[v];
+            term = term.mul(&power(nv, e)).mul(&power(dv, degrees[v] - e));
+        }
+        num = &num + &term;
+    }
+    let den = (0..n)
+        .filter(|&v| degrees[v] > 0)
+        .fold(QPoly::from_i64(n, 1), |acc, v| {
+            acc.mul(&values[v].1.pow(degrees[v]))
+        });
+    (num, den)
+}
