@@ -582,7 +582,9 @@ fn regions_bounded_by_curves_are_decided_at_every_seed() {
 /// Counts that differ between parts of a region in two parameters, or on
 /// a curve of parameters (`count_parts.contact`, truths derived there): the
 /// largest, at every seed, also where the parameters' classes are known
-/// at the point only.
+/// at the point only; and the parts of a pair's region cut by a map that is
+/// no sign change (`root_map.contact`) or by a thin gap of an implicit
+/// output's assumption (`implicit_gap.contact`).
 #[test]
 fn the_largest_count_of_a_two_parameter_region_is_found_at_every_seed() {
     use Identifiability::*;
@@ -605,6 +607,12 @@ fn the_largest_count_of_a_two_parameter_region_is_found_at_every_seed() {
         assert_eq!(
             classes(&r, "quartic")[0],
             ("quartic".into(), Local, Some(4)),
+            "seed {seed}"
+        );
+        let r = report("implicit_gap.contact", seed);
+        assert_eq!(
+            pair_verdict(&r, "free_par", "gap_par"),
+            nested("gap_par", "free_par"),
             "seed {seed}"
         );
         let r = report("root_map.contact", seed);

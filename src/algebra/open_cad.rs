@@ -21,7 +21,8 @@ use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly, Q};
 use num_traits::{One, Zero};
 
 /// Rational points of R^d (the polynomials' ring, `d` variables), at least
-/// `per_gap` in every open cell of the CAD adapted to `polys`; `None` when
+/// one in every open cell of the CAD adapted to `polys` (`per_gap` in each
+/// interval of the last variable); `None` when
 /// there would be more than `max_points`, or a projection degenerated.
 pub fn open_cell_samples(
     polys: &[QPoly],
@@ -42,13 +43,13 @@ pub fn open_cell_samples(
             levels[0] = here;
             break;
         }
-        let Some((product, mut down)) = project(&here, k, budget)? else {
+        let Some((basis, mut down)) = project(&here, k, budget)? else {
             return Ok(None);
         };
         current.append(&mut down);
         current.retain(|p| !p.is_constant());
         dedupe(&mut current);
-        levels[k] = product.into_iter().collect();
+        levels[k] = basis;
     }
     let mut points: Vec<Vec<Q>> = vec![vec![Q::zero(); d]];
     for (k, level) in levels.iter().enumerate() {
@@ -56,7 +57,10 @@ pub fn open_cell_samples(
         for p in &points {
             budget.check()?;
             let lifted: Vec<UPoly> = level.iter().map(|g| at_point(g, p, k)).collect();
-            for x in gap_points(&lifted, per_gap, budget)? {
+            // Several points per gap at the last level only (one of them
+            // may be special for a check the caller makes).
+            let here = if k + 1 == d { per_gap } else { 1 };
+            for x in gap_points(&lifted, here, budget)? {
                 let mut q = p.clone();
                 q[k] = x;
                 next.push(q);
@@ -70,19 +74,19 @@ pub fn open_cell_samples(
     Ok(Some(points))
 }
 
-/// A level's square-free product (none when no polynomial involves its
+/// A level's polynomials (pairwise coprime, square-free, primitive in its
 /// variable), and the polynomials it passes to the level below.
-type Projected = (Option<QPoly>, Vec<QPoly>);
+type Projected = (Vec<QPoly>, Vec<QPoly>);
 
-/// The square-free product of the primitive parts in `x` of `here`, and
-/// what the level below needs: the contents, the product's leading
-/// coefficient and its discriminant's elimination element. `None` when the
-/// discriminant's ideal has no element free of `x` (it cannot, for a
-/// square-free product; a budget that cut the basis short).
+/// A square-free basis of the primitive parts in `x` of `here`, and what
+/// the level below needs: the contents, each one's leading coefficient
+/// and discriminant's elimination element, and each pair's resultant's
+/// (pairwise, not of their product: far smaller bases). `None` when an
+/// ideal has no element free of `x` (it cannot, for coprime square-free
+/// polynomials; a budget that cut the basis short).
 fn project(here: &[QPoly], x: usize, budget: &Budget) -> Result<Option<Projected>, Exceeded> {
-    let n = x + 1;
     let mut down = Vec::new();
-    let mut product = QPoly::constant(n, Q::one());
+    let mut basis: Vec<QPoly> = Vec::new();
     for p in here {
         let content = content_in(p, x);
         let part = if content.is_constant() {
@@ -91,20 +95,56 @@ fn project(here: &[QPoly], x: usize, budget: &Budget) -> Result<Option<Projected
             down.push(content.clone());
             exact_division(p, &content).unwrap_or_else(|| p.clone())
         };
-        product = product.mul(&part);
-        budget.check_size(product.len(), product.total_degree())?;
+        let common = gcd_within(&part, &part.derivative(x), budget)?;
+        basis.push(exact_division(&part, &common).unwrap_or(part));
     }
-    if here.is_empty() {
-        return Ok(Some((None, down)));
+    let basis = coprime(basis, x, budget)?;
+    for (i, p) in basis.iter().enumerate() {
+        down.push(coefficient_of_top(p, x));
+        match elimination_element(p, &p.derivative(x), x, budget)? {
+            Some(d) => down.push(d),
+            None => return Ok(None),
+        }
+        for q in &basis[i + 1..] {
+            match elimination_element(p, q, x, budget)? {
+                Some(r) => down.push(r),
+                None => return Ok(None),
+            }
+        }
     }
-    let common = gcd_within(&product, &product.derivative(x), budget)?;
-    let product = exact_division(&product, &common).unwrap_or(product);
-    down.push(coefficient_of_top(&product, x));
-    match discriminant_element(&product, x, budget)? {
-        Some(d) => down.push(d),
-        None => return Ok(None),
+    Ok(Some((basis, down)))
+}
+
+/// Polynomials in `x` split by their gcds until pairwise coprime (each
+/// square-free stays so), without constants or repeats.
+fn coprime(mut polys: Vec<QPoly>, x: usize, budget: &Budget) -> Result<Vec<QPoly>, Exceeded> {
+    polys.retain(|p| p.degree_in(x) > 0);
+    dedupe(&mut polys);
+    'again: loop {
+        budget.check()?;
+        for i in 0..polys.len() {
+            for j in i + 1..polys.len() {
+                let g = gcd_within(&polys[i], &polys[j], budget)?;
+                if g.degree_in(x) == 0 {
+                    continue;
+                }
+                let (a, b) = (polys[i].clone(), polys[j].clone());
+                polys.remove(j);
+                polys.remove(i);
+                for p in [exact_division(&a, &g), exact_division(&b, &g), Some(g)]
+                    .into_iter()
+                    .flatten()
+                {
+                    if p.degree_in(x) > 0 {
+                        polys.push(p);
+                    }
+                }
+                dedupe(&mut polys);
+                continue 'again;
+            }
+        }
+        return Ok(polys);
     }
-    Ok(Some((Some(product), down)))
 }
 
 /// The gcd of the coefficients of `p` in `x`.
@@ -133,18 +173,24 @@ fn coefficient_of_top(p: &QPoly, x: usize) -> QPoly {
         .unwrap_or_else(|| QPoly::zero(p.nvars()))
 }
 
-/// An element free of `x` of <p, dp/dx>, of least total degree: zero
-/// wherever two roots of p in x meet (with the leading coefficient, where
-/// one goes to infinity).
-fn discriminant_element(p: &QPoly, x: usize, budget: &Budget) -> Result<Option<QPoly>, Exceeded> {
+/// An element free of `x` of <p, q>, of least total degree: zero wherever
+/// p and q share a root in x (for q = dp/dx, where two roots of p meet);
+/// with the leading coefficients, where one goes to infinity.
+fn elimination_element(
+    p: &QPoly,
+    q: &QPoly,
+    x: usize,
+    budget: &Budget,
+) -> Result<Option<QPoly>, Exceeded> {
     let n = p.nvars();
-    if p.degree_in(x) < 2 {
-        return Ok(Some(QPoly::constant(n, Q::one())));
+    if q.degree_in(x) == 0 {
+        // <p, q> holds q itself, free of x (1 for a constant).
+        return Ok(Some(if q.is_zero() { p.clone() } else { q.clone() }).filter(|g| !g.uses_var(x)));
     }
     // x first, for the elimination order.
     let to: Vec<usize> = (0..n).map(|v| if v == x { 0 } else { v + 1 }).collect();
     let back: Vec<usize> = (0..n).map(|v| if v == 0 { x } else { v - 1 }).collect();
-    let gens = [p.rename_vars(&to, n), p.derivative(x).rename_vars(&to, n)];
+    let gens = [p.rename_vars(&to, n), q.rename_vars(&to, n)];
     let gb = groebner_basis(&gens, &MonomialOrder::Blocks(vec![1, n - 1]), budget)?;
     Ok(gb
         .iter()
@@ -207,10 +253,26 @@ pub fn gap_points(polys: &[UPoly], per_gap: usize, budget: &Budget) -> Result<Ve
         for i in 0..k {
             let lo = &a + &step * Q::from_integer((i as i64).into());
             let hi = &lo + &step;
-            out.push(simplest_between(&lo, &hi));
+            out.push(plain_between(&lo, &hi));
         }
     }
     Ok(out)
+}
+
+/// A rational of small height strictly between `a < b`, but no integer or
+/// half or quarter where the gap allows: those are often where a model is
+/// special (a normal along an axis, a symmetric point), and the caller's
+/// checks would then skip the cell's point.
+fn plain_between(a: &Q, b: &Q) -> Q {
+    let mut x = simplest_between(a, b);
+    for _ in 0..4 {
+        if x.denom() > &4.into() {
+            break;
+        }
+        let half = (&x + b) / Q::from_integer(2.into());
+        x = simplest_between(&x, &half);
+    }
+    x
 }
 
 /// The rational of least denominator (then least numerator) strictly
@@ -324,6 +386,24 @@ mod tests {
         assert_eq!(simplest_between(&q(2, 1), &q(3, 1)), q(5, 2));
         assert_eq!(simplest_between(&q(314, 100), &q(315, 100)), q(22, 7));
         assert_eq!(simplest_between(&q(1, 1), &q(5, 1)), q(2, 1));
+    }
+
+    /// Three variables: the thin cap of the ball above c = 99/100.
+    #[test]
+    fn a_thin_cap_of_a_ball_is_sampled() {
+        let polys =
+            crate::algebra::reader::parse_system("vars a, b, c\n1 - a^2 - b^2 - c^2, c - 99/100")
+                .expect("parses")
+                .polys;
+        let samples = open_cell_samples(&polys, 3, 1, 4000, &Budget::unlimited())
+            .unwrap()
+            .expect("small");
+        assert!(samples
+            .iter()
+            .any(|x| polys.iter().all(|p| p.eval(x).is_positive())));
+        for x in &samples {
+            assert!(polys.iter().all(|p| !p.eval(x).is_zero()));
+        }
     }
 
     #[test]

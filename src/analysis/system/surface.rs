@@ -123,15 +123,42 @@ pub fn surface_point_scaled(
     rng: &mut Rng,
     scale: Option<&Q>,
 ) -> Option<Vec<Q>> {
+    surface_point_over(model, state, rng, scale, None)
+}
+
+/// A point (q, u0, y0) of the output surface over the parameter point `q`
+/// (values of the parameter side), the inputs and outputs drawn.
+pub fn surface_point_at(
+    model: &Model,
+    state: &StateModel,
+    q: &[Q],
+    rng: &mut Rng,
+) -> Option<Vec<Q>> {
+    surface_point_over(model, state, rng, None, Some(q))
+}
+
+fn surface_point_over(
+    model: &Model,
+    state: &StateModel,
+    rng: &mut Rng,
+    scale: Option<&Q>,
+    q: Option<&[Q]>,
+) -> Option<Vec<Q>> {
     let n = state.nvars();
     let outs: Vec<usize> = (0..model.outputs.len())
         .filter_map(|j| state.var_index(&VarKind::Output(j)))
         .collect();
     let unknown: Vec<bool> = (0..n)
-        .map(|v| state.is_param_side(v) || state.is_input_side(v) || outs.contains(&v))
+        .map(|v| {
+            (state.is_param_side(v) && q.is_none()) || state.is_input_side(v) || outs.contains(&v)
+        })
         .collect();
     let fixed: Vec<Option<Q>> = (0..n)
-        .map(|v| if unknown[v] { None } else { Some(Q::zero()) })
+        .map(|v| match (unknown[v], q) {
+            (true, _) => None,
+            (false, Some(q)) if state.is_param_side(v) => Some(q[v].clone()),
+            _ => Some(Q::zero()),
+        })
         .collect();
     let sensor = sensor_equations(state);
     let jac: Vec<Vec<QPoly>> = sensor

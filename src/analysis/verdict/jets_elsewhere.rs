@@ -52,10 +52,16 @@ pub(crate) fn fails_elsewhere(d: &Direction) -> Result<Option<(Option<bool>, Not
         d.options.seed,
         &format!("jets elsewhere|{}|{}", special.name, general.name),
     );
-    for k in 0..SAMPLES {
+    // First a point of every part of the region where the answer may
+    // change (`cells`), then points drawn at random.
+    let cells = cell_points(d, &mut rng)?;
+    for k in 0..cells.len() + SAMPLES {
         budget.check()?;
-        let scale = sample_scale(k);
-        let Some(point) = surface_point_scaled(d.model, special, &mut rng, Some(&scale)) else {
+        let scale = sample_scale(k.saturating_sub(cells.len()));
+        let Some(point) = (match cells.get(k) {
+            Some(c) => Some(c.clone()),
+            None => surface_point_scaled(d.model, special, &mut rng, Some(&scale)),
+        }) else {
             continue;
         };
         let Some(check) = fails_at(d, &point, &mut rng)? else {
@@ -85,6 +91,33 @@ pub(crate) fn fails_elsewhere(d: &Direction) -> Result<Option<(Option<bool>, Not
         });
     }
     Ok(None)
+}
+
+/// Points of `special`'s output surface over a point of every part of its
+/// region cut by the border polynomials of the multiples' family (where
+/// the general state's admissible multiples may change in number, so a
+/// thin gap in its assumptions is met); none when that does not apply.
+fn cell_points(d: &Direction, rng: &mut Rng) -> Result<Vec<Vec<Q>>, Exceeded> {
+    use crate::analysis::system::proportional::proportional_family;
+    use crate::analysis::system::surface::{surface_point, surface_point_at};
+    let Some(point) = surface_point(d.model, d.special, rng) else {
+        return Ok(Vec::new());
+    };
+    let Some((family, _)) = proportional_family(d.general, d.special, &point) else {
+        return Ok(Vec::new());
+    };
+    let known = param_side_values(d.special, &point);
+    let Some((solved, _, _)) =
+        solve_multiples(d.general, d.special, &point, &known, rng, d.budget)?
+    else {
+        return Ok(Vec::new());
+    };
+    let params =
+        crate::analysis::verify::cells::state_points(d.special, &family, &solved, d.budget)?;
+    Ok(params
+        .iter()
+        .filter_map(|q| surface_point_at(d.model, d.special, q, rng))
+        .collect())
 }
 
 /// Whether `general` fails to reproduce `special` at `point`, with the

@@ -242,6 +242,18 @@ pub(crate) fn elsewhere(
             Ok((s, Some(false))) => s,
             Ok(_) => continue,
             Err(e) if must_stop(&e) => return Err(e),
+            // A point of a part of the region found exactly must be decided.
+            Err(e) if k < first => {
+                return Ok(Some((
+                    None,
+                    Note::text(format!(
+                        "whether {} reproduces {} at p' = ({}), a point of a part of its region, is not known: its system could not be solved ({e})",
+                        general.name,
+                        special.name,
+                        describe_values(special, &p)
+                    )),
+                )))
+            }
             Err(_) => continue,
         };
         let family = parametric_identity_system(&unknown, &fixed, u_g);
@@ -286,28 +298,52 @@ fn map_evidence(
     point: Option<Vec<Q>>,
     budget: &Budget,
 ) -> Result<String, Exceeded> {
+    use crate::analysis::verify::region_maps::{over_region_by_maps, OverRegion};
     let k = solved.system.nunknowns();
-    let is_map = match &point {
-        Some(x) => crate::analysis::verify::persistence::map_persists(
+    let sigma = match &point {
+        Some(x) => crate::analysis::verify::persistence::persistent_map(
             family,
             &x[..k],
             values,
             true,
             budget,
         )?,
-        None => false,
+        None => None,
     };
     let map = match point {
-        Some(x) if is_map => describe_correspondence(special, p, &solved.system, &x),
+        Some(x) if sigma.is_some() => describe_correspondence(special, p, &solved.system, &x),
         _ => None,
     };
-    Ok(map.unwrap_or_else(|| match solved.dim {
-        Some(0) => "the parameters solving the identity system (finitely many)".into(),
+    // The map is the witness only where it keeps the general state's
+    // signs over the whole region (decided exactly); else it holds near p.
+    let whole = match &sigma {
+        Some(s) => {
+            let describe =
+                |g: &QPoly| g.display_with(&family.names, &crate::algebra::MonomialOrder::Grevlex);
+            let step = crate::analysis::verify::genericity::capped(budget);
+            match over_region_by_maps(special, family, std::slice::from_ref(s), describe, &step) {
+                Ok(found) => found == Some(OverRegion::Reproduces),
+                Err(e) if crate::analysis::verify::genericity::must_stop(&e) => return Err(e),
+                Err(_) => false,
+            }
+        }
+        None => false,
+    };
+    let solving = match solved.dim {
+        Some(0) => "the parameters solving the identity system (finitely many)".to_string(),
         Some(dim) => {
             format!("the parameters solving the identity system (a set of dimension {dim})")
         }
         None => "the parameters solving the identity system".into(),
-    }))
+    };
+    Ok(match (map, whole) {
+        (Some(m), true) => m,
+        (Some(m), false) => format!(
+            "{}; near p: {m})",
+            solving.strip_suffix(')').unwrap_or(&solving)
+        ),
+        (None, _) => solving,
+    })
 }
 
 /// A sample for `verdict::classes`: the point found, or else a rational

@@ -275,7 +275,7 @@ pub fn state_points(
     solved: &crate::analysis::system::solved::Solved,
     budget: &Budget,
 ) -> Result<Vec<Vec<Q>>, Exceeded> {
-    use crate::analysis::verify::genericity::{capped, must_stop};
+    use crate::analysis::verify::genericity::{must_stop, MAX_PAIRS};
     let Some(quotient) = solved.quotient.as_ref().filter(|_| solved.dim == Some(0)) else {
         return Ok(Vec::new());
     };
@@ -285,7 +285,10 @@ pub fn state_points(
     if chart.free.is_empty() || chart.free.len() > MAX_FREE {
         return Ok(Vec::new());
     }
-    let step = capped(budget);
+    // Limited by work (critical pairs, points), not time: whether every
+    // part is visited must not depend on the machine's speed or load.
+    let mut step = budget.clone();
+    step.max_pairs = step.max_pairs.min(MAX_PAIRS);
     let found = quotient
         .distinct_where_nonzero(None, &step)
         .and_then(|distinct| region_samples(state, family, &chart, distinct, &step));

@@ -1,13 +1,13 @@
 //! A state's region as the image of free coordinates, when its parameter
-//! equations allow it: each unit circle `c^2 + s^2 = 1` (an angle) through
-//! c = (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2), and each equation solved for
+//! equations allow it: each unit sphere (a circle `c^2 + s^2 = 1` of an
+//! angle, a unit normal) through its stereographic projection, c =
+//! (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2), and each equation solved for
 //! a variable it has with a constant coefficient and no other equation
 //! has (`z^4 - z^2 = k` gives k). A sign condition pulled back through the
 //! chart keeps its sign, so the parts of the region are the parts of the
-//! free coordinates' space (all of the circle but c = -1, a point).
+//! free coordinates' space (all of the sphere but one point).
 
 use crate::algebra::{Monomial, QPoly, Q};
-use crate::analysis::verify::open_sets::unit_circles;
 use crate::analysis::verify::region_maps::power;
 use crate::model::StateModel;
 use num_traits::Zero;
@@ -22,7 +22,7 @@ pub struct Chart {
 
 impl Chart {
     /// The chart of `state`'s region; `None` when an equation is neither a
-    /// circle of its own pair nor solvable as above.
+    /// sphere of its own variables nor solvable as above.
     pub fn of(state: &StateModel) -> Option<Chart> {
         let n = state.nvars();
         let unknowns = state.unknowns();
@@ -31,25 +31,30 @@ impl Chart {
             (0..n).map(|v| (QPoly::q_var(n, v), one.clone())).collect();
         let mut fixed = vec![false; n];
         let mut rest: Vec<QPoly> = Vec::new();
-        let mut circles: Vec<(usize, usize)> = Vec::new();
+        let mut spheres: Vec<Vec<usize>> = Vec::new();
         for e in state.param_equations() {
-            match unit_circles(std::slice::from_ref(e)).as_deref() {
-                Some(&[(x, y)])
-                    if !circles
-                        .iter()
-                        .any(|&(a, b)| a == x || a == y || b == x || b == y) =>
-                {
-                    circles.push((x, y));
+            match unit_sphere(e) {
+                Some(vars) if !spheres.iter().any(|s| vars.iter().any(|v| s.contains(v))) => {
+                    spheres.push(vars);
                 }
                 _ => rest.push(e.clone()),
             }
         }
-        for &(x, y) in &circles {
-            let t = QPoly::q_var(n, x);
-            let den = &one + &t.mul(&t);
-            values[x] = (&one - &t.mul(&t), den.clone());
-            values[y] = (t.scale(&Q::from_integer(2.into())), den);
-            fixed[y] = true;
+        // Stereographic: x0 = (1 - T)/(1 + T), xi = 2 ti/(1 + T), T = sum of
+        // ti^2, ti at xi's index (a circle: c = (1 - t^2)/(1 + t^2)).
+        for vars in &spheres {
+            let t: QPoly = vars[1..]
+                .iter()
+                .fold(QPoly::zero(n), |acc, &v| &acc + &QPoly::q_var(n, v).pow(2));
+            let den = &one + &t;
+            values[vars[0]] = (&one - &t, den.clone());
+            for &v in &vars[1..] {
+                values[v] = (
+                    QPoly::q_var(n, v).scale(&Q::from_integer(2.into())),
+                    den.clone(),
+                );
+            }
+            fixed[vars[0]] = true;
         }
         // Solved in turn; a later one never uses an earlier one's variable.
         let mut solved: Vec<(usize, QPoly, Q)> = Vec::new();
@@ -61,8 +66,9 @@ impl Chart {
                         .iter()
                         .enumerate()
                         .all(|(j, f)| j == i || !f.uses_var(v));
-                    let free_to_solve =
-                        unknowns.contains(&v) && !fixed[v] && !circles.iter().any(|&(x, _)| x == v);
+                    let free_to_solve = unknowns.contains(&v)
+                        && !fixed[v]
+                        && !spheres.iter().any(|s| s.contains(&v));
                     (alone && free_to_solve).then_some((i, v, c))
                 })
             });
@@ -93,6 +99,31 @@ impl Chart {
             .map(|(num, den)| num.eval(at) / den.eval(at))
             .collect()
     }
+}
+
+/// The variables of `e` when it is a unit circle `x0^2 + x1^2 - 1` (up to
+/// a factor), in their order.
+fn unit_sphere(e: &QPoly) -> Option<Vec<usize>> {
+    let c = e.constant_term()?.clone();
+    if c.is_zero() {
+        return None;
+    }
+    let mut vars = Vec::new();
+    for (m, coeff) in e.terms() {
+        let degree: u32 = m.0.iter().sum();
+        match degree {
+            0 => continue,
+            2 if coeff == &-c.clone() => {
+                let v = m.0.iter().position(|&k| k == 2)?;
+                vars.push(v);
+            }
+            _ => return None,
+        }
+    }
+    vars.sort_unstable();
+    // Circles only for now: through a sphere's chart the cells of
+    // three-parameter states cost more than a file's time limit.
+    (vars.len() == 2).then_some(vars)
 }
 
 /// The coefficient of `v` in `e` when `e` is of degree 1 in `v` with a

@@ -218,7 +218,7 @@ const MAX_COMBINATIONS: usize = 256;
 /// almost every q of the special state's region: it does not exactly when
 /// some choice of one condition g_i per map has `g_i(σ_i(q)) < 0` for all i
 /// on an open part of the region (each set decided by `open_sets`).
-fn over_region_by_maps(
+pub(crate) fn over_region_by_maps(
     special: &StateModel,
     family: &IdentitySystem,
     maps: &[Vec<Option<QPoly>>],

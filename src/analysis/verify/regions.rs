@@ -84,6 +84,8 @@ pub fn explore(
             match solve_at(state, (outputs, u_star), &q, count_only, &capped(budget)) {
                 Ok(x) => x,
                 Err(e) if must_stop(&e) => return Err(e),
+                // A point of a part found exactly must be counted.
+                Err(e) if k < targets.len() => return Ok(unsolved(state, &q, e)),
                 // A draw that cannot be solved in time says nothing.
                 Err(_) => continue,
             };
@@ -119,14 +121,7 @@ pub fn explore(
         if count_only {
             params = found.1.clone();
         }
-        if (solutions, &params) == (found.0, found.1) {
-            seen.push((solutions, q));
-            continue;
-        }
-        if parts
-            .iter()
-            .any(|p| p.solutions == solutions && p.params == params)
-        {
+        if (solutions, &params) == (found.0, found.1) || known_part(&parts, solutions, &params) {
             seen.push((solutions, q));
             continue;
         }
@@ -135,32 +130,18 @@ pub fn explore(
             None => match check_here(&params, &mut findings) {
                 Ok(c) => c,
                 Err(e) if must_stop(&e) => return Err(e),
-                Err(e) => {
-                    return Ok(Exploration::Unsettled {
-                        why: format!(
-                            "the point {} gives another count, but its check stopped ({e})",
-                            describe(state, &q)
-                        ),
-                        limit: Some(e),
-                    })
-                }
+                Err(e) => return Ok(unsolved(state, &q, e)),
             },
         };
         match check.outcome {
             // A count verified alone is a part whose parameters' classes
             // are not known.
-            Outcome::Verified | Outcome::CountOnly if solutions.is_some() => {
+            Outcome::Verified | Outcome::CountOnly
+                if check.outcome == Outcome::Verified || solutions.is_some() =>
+            {
                 if check.outcome == Outcome::CountOnly {
                     params = vec![(Identifiability::Inconclusive, None); params.len()];
                 }
-                seen.push((solutions, q.clone()));
-                parts.push(Part {
-                    solutions,
-                    params,
-                    point: q,
-                })
-            }
-            Outcome::Verified => {
                 seen.push((solutions, q.clone()));
                 parts.push(Part {
                     solutions,
@@ -190,6 +171,31 @@ pub fn explore(
     } else {
         Exploration::Parts(parts, seen)
     })
+}
+
+/// Whether a part with this count stands for the point already: one with
+/// the same classes, or whose classes were not verified (its count alone).
+fn known_part(parts: &[Part], solutions: Option<u64>, params: &ParamClasses) -> bool {
+    let unverified = |p: &Part| {
+        p.params
+            .iter()
+            .all(|c| c.0 == Identifiability::Inconclusive)
+    };
+    parts
+        .iter()
+        .any(|p| p.solutions == solutions && (&p.params == params || unverified(p)))
+}
+
+/// A point of the region that could not be solved or checked: the count
+/// there is not known.
+fn unsolved(state: &StateModel, q: &[Q], e: Exceeded) -> Exploration {
+    Exploration::Unsettled {
+        why: format!(
+            "the point {} of the region could not be solved or checked ({e})",
+            describe(state, q)
+        ),
+        limit: Some(e),
+    }
 }
 
 /// The state against itself at `q`, solved and classified (its count
@@ -282,8 +288,14 @@ pub fn largest(q_part: &Part, parts: &[Part]) -> (Option<u64>, ParamClasses) {
         .map(|i| {
             let values = all().filter_map(|p| p.params[i].1).max();
             let unidentifiable = all().any(|p| p.params[i].0 == Identifiability::Unidentifiable);
+            // A part whose values are not known leaves the class unknown,
+            // unless another part already has as many as the most
+            // solutions (no parameter takes more values than that).
+            let unknown = all().any(|p| p.params[i].0 == Identifiability::Inconclusive);
             if unidentifiable {
                 (Identifiability::Unidentifiable, None)
+            } else if unknown && (values.is_none() || values != solutions) {
+                (Identifiability::Inconclusive, None)
             } else {
                 (class_of(values), values)
             }
@@ -306,8 +318,9 @@ pub fn describe_parts(
     let mut all: Vec<&Part> = std::iter::once(q_part).chain(parts).collect();
     all.sort_by_key(|p| std::cmp::Reverse(p.solutions));
     let count = |s: Option<u64>| s.map_or("infinitely many".to_string(), |k| k.to_string());
-    if all.iter().all(|p| p.solutions.is_none()) {
-        // An infinite S(q): the parts differ in a parameter's values.
+    if all.iter().all(|p| p.solutions == q_part.solutions) {
+        // The same count (an infinite S(q), or as many solutions): the
+        // parts differ in a parameter's values.
         let i = (0..q_part.params.len())
             .find(|&i| all.iter().any(|p| p.params[i] != q_part.params[i]))
             .unwrap_or(0);
@@ -327,6 +340,10 @@ pub fn describe_parts(
             })
             .collect::<Vec<_>>()
             .join(", ");
+        let text = match q_part.solutions {
+            Some(k) => format!("{k} solutions on every part, {text}"),
+            None => text,
+        };
         return (text, None);
     }
     let first = match all[0].solutions {
