@@ -623,3 +623,29 @@ fn the_largest_count_of_a_two_parameter_region_is_found_at_every_seed() {
         );
     }
 }
+
+/// Pairs over regions of four free parameters (`four_parameter_pairs.contact`,
+/// truths derived there): a thin shell of a 4-ball and two curved regions
+/// crossing, each part visited by the cells, where random draws missed
+/// them. Seeds 1..10 here; `tests/seeds.rs` holds the verdicts the same
+/// for 1..50.
+#[test]
+fn pairs_over_four_parameters_are_decided_at_every_seed() {
+    use Identifiability::*;
+    for seed in 1..=10 {
+        let r = report("four_parameter_pairs.contact", seed);
+        assert_eq!(
+            pair_verdict(&r, "T", "P"),
+            PairVerdict::Distinguishable,
+            "seed {seed}"
+        );
+        assert_eq!(
+            pair_verdict(&r, "ball", "ball2"),
+            nested("ball", "ball2"),
+            "seed {seed}"
+        );
+        for s in ["T", "P"] {
+            assert_eq!(classes(&r, s)[0], (s.into(), Local, Some(2)), "seed {seed}");
+        }
+    }
+}

@@ -22,6 +22,7 @@ pub mod reader;
 // elimination), solving (real solutions, sign conditions) and the exact
 // decision whether a semi-algebraic set has a real point.
 pub mod gcd;
+pub mod half_angle;
 pub mod hermite;
 pub mod ideal;
 pub mod matrix;

@@ -154,7 +154,7 @@ fn content_in(p: &QPoly, x: usize) -> QPoly {
 }
 
 /// The coefficients of `p` as a polynomial in `x` (constant first).
-fn coefficients_in(p: &QPoly, x: usize) -> Vec<QPoly> {
+pub fn coefficients_in(p: &QPoly, x: usize) -> Vec<QPoly> {
     let mut out = vec![Vec::new(); p.degree_in(x) as usize + 1];
     for (m, c) in p.terms() {
         let mut e = m.clone();

@@ -133,3 +133,12 @@ pub(crate) fn describe_correspondence(
     }
     Some(parts.join(", "))
 }
+
+/// The note of a "reproduces" found at every point tried when the parts of
+/// the special state's region could not all be visited.
+pub(crate) fn not_visited(special: &StateModel, general: &StateModel, why: &str) -> Note {
+    Note::text(format!(
+        "whether {} reproduces {} over the whole region of {} is not known: {} reproduces it at every point tried, but the parts of that region where this may change were not all visited ({why})",
+        general.name, special.name, special.name, general.name
+    ))
+}

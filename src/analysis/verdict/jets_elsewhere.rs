@@ -54,7 +54,7 @@ pub(crate) fn fails_elsewhere(d: &Direction) -> Result<Option<(Option<bool>, Not
     );
     // First a point of every part of the region where the answer may
     // change (`cells`), then points drawn at random.
-    let cells = cell_points(d, &mut rng)?;
+    let (cells, missed) = cell_points(d, &mut rng)?;
     for k in 0..cells.len() + SAMPLES {
         budget.check()?;
         let scale = sample_scale(k.saturating_sub(cells.len()));
@@ -90,34 +90,45 @@ pub(crate) fn fails_elsewhere(d: &Direction) -> Result<Option<(Option<bool>, Not
             )),
         });
     }
-    Ok(None)
+    Ok(missed.map(|why| {
+        (
+            None,
+            crate::analysis::verdict::direction::not_visited(special, general, &why),
+        )
+    }))
 }
 
 /// Points of `special`'s output surface over a point of every part of its
 /// region cut by the border polynomials of the multiples' family (where
 /// the general state's admissible multiples may change in number, so a
-/// thin gap in its assumptions is met); none when that does not apply.
-fn cell_points(d: &Direction, rng: &mut Rng) -> Result<Vec<Vec<Q>>, Exceeded> {
+/// thin gap in its assumptions is met), with why the parts were not all
+/// visited when the cells were tried and did not finish. Not tried (no
+/// family, multiples not finitely many) and a part's point without a
+/// rational point of the surface leave the draws to decide: a gap
+/// (docs/architecture.md).
+fn cell_points(d: &Direction, rng: &mut Rng) -> Result<(Vec<Vec<Q>>, Option<String>), Exceeded> {
     use crate::analysis::system::proportional::proportional_family;
     use crate::analysis::system::surface::{surface_point, surface_point_at};
     let Some(point) = surface_point(d.model, d.special, rng) else {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), None));
     };
     let Some((family, _)) = proportional_family(d.general, d.special, &point) else {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), None));
     };
     let known = param_side_values(d.special, &point);
     let Some((solved, _, _)) =
         solve_multiples(d.general, d.special, &point, &known, rng, d.budget)?
     else {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), None));
     };
-    let params =
+    let region =
         crate::analysis::verify::cells::state_points(d.special, &family, &solved, d.budget)?;
-    Ok(params
+    let points = region
+        .points
         .iter()
         .filter_map(|q| surface_point_at(d.model, d.special, q, rng))
-        .collect())
+        .collect();
+    Ok((points, region.missed.filter(|_| region.finite)))
 }
 
 /// Whether `general` fails to reproduce `special` at `point`, with the

@@ -16,7 +16,7 @@ use crate::algebra::Budget;
 use crate::algebra::Q;
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::verdict::direction::{
-    describe_correspondence, describe_values, param_side_values, Direction, Evidence,
+    describe_correspondence, describe_values, not_visited, param_side_values, Direction, Evidence,
 };
 use crate::analysis::verdict::jets_elsewhere::reproduces_over_region;
 use crate::analysis::verify::real_points::{exists_real, persisting};
@@ -114,21 +114,21 @@ pub(crate) fn reproduces(
             options.seed,
         )));
         evidence.verified = Some(check.outcome == Outcome::Verified);
-        let at_p = (found, check.outcome);
-        let exact = exact_over_region(d, at_p, (&family, &solved, &values), notes)?;
+        let at = (&family, &solved, &values[..], &known[..]);
+        let mut exact = exact_over_region(d, (found, check.outcome), at, &point, notes)?;
         if exact == Some(false) {
             return Ok(exact);
         }
         if found == Some(true) && exact.is_none() {
             // "Reproduces" must hold over the whole region of `special`,
-            // not only near p: a part where it fails disproves it. Also
-            // when real points were found at p only (`y = c*x` against
-            // `y = u^2*x`: real for c > 0 alone), or the seed decides.
-            let first = (&family, &solved);
-            if let Some((answer, note)) = elsewhere(d, (&gs, &gg), (&u_s, &u_g), first, &mut rng)? {
+            // not only near p (`y = c*x` against `y = u^2*x`: c > 0 alone).
+            if let Some((answer, note)) = elsewhere(d, (&gs, &gg), (&u_s, &u_g), at, &mut rng)? {
                 notes.push(note);
-                evidence.verified = Some(answer.is_some());
-                return Ok(answer);
+                if answer != Some(true) {
+                    evidence.verified = Some(answer.is_some());
+                    return Ok(answer);
+                }
+                exact = answer;
             }
         }
         if found == Some(true) && check.outcome == Outcome::Verified && exact.is_none() {
@@ -160,15 +160,20 @@ fn sampled(special: &StateModel, general: &StateModel) -> Note {
 /// special state's parameters, keeps the general state's sign conditions
 /// over the whole region of the special state, decided exactly
 /// (`region_maps`); `None` when there is no such map or it was not decided.
+/// Solutions not finitely many: one of them that is a map (`one_map`).
 fn exact_over_region(
     d: &Direction,
     at_p: (Option<bool>, Outcome),
-    (family, solved, values): (&IdentitySystem, &Solved, &[Q]),
+    (family, solved, values, known): (&IdentitySystem, &Solved, &[Q], &[Q]),
+    point: &Option<Vec<Q>>,
     notes: &mut Vec<Note>,
 ) -> Result<Option<bool>, Exceeded> {
     use crate::analysis::verify::region_maps::{decide, OverRegion};
     if at_p != (Some(true), Outcome::Verified) {
         return Ok(None);
+    }
+    if solved.dim != Some(0) {
+        return one_map(d, (family, solved, values, known), point, notes);
     }
     let (special, general) = (d.special, d.general);
     let order = crate::algebra::MonomialOrder::Grevlex;
@@ -194,6 +199,36 @@ fn exact_over_region(
     )
 }
 
+/// A fibre that is not finite: whether a real solution at p is a map of
+/// p that keeps the general state's signs over the whole region
+/// (`region_maps::one_map_over_region`); `Some(true)` then, else `None`.
+fn one_map(
+    d: &Direction,
+    (family, solved, values, known): (&IdentitySystem, &Solved, &[Q], &[Q]),
+    point: &Option<Vec<Q>>,
+    notes: &mut Vec<Note>,
+) -> Result<Option<bool>, Exceeded> {
+    use crate::analysis::verify::region_maps::{one_map_over_region, OverRegion};
+    let order = crate::algebra::MonomialOrder::Grevlex;
+    let describe = |g: &QPoly| g.display_with(&family.names, &order);
+    let (special, general) = (d.special, d.general);
+    let found = one_map_over_region(
+        special,
+        family,
+        (solved, values, known),
+        point,
+        describe,
+        d.budget,
+    )?;
+    Ok((found == Some(OverRegion::Reproduces)).then(|| {
+        notes.push(Note::text(format!(
+            "{} reproduces {} over the whole region of {}: a real solution at p is a map of the parameters of {} that solves the identity system for every point, and almost everywhere in the region it keeps every sign condition of {} (decided exactly)",
+            general.name, special.name, special.name, special.name, general.name
+        )));
+        true
+    }))
+}
+
 /// Explicit outputs: (output, its expression) pairs.
 type Outputs<'a> = &'a [(QPoly, QPoly)];
 
@@ -206,14 +241,15 @@ pub(crate) fn elsewhere(
     d: &Direction,
     (gs, gg): (Outputs, Outputs),
     (u_s, u_g): (&[Option<Q>], &[Option<Q>]),
-    (family, solved): (&IdentitySystem, &Solved),
+    (family, solved, values0, _): (&IdentitySystem, &Solved, &[Q], &[Q]),
     rng: &mut Rng,
 ) -> Result<Option<(Option<bool>, Note)>, Exceeded> {
     use genericity::{capped, must_stop};
     let (special, general, budget) = (d.special, d.general, d.budget);
-    let cells = crate::analysis::verify::cells::state_points(special, family, solved, budget)?;
-    // First a point of every interval where the answer may change (one
-    // free parameter, `cells`), then points drawn at random.
+    let region = crate::analysis::verify::cells::state_points(special, family, solved, budget)?;
+    let cells = &region.points;
+    // First a point of every part where the answer may change (`cells`),
+    // then points drawn at random.
     let first = cells.len();
     for k in 0..first + crate::analysis::verify::regions::SAMPLES {
         budget.check()?;
@@ -282,7 +318,22 @@ pub(crate) fn elsewhere(
             ),
         }));
     }
-    Ok(None)
+    let Some(why) = region.missed else {
+        return Ok(None);
+    };
+    // Not finitely many: a finite slice of the solutions may still show
+    // them real on every part (`sliced_cells`).
+    if !region.finite
+        && crate::analysis::verify::sliced_cells::reproduces_by_slices(
+            special, family, values0, budget,
+        )?
+    {
+        return Ok(Some((Some(true), Note::text(format!(
+            "{} reproduces {} over the whole region of {}: its solutions with their free unknowns fixed at constants are finitely many, and real, keeping the sign conditions, at a point of every part of the region where their number may change (decided exactly)",
+            general.name, special.name, special.name
+        )))));
+    }
+    Ok(Some((None, not_visited(special, general, &why))))
 }
 
 /// How the general state reproduces the special one: a map is shown only

@@ -17,12 +17,13 @@
 //! `irreducible`), whose map misses only the point (c, s) = (-1, 0),
 //! which a full degree in t keeps off the surface.
 
+use crate::algebra::half_angle::{circle_degree, half_angle};
 use crate::algebra::real_roots::real_roots;
 use crate::algebra::univariate::UPoly;
 use crate::algebra::{Budget, Exceeded, QPoly, Q};
 use crate::analysis::form::trig_form::{angle_output_pairs, is_angle_circle};
 use crate::analysis::system::surface::sensor_equations;
-use crate::analysis::verify::irreducible::{circle_degree, half_angle, surface_irreducible};
+use crate::analysis::verify::irreducible::surface_irreducible;
 use crate::model::{Model, StateModel, VarKind};
 use num_traits::{One, Zero};
 

@@ -24,7 +24,7 @@
 //! the family to the points drawn at random.
 
 use crate::algebra::groebner::groebner_basis;
-use crate::algebra::open_cad::open_cell_samples;
+use crate::algebra::open_cad::{coefficients_in, open_cell_samples};
 use crate::algebra::{Budget, Exceeded, MonomialOrder, QPoly, Q};
 use crate::analysis::system::identity::IdentitySystem;
 use crate::analysis::verify::region_chart::Chart;
@@ -34,10 +34,11 @@ use num_traits::{Signed, Zero};
 const FORMS: usize = 3;
 
 /// The most free coordinates a region is decomposed in.
-const MAX_FREE: usize = 3;
+const MAX_FREE: usize = 6;
 
-/// The most points of the decomposition (beyond, the draws alone).
-const MAX_POINTS: usize = 160;
+/// The most points of the decomposition (beyond, the parts are not all
+/// visited).
+const MAX_POINTS: usize = 1000;
 
 /// The polynomials in the family's trailing `parameters` variables whose
 /// zeros contain every q where the fibre's admissible real count may
@@ -186,7 +187,7 @@ fn collisions(
         let Some(disc) = least_in_q(&gb2, main + 1, &down) else {
             continue;
         };
-        let coefficients = coefficients_in_t(&p, main);
+        let coefficients = coefficients_in(&p, main);
         let top = down(coefficients.last().expect("degree > 0"));
         let content = down(&crate::algebra::gcd::gcd_all(n + 1, coefficients.iter()));
         if top.is_zero() || content.is_zero() {
@@ -197,30 +198,16 @@ fn collisions(
     Ok(None)
 }
 
-/// The coefficients of `p` in variable `t`, constant first.
-fn coefficients_in_t(p: &QPoly, t: usize) -> Vec<QPoly> {
-    let mut out = vec![Vec::new(); p.degree_in(t) as usize + 1];
-    for (m, c) in p.terms() {
-        let mut e = m.clone();
-        let k = e.0[t] as usize;
-        e.0[t] = 0;
-        out[k].push((e, c.clone()));
-    }
-    out.into_iter()
-        .map(|terms| QPoly::from_terms(p.nvars(), terms))
-        .collect()
-}
-
 /// Points of the region of `state` in every part cut by `family`'s border
-/// polynomials (`family`'s parameters are the state's unknowns); `None`
-/// when that does not apply.
+/// polynomials (`family`'s parameters are the state's unknowns), or why
+/// there are none.
 fn region_samples(
     state: &crate::model::StateModel,
     family: &IdentitySystem,
     chart: &Chart,
     distinct: usize,
     budget: &Budget,
-) -> Result<Option<Vec<Vec<Q>>>, Exceeded> {
+) -> Result<Result<Vec<Vec<Q>>, &'static str>, Exceeded> {
     use crate::analysis::verify::open_sets::{family_to_state, param_conditions};
     let ns = state.nvars();
     let to_state = family_to_state(family, state);
@@ -233,69 +220,134 @@ fn region_samples(
     let to_free = |g: &QPoly| chart.pull(g).rename_vars(&compact, d);
     let pull = |g: &QPoly| to_free(&g.rename_vars(&to_state, ns));
     let Some(mut polys) = border_polynomials(family, distinct, &pull, budget)? else {
-        return Ok(None);
+        return Ok(Err(
+            "a polynomial where its count may change vanishes on it",
+        ));
     };
     for g in region.iter().chain(&nonzero) {
         let pulled = to_free(g);
         if pulled.is_zero() {
-            return Ok(None);
+            return Ok(Err("a condition vanishes on its chart"));
         }
         polys.push(pulled);
     }
-    let per_gap = if d == 1 { 3 } else { 2 };
+    let per_gap = match d {
+        1 => 3,
+        2 => 2,
+        _ => 1,
+    };
     let Some(samples) = open_cell_samples(&polys, d, per_gap, MAX_POINTS, budget)? else {
-        return Ok(None);
+        return Ok(Err("its decomposition has too many cells"));
     };
     let holds = |p: &[Q]| {
         region.iter().all(|g| g.eval(p).is_positive())
             && nonzero.iter().all(|g| !g.eval(p).is_zero())
     };
-    Ok(Some(
-        samples
-            .into_iter()
-            .map(|s| {
-                let mut at = vec![Q::zero(); ns];
-                for (i, &v) in chart.free.iter().enumerate() {
-                    at[v] = s[i].clone();
-                }
-                chart.point(&at)
-            })
-            .filter(|p| holds(p))
-            .collect(),
-    ))
+    Ok(Ok(samples
+        .into_iter()
+        .map(|s| {
+            let mut at = vec![Q::zero(); ns];
+            for (i, &v) in chart.free.iter().enumerate() {
+                at[v] = s[i].clone();
+            }
+            chart.point(&at)
+        })
+        .filter(|p| holds(p))
+        .collect()))
 }
 
-/// Parameter points of `state` (at most three free coordinates of its
+/// Points of every part of a state's region (`state_points`), or why the
+/// parts could not all be visited: then points drawn at random may miss
+/// one, and a verdict that needs all of them is not known.
+pub struct RegionPoints {
+    pub points: Vec<Vec<Q>>,
+    /// Why not every part was visited; `None` when every one was.
+    pub missed: Option<String>,
+    /// The distinct complex solutions of the family at a generic q: no
+    /// part has more real ones.
+    pub bound: Option<usize>,
+    /// Whether the fibre at a generic q is finite (the cells need it).
+    pub finite: bool,
+}
+
+impl RegionPoints {
+    fn missed(why: impl Into<String>, bound: Option<usize>) -> RegionPoints {
+        RegionPoints {
+            points: Vec::new(),
+            missed: Some(why.into()),
+            bound,
+            finite: true,
+        }
+    }
+}
+
+/// Parameter points of `state` (at most `MAX_FREE` free coordinates of its
 /// region, `region_chart`) in every part cut by the border polynomials of
 /// `family` (whose parameters are the state's unknowns), `solved` the fibre
-/// at a generic point; none when that does not apply or did not finish.
+/// at a generic point.
 pub fn state_points(
     state: &crate::model::StateModel,
     family: &IdentitySystem,
     solved: &crate::analysis::system::solved::Solved,
     budget: &Budget,
-) -> Result<Vec<Vec<Q>>, Exceeded> {
+) -> Result<RegionPoints, Exceeded> {
     use crate::analysis::verify::genericity::{must_stop, MAX_PAIRS};
     let Some(quotient) = solved.quotient.as_ref().filter(|_| solved.dim == Some(0)) else {
-        return Ok(Vec::new());
+        return Ok(RegionPoints {
+            finite: false,
+            ..RegionPoints::missed("the solutions are not finitely many", None)
+        });
     };
     let Some(chart) = Chart::of(state) else {
-        return Ok(Vec::new());
+        return Ok(RegionPoints::missed(
+            "its parameter equations have no chart",
+            None,
+        ));
     };
-    if chart.free.is_empty() || chart.free.len() > MAX_FREE {
-        return Ok(Vec::new());
+    if chart.free.is_empty() {
+        // The region is a point: nothing but it to visit.
+        return Ok(RegionPoints {
+            points: Vec::new(),
+            missed: None,
+            bound: None,
+            finite: true,
+        });
+    }
+    if chart.free.len() > MAX_FREE {
+        return Ok(RegionPoints::missed(
+            format!(
+                "it has {} free coordinates, more than {MAX_FREE}",
+                chart.free.len()
+            ),
+            None,
+        ));
     }
     // Limited by work (critical pairs, points), not time: whether every
     // part is visited must not depend on the machine's speed or load.
     let mut step = budget.clone();
     step.max_pairs = step.max_pairs.min(MAX_PAIRS);
-    let found = quotient
-        .distinct_where_nonzero(None, &step)
-        .and_then(|distinct| region_samples(state, family, &chart, distinct, &step));
-    match found {
-        Ok(Some(points)) => Ok(points),
-        Ok(None) => Ok(Vec::new()),
-        Err(e) if must_stop(&e) => Err(e),
-        Err(_) => Ok(Vec::new()),
-    }
+    let distinct = match quotient.distinct_where_nonzero(None, &step) {
+        Ok(d) => d,
+        Err(e) if must_stop(&e) => return Err(e),
+        Err(e) => {
+            return Ok(RegionPoints::missed(
+                format!("its count stopped at {e}"),
+                None,
+            ))
+        }
+    };
+    let bound = Some(distinct);
+    Ok(
+        match region_samples(state, family, &chart, distinct, &step) {
+            Ok(Ok(points)) => RegionPoints {
+                points,
+                missed: None,
+                bound,
+                finite: true,
+            },
+            Ok(Err(why)) => RegionPoints::missed(why, bound),
+            Err(e) if must_stop(&e) => return Err(e),
+            Err(e) => RegionPoints::missed(format!("its decomposition stopped at {e}"), bound),
+        },
+    )
 }

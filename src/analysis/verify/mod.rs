@@ -17,6 +17,7 @@ pub mod real_points;
 pub mod region_chart;
 pub mod region_maps;
 pub mod regions;
+pub mod sliced_cells;
 pub mod squeeze;
 pub mod symmetry;
 pub mod symmetry_check;

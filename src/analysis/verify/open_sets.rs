@@ -235,7 +235,7 @@ pub fn open_point_on_circles(
     for p in positive {
         let mut q = p.clone();
         for &(x, y) in &pairs {
-            q = on_circle(&q, x, y);
+            q = crate::algebra::half_angle::half_angle(&q, x, y);
         }
         through.push(q);
     }
@@ -278,37 +278,6 @@ pub(crate) fn unit_circles(equations: &[QPoly]) -> Option<Vec<(usize, usize)>> {
         pairs.push((x, y));
     }
     Some(pairs)
-}
-
-/// `p` with x = (1 - t^2)/(1 + t^2), y = 2t/(1 + t^2) (t in x's place),
-/// times (1 + t^2)^k with k the even degree bound in (x, y): the same sign.
-fn on_circle(p: &QPoly, x: usize, y: usize) -> QPoly {
-    let n = p.nvars();
-    let t = QPoly::q_var(n, x);
-    let one = QPoly::from_i64(n, 1);
-    let num_x = &one - &t.mul(&t);
-    let num_y = t.scale(&crate::algebra::Q::from_integer(2.into()));
-    let den = &one + &t.mul(&t);
-    let top = p
-        .terms()
-        .iter()
-        .map(|(m, _)| m.0[x] + m.0[y])
-        .max()
-        .unwrap_or(0);
-    let k = top + top % 2;
-    let mut out = QPoly::zero(n);
-    for (m, c) in p.terms() {
-        let (a, b) = (m.0[x], m.0[y]);
-        let mut rest = m.clone();
-        rest.0[x] = 0;
-        rest.0[y] = 0;
-        let term = QPoly::from_terms(n, [(rest, c.clone())])
-            .mul(&num_x.pow(a))
-            .mul(&num_y.pow(b))
-            .mul(&den.pow(k - a - b));
-        out = &out + &term;
-    }
-    out
 }
 
 /// Rational points drawn at scales 1, 1/16 and 1/256 (a fixed sequence, so

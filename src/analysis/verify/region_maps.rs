@@ -209,6 +209,44 @@ fn all_maps(
     Ok(Some(maps))
 }
 
+/// For a fibre that is not finite: whether a real solution found at p
+/// (`found`, or one `map_solution` reads) is a map σ from p that solves the
+/// family for every p' (`persistence`) and keeps the general state's sign
+/// conditions almost everywhere in the special state's region. One
+/// solution at each p' is enough to reproduce, so only `Reproduces` is
+/// told (`None` otherwise).
+pub fn one_map_over_region(
+    special: &StateModel,
+    family: &IdentitySystem,
+    (solved, values, known): (&Solved, &[Q], &[Q]),
+    found: &Option<Vec<Q>>,
+    describe: impl Fn(&QPoly) -> String,
+    budget: &Budget,
+) -> Result<Option<OverRegion>, Exceeded> {
+    use crate::analysis::verify::persistence::persistent_map;
+    use crate::analysis::verify::real_points::map_solution;
+    let step = capped(budget);
+    let k = family.nunknowns();
+    let attempt = || -> Result<Option<OverRegion>, Exceeded> {
+        let read = map_solution(solved, known, &step)?;
+        for x in found.iter().chain(read.iter()) {
+            let Some(sigma) = persistent_map(family, &x[..k], values, false, &step)? else {
+                continue;
+            };
+            let decided = over_region_by_maps(special, family, &[sigma], &describe, &step)?;
+            if decided == Some(OverRegion::Reproduces) {
+                return Ok(decided);
+            }
+        }
+        Ok(None)
+    };
+    match attempt() {
+        Ok(x) => Ok(x),
+        Err(e) if must_stop(&e) => Err(e),
+        Err(_) => Ok(None),
+    }
+}
+
 /// The most solutions `all_maps` takes, and the most combinations of
 /// failing conditions `over_region_by_maps` tries.
 const MAX_SOLUTIONS: usize = 8;

@@ -73,7 +73,8 @@ pub fn explore(
 ) -> Result<Exploration, Exceeded> {
     let mut parts: Vec<Part> = Vec::new();
     let mut seen: Vec<(Option<u64>, Vec<Q>)> = Vec::new();
-    let found_targets = targets(state, outputs, u_star, (q0, solved0), rng, budget)?;
+    let (found_targets, missed, bound) =
+        targets(state, outputs, u_star, (q0, solved0), rng, budget)?;
     let targets = found_targets.points;
     for k in 0..targets.len() + SAMPLES {
         budget.check()?;
@@ -166,6 +167,11 @@ pub fn explore(
     if let Some(unsettled) = unreached(found_targets.unreached, &parts, found.0) {
         return Ok(unsettled);
     }
+    if let Some(why) = missed.filter(|_| found.0.is_some()) {
+        if let Some(unsettled) = not_visited(&why, bound, found, &parts) {
+            return Ok(unsettled);
+        }
+    }
     Ok(if parts.is_empty() {
         Exploration::Same
     } else {
@@ -217,9 +223,55 @@ fn solve_at(
     Ok((solved, found))
 }
 
+/// When the parts of the region were not all visited (`why`): unsettled,
+/// unless the most found is the most any part can have (`bound`, the
+/// complex solutions at a generic point, for the state and each parameter).
+fn not_visited(
+    why: &str,
+    bound: Option<usize>,
+    found: &(Option<u64>, &ParamClasses),
+    parts: &[Part],
+) -> Option<Exploration> {
+    let most = parts
+        .iter()
+        .filter_map(|p| p.solutions)
+        .chain(found.0)
+        .max();
+    let values = |i: usize| {
+        let all = || {
+            parts
+                .iter()
+                .map(|p| &p.params[i])
+                .chain(std::iter::once(&found.1[i]))
+        };
+        all().any(|c| c.0 == Identifiability::Unidentifiable)
+            || all().filter_map(|c| c.1).max() == bound.map(|b| b as u64)
+    };
+    let full = bound.is_some() && most == bound.map(|b| b as u64);
+    if full && (0..found.1.len()).all(values) {
+        return None;
+    }
+    Some(Exploration::Unsettled {
+        why: format!(
+            "the parts of the region where the count may change were not all visited ({why}); the most found is {} solutions{}",
+            most.map_or("no".to_string(), |m| m.to_string()),
+            bound.map_or(String::new(), |b| format!(", of {b} complex ones"))
+        ),
+        limit: None,
+    })
+}
+
+/// The targets of `count_targets` and the cells of the region.
+type Targets = (
+    crate::analysis::verify::count_targets::Targets,
+    Option<String>,
+    Option<usize>,
+);
+
 /// Points drawn first: where the most solutions found at q as maps keep
 /// the signs (`count_targets`), then a point of every part of the region
-/// cut by the border polynomials (`cells`).
+/// cut by the border polynomials (`cells`), with why the parts were not
+/// all visited and the most solutions a part can have.
 fn targets(
     state: &StateModel,
     outputs: &[(QPoly, QPoly)],
@@ -227,7 +279,7 @@ fn targets(
     (q0, solved0): (&[Q], &Solved),
     rng: &mut Rng,
     budget: &Budget,
-) -> Result<crate::analysis::verify::count_targets::Targets, Exceeded> {
+) -> Result<Targets, Exceeded> {
     let (side_u, side_q) = Side::against_itself(state, outputs, q0);
     let family = parametric_identity_system(&side_u, &side_q, u_star);
     let values = parameter_values(state, q0);
@@ -235,8 +287,8 @@ fn targets(
         state, &family, solved0, &values, rng, budget,
     )?;
     let cells = crate::analysis::verify::cells::state_points(state, &family, solved0, budget)?;
-    found.points.extend(cells);
-    Ok(found)
+    found.points.extend(cells.points);
+    Ok((found, cells.missed, cells.bound))
 }
 
 /// The `k`-th point: the targets first, then points drawn at the scales
