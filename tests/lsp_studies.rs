@@ -102,12 +102,14 @@ async fn the_input_hover_says_which_inputs_must_be_excited_in_the_papers_file() 
     );
     let pair = "*pair `vertex_on_edge` / `edge_on_vertex`* (distinguishable)";
     // Its verification (the reproducing point generic) may run out of
-    // time in a debug build: inconclusive then, never "may be held".
+    // time in a debug build, and with theta held the solutions are not
+    // finitely many over a region of five free coordinates, whose parts
+    // are not all visited: inconclusive then, never "may be held".
     let theta_pair = line_in(&value, pair, "- `theta`");
     assert!(
         theta_pair == "- `theta`: must be excited — held, the pair is indistinguishable"
             || (theta_pair.starts_with("- `theta`: inconclusive — held: ")
-                && theta_pair.contains("limit")),
+                && (theta_pair.contains("limit") || theta_pair.contains("not all visited"))),
         "{theta_pair}"
     );
     let rx_pair = line_in(&value, pair, "- `rx`");

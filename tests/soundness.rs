@@ -649,3 +649,24 @@ fn pairs_over_four_parameters_are_decided_at_every_seed() {
         }
     }
 }
+
+/// Pairs whose solutions are not finitely many, over regions cut by curves
+/// (`projected_disk.contact`, truths derived there): G's slopes a + b fill
+/// (-sqrt2, sqrt2), so G ~ S is indistinguishable (shown by the slice b =
+/// k/2) and G is nested in S2 (the thin band found where the slices lack a
+/// solution). Seeds 1..10; `tests/seeds.rs` holds them for 1..50.
+#[test]
+fn pairs_with_infinitely_many_solutions_are_decided_over_the_region() {
+    for seed in 1..=10 {
+        let r = report("projected_disk.contact", seed);
+        let verdict = |a: &str, b: &str| pair_verdict(&r, a, b);
+        assert_eq!(
+            verdict("G", "S"),
+            PairVerdict::Indistinguishable,
+            "seed {seed}"
+        );
+        assert_eq!(verdict("G", "S2"), nested("G", "S2"), "seed {seed}");
+        assert_eq!(verdict("G", "T"), nested("T", "G"), "seed {seed}");
+        assert_eq!(verdict("G", "S1"), nested("S1", "G"), "seed {seed}");
+    }
+}

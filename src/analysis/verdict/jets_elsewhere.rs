@@ -102,14 +102,19 @@ pub(crate) fn fails_elsewhere(d: &Direction) -> Result<Option<(Option<bool>, Not
 /// region cut by the border polynomials of the multiples' family (where
 /// the general state's admissible multiples may change in number, so a
 /// thin gap in its assumptions is met), with why the parts were not all
-/// visited when the cells were tried and did not finish. Not tried (no
-/// family, multiples not finitely many) and a part's point without a
-/// rational point of the surface leave the draws to decide: a gap
-/// (docs/architecture.md).
+/// visited when the cells were tried and did not finish. Not tried (more
+/// than three free coordinates, no family, multiples not finitely many)
+/// and a part's point without a rational point of the surface leave the
+/// draws to decide: a gap (docs/architecture.md).
 fn cell_points(d: &Direction, rng: &mut Rng) -> Result<(Vec<Vec<Q>>, Option<String>), Exceeded> {
     use crate::analysis::system::proportional::proportional_family;
     use crate::analysis::system::surface::{surface_point, surface_point_at};
-    let Some(point) = surface_point(d.model, d.special, rng) else {
+    // Beyond three free coordinates a surface point over each part's point
+    // costs more than the pair's time (rational points of quadrics): the
+    // draws decide there, a gap.
+    let small = crate::analysis::verify::region_chart::Chart::of(d.special)
+        .is_some_and(|c| c.free.len() <= 3);
+    let Some(point) = surface_point(d.model, d.special, rng).filter(|_| small) else {
         return Ok((Vec::new(), None));
     };
     let Some((family, _)) = proportional_family(d.general, d.special, &point) else {

@@ -246,7 +246,22 @@ pub(crate) fn elsewhere(
 ) -> Result<Option<(Option<bool>, Note)>, Exceeded> {
     use genericity::{capped, must_stop};
     let (special, general, budget) = (d.special, d.general, d.budget);
-    let region = crate::analysis::verify::cells::state_points(special, family, solved, budget)?;
+    use crate::analysis::verify::sliced_cells::{reproduces_by_slices, Sliced};
+    let mut region = crate::analysis::verify::cells::state_points(special, family, solved, budget)?;
+    if !region.finite {
+        // Not finitely many: a finite slice of the solutions may show them
+        // real on every part; else the parts where a slice has none are
+        // tried first.
+        match reproduces_by_slices(special, family, values0, budget)? {
+            Sliced::Reproduces => return Ok(Some((Some(true), sliced_note(special, general)))),
+            Sliced::Candidates(points, stopped) => {
+                region.points = points;
+                if let (Some(why), Some(limit)) = (&mut region.missed, stopped) {
+                    why.push_str(&format!("; its slices were not decided: {limit}"));
+                }
+            }
+        }
+    }
     let cells = &region.points;
     // First a point of every part where the answer may change (`cells`),
     // then points drawn at random.
@@ -318,22 +333,17 @@ pub(crate) fn elsewhere(
             ),
         }));
     }
-    let Some(why) = region.missed else {
-        return Ok(None);
-    };
-    // Not finitely many: a finite slice of the solutions may still show
-    // them real on every part (`sliced_cells`).
-    if !region.finite
-        && crate::analysis::verify::sliced_cells::reproduces_by_slices(
-            special, family, values0, budget,
-        )?
-    {
-        return Ok(Some((Some(true), Note::text(format!(
-            "{} reproduces {} over the whole region of {}: its solutions with their free unknowns fixed at constants are finitely many, and real, keeping the sign conditions, at a point of every part of the region where their number may change (decided exactly)",
-            general.name, special.name, special.name
-        )))));
-    }
-    Ok(Some((None, not_visited(special, general, &why))))
+    Ok(region
+        .missed
+        .map(|why| (None, not_visited(special, general, &why))))
+}
+
+/// The note of a "reproduces" shown by a slice (`sliced_cells`).
+fn sliced_note(special: &StateModel, general: &StateModel) -> Note {
+    Note::text(format!(
+        "{} reproduces {} over the whole region of {}: its solutions with their free unknowns fixed (at constants or multiples of a parameter) are finitely many, and real, keeping the sign conditions, at a point of every part of the region where their number may change (decided exactly)",
+        general.name, special.name, special.name
+    ))
 }
 
 /// How the general state reproduces the special one: a map is shown only

@@ -231,6 +231,8 @@ fn region_samples(
         }
         polys.push(pulled);
     }
+    // The chart's denominators vanish there: no point on them.
+    polys.extend(chart.nonzero().iter().map(|g| g.rename_vars(&compact, d)));
     let per_gap = match d {
         1 => 3,
         2 => 2,

@@ -2,8 +2,9 @@
 //! equations allow it: each unit sphere (a circle `c^2 + s^2 = 1` of an
 //! angle, a unit normal) through its stereographic projection, c =
 //! (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2), and each equation solved for
-//! a variable it has with a constant coefficient and no other equation
-//! has (`z^4 - z^2 = k` gives k). A sign condition pulled back through the
+//! a variable it has linearly and no other equation has, its coefficient
+//! a constant (`z^4 - z^2 = k` gives k) or a polynomial in the others
+//! (`a*b = 1` gives b = a/a^2, off a = 0). A sign condition pulled back through the
 //! chart keeps its sign, so the parts of the region are the parts of the
 //! free coordinates' space (all of the sphere but one point).
 
@@ -13,11 +14,13 @@ use crate::model::StateModel;
 use num_traits::Zero;
 
 /// Each variable's value as `num / den` in the free coordinates (in the
-/// state's ring, a circle's t at its cosine's index), `den > 0` everywhere.
+/// state's ring, a circle's t at its cosine's index), `den > 0` off the
+/// zeros of `nonzero`.
 pub struct Chart {
     /// The free coordinates, in the state's ring.
     pub free: Vec<usize>,
     values: Vec<(QPoly, QPoly)>,
+    nonzero: Vec<QPoly>,
 }
 
 impl Chart {
@@ -57,33 +60,63 @@ impl Chart {
             fixed[vars[0]] = true;
         }
         // Solved in turn; a later one never uses an earlier one's variable.
-        let mut solved: Vec<(usize, QPoly, Q)> = Vec::new();
+        // A constant coefficient first, then one in other variables.
+        let mut solved: Vec<(usize, QPoly, QPoly)> = Vec::new();
         while !rest.is_empty() {
-            let found = rest.iter().enumerate().find_map(|(i, e)| {
-                e.vars().into_iter().find_map(|v| {
-                    let c = linear_constant_coefficient(e, v)?;
-                    let alone = rest
-                        .iter()
-                        .enumerate()
-                        .all(|(j, f)| j == i || !f.uses_var(v));
-                    let free_to_solve = unknowns.contains(&v)
-                        && !fixed[v]
-                        && !spheres.iter().any(|s| s.contains(&v));
-                    (alone && free_to_solve).then_some((i, v, c))
+            let solvable = |i: usize, v: usize| {
+                let alone = rest
+                    .iter()
+                    .enumerate()
+                    .all(|(j, f)| j == i || !f.uses_var(v));
+                alone
+                    && unknowns.contains(&v)
+                    && !fixed[v]
+                    && !spheres.iter().any(|s| s.contains(&v))
+            };
+            let find = |constant: bool| {
+                rest.iter().enumerate().find_map(|(i, e)| {
+                    e.vars().into_iter().find_map(|v| {
+                        let c = linear_coefficient(e, v)?;
+                        (c.is_constant() == constant && solvable(i, v)).then_some((i, v, c))
+                    })
                 })
-            });
-            let (i, v, c) = found?;
+            };
+            let (i, v, c) = find(true).or_else(|| find(false))?;
             let e = rest.remove(i);
-            let r = (&e - &QPoly::q_var(n, v).scale(&c)).neg();
+            let r = (&e - &QPoly::q_var(n, v).mul(&c)).neg();
             solved.push((v, r, c));
             fixed[v] = true;
         }
+        // v = r/c = (r c)/c^2: a positive denominator off c = 0, which the
+        // chart's points avoid (`nonzero`).
+        let mut nonzero = Vec::new();
         for (v, r, c) in solved.iter().rev() {
-            let (num, den) = pull_with(&values, r);
-            values[*v] = (num.scale(&(Q::from_integer(1.into()) / c)), den);
+            let (num_r, den_r) = pull_with(&values, r);
+            let (num_c, den_c) = pull_with(&values, c);
+            values[*v] = match num_c.constant_term().filter(|_| num_c.is_constant()) {
+                Some(k) => (
+                    num_r.mul(&den_c).scale(&(Q::from_integer(1.into()) / k)),
+                    den_r,
+                ),
+                None => {
+                    let value = (num_r.mul(&den_c).mul(&num_c), den_r.mul(&num_c.mul(&num_c)));
+                    nonzero.push(num_c);
+                    value
+                }
+            };
         }
         let free = unknowns.iter().copied().filter(|&v| !fixed[v]).collect();
-        Some(Chart { free, values })
+        Some(Chart {
+            free,
+            values,
+            nonzero,
+        })
+    }
+
+    /// Polynomials in the free coordinates (in the state's ring) whose zeros
+    /// the chart's points must avoid: its denominators vanish there.
+    pub fn nonzero(&self) -> &[QPoly] {
+        &self.nonzero
     }
 
     /// `g`'s numerator through the chart: `g` times a positive denominator.
@@ -126,22 +159,18 @@ fn unit_sphere(e: &QPoly) -> Option<Vec<usize>> {
     (vars.len() == 2).then_some(vars)
 }
 
-/// The coefficient of `v` in `e` when `e` is of degree 1 in `v` with a
-/// constant coefficient.
-fn linear_constant_coefficient(e: &QPoly, v: usize) -> Option<Q> {
+/// The coefficient of `v` in `e` when `e` is of degree 1 in `v` (a
+/// polynomial in the other variables, not zero).
+fn linear_coefficient(e: &QPoly, v: usize) -> Option<QPoly> {
     if e.degree_in(v) != 1 {
         return None;
     }
-    let mut coeff = None;
-    for (m, c) in e.terms() {
-        if m.0[v] == 1 {
-            if m.0.iter().sum::<u32>() != 1 {
-                return None;
-            }
-            coeff = Some(c.clone());
-        }
-    }
-    coeff.filter(|c| !c.is_zero())
+    let terms = e.terms().iter().filter(|(m, _)| m.0[v] == 1).map(|(m, c)| {
+        let mut m = m.clone();
+        m.0[v] = 0;
+        (m, c.clone())
+    });
+    Some(QPoly::from_terms(e.nvars(), terms)).filter(|c| !c.is_zero())
 }
 
 /// `g` at `values` (numerators over positive denominators): the sum over
@@ -167,4 +196,46 @@ fn pull_with(values: &[(QPoly, QPoly)], g: &QPoly) -> (QPoly, QPoly) {
             acc.mul(&values[v].1.pow(degrees[v]))
         });
     (num, den)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state(text: &str) -> StateModel {
+        let parsed = crate::syntax::parse(text);
+        let checked = crate::model::check(&parsed.file);
+        assert!(checked.model.skipped.is_empty(), "{:?}", checked.issues);
+        checked.model.states[0].clone()
+    }
+
+    /// `a*b = 1` solved for one of them, e.g. b = a/a^2 (its coefficient
+    /// is no constant): a point of the chart lies on the hyperbola, and the
+    /// other's zero, where the denominator vanishes, is to be avoided.
+    #[test]
+    fn a_variable_with_a_polynomial_coefficient_is_solved() {
+        let s = state(
+            "sensor x, y\ninput x\noutput y\nstate hs {\n    param a, b\n    constraint y = (a + b)*x\n    constraint a*b = 1\n}\n",
+        );
+        let chart = Chart::of(&s).expect("a chart");
+        let (a, b) = (s.unknowns()[0], s.unknowns()[1]);
+        assert_eq!(chart.free.len(), 1);
+        let (free, solved) = if chart.free[0] == a { (a, b) } else { (b, a) };
+        let mut at = vec![Q::zero(); s.nvars()];
+        at[free] = Q::new(2.into(), 3.into());
+        let p = chart.point(&at);
+        assert_eq!(&p[a] * &p[b], Q::from_integer(1.into()));
+        assert_eq!(chart.nonzero().len(), 1);
+        assert!(!chart.nonzero()[0].eval(&p).is_zero());
+        let mut zero = at.clone();
+        zero[free] = Q::zero();
+        assert!(chart.nonzero()[0].eval(&zero).is_zero());
+        // The solved one minus 1/2 (3/2 - 1/2 at this point) pulled back
+        // keeps its sign.
+        let n = s.nvars();
+        let g = &QPoly::q_var(n, solved) - &QPoly::constant(n, Q::new(1.into(), 2.into()));
+        assert!(num_traits::Signed::is_positive(&chart.pull(&g).eval(&at)));
+        at[free] = Q::new((-2).into(), 3.into());
+        assert!(num_traits::Signed::is_negative(&chart.pull(&g).eval(&at)));
+    }
 }
