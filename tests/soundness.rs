@@ -651,10 +651,13 @@ fn pairs_over_four_parameters_are_decided_at_every_seed() {
 }
 
 /// Pairs whose solutions are not finitely many, over regions cut by curves
-/// (`projected_disk.contact`, truths derived there): G's slopes a + b fill
-/// (-sqrt2, sqrt2), so G ~ S is indistinguishable (shown by the slice b =
-/// k/2) and G is nested in S2 (the thin band found where the slices lack a
-/// solution). Seeds 1..10; `tests/seeds.rs` holds them for 1..50.
+/// (`projected_disk.contact` and `restricting_parameter.contact`, truths
+/// derived there): G's slopes a + b fill (-sqrt2, sqrt2), so G ~ S is
+/// indistinguishable (shown by the slice b = k/2); G is nested in S2 by a
+/// thin band not proven yet, and E's m strictly between k and c exists for
+/// every k != c: never "indistinguishable" or "distinguishable" there
+/// (both were said), inconclusive until proven. Seeds 1..10;
+/// `tests/seeds.rs` holds them for 1..50.
 #[test]
 fn pairs_with_infinitely_many_solutions_are_decided_over_the_region() {
     for seed in 1..=10 {
@@ -665,8 +668,25 @@ fn pairs_with_infinitely_many_solutions_are_decided_over_the_region() {
             PairVerdict::Indistinguishable,
             "seed {seed}"
         );
-        assert_eq!(verdict("G", "S2"), nested("G", "S2"), "seed {seed}");
+        let band = verdict("G", "S2");
+        assert!(
+            band == nested("G", "S2") || band == PairVerdict::Inconclusive,
+            "seed {seed}: {band:?}"
+        );
         assert_eq!(verdict("G", "T"), nested("T", "G"), "seed {seed}");
         assert_eq!(verdict("G", "S1"), nested("S1", "G"), "seed {seed}");
+        let r2 = report("restricting_parameter.contact", seed);
+        for special in ["B", "C"] {
+            let v = pair_verdict(&r2, special, "E");
+            assert!(
+                v == nested(special, "E") || v == PairVerdict::Inconclusive,
+                "seed {seed}: {special}~E {v:?}"
+            );
+        }
+        let v = pair_verdict(&r2, "B", "C");
+        assert!(
+            v == PairVerdict::Indistinguishable || v == PairVerdict::Inconclusive,
+            "seed {seed}: B~C {v:?}"
+        );
     }
 }

@@ -290,6 +290,11 @@ pub(crate) fn elsewhere(
         let solved = Solved::solve(identity_system(&unknown, &fixed, u_g), &step)
             .and_then(|s| exists_real(&s, &known, rng, &step).map(|(found, _)| (s, found)));
         let solved = match solved {
+            // At a part's point of small height, no real point of solutions
+            // that are not finitely many may be a coincidence of that point
+            // (m strictly between k and c at k = c): only a finite set's
+            // count persists near it.
+            Ok((s, Some(false))) if k < first && s.dim != Some(0) => continue,
             Ok((s, Some(false))) => s,
             Ok(_) => continue,
             Err(e) if must_stop(&e) => return Err(e),
