@@ -126,4 +126,11 @@ ws.close();
 const exited = new Promise((ok) => (browser.exitCode !== null ? ok() : browser.once("exit", ok)));
 browser.kill();
 await exited;
-rmSync(profile, { recursive: true, force: true, maxRetries: 5, retryDelay: 100 });
+// Chromium's helpers may still write to the profile after it exits (seen
+// under load: ENOTEMPTY); a temporary profile left behind is harmless, and
+// the results are already written.
+try {
+  rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
+} catch (e) {
+  console.error(`left the profile ${profile}: ${e.code}`);
+}
